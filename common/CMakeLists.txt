@@ -1,0 +1,17 @@
+add_library(fsnav_common STATIC
+  src/config.cpp
+  src/image.cpp
+  src/log.cpp
+  src/process.cpp
+  src/service.cpp
+  src/shutdown.cpp
+  src/dds/participant.cpp
+  src/dds/peer_monitor.cpp
+  src/dds/qos.cpp
+  src/dds/reader.cpp
+  src/dds/request_reply.cpp
+  src/dds/waitset.cpp)
+target_include_directories(fsnav_common PUBLIC include)
+target_link_libraries(fsnav_common
+  PUBLIC fsnav_msgs CycloneDDS::ddsc Eigen3::Eigen spdlog::spdlog yaml-cpp
+  PRIVATE fsnav_warnings OpenCV::core OpenCV::imgproc OpenCV::imgcodecs)

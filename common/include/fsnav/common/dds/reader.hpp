@@ -1,0 +1,116 @@
+#pragma once
+// Typed data reader. take() returns owned samples with valid data only; an optional
+// callback reports matched writers whose liveliness was lost (a killed peer is noticed
+// within one lease).
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "fsnav/common/dds/topic.hpp"
+
+namespace fsnav::dds {
+
+template <class T>
+struct Received {
+  Sample<T> data;
+  dds_sample_info_t info;
+};
+
+// Called from a DDS thread with the number of writers that just lost liveliness.
+using WriterLostCallback = std::function<void(uint32_t lost, uint32_t still_alive)>;
+
+namespace internal {
+struct ReaderListenerState {
+  WriterLostCallback on_writer_lost;
+};
+void on_liveliness_changed(dds_entity_t reader, const dds_liveliness_changed_status_t status, void* arg);
+}  // namespace internal
+
+template <class T>
+class Reader {
+ public:
+  Reader(const Participant& participant, const TopicSpec<T>& spec, WriterLostCallback on_writer_lost = {})
+      : topic_(participant, spec), listener_state_(std::make_unique<internal::ReaderListenerState>()) {
+    Qos qos(spec.qos);
+    dds_listener_t* listener = nullptr;
+    if (on_writer_lost) {
+      listener_state_->on_writer_lost = std::move(on_writer_lost);
+      listener = dds_create_listener(listener_state_.get());
+      dds_lset_liveliness_changed(listener, internal::on_liveliness_changed);
+    }
+    const dds_entity_t handle = dds_create_reader(participant.handle(), topic_.handle(), qos.get(), listener);
+    if (listener) dds_delete_listener(listener);
+    entity_ = Entity(check(handle, spec.name));
+    waitset_ = Entity(check(dds_create_waitset(participant.handle()), "dds_create_waitset"));
+    condition_ = Entity(check(dds_create_readcondition(entity_.handle(), DDS_ANY_STATE), "dds_create_readcondition"));
+    check(dds_waitset_attach(waitset_.handle(), condition_.handle(), 0), "dds_waitset_attach");
+  }
+
+  // Takes up to `max` samples; only those with valid data are returned.
+  std::vector<Received<T>> take(size_t max = 16) {
+    std::vector<Received<T>> out;
+    std::vector<Sample<T>> buffers(max);
+    std::vector<void*> pointers(max);
+    std::vector<dds_sample_info_t> infos(max);
+    for (size_t i = 0; i < max; ++i) pointers[i] = buffers[i].get();
+    const dds_return_t n = dds_take(entity_.handle(), pointers.data(), infos.data(), max,
+                                    static_cast<uint32_t>(max));
+    check(n, topic_.spec().name);
+    for (dds_return_t i = 0; i < n; ++i) {
+      if (infos[i].valid_data) out.push_back(Received<T>{std::move(buffers[i]), infos[i]});
+    }
+    return out;
+  }
+
+  // Takes everything available.
+  std::vector<Received<T>> take_all() {
+    std::vector<Received<T>> out;
+    for (;;) {
+      auto batch = take(32);
+      if (batch.empty()) return out;
+      for (auto& r : batch) out.push_back(std::move(r));
+    }
+  }
+
+  // Blocks until data is available or the timeout passes; true when data is there.
+  bool wait(std::chrono::milliseconds timeout) {
+    return dds_waitset_wait(waitset_.handle(), nullptr, 0, DDS_MSECS(timeout.count())) > 0;
+  }
+
+  uint32_t matched_writers() const {
+    dds_subscription_matched_status_t status{};
+    dds_get_subscription_matched_status(entity_.handle(), &status);
+    return status.current_count;
+  }
+
+  // Writers currently alive (liveliness not lost).
+  uint32_t alive_writers() const {
+    dds_liveliness_changed_status_t status{};
+    dds_get_liveliness_changed_status(entity_.handle(), &status);
+    return status.alive_count;
+  }
+
+  bool wait_for_writers(uint32_t count, std::chrono::milliseconds timeout) const {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (matched_writers() < count) {
+      if (std::chrono::steady_clock::now() >= until) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+  }
+
+  dds_entity_t handle() const { return entity_.handle(); }
+  const char* topic_name() const { return topic_.spec().name; }
+
+ private:
+  Topic<T> topic_;
+  std::unique_ptr<internal::ReaderListenerState> listener_state_;
+  Entity entity_;
+  // Declared after the reader so they are deleted before it.
+  Entity waitset_;
+  Entity condition_;
+};
+
+}  // namespace fsnav::dds

@@ -1,0 +1,114 @@
+#pragma once
+// Request/reply over a pair of topics. Requests and replies carry `request_id` and
+// `requester` (bounded strings); a requester only takes replies addressed to it.
+// call() never blocks past its deadline and reports a replier that died mid-request.
+#include <atomic>
+#include <chrono>
+#include <cstring>
+#include <optional>
+#include <string>
+
+#include "fsnav/common/dds/reader.hpp"
+#include "fsnav/common/dds/writer.hpp"
+#include "fsnav/common/expected.hpp"
+
+namespace fsnav::dds {
+
+enum class RequestError {
+  Timeout,      // the deadline passed without a reply
+  ReplierLost,  // the replier's liveliness was lost while we waited
+  NoReplier,    // nobody serves the request topic
+};
+
+const char* to_string(RequestError error);
+
+template <class Req, class Rep>
+class Requester {
+ public:
+  Requester(const Participant& participant, const TopicSpec<Req>& request_topic, const TopicSpec<Rep>& reply_topic,
+            std::string requester_name)
+      : name_(std::move(requester_name)),
+        writer_(participant, request_topic),
+        reader_(participant, reply_topic, [this](uint32_t, uint32_t) { ++lost_events_; }) {}
+
+  // True when a replier is matched on both topics and alive.
+  bool replier_present() const { return writer_.matched_readers() > 0 && reader_.alive_writers() > 0; }
+
+  // Stamps request_id and requester, publishes, and returns the request id.
+  std::string send(Req& request) {
+    const std::string id = name_ + "-" + std::to_string(++sequence_);
+    assign(request.request_id, id);
+    assign(request.requester, name_);
+    writer_.write(request);
+    return id;
+  }
+
+  // Waits for the reply to `request_id` until `deadline`.
+  Expected<Sample<Rep>, RequestError> wait_reply(const std::string& request_id,
+                                                 std::chrono::steady_clock::time_point deadline) {
+    const uint64_t lost_at_start = lost_events_.load();
+    for (;;) {
+      if (auto reply = take_matching(request_id)) return std::move(*reply);
+      const auto now = std::chrono::steady_clock::now();
+      if (now >= deadline) return unexpected(RequestError::Timeout);
+      if (lost_events_.load() != lost_at_start && reader_.alive_writers() == 0) {
+        return unexpected(RequestError::ReplierLost);
+      }
+      // Short slices so a lost replier is noticed promptly even when no data arrives.
+      const auto slice = std::min<std::chrono::steady_clock::duration>(deadline - now, std::chrono::milliseconds(20));
+      reader_.wait(std::chrono::duration_cast<std::chrono::milliseconds>(slice) + std::chrono::milliseconds(1));
+    }
+  }
+
+  // send + wait_reply. Returns NoReplier at once when nobody serves the topic.
+  Expected<Sample<Rep>, RequestError> call(Req& request, std::chrono::milliseconds timeout) {
+    if (!replier_present()) return unexpected(RequestError::NoReplier);
+    const std::string id = send(request);
+    return wait_reply(id, std::chrono::steady_clock::now() + timeout);
+  }
+
+  const std::string& name() const { return name_; }
+
+ private:
+  std::optional<Sample<Rep>> take_matching(const std::string& request_id) {
+    std::optional<Sample<Rep>> match;
+    for (auto& received : reader_.take_all()) {
+      const Rep& rep = *received.data;
+      if (name_ != rep.requester) continue;  // addressed to another requester
+      if (request_id == rep.request_id) match = std::move(received.data);
+      // Replies to earlier, abandoned requests of ours are dropped here.
+    }
+    return match;
+  }
+
+  std::string name_;
+  uint64_t sequence_ = 0;
+  std::atomic<uint64_t> lost_events_{0};
+  Writer<Req> writer_;
+  Reader<Rep> reader_;
+};
+
+template <class Req, class Rep>
+class Replier {
+ public:
+  Replier(const Participant& participant, const TopicSpec<Req>& request_topic, const TopicSpec<Rep>& reply_topic)
+      : reader_(participant, request_topic), writer_(participant, reply_topic) {}
+
+  std::vector<Received<Req>> take_requests(size_t max = 16) { return reader_.take(max); }
+
+  // Addresses `reply` to the sender of `request` and publishes it.
+  void reply(const Req& request, Rep& reply) {
+    std::memcpy(reply.request_id, request.request_id, sizeof(reply.request_id));
+    std::memcpy(reply.requester, request.requester, sizeof(reply.requester));
+    writer_.write(reply);
+  }
+
+  Reader<Req>& requests() { return reader_; }
+  const Writer<Rep>& replies() const { return writer_; }
+
+ private:
+  Reader<Req> reader_;
+  Writer<Rep> writer_;
+};
+
+}  // namespace fsnav::dds

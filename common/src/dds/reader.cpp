@@ -1,0 +1,12 @@
+#include "fsnav/common/dds/reader.hpp"
+
+namespace fsnav::dds::internal {
+
+void on_liveliness_changed(dds_entity_t, const dds_liveliness_changed_status_t status, void* arg) {
+  auto* state = static_cast<ReaderListenerState*>(arg);
+  if (status.not_alive_count_change > 0 && state->on_writer_lost) {
+    state->on_writer_lost(static_cast<uint32_t>(status.not_alive_count_change), status.alive_count);
+  }
+}
+
+}  // namespace fsnav::dds::internal

@@ -1,0 +1,6 @@
+add_subdirectory(sim_bridge)
+add_subdirectory(reactive_base)
+add_subdirectory(memory_store)
+add_subdirectory(verification_gate)
+add_subdirectory(deliberator)
+add_subdirectory(vlm_proxy)

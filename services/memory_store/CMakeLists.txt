@@ -1,0 +1,2 @@
+add_executable(memory_store main.cpp)
+target_link_libraries(memory_store PRIVATE fsnav_common fsnav_warnings)

@@ -1,0 +1,2 @@
+add_executable(reactive_base main.cpp)
+target_link_libraries(reactive_base PRIVATE fsnav_common fsnav_warnings)

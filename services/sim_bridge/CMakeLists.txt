@@ -1,0 +1,2 @@
+add_executable(sim_bridge main.cpp)
+target_link_libraries(sim_bridge PRIVATE fsnav_common fsnav_warnings)

@@ -1,0 +1,2 @@
+add_executable(verification_gate main.cpp)
+target_link_libraries(verification_gate PRIVATE fsnav_common fsnav_warnings)

@@ -1,0 +1,11 @@
+// vlm_proxy: joins the domain and announces itself; the service logic lands in its library.
+#include <chrono>
+#include <thread>
+
+#include "fsnav/common/service.hpp"
+
+int main(int argc, char** argv) {
+  return fsnav::run_service("vlm_proxy", argc, argv, [](fsnav::ServiceNode& node) {
+    node.run([] { std::this_thread::sleep_for(std::chrono::milliseconds(100)); });
+  });
+}

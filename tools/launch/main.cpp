@@ -1,0 +1,59 @@
+// fsnav-launch: the whole stack on one machine, without Docker.
+#include <iostream>
+#include <thread>
+
+#include "fsnav/common/log.hpp"
+#include "fsnav/common/shutdown.hpp"
+#include "launcher.hpp"
+
+namespace {
+void usage() {
+  std::cerr << "usage: fsnav-launch [--domain N] [--config-dir DIR] [--log-dir DIR] [--bin-dir DIR]\n"
+               "                    [--only svc1,svc2] [--no-restart] [-- service args...]\n";
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  fsnav::ShutdownSignal::install();
+  fsnav::log::init("fsnav-launch", "info");
+  fsnav::launch::LaunchOptions options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
+      return argv[++i];
+    };
+    try {
+      if (arg == "--domain") options.domain = std::stoi(next());
+      else if (arg == "--config-dir") options.config_dir = next();
+      else if (arg == "--log-dir") options.log_dir = next();
+      else if (arg == "--bin-dir") options.bin_dir = next();
+      else if (arg == "--no-restart") options.restart = false;
+      else if (arg == "--only") {
+        std::string list = next();
+        for (size_t pos = 0; pos <= list.size();) {
+          const size_t comma = std::min(list.find(',', pos), list.size());
+          options.services.push_back(list.substr(pos, comma - pos));
+          pos = comma + 1;
+        }
+      } else if (arg == "--") {
+        options.service_args.assign(argv + i + 1, argv + argc);
+        break;
+      } else {
+        usage();
+        return 2;
+      }
+    } catch (const std::exception& e) {
+      std::cerr << "fsnav-launch: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  fsnav::launch::Launcher launcher(options);
+  launcher.start_all();
+  while (!fsnav::ShutdownSignal::requested()) {
+    launcher.supervise();
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  spdlog::info("stopping all services");
+  return launcher.stop_all() ? 0 : 1;
+}
