@@ -16,7 +16,7 @@ function(fsnav_test area unit)
     DISCOVERY_TIMEOUT 30)
 endfunction()
 
-file(GLOB area_lists RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+file(GLOB area_lists CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 foreach(list ${area_lists})
   get_filename_component(area ${list} DIRECTORY)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${list})
