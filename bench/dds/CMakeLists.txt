@@ -1,0 +1,2 @@
+add_executable(bench_dds_latency dds_latency.cpp)
+target_link_libraries(bench_dds_latency PRIVATE fsnav_common fsnav_warnings)

@@ -1,0 +1,29 @@
+#pragma once
+// Starts the dds_peer helper process for a test and stops it when the test ends.
+#include <chrono>
+#include <string>
+#include <thread>
+
+#include "fsnav/common/process.hpp"
+
+namespace fsnav_test {
+
+inline fsnav::Process start_peer(int domain, const std::string& mode) {
+  fsnav::ProcessSpec spec;
+  spec.program = std::string(FSNAV_BIN_DIR) + "/fsnav_test_dds_peer";
+  spec.args = {std::to_string(domain), mode};
+  return fsnav::Process(spec);
+}
+
+// Polls `condition` every 5 ms until it holds or `timeout` passes.
+template <class F>
+bool eventually(F condition, std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+}  // namespace fsnav_test

@@ -1,0 +1,81 @@
+// Request/reply: answered calls, a timeout within the deadline when nobody answers,
+// and an early error when the replier dies mid-request.
+#include <gtest/gtest.h>
+
+#include <csignal>
+
+#include "fsnav/common/dds/request_reply.hpp"
+#include "peer.hpp"
+#include "test_topics.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using Requester = fsnav::dds::Requester<fsnav_msg_MemoryQuery, fsnav_msg_MemoryReply>;
+using Clock = std::chrono::steady_clock;
+
+bool wait_for_replier(Requester& requester) {
+  return fsnav_test::eventually([&] { return requester.replier_present(); }, 10000ms);
+}
+
+TEST(RequestReply, ReplyReachesOnlyItsRequester) {
+  fsnav::Process peer = fsnav_test::start_peer(16, "replier");
+  fsnav::dds::Participant participant(16, "test");
+  Requester alice(participant, fsnav_test::kTestRequest, fsnav_test::kTestReply, "alice");
+  Requester bob(participant, fsnav_test::kTestRequest, fsnav_test::kTestReply, "bob");
+  ASSERT_TRUE(wait_for_replier(alice));
+  ASSERT_TRUE(wait_for_replier(bob));
+
+  fsnav::dds::Sample<fsnav_msg_MemoryQuery> request;
+  const std::string bob_id = bob.send(*request);
+  auto reply = alice.call(*request, 5000ms);
+  ASSERT_TRUE(reply) << fsnav::dds::to_string(reply.error());
+  EXPECT_STREQ((*reply)->requester, "alice");
+  EXPECT_EQ(std::string((*reply)->context), std::string("reply to ") + (*reply)->request_id);
+
+  auto bobs = bob.wait_reply(bob_id, Clock::now() + 5000ms);
+  ASSERT_TRUE(bobs);
+  EXPECT_STREQ((*bobs)->request_id, bob_id.c_str());
+}
+
+TEST(RequestReply, NoReplierIsReportedAtOnce) {
+  fsnav::dds::Participant participant(14, "test");
+  Requester requester(participant, fsnav_test::kTestRequest, fsnav_test::kTestReply, "lonely");
+  fsnav::dds::Sample<fsnav_msg_MemoryQuery> request;
+  auto reply = requester.call(*request, 5000ms);
+  ASSERT_FALSE(reply);
+  EXPECT_EQ(reply.error(), fsnav::dds::RequestError::NoReplier);
+}
+
+TEST(RequestReply, SilentReplierTimesOutWithinTheDeadline) {
+  fsnav::Process peer = fsnav_test::start_peer(14, "silent-replier");
+  fsnav::dds::Participant participant(14, "test");
+  Requester requester(participant, fsnav_test::kTestRequest, fsnav_test::kTestReply, "patient");
+  ASSERT_TRUE(wait_for_replier(requester));
+  fsnav::dds::Sample<fsnav_msg_MemoryQuery> request;
+  const auto start = Clock::now();
+  auto reply = requester.call(*request, 300ms);
+  const auto elapsed = Clock::now() - start;
+  ASSERT_FALSE(reply);
+  EXPECT_EQ(reply.error(), fsnav::dds::RequestError::Timeout);
+  EXPECT_GE(elapsed, 300ms);
+  EXPECT_LT(elapsed, 300ms + 200ms);  // returns at its deadline, never much later
+}
+
+TEST(RequestReply, ReplierKilledMidRequestIsReportedBeforeTheDeadline) {
+  fsnav::Process peer = fsnav_test::start_peer(15, "silent-replier");
+  fsnav::dds::Participant participant(15, "test");
+  Requester requester(participant, fsnav_test::kTestRequest, fsnav_test::kTestReply, "abandoned");
+  ASSERT_TRUE(wait_for_replier(requester));
+  fsnav::dds::Sample<fsnav_msg_MemoryQuery> request;
+  const std::string id = requester.send(*request);
+  std::this_thread::sleep_for(100ms);
+  peer.signal(SIGKILL);
+  const auto start = Clock::now();
+  auto reply = requester.wait_reply(id, start + 20000ms);
+  ASSERT_FALSE(reply);
+  EXPECT_EQ(reply.error(), fsnav::dds::RequestError::ReplierLost);
+  EXPECT_LE(Clock::now() - start, 2 * std::chrono::nanoseconds(fsnav::dds::kLivelinessLease) + 500ms);
+}
+
+}  // namespace

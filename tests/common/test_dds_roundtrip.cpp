@@ -1,0 +1,67 @@
+// Every IDL type survives a write/take, field by field: in one process and through a second process.
+#include <gtest/gtest.h>
+
+#include "fsnav/common/dds/reader.hpp"
+#include "fsnav/common/dds/writer.hpp"
+#include "msg_visit.hpp"
+#include "peer.hpp"
+#include "test_topics.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+
+// The same list as FSNAV_FOR_EACH_MESSAGE, as GoogleTest type parameters.
+using AllMessages = ::testing::Types<fsnav_msg_EpisodeSpec, fsnav_msg_Observation, fsnav_msg_PerceptionFrame,
+                                     fsnav_msg_Action, fsnav_msg_Clock, fsnav_msg_Keyframe,
+                                     fsnav_msg_SemanticObservation, fsnav_msg_MemoryQuery, fsnav_msg_MemoryReply,
+                                     fsnav_msg_GateRequest, fsnav_msg_GateReply, fsnav_msg_Trigger, fsnav_msg_Command,
+                                     fsnav_msg_EpisodeResult, fsnav_msg_StepTrace, fsnav_msg_OracleQuery,
+                                     fsnav_msg_OracleReply>;
+
+template <class T>
+class RoundTrip : public ::testing::Test {};
+TYPED_TEST_SUITE(RoundTrip, AllMessages);
+
+template <class T>
+void expect_round_trip(fsnav::dds::Writer<T>& writer, fsnav::dds::Reader<T>& reader) {
+  fsnav::dds::Sample<T> sent;
+  fsnav_test::fill(*sent);
+  writer.write(sent);
+  ASSERT_TRUE(reader.wait(5000ms)) << "no sample arrived";
+  auto received = reader.take();
+  ASSERT_EQ(received.size(), 1u);
+  fsnav_test::expect_equal(*sent, *received[0].data);
+}
+
+TYPED_TEST(RoundTrip, InOneProcess) {
+  using T = TypeParam;
+  fsnav::dds::Participant participant(11, "test");
+  fsnav::dds::Writer<T> writer(participant, fsnav_test::echo_topic<T>("to"));
+  fsnav::dds::Reader<T> reader(participant, fsnav_test::echo_topic<T>("to"));
+  ASSERT_TRUE(writer.wait_for_readers(1, 5000ms));
+  expect_round_trip(writer, reader);
+}
+
+TYPED_TEST(RoundTrip, ThroughAnotherProcess) {
+  using T = TypeParam;
+  fsnav::Process peer = fsnav_test::start_peer(12, "echo");
+  fsnav::dds::Participant participant(12, "test");
+  fsnav::dds::Writer<T> writer(participant, fsnav_test::echo_topic<T>("to"));
+  fsnav::dds::Reader<T> reader(participant, fsnav_test::echo_topic<T>("from"));
+  ASSERT_TRUE(writer.wait_for_readers(1, 10000ms)) << "peer did not match";
+  ASSERT_TRUE(reader.wait_for_writers(1, 10000ms)) << "peer did not match";
+  expect_round_trip(writer, reader);
+}
+
+TEST(RoundTrip, FillerTouchesEveryField) {
+  // Guards the visitor itself: a filled sample differs from a zeroed one in every listed field.
+  fsnav::dds::Sample<fsnav_msg_Observation> filled;
+  fsnav_test::fill(*filled);
+  EXPECT_STRNE(filled->episode_id, "");
+  EXPECT_EQ(filled->rgb._length, 3u);
+  EXPECT_EQ(filled->depth_mm._length, 3u);
+  EXPECT_NE(filled->camera.tilt_rad, 0.0f);
+}
+
+}  // namespace
