@@ -20,25 +20,38 @@ struct Received {
 
 // Called from a DDS thread with the number of writers that just lost liveliness.
 using WriterLostCallback = std::function<void(uint32_t lost, uint32_t still_alive)>;
+// Called from the DDS receive thread when data arrives. Taking and answering right there
+// saves a thread hand-off per sample (what ddsperf's default listener mode does); keep it short.
+using DataCallback = std::function<void()>;
+
+struct ReaderCallbacks {
+  WriterLostCallback on_writer_lost;
+  DataCallback on_data;
+};
 
 namespace internal {
 struct ReaderListenerState {
-  WriterLostCallback on_writer_lost;
+  ReaderCallbacks callbacks;
 };
 void on_liveliness_changed(dds_entity_t reader, const dds_liveliness_changed_status_t status, void* arg);
+void on_data_available(dds_entity_t reader, void* arg);
 }  // namespace internal
 
 template <class T>
 class Reader {
  public:
   Reader(const Participant& participant, const TopicSpec<T>& spec, WriterLostCallback on_writer_lost = {})
+      : Reader(participant, spec, ReaderCallbacks{std::move(on_writer_lost), {}}) {}
+
+  Reader(const Participant& participant, const TopicSpec<T>& spec, ReaderCallbacks callbacks)
       : topic_(participant, spec), listener_state_(std::make_unique<internal::ReaderListenerState>()) {
     Qos qos(spec.qos);
     dds_listener_t* listener = nullptr;
-    if (on_writer_lost) {
-      listener_state_->on_writer_lost = std::move(on_writer_lost);
+    if (callbacks.on_writer_lost || callbacks.on_data) {
       listener = dds_create_listener(listener_state_.get());
-      dds_lset_liveliness_changed(listener, internal::on_liveliness_changed);
+      if (callbacks.on_writer_lost) dds_lset_liveliness_changed(listener, internal::on_liveliness_changed);
+      if (callbacks.on_data) dds_lset_data_available(listener, internal::on_data_available);
+      listener_state_->callbacks = std::move(callbacks);
     }
     const dds_entity_t handle = dds_create_reader(participant.handle(), topic_.handle(), qos.get(), listener);
     if (listener) dds_delete_listener(listener);
