@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -28,15 +30,17 @@ using Observation = fsnav_msg_Observation;
 const fsnav::dds::TopicSpec<Observation> kPing{"fsnav/bench/ping", {fsnav::dds::QosProfile::Sensor, 2}};
 const fsnav::dds::TopicSpec<Observation> kPong{"fsnav/bench/pong", {fsnav::dds::QosProfile::Sensor, 2}};
 
+// Answers each ping from the DDS receive thread, as ddsperf's pong does by default.
 int run_pong(int domain) {
   fsnav::ShutdownSignal::install();
   fsnav::dds::Participant participant(domain, "bench_pong");
-  fsnav::dds::Reader<Observation> ping(participant, kPing);
   fsnav::dds::Writer<Observation> pong(participant, kPong);
-  while (!fsnav::ShutdownSignal::requested()) {
-    if (!ping.wait(100ms)) continue;
-    for (auto& r : ping.take(1)) pong.write(r.data);
-  }
+  std::unique_ptr<fsnav::dds::Reader<Observation>> ping;
+  ping = std::make_unique<fsnav::dds::Reader<Observation>>(
+      participant, kPing, fsnav::dds::ReaderCallbacks{{}, [&] {
+        for (auto& r : ping->take(1)) pong.write(r.data);
+      }});
+  while (!fsnav::ShutdownSignal::requested()) std::this_thread::sleep_for(100ms);
   return 0;
 }
 
@@ -50,26 +54,59 @@ struct Figures {
   double p99_us;
 };
 
-Figures measure_fsnav(fsnav::dds::Writer<Observation>& writer, fsnav::dds::Reader<Observation>& reader, size_t size,
-                      int rounds) {
-  fsnav::dds::Sample<Observation> sample;
-  std::vector<uint8_t> payload(size, 0x5a);
-  fsnav::dds::assign_sequence(sample->rgb, payload);
-  std::vector<double> rtts;
-  for (int i = -rounds / 10; i < rounds; ++i) {  // the first tenth warms up
-    sample->step = i;
-    const auto start = std::chrono::steady_clock::now();
-    writer.write(sample);
-    bool got = false;
-    while (!got) {
-      if (!reader.wait(2000ms)) throw std::runtime_error("pong did not answer");
-      for (auto& r : reader.take(1)) got = got || r.data->step == i;
-    }
-    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-    if (i >= 0) rtts.push_back(us);
+// Sends each ping from the receive thread as soon as the previous pong arrived, as ddsperf's
+// ping does in its default listener mode.
+class Pinger {
+ public:
+  Pinger(fsnav::dds::Participant& participant, size_t size, int rounds)
+      : writer_(participant, kPing), rounds_(rounds) {
+    std::vector<uint8_t> payload(size, 0x5a);
+    fsnav::dds::assign_sequence(sample_->rgb, payload);
+    reader_ = std::make_unique<fsnav::dds::Reader<Observation>>(
+        participant, kPong, fsnav::dds::ReaderCallbacks{{}, [this] { on_pong(); }});
   }
-  return {percentile(rtts, 0.5), percentile(rtts, 0.99)};
-}
+
+  bool matched() { return writer_.wait_for_readers(1, 10s) && reader_->wait_for_writers(1, 10s); }
+
+  Figures run() {
+    send(-rounds_ / 10);  // the first tenth warms up
+    std::unique_lock lock(mutex_);
+    if (!done_cv_.wait_for(lock, 120s, [this] { return done_; })) throw std::runtime_error("pong stopped answering");
+    return {percentile(rtts_, 0.5), percentile(rtts_, 0.99)};
+  }
+
+ private:
+  void send(int step) {
+    sample_->step = step;
+    sent_at_ = std::chrono::steady_clock::now();
+    writer_.write(sample_);
+  }
+
+  void on_pong() {
+    for (auto& r : reader_->take(1)) {
+      if (r.data->step != sample_->step) continue;
+      const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - sent_at_).count();
+      if (sample_->step >= 0) rtts_.push_back(us);
+      if (sample_->step + 1 < rounds_) {
+        send(sample_->step + 1);
+      } else {
+        std::lock_guard lock(mutex_);
+        done_ = true;
+        done_cv_.notify_one();
+      }
+    }
+  }
+
+  fsnav::dds::Writer<Observation> writer_;
+  std::unique_ptr<fsnav::dds::Reader<Observation>> reader_;
+  fsnav::dds::Sample<Observation> sample_;
+  int rounds_;
+  std::chrono::steady_clock::time_point sent_at_;
+  std::vector<double> rtts_;
+  std::mutex mutex_;
+  std::condition_variable done_cv_;
+  bool done_ = false;
+};
 
 // Runs ddsperf ping against a ddsperf pong for `seconds` and returns the median of its
 // per-second medians (the first second is warm-up).
@@ -110,14 +147,13 @@ int main(int argc, char** argv) {
   fsnav::ProcessSpec pong_spec{fsnav::sibling_executable("bench_dds_latency"), {"--pong", std::to_string(domain)}};
   fsnav::Process pong(pong_spec);
   fsnav::dds::Participant participant(domain, "bench_ping");
-  fsnav::dds::Writer<Observation> writer(participant, kPing);
-  fsnav::dds::Reader<Observation> reader(participant, kPong);
-  if (!writer.wait_for_readers(1, 10s) || !reader.wait_for_writers(1, 10s)) {
-    std::cerr << "pong process did not match\n";
-    return 1;
-  }
-  for (const auto& [size, rounds] : std::vector<std::pair<size_t, int>>{{64 * 1024, 3000}, {1024 * 1024, 300}}) {
-    const Figures ours = measure_fsnav(writer, reader, size, rounds);
+  for (const auto& [size, rounds] : std::vector<std::pair<size_t, int>>{{64 * 1024, 5000}, {1024 * 1024, 500}}) {
+    Pinger pinger(participant, size, rounds);
+    if (!pinger.matched()) {
+      std::cerr << "pong process did not match\n";
+      return 1;
+    }
+    const Figures ours = pinger.run();
     const double theirs = measure_ddsperf(domain + 1, size, 4);
     std::printf("size=%zu fsnav_median_us=%.1f fsnav_p99_us=%.1f ddsperf_median_us=%.1f\n", size, ours.median_us,
                 ours.p99_us, theirs);
