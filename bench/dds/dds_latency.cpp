@@ -36,9 +36,10 @@ int run_pong(int domain) {
   fsnav::dds::Participant participant(domain, "bench_pong");
   fsnav::dds::Writer<Observation> pong(participant, kPong);
   std::unique_ptr<fsnav::dds::Reader<Observation>> ping;
+  fsnav::dds::Sample<Observation> sample;
   ping = std::make_unique<fsnav::dds::Reader<Observation>>(
       participant, kPing, fsnav::dds::ReaderCallbacks{{}, [&] {
-        for (auto& r : ping->take(1)) pong.write(r.data);
+        while (ping->take_into(sample)) pong.write(sample);
       }});
   while (!fsnav::ShutdownSignal::requested()) std::this_thread::sleep_for(100ms);
   return 0;
@@ -83,8 +84,8 @@ class Pinger {
   }
 
   void on_pong() {
-    for (auto& r : reader_->take(1)) {
-      if (r.data->step != sample_->step) continue;
+    while (reader_->take_into(received_)) {
+      if (received_->step != sample_->step) continue;
       const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - sent_at_).count();
       if (sample_->step >= 0) rtts_.push_back(us);
       if (sample_->step + 1 < rounds_) {
@@ -100,6 +101,7 @@ class Pinger {
   fsnav::dds::Writer<Observation> writer_;
   std::unique_ptr<fsnav::dds::Reader<Observation>> reader_;
   fsnav::dds::Sample<Observation> sample_;
+  fsnav::dds::Sample<Observation> received_;
   int rounds_;
   std::chrono::steady_clock::time_point sent_at_;
   std::vector<double> rtts_;

@@ -77,6 +77,22 @@ class Reader {
     return out;
   }
 
+  // Takes one sample into `into`, reusing its buffers (no allocation once they are large
+  // enough: the hot-path form). False when nothing with valid data was available.
+  bool take_into(Sample<T>& into, dds_sample_info_t* info = nullptr) {
+    for (;;) {
+      void* pointer = into.get();
+      dds_sample_info_t sample_info;
+      const dds_return_t n = dds_take(entity_.handle(), &pointer, &sample_info, 1, 1);
+      check(n, topic_.spec().name);
+      if (n == 0) return false;
+      if (sample_info.valid_data) {
+        if (info) *info = sample_info;
+        return true;
+      }
+    }
+  }
+
   // Takes everything available.
   std::vector<Received<T>> take_all() {
     std::vector<Received<T>> out;
