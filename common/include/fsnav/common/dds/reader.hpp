@@ -56,9 +56,6 @@ class Reader {
     const dds_entity_t handle = dds_create_reader(participant.handle(), topic_.handle(), qos.get(), listener);
     if (listener) dds_delete_listener(listener);
     entity_ = Entity(check(handle, spec.name));
-    waitset_ = Entity(check(dds_create_waitset(participant.handle()), "dds_create_waitset"));
-    condition_ = Entity(check(dds_create_readcondition(entity_.handle(), DDS_ANY_STATE), "dds_create_readcondition"));
-    check(dds_waitset_attach(waitset_.handle(), condition_.handle(), 0), "dds_waitset_attach");
   }
 
   // Takes up to `max` samples; only those with valid data are returned.
@@ -105,6 +102,12 @@ class Reader {
 
   // Blocks until data is available or the timeout passes; true when data is there.
   bool wait(std::chrono::milliseconds timeout) {
+    if (!waitset_) {
+      // Created on first use: a reader served by a callback pays nothing for it.
+      waitset_ = Entity(check(dds_create_waitset(dds_get_participant(entity_.handle())), "dds_create_waitset"));
+      condition_ = Entity(check(dds_create_readcondition(entity_.handle(), DDS_ANY_STATE), "dds_create_readcondition"));
+      check(dds_waitset_attach(waitset_.handle(), condition_.handle(), 0), "dds_waitset_attach");
+    }
     return dds_waitset_wait(waitset_.handle(), nullptr, 0, DDS_MSECS(timeout.count())) > 0;
   }
 
