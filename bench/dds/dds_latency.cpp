@@ -1,6 +1,7 @@
 // bench_dds_latency: round trip of fsnav's Observation sample on loopback at 64 KiB and
 // 1 MiB payloads, next to ddsperf ping/pong at the same sizes in the same invocation.
 // Prints: size=<bytes> fsnav_median_us=<n> fsnav_p99_us=<n> ddsperf_median_us=<n>
+// All three are round trips (ddsperf's own printout is half of one; see measure_ddsperf).
 #include <unistd.h>
 
 #include <algorithm>
@@ -110,8 +111,9 @@ class Pinger {
   bool done_ = false;
 };
 
-// Runs ddsperf ping against a ddsperf pong for `seconds` and returns the median of its
-// per-second medians (the first second is warm-up).
+// Runs ddsperf ping against a ddsperf pong for `seconds` and returns the round trip: the
+// median of its per-second medians (the first second is warm-up), doubled, because ddsperf
+// reports half the round trip as its latency ((t_now - t_sent) / 2 in its pong handler).
 double measure_ddsperf(int domain, size_t size, int seconds) {
   fsnav::ProcessSpec pong_spec{"/usr/bin/ddsperf", {"-i", std::to_string(domain), "pong"}, {}, "/dev/null", "/dev/null"};
   fsnav::Process pong(pong_spec);
@@ -134,7 +136,7 @@ double measure_ddsperf(int domain, size_t size, int seconds) {
     medians.push_back(std::stod(text.substr(at + 5)));
   }
   if (medians.empty()) throw std::runtime_error("ddsperf printed no latency lines");
-  return percentile(medians, 0.5);
+  return 2.0 * percentile(medians, 0.5);
 }
 
 }  // namespace
