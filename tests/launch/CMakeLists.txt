@@ -1,0 +1,2 @@
+fsnav_test(launch launcher LIBS fsnav_launch)
+add_dependencies(test_launch_launcher fsnav-launch sim_bridge reactive_base memory_store verification_gate deliberator vlm_proxy)

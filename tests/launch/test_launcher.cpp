@@ -1,0 +1,102 @@
+// The launcher starts all six services, each sees the other five, a crashed one is
+// restarted, and SIGINT stops them all with status 0 and no orphan.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "fsnav/common/process.hpp"
+#include "fsnav/common/service.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+template <class F>
+bool eventually(F condition, std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::sleep_for(20ms);
+  }
+  return true;
+}
+
+bool pid_alive(pid_t pid) { return ::kill(pid, 0) == 0; }
+
+class LauncherTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    log_dir_ = std::filesystem::temp_directory_path() / ("fsnav_launch_test_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(log_dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(log_dir_); }
+
+  fsnav::Process launch(int domain) {
+    fsnav::ProcessSpec spec;
+    spec.program = std::string(FSNAV_BIN_DIR) + "/fsnav-launch";
+    spec.args = {"--domain", std::to_string(domain), "--config-dir", std::string(FSNAV_SOURCE_DIR) + "/config",
+                 "--log-dir", log_dir_.string()};
+    spec.stdout_file = spec.stderr_file = (log_dir_.string() + ".out");
+    return fsnav::Process(spec);
+  }
+
+  bool all_see_each_other() {
+    for (const auto& service : fsnav::kServiceNames) {
+      if (read_text(log_dir_ / (service + ".log")).find("sees all 5 other services") == std::string::npos) return false;
+    }
+    return true;
+  }
+
+  std::filesystem::path log_dir_;
+};
+
+TEST_F(LauncherTest, StartsSixServicesThatSeeEachOtherAndStopsCleanly) {
+  fsnav::Process launcher = launch(31);
+  ASSERT_TRUE(eventually([&] { return all_see_each_other(); }, 20000ms)) << read_text(log_dir_.string() + ".out");
+
+  launcher.signal(SIGINT);
+  const auto status = launcher.wait(15000ms);
+  ASSERT_TRUE(status.has_value()) << "launcher did not stop";
+  EXPECT_EQ(*status, 0) << read_text(log_dir_.string() + ".out");
+  const std::string out = read_text(log_dir_.string() + ".out");
+  for (const auto& service : fsnav::kServiceNames) {
+    EXPECT_NE(out.find(service + " stopped (status 0)"), std::string::npos) << service;
+    EXPECT_NE(read_text(log_dir_ / (service + ".log")).find(service + " stopping on signal"), std::string::npos);
+  }
+}
+
+TEST_F(LauncherTest, RestartsACrashedServiceAndLeavesNoOrphan) {
+  fsnav::Process launcher = launch(32);
+  ASSERT_TRUE(eventually([&] { return all_see_each_other(); }, 20000ms));
+  // The launcher logs each child's pid; kill the deliberator with SIGKILL.
+  const std::string out = read_text(log_dir_.string() + ".out");
+  const auto at = out.find("started deliberator (pid ");
+  ASSERT_NE(at, std::string::npos);
+  const pid_t first = std::stoi(out.substr(at + std::string("started deliberator (pid ").size()));
+  ASSERT_EQ(::kill(first, SIGKILL), 0);
+  ASSERT_TRUE(eventually([&] {
+    const std::string now = read_text(log_dir_.string() + ".out");
+    return now.find("started deliberator (pid ", at + 1) != std::string::npos;
+  }, 10000ms)) << "deliberator was not restarted";
+
+  launcher.signal(SIGTERM);
+  ASSERT_TRUE(launcher.wait(15000ms).has_value());
+  const std::string final_out = read_text(log_dir_.string() + ".out");
+  const auto second_at = final_out.find("started deliberator (pid ", at + 1);
+  const pid_t second = std::stoi(final_out.substr(second_at + std::string("started deliberator (pid ").size()));
+  EXPECT_FALSE(pid_alive(second));
+}
+
+}  // namespace
