@@ -1,2 +1,29 @@
+find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search segmentation)
+
+add_library(fsnav_reactive STATIC
+  src/arbiter.cpp
+  src/config.cpp
+  src/detection.cpp
+  src/frontiers.cpp
+  src/names.cpp
+  src/object_map.cpp
+  src/occupancy_map.cpp
+  src/planner.cpp
+  src/reactive_base.cpp
+  src/reactive_decide.cpp
+  src/triggers.cpp
+  src/value_map.cpp
+  src/view_scan.cpp)
+target_include_directories(fsnav_reactive PUBLIC include)
+target_link_libraries(fsnav_reactive
+  PUBLIC fsnav_common Eigen3::Eigen
+  PRIVATE fsnav_warnings OpenCV::core OpenCV::imgproc spdlog::spdlog)
+# PCL stays inside object_map.cpp. /usr/include must not become an -isystem path (it breaks
+# the C++ library's #include_next of math.h), so only PCL's own folders are added.
+set(pcl_include_dirs ${PCL_INCLUDE_DIRS})
+list(REMOVE_ITEM pcl_include_dirs /usr/include)
+target_include_directories(fsnav_reactive SYSTEM PRIVATE ${pcl_include_dirs})
+target_link_libraries(fsnav_reactive PRIVATE ${PCL_LIBRARIES})
+
 add_executable(reactive_base main.cpp)
-target_link_libraries(reactive_base PRIVATE fsnav_common fsnav_warnings)
+target_link_libraries(reactive_base PRIVATE fsnav_reactive fsnav_common fsnav_warnings)

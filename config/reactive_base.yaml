@@ -1,0 +1,62 @@
+# reactive_base: the fast controller (DESIGN.md §4, docs/reactive_base.md). Every key is required.
+map:
+  resolution_m: 0.05          # 5 cm cells
+  size_m: 60                  # each floor map is 60 m × 60 m, centred where the robot arrives on the floor
+  depth_stride: 4             # mapping reads every 4th pixel (160×120 of 640×480)
+  obstacle_min_height_m: 0.15 # points above the floor by more than this are obstacles ...
+  obstacle_max_height_m: 1.6  # ... up to this height (the robot passes under higher geometry)
+  agent_radius_m: 0.18        # inflation radius of the planner
+objects:
+  cluster_tolerance_m: 0.4    # euclidean clustering of goal points into instances
+  min_support: 2              # fused detections before an instance may authorize STOP
+  depth_band_m: 0.4           # box pixels within this of the median depth are the object
+  min_score: 0.3              # detections below this score are not candidates
+frontiers:
+  min_size_cells: 8           # 0.4 m of boundary
+  value_radius_m: 0.5         # a frontier's value: mean of the value map within this radius
+  switch_margin: 0.05         # hysteresis against flip-flopping between frontiers
+  match_radius_m: 1.0         # frontiers this close across steps are the same frontier
+  reached_radius_m: 0.5
+planner:
+  inflated_cost: 8            # extra cost per cell inside the agent-radius band
+  unknown_cost: 3             # extra cost per unknown cell
+  replan_interval: 4          # replan at least every 4 steps
+  lookahead_m: 0.5
+  turn_threshold_rad: 0.31    # turn when the heading error exceeds ~18° (0.6 × one 30° turn)
+  search_margin_m: 2.0
+behaviour:
+  scan_turns: 12              # initial 360° scan of 30° turns
+  success_distance_m: 1.0
+  stop_distance_m: 0.9
+  turn_rad: 0.5235987755982988
+  forward_m: 0.25
+  recovery_forward_steps: 3
+  suppress_steps: 60          # tier-0: a stalled target stays suppressed this long
+  suppress_radius_m: 1.0
+  escalation_window: 30       # a second stall this soon after tier 0 escalates
+triggers:
+  contact_window: 6           # W
+  contact_threshold: 3        # κ
+  contact_cooldown: 15
+  displacement_window: 20
+  displacement_min_m: 0.3
+  far_distance_m: 3.0         # d_far
+  min_retrigger_steps: 15     # ≥ 15 steps between re-triggers of a loop
+  floor_stall_window: 80
+  floor_stall_min_gain_m2: 0.5
+  rescans_per_floor: 2
+stairs:
+  categories: [stairs]        # detection categories that mark a staircase
+  approach_radius_m: 0.6
+  climb_max_steps: 40
+  approach_max_steps: 120
+  merge_radius_m: 1.0
+gate:
+  max_requests_per_step: 2
+  crop_margin_px: 8
+memory:
+  keyframe_translation_m: 0.75
+  keyframe_rotation_rad: 0.785
+  thumbnail_width: 160
+  thumbnail_height: 120
+  semantic_block: 8

@@ -1,0 +1,105 @@
+#pragma once
+// Every threshold of the reactive base, read and validated from config/reactive_base.yaml.
+#include <string>
+#include <vector>
+
+#include "fsnav/common/config.hpp"
+
+namespace fsnav::reactive {
+
+struct MapConfig {
+  double resolution_m = 0.05;
+  double size_m = 60;              // each floor map is size × size, centred on the arrival pose
+  int depth_stride = 4;            // mapping uses every n-th pixel in both directions
+  double obstacle_min_height_m = 0.15;
+  double obstacle_max_height_m = 1.6;
+  double agent_radius_m = 0.18;
+};
+
+struct ObjectConfig {
+  double cluster_tolerance_m = 0.4;
+  int min_support = 2;             // fused detections before an instance is confirmed
+  double depth_band_m = 0.4;       // box pixels within this of the median depth belong to the object
+  double min_score = 0.3;
+};
+
+struct FrontierConfig {
+  int min_size_cells = 8;
+  double value_radius_m = 0.5;
+  double switch_margin = 0.05;     // a new frontier must beat the current one by this value
+  double match_radius_m = 1.0;     // frontiers this close across steps keep their id
+  double reached_radius_m = 0.5;
+};
+
+struct PlannerConfig {
+  double inflated_cost = 8;        // extra cost per inflated cell (agent radius band)
+  double unknown_cost = 3;         // extra cost per unknown cell
+  int replan_interval = 4;         // steps between replans toward the same target
+  double lookahead_m = 0.5;
+  double turn_threshold_rad = 0.31;
+  double search_margin_m = 2.0;    // the search window extends this far beyond the explored area
+};
+
+struct BehaviourConfig {
+  int scan_turns = 12;
+  double success_distance_m = 1.0;
+  double stop_distance_m = 0.9;    // stop inside the success distance by this margin
+  double turn_rad = 0.5235987755982988;
+  double forward_m = 0.25;
+  int recovery_forward_steps = 3;
+  int suppress_steps = 60;         // tier-0 suppression of a stalled target
+  double suppress_radius_m = 1.0;
+  int escalation_window = 30;      // a second stall within this many steps escalates
+};
+
+struct TriggerConfig {
+  int contact_window = 6;          // W
+  int contact_threshold = 3;       // κ
+  int contact_cooldown = 15;
+  int displacement_window = 20;
+  double displacement_min_m = 0.3;
+  double far_distance_m = 3.0;     // d_far
+  int min_retrigger_steps = 15;
+  int floor_stall_window = 80;
+  double floor_stall_min_gain_m2 = 0.5;
+  int rescans_per_floor = 2;
+};
+
+struct StairConfig {
+  std::vector<std::string> categories{"stairs"};
+  double approach_radius_m = 0.6;
+  int climb_max_steps = 40;
+  int approach_max_steps = 120;
+  double merge_radius_m = 1.0;
+};
+
+struct GateConfig {
+  int max_requests_per_step = 2;
+  int crop_margin_px = 8;
+};
+
+struct MemoryConfig {
+  double keyframe_translation_m = 0.75;
+  double keyframe_rotation_rad = 0.785;
+  int thumbnail_width = 160;
+  int thumbnail_height = 120;
+  int semantic_block = 8;          // Π = ⌊Π_px / 8⌋
+};
+
+struct ReactiveConfig {
+  MapConfig map;
+  ObjectConfig objects;
+  FrontierConfig frontiers;
+  PlannerConfig planner;
+  BehaviourConfig behaviour;
+  TriggerConfig triggers;
+  StairConfig stairs;
+  GateConfig gate;
+  MemoryConfig memory;
+};
+
+// Reads every key (all are required, so the file documents every default); throws
+// ConfigError naming file, key, value and what is allowed.
+ReactiveConfig load_reactive_config(const Config& config);
+
+}  // namespace fsnav::reactive

@@ -1,0 +1,22 @@
+#pragma once
+// Goal and context detections as world points: the box's depth pixels near its median depth.
+#include <Eigen/Core>
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "fsnav/reactive/types.hpp"
+
+namespace fsnav::reactive {
+
+// Empty when the detection is usable with this camera; otherwise what is wrong with it.
+std::string validate_detection(const DetectionInput& detection, const CameraModel& camera);
+
+// Back-projected box pixels whose depth is within `band_m` of the box's median depth
+// (the detection's own median when it carries one). Empty when the box has no depth.
+std::vector<Eigen::Vector3d> detection_points(const DetectionInput& detection, const CameraModel& camera,
+                                              const Pose3& pose, std::span<const uint16_t> depth_mm,
+                                              double band_m);
+
+}  // namespace fsnav::reactive

@@ -1,0 +1,59 @@
+#pragma once
+// Everything the base keeps per floor: maps, frontiers and the floor's exploration record.
+#include <deque>
+#include <memory>
+#include <vector>
+
+#include "fsnav/reactive/config.hpp"
+#include "fsnav/reactive/frontiers.hpp"
+#include "fsnav/reactive/object_map.hpp"
+#include "fsnav/reactive/occupancy_map.hpp"
+#include "fsnav/reactive/value_map.hpp"
+
+namespace fsnav::reactive {
+
+struct StairLandmark {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  bool leads_up = true;
+  bool failed = false;  // an attempt to use it did not change the floor
+};
+
+struct FloorState {
+  FloorState(int index, const GridTransform& transform, int cells, const ReactiveConfig& config)
+      : index(index),
+        occupancy(transform, cells, cells, config.map.agent_radius_m),
+        values(transform, cells, cells),
+        goals(config.objects),
+        stairs_seen(config.objects),
+        tracker(config.frontiers.match_radius_m),
+        scan_remaining(config.behaviour.scan_turns) {}
+
+  int index;
+  OccupancyMap occupancy;
+  ValueMap values;
+  ObjectMap goals;        // goal-category instances (gate-accepted or fail-open)
+  ObjectMap stairs_seen;  // stair detections, clustered like objects
+  FrontierTracker tracker;
+  std::vector<Frontier> frontiers;
+  std::deque<double> explored_history;  // explored m² per step, for the floor-stall test
+  int scan_remaining;
+  int rescans = 0;
+  bool exhausted = false;  // no frontier left and nothing recovered it
+
+  std::vector<StairLandmark> stairs(double floor_z_threshold) const {
+    std::vector<StairLandmark> out;
+    for (const ObjectInstance& s : stairs_seen.instances()) {
+      out.push_back(StairLandmark{s.centroid.head<2>(), s.centroid.z() > floor_z_threshold, false});
+    }
+    return out;
+  }
+};
+
+// A floor map centred on (x, y), `size_m` on a side.
+inline std::unique_ptr<FloorState> make_floor(int index, double x, double y, const ReactiveConfig& config) {
+  const int cells = static_cast<int>(config.map.size_m / config.map.resolution_m);
+  const GridTransform transform{x - config.map.size_m / 2, y - config.map.size_m / 2, config.map.resolution_m};
+  return std::make_unique<FloorState>(index, transform, cells, config);
+}
+
+}  // namespace fsnav::reactive

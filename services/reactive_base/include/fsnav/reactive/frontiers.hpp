@@ -1,0 +1,40 @@
+#pragma once
+// Frontiers: connected runs of explored free cells that touch unknown space (OpenCV
+// connected components), at least a minimum size, each with a waypoint at the arc-length
+// midpoint of the run. A tracker keeps ids and discovery keyframes across steps.
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+#include "fsnav/reactive/config.hpp"
+#include "fsnav/reactive/occupancy_map.hpp"
+
+namespace fsnav::reactive {
+
+struct Frontier {
+  uint32_t id = 0;
+  Cell waypoint_cell;
+  Eigen::Vector2d waypoint = Eigen::Vector2d::Zero();
+  int size_cells = 0;
+  double value = 0;
+  double distance_m = 0;  // straight-line from the robot
+  uint32_t discovery_keyframe_id = 0;
+};
+
+std::vector<Frontier> extract_frontiers(const OccupancyMap& map, int min_size_cells);
+
+class FrontierTracker {
+ public:
+  explicit FrontierTracker(double match_radius_m) : match_radius_m_(match_radius_m) {}
+  // Gives each frontier the id and discovery keyframe of the previous frontier it matches,
+  // or a new id discovered at `keyframe_id`.
+  void track(std::vector<Frontier>& frontiers, uint32_t keyframe_id);
+
+ private:
+  double match_radius_m_;
+  std::vector<Frontier> previous_;
+  uint32_t next_id_ = 1;
+};
+
+}  // namespace fsnav::reactive

@@ -1,0 +1,154 @@
+#pragma once
+// The fast controller for one episode, free of DDS. Each step runs in two halves:
+//   perceive(input)  maps, frontiers, detections, memory writes, gate requests, triggers;
+//   (the caller publishes those, and may wait for gate verdicts and deliberator commands,
+//    handing them in with resolve_gate() / apply_command())
+//   decide()         arbiter and motion: the action of this step.
+// Without any verdict or command the base behaves as the VLFM/ASCENT-style explorer alone.
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "fsnav/reactive/arbiter.hpp"
+#include "fsnav/reactive/config.hpp"
+#include "fsnav/reactive/floor_state.hpp"
+#include "fsnav/reactive/planner.hpp"
+#include "fsnav/reactive/triggers.hpp"
+#include "fsnav/reactive/types.hpp"
+
+namespace fsnav::reactive {
+
+class ReactiveBase {
+ public:
+  ReactiveBase(const ReactiveConfig& config, EpisodeContext episode);
+
+  // With a gate, goal candidates wait for a verdict; without one they are fused at once.
+  void set_gate_present(bool present) { gate_present_ = present; }
+  PerceptionOutput perceive(const StepInput& input);
+  void resolve_gate(uint32_t candidate_id, GateOutcome outcome);
+  // The deliberator's answer to a trigger of this step.
+  void apply_command(TriggerKind answered, const DeliberatorCommand& command);
+  // Marks the step as spent waiting for the slow layer (shown in the trace).
+  void note_deliberating() { deliberated_ = true; }
+  Decision decide();
+  // perceive + decide with no slow layer: what tests and reactive_only use.
+  Decision step(const StepInput& input);
+
+  // Read access for tests, the map renderer and the benchmark.
+  const FloorState* floor(int index) const;
+  const FloorState& current_floor() const { return *floors_.at(floor_index_); }
+  const Counters& counters() const { return counters_; }
+  uint64_t ungated_fusions() const { return ungated_fusions_; }
+  uint64_t tier0_recoveries() const { return tier0_recoveries_; }
+  uint64_t detector_firings(TriggerKind kind) const { return firings_[static_cast<size_t>(kind)]; }
+
+ private:
+  struct PendingCandidate {
+    std::vector<Eigen::Vector3d> points;
+    float score;
+    int floor;
+  };
+  struct Suppression {
+    Eigen::Vector2d centre;
+    double radius_m;
+    long until_step;  // LONG_MAX: until re-enabled
+    int floor;
+  };
+  struct PersistentTarget {
+    Eigen::Vector2d position;
+    int floor;
+    long until_step;
+  };
+  enum class StairPhase { Idle, Approach, Climb };
+  struct StairRun {
+    StairPhase phase = StairPhase::Idle;
+    Eigen::Vector2d stair = Eigen::Vector2d::Zero();
+    int from_floor = 0;
+    double climb_heading = 0;
+    long phase_start = 0;
+  };
+
+  // perceive() parts
+  void switch_floor_if_needed(const StepInput& input);
+  void map_view(const StepInput& input, PerceptionOutput& out, std::vector<VisibleCell>& visible);
+  void handle_detections(const StepInput& input, PerceptionOutput& out, std::vector<ObjectSighting>& context);
+  void update_frontiers();
+  void write_memory(const StepInput& input, const std::vector<VisibleCell>& visible,
+                    const std::vector<ObjectSighting>& context, PerceptionOutput& out);
+  void detect_triggers(const StepInput& input, PerceptionOutput& out);
+  void emit(TriggerKind kind, PerceptionOutput& out);
+  void on_stall(TriggerKind kind, PerceptionOutput& out);
+
+  // decide() parts
+  ActionKind act(Authority authority, ControlMode& mode, StopReason& reason, Eigen::Vector2d& target);
+  std::optional<ActionKind> go_to(const Eigen::Vector2d& goal, double radius_m, bool force_replan = false);
+  std::optional<ActionKind> act_goal(Eigen::Vector2d& target, StopReason& reason);
+  std::optional<ActionKind> act_frontier(Eigen::Vector2d& target);
+  std::optional<ActionKind> act_stairs(Eigen::Vector2d& target);
+  bool start_stairs(std::optional<int> wanted_floor);
+  void fail_stairs();
+  void queue_base_recovery();
+  void queue_escape(const DeliberatorCommand& command);
+  void apply_unanswered_triggers();
+
+  bool suppressed(const Eigen::Vector2d& p) const;
+  void suppress(const Eigen::Vector2d& p, double radius_m, long until_step);
+  bool persistent_valid() const;
+  bool in_view(const ObjectInstance& instance) const;
+  std::vector<FloorSummary> floor_summaries() const;
+  std::vector<FrontierSummary> frontier_summaries() const;
+  int known_floor_count() const;
+  FloorState& here() { return *floors_.at(floor_index_); }
+  Eigen::Vector2d position() const { return {pose_.x, pose_.y}; }
+
+  ReactiveConfig config_;
+  EpisodeContext episode_;
+  Planner planner_;
+  ContactStallDetector contact_;
+  DisplacementDetector displacement_;
+  RetriggerGate retrigger_;
+
+  std::map<int, std::unique_ptr<FloorState>> floors_;
+  int floor_index_ = 0;
+  Pose3 pose_;
+  long step_ = -1;
+  bool have_pose_ = false;
+  double hfov_rad_ = 1.38;
+  double max_depth_m_ = 5.0;
+
+  // Motion state
+  std::deque<ActionKind> macro_;
+  std::optional<Frontier> frontier_target_;
+  std::optional<PersistentTarget> persistent_;
+  std::optional<Path> path_;
+  Eigen::Vector2d path_goal_ = Eigen::Vector2d::Zero();
+  long path_step_ = -1000;
+  ActionKind last_action_ = ActionKind::TurnLeft;
+  StairRun stairs_;
+  std::vector<Eigen::Vector2d> failed_stairs_;
+  std::vector<Suppression> suppressions_;
+  std::optional<long> last_tier0_step_;
+  std::vector<float> tried_headings_;
+  bool goal_unreachable_ = false;
+
+  // Triggers of this step, and those the slow layer answered
+  std::vector<TriggerKind> raised_;
+  std::vector<TriggerKind> answered_;
+  bool deliberated_ = false;
+  bool exhaustion_answered_ = false;
+
+  // Gate and memory
+  bool gate_present_ = false;
+  std::map<uint32_t, PendingCandidate> pending_;
+  uint32_t next_candidate_ = 1;
+  uint32_t keyframe_id_ = 0;  // latest keyframe, 0 = none yet
+  std::optional<Pose3> last_keyframe_pose_;
+
+  Counters counters_;
+  uint64_t ungated_fusions_ = 0;
+  uint64_t tier0_recoveries_ = 0;
+  std::array<uint64_t, 5> firings_{};
+};
+
+}  // namespace fsnav::reactive

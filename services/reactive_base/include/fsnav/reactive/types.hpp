@@ -1,0 +1,222 @@
+#pragma once
+// Plain C++ inputs and outputs of the reactive base. They mirror the IDL messages
+// (idl/fsnav.idl) without depending on DDS; main.cpp converts between the two.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace fsnav::reactive {
+
+// Same order as fsnav_msg_ActionKind / StopReason / TriggerKind / ControlMode / CommandKind.
+enum class ActionKind { Stop, MoveForward, TurnLeft, TurnRight, LookUp, LookDown };
+enum class StopReason { None, GoalReached, NoFrontier };
+enum class TriggerKind { ContactStall, NoDisplacement, DistantFrontier, FrontierExhaustion, FloorStall };
+enum class ControlMode { Scan, Frontier, Goal, PersistentTarget, Recovery, Stairs, Deliberating, Stopped };
+enum class CommandKind { None, PersistentTarget, EscapeMacro, DisableRegion, ChangeFloor };
+enum class FrontierChoice { DeliberateFar, Argmax, DeliberateAll };
+enum class GateOutcome { Accepted, Rejected, FailOpen };
+
+const char* to_string(ActionKind kind);
+const char* to_string(TriggerKind kind);
+const char* to_string(ControlMode mode);
+
+struct Pose3 {
+  double x = 0;
+  double y = 0;
+  double z = 0;
+  double yaw = 0;
+};
+
+// Pinhole camera of the depth/RGB pair (planar depth along the optical axis).
+struct CameraModel {
+  int width = 0;
+  int height = 0;
+  double fx = 0;
+  double fy = 0;
+  double cx = 0;
+  double cy = 0;
+  double hfov_rad = 0;
+  double min_depth_m = 0;
+  double max_depth_m = 0;
+  double height_m = 0;  // above the floor
+  double tilt_rad = 0;  // positive looks up
+};
+
+struct BoxPx {
+  int x0 = 0;
+  int y0 = 0;
+  int x1 = 0;
+  int y1 = 0;
+};
+
+struct DetectionInput {
+  std::string category;
+  float score = 0;
+  BoxPx box;
+  float median_depth_m = 0;  // 0: unknown, computed from the depth image
+};
+
+struct RoomProbability {
+  std::string room_type;
+  float probability = 0;
+};
+
+enum class RgbEncoding { Jpeg, Rgb8 };
+
+// One step's observation and perception frame. Spans point into the caller's buffers.
+struct StepInput {
+  long step = 0;
+  Pose3 pose;
+  int floor = 0;
+  uint64_t collisions = 0;  // cumulative
+  CameraModel camera;
+  RgbEncoding rgb_encoding = RgbEncoding::Jpeg;
+  std::span<const uint8_t> rgb;
+  std::span<const uint16_t> depth_mm;  // row-major, 0 = no return
+  std::vector<DetectionInput> detections;
+  float image_text_score = 0;
+  std::vector<RoomProbability> room_probabilities;
+};
+
+struct EpisodeContext {
+  std::string episode_id;
+  std::string goal_category;
+  FrontierChoice frontier_choice = FrontierChoice::DeliberateFar;
+  bool rescan = true;
+  long max_steps = 500;
+};
+
+// ---------------------------------------------------------------- outputs
+struct FrontierSummary {
+  uint32_t id = 0;
+  double x = 0;
+  double y = 0;
+  float value = 0;
+  float distance_m = 0;
+  uint32_t discovery_keyframe_id = 0;
+};
+
+struct FloorSummary {
+  int floor = 0;
+  float explored_m2 = 0;
+  uint32_t frontier_count = 0;
+  bool exhausted = false;
+};
+
+struct TriggerEvent {
+  TriggerKind kind = TriggerKind::ContactStall;
+  long step = 0;
+  Pose3 pose;
+  int floor = 0;
+  std::vector<FrontierSummary> frontiers;
+  std::vector<FloorSummary> floors;
+  std::vector<float> tried_headings_rad;
+  uint32_t keyframe_id = 0;
+};
+
+struct ObjectSighting {
+  std::string category;
+  double x = 0;
+  double y = 0;
+  double z = 0;
+  float score = 0;
+};
+
+struct KeyframeWrite {
+  uint32_t keyframe_id = 0;
+  long step = 0;
+  int floor = 0;
+  Pose3 pose;
+  float hfov_rad = 0;
+  std::vector<uint8_t> jpeg;  // 160×120 thumbnail
+  std::vector<ObjectSighting> visible_objects;
+};
+
+struct CellRef {
+  int row = 0;
+  int col = 0;
+};
+
+struct SemanticWrite {
+  long step = 0;
+  int floor = 0;
+  Pose3 pose;
+  uint32_t keyframe_id = 0;
+  double grid_origin_x = 0;
+  double grid_origin_y = 0;
+  double grid_resolution_m = 0;
+  std::vector<RoomProbability> room_probabilities;
+  std::vector<CellRef> footprint;  // one occupancy cell per covered semantic-grid block
+  std::vector<ObjectSighting> objects;
+};
+
+struct GateCandidate {
+  uint32_t candidate_id = 0;
+  DetectionInput detection;
+  std::vector<uint8_t> crop_jpeg;
+  double x = 0;
+  double y = 0;
+  double z = 0;
+  int floor = 0;
+};
+
+// What perceive() produces: everything to publish before the action is decided.
+struct PerceptionOutput {
+  std::vector<TriggerEvent> triggers;
+  std::vector<KeyframeWrite> keyframes;
+  std::vector<SemanticWrite> semantics;
+  std::vector<GateCandidate> gate_requests;
+  std::vector<std::string> input_errors;  // malformed parts of the input, each skipped
+};
+
+struct Counters {
+  uint64_t calls = 0;
+  uint64_t image_calls = 0;
+  double think_s = 0;
+  uint64_t gate_calls = 0;
+  uint64_t gate_vetoes = 0;
+  uint64_t gate_fail_open = 0;
+  uint64_t floor_calls = 0;
+  uint64_t rescans_fired = 0;
+  uint64_t rescans_yielding = 0;
+  uint64_t triggers = 0;
+  uint64_t fallbacks = 0;
+};
+
+struct StepTraceOut {
+  long step = 0;
+  Pose3 pose;
+  int floor = 0;
+  ControlMode mode = ControlMode::Scan;
+  double target_x = 0;
+  double target_y = 0;
+  ActionKind action = ActionKind::Stop;
+  bool triggered = false;
+  TriggerKind trigger = TriggerKind::ContactStall;
+};
+
+struct Decision {
+  ActionKind action = ActionKind::Stop;
+  StopReason stop_reason = StopReason::None;
+  Counters counters;
+  StepTraceOut trace;
+};
+
+// ---------------------------------------------------------------- external inputs
+struct DeliberatorCommand {
+  CommandKind kind = CommandKind::None;
+  bool fallback = false;  // the loop ended in the reactive base (any FallbackCause but NONE)
+  double target_x = 0;
+  double target_y = 0;
+  int target_floor = 0;
+  long validity_steps = 0;
+  float heading_rad = 0;
+  std::vector<ActionKind> macro;
+  float region_radius_m = 0;
+  uint64_t calls = 0;
+  uint64_t image_calls = 0;
+  double think_s = 0;
+};
+
+}  // namespace fsnav::reactive

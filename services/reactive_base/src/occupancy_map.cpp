@@ -1,0 +1,61 @@
+#include "fsnav/reactive/occupancy_map.hpp"
+
+#include <cmath>
+
+namespace fsnav::reactive {
+
+OccupancyMap::OccupancyMap(const GridTransform& transform, int rows, int cols, double agent_radius_m)
+    : transform_(transform), state_(rows, cols, CellState::Unknown), inflation_(rows, cols, 0) {
+  const double radius_cells = agent_radius_m / transform.resolution;
+  const int reach = static_cast<int>(std::ceil(radius_cells));
+  for (int dr = -reach; dr <= reach; ++dr) {
+    for (int dc = -reach; dc <= reach; ++dc) {
+      if (std::hypot(dr, dc) <= radius_cells) inflation_disk_.push_back(Cell{dr, dc});
+    }
+  }
+}
+
+void OccupancyMap::stamp_inflation(const Cell& c, int delta) {
+  for (const Cell& d : inflation_disk_) {
+    const Cell n{c.row + d.row, c.col + d.col};
+    if (inflation_.contains(n)) inflation_[n] = static_cast<uint16_t>(inflation_[n] + delta);
+  }
+}
+
+void OccupancyMap::set_state(const Cell& c, CellState s) {
+  CellState& current = state_[c];
+  if (current == s) return;
+  if (current == CellState::Unknown) {
+    ++explored_cells_;
+    bounds_.include(c);
+  }
+  if (current == CellState::Obstacle) stamp_inflation(c, -1);
+  if (s == CellState::Obstacle) stamp_inflation(c, +1);
+  current = s;
+}
+
+void OccupancyMap::mark_obstacle(const Cell& cell) {
+  if (state_.contains(cell)) set_state(cell, CellState::Obstacle);
+}
+
+void OccupancyMap::integrate(const ViewScan& scan, const std::vector<VisibleCell>& visible) {
+  for (const Eigen::Vector2d& p : scan.obstacle_xy) mark_obstacle(transform_.world_to_cell(p.x(), p.y()));
+  for (const VisibleCell& v : visible) {
+    if (v.free && state_[v.cell] == CellState::Unknown) set_state(v.cell, CellState::Free);
+  }
+}
+
+void OccupancyMap::mark_footprint(double x, double y, double radius_m) {
+  const Cell centre = transform_.world_to_cell(x, y);
+  const int reach = static_cast<int>(std::ceil(radius_m / transform_.resolution));
+  for (int dr = -reach; dr <= reach; ++dr) {
+    for (int dc = -reach; dc <= reach; ++dc) {
+      const Cell c{centre.row + dr, centre.col + dc};
+      if (!state_.contains(c)) continue;
+      const Eigen::Vector2d p = transform_.cell_center(c);
+      if (std::hypot(p.x() - x, p.y() - y) <= radius_m) set_state(c, CellState::Free);
+    }
+  }
+}
+
+}  // namespace fsnav::reactive

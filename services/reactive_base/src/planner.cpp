@@ -1,0 +1,111 @@
+#include "fsnav/reactive/planner.hpp"
+
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace fsnav::reactive {
+namespace {
+
+double octile(int dr, int dc) {
+  const int a = std::abs(dr), b = std::abs(dc);
+  return std::max(a, b) + (M_SQRT2 - 1) * std::min(a, b);
+}
+
+}  // namespace
+
+std::optional<Path> Planner::plan(const OccupancyMap& map, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
+                                  double goal_radius_m) {
+  const GridTransform& t = map.transform();
+  const Cell s = t.world_to_cell(start.x(), start.y());
+  const Cell g = t.world_to_cell(goal.x(), goal.y());
+  if (!map.contains(s) || !map.contains(g)) return std::nullopt;
+  // Search window: what was explored, the start and the goal, plus a margin.
+  CellBounds window = map.explored_bounds();
+  window.include(s);
+  window.include(g);
+  window = window.grown(static_cast<int>(config_.search_margin_m / t.resolution), map.rows(), map.cols());
+  const int rows = window.row_max - window.row_min + 1, cols = window.col_max - window.col_min + 1;
+  const size_t n = static_cast<size_t>(rows) * cols;
+  cost_.assign(n, std::numeric_limits<float>::infinity());
+  parent_.assign(n, -1);
+  closed_.assign(n, 0);
+  auto local = [&](const Cell& c) { return (c.row - window.row_min) * cols + (c.col - window.col_min); };
+  auto cell_of = [&](int i) { return Cell{window.row_min + i / cols, window.col_min + i % cols}; };
+  const double goal_radius_cells = goal_radius_m / t.resolution;
+  auto heuristic = [&](const Cell& c) {
+    return std::max(0.0, octile(c.row - g.row, c.col - g.col) - goal_radius_cells);
+  };
+  auto is_goal = [&](const Cell& c) { return std::hypot(c.row - g.row, c.col - g.col) <= goal_radius_cells; };
+
+  using Entry = std::pair<double, int>;  // f, local index
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  cost_[local(s)] = 0;
+  open.emplace(heuristic(s), local(s));
+  int reached = -1;
+  while (!open.empty()) {
+    const int i = open.top().second;
+    open.pop();
+    if (closed_[i]) continue;
+    closed_[i] = 1;
+    const Cell c = cell_of(i);
+    if (is_goal(c)) {
+      reached = i;
+      break;
+    }
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        if (dr == 0 && dc == 0) continue;
+        const Cell nb{c.row + dr, c.col + dc};
+        if (nb.row < window.row_min || nb.row > window.row_max || nb.col < window.col_min || nb.col > window.col_max) {
+          continue;
+        }
+        const CellState state = map.state(nb);
+        if (state == CellState::Obstacle) continue;
+        double step = (dr != 0 && dc != 0) ? M_SQRT2 : 1.0;
+        double extra = 0;
+        if (map.inflated(nb)) extra += config_.inflated_cost;
+        if (state == CellState::Unknown) extra += config_.unknown_cost;
+        step *= 1.0 + extra;
+        const int j = local(nb);
+        const float candidate = static_cast<float>(cost_[i] + step);
+        if (candidate < cost_[j]) {
+          cost_[j] = candidate;
+          parent_[j] = i;
+          open.emplace(candidate + heuristic(nb), j);
+        }
+      }
+    }
+  }
+  if (reached < 0) return std::nullopt;
+  Path path;
+  path.cost = cost_[reached];
+  for (int i = reached; i >= 0; i = parent_[i]) path.cells.push_back(cell_of(i));
+  std::reverse(path.cells.begin(), path.cells.end());
+  for (const Cell& c : path.cells) path.points.push_back(t.cell_center(c));
+  for (size_t k = 1; k < path.points.size(); ++k) path.length_m += (path.points[k] - path.points[k - 1]).norm();
+  return path;
+}
+
+ActionKind face(double yaw, double heading_rad, double threshold_rad) {
+  const double error = wrap_angle(heading_rad - yaw);
+  if (error > threshold_rad) return ActionKind::TurnLeft;
+  if (error < -threshold_rad) return ActionKind::TurnRight;
+  return ActionKind::MoveForward;
+}
+
+ActionKind follow_path(const Path& path, double x, double y, double yaw, const PlannerConfig& config) {
+  const Eigen::Vector2d here(x, y);
+  // The first path point at least the lookahead away (or the last point).
+  Eigen::Vector2d target = path.points.back();
+  for (const Eigen::Vector2d& p : path.points) {
+    if ((p - here).norm() >= config.lookahead_m) {
+      target = p;
+      break;
+    }
+  }
+  const Eigen::Vector2d d = target - here;
+  return face(yaw, std::atan2(d.y(), d.x()), config.turn_threshold_rad);
+}
+
+}  // namespace fsnav::reactive

@@ -1,0 +1,426 @@
+// ReactiveBase, perception half: maps, detections, frontiers, memory writes and triggers.
+#include "fsnav/reactive/reactive_base.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <climits>
+#include <set>
+
+#include "fsnav/common/image.hpp"
+#include "fsnav/reactive/detection.hpp"
+
+namespace fsnav::reactive {
+namespace {
+
+// A stair landmark whose points rise above this height leads up.
+constexpr double kStairUpHeight = 0.2;
+
+bool finite_pose(const Pose3& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.yaw);
+}
+
+std::optional<Image> decode_rgb(const StepInput& input, std::vector<std::string>& errors) {
+  if (input.rgb.empty()) return std::nullopt;
+  if (input.rgb_encoding == RgbEncoding::Rgb8) {
+    const size_t expected = static_cast<size_t>(input.camera.width) * input.camera.height * 3;
+    if (input.rgb.size() != expected) {
+      errors.push_back("rgb8 image has " + std::to_string(input.rgb.size()) + " bytes, expected " +
+                       std::to_string(expected));
+      return std::nullopt;
+    }
+    Image image = make_image(input.camera.width, input.camera.height, 3);
+    std::copy(input.rgb.begin(), input.rgb.end(), image.pixels.begin());
+    return image;
+  }
+  auto decoded = decode_image(input.rgb.data(), input.rgb.size());
+  if (!decoded) {
+    errors.push_back("rgb jpeg: " + decoded.error());
+    return std::nullopt;
+  }
+  return std::move(decoded.value());
+}
+
+}  // namespace
+
+ReactiveBase::ReactiveBase(const ReactiveConfig& config, EpisodeContext episode)
+    : config_(config),
+      episode_(std::move(episode)),
+      planner_(config.planner),
+      contact_(config.triggers),
+      displacement_(config.triggers),
+      retrigger_(config.triggers.min_retrigger_steps) {}
+
+const FloorState* ReactiveBase::floor(int index) const {
+  auto it = floors_.find(index);
+  return it == floors_.end() ? nullptr : it->second.get();
+}
+
+Decision ReactiveBase::step(const StepInput& input) {
+  perceive(input);
+  return decide();
+}
+
+PerceptionOutput ReactiveBase::perceive(const StepInput& input) {
+  PerceptionOutput out;
+  step_ = input.step;
+  raised_.clear();
+  answered_.clear();
+  deliberated_ = false;
+  if (finite_pose(input.pose)) {
+    pose_ = input.pose;
+    have_pose_ = true;
+  } else {
+    out.input_errors.push_back("pose is not finite; keeping the last pose and skipping the map update");
+  }
+  if (!have_pose_) return out;
+  switch_floor_if_needed(input);
+
+  std::vector<VisibleCell> visible;
+  std::vector<ObjectSighting> context;
+  const std::string view_error = validate_view(input.camera, input.depth_mm.size());
+  if (!view_error.empty()) {
+    out.input_errors.push_back(view_error + "; map update skipped");
+  } else if (finite_pose(input.pose)) {
+    hfov_rad_ = input.camera.hfov_rad;
+    max_depth_m_ = input.camera.max_depth_m;
+    map_view(input, out, visible);
+    handle_detections(input, out, context);
+  }
+  here().occupancy.mark_footprint(pose_.x, pose_.y, config_.map.agent_radius_m);
+  update_frontiers();
+  if (view_error.empty()) write_memory(input, visible, context, out);
+  detect_triggers(input, out);
+  for (const std::string& e : out.input_errors) spdlog::warn("step {}: {}", step_, e);
+  return out;
+}
+
+void ReactiveBase::switch_floor_if_needed(const StepInput& input) {
+  if (!floors_.empty() && input.floor == floor_index_) return;
+  const bool arrived_by_stairs = stairs_.phase != StairPhase::Idle;
+  floor_index_ = input.floor;
+  if (!floors_.count(floor_index_)) {
+    floors_[floor_index_] = make_floor(floor_index_, pose_.x, pose_.y, config_);
+    spdlog::info("floor {}: new maps at ({:.2f}, {:.2f}, z {:.2f})", floor_index_, pose_.x, pose_.y, pose_.z);
+  } else {
+    here().scan_remaining = config_.behaviour.scan_turns;
+    spdlog::info("floor {}: back on a known floor", floor_index_);
+  }
+  if (arrived_by_stairs) stairs_ = StairRun{};
+  frontier_target_.reset();
+  path_.reset();
+  macro_.clear();
+}
+
+void ReactiveBase::map_view(const StepInput& input, PerceptionOutput&, std::vector<VisibleCell>& visible) {
+  FloorState& f = here();
+  const ViewScan scan = scan_depth(input.camera, input.depth_mm, pose_, config_.map);
+  visible = visible_cells(scan, f.occupancy.transform(), f.occupancy.rows(), f.occupancy.cols());
+  f.occupancy.integrate(scan, visible);
+  float score = input.image_text_score;
+  if (std::isfinite(score)) {
+    f.values.integrate(visible, input.camera.hfov_rad, std::clamp(score, 0.0f, 1.0f));
+  }
+}
+
+void ReactiveBase::handle_detections(const StepInput& input, PerceptionOutput& out,
+                                     std::vector<ObjectSighting>& context) {
+  std::optional<Image> rgb;
+  bool rgb_tried = false;
+  int requests = 0;
+  const auto& stair_categories = config_.stairs.categories;
+  for (const DetectionInput& d : input.detections) {
+    const std::string problem = validate_detection(d, input.camera);
+    if (!problem.empty()) {
+      out.input_errors.push_back(problem + "; detection skipped");
+      continue;
+    }
+    if (d.score < config_.objects.min_score) continue;
+    const auto points = detection_points(d, input.camera, pose_, input.depth_mm, config_.objects.depth_band_m);
+    if (points.empty()) continue;  // no depth inside the box: nothing to place
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const auto& p : points) centroid += p;
+    centroid /= static_cast<double>(points.size());
+    const ObjectSighting sighting{d.category, centroid.x(), centroid.y(), centroid.z(), d.score};
+    if (std::find(stair_categories.begin(), stair_categories.end(), d.category) != stair_categories.end()) {
+      here().stairs_seen.add_detection(points, d.score);
+      continue;
+    }
+    context.push_back(sighting);
+    if (d.category != episode_.goal_category) continue;
+    if (!gate_present_) {
+      here().goals.add_detection(points, d.score);  // VLFM: fuse every detection
+      ++ungated_fusions_;
+      continue;
+    }
+    if (requests >= config_.gate.max_requests_per_step) continue;  // proposed again by a later frame
+    if (!rgb_tried) {
+      rgb = decode_rgb(input, out.input_errors);
+      rgb_tried = true;
+    }
+    GateCandidate candidate;
+    candidate.candidate_id = next_candidate_++;
+    candidate.detection = d;
+    candidate.x = centroid.x();
+    candidate.y = centroid.y();
+    candidate.z = centroid.z();
+    candidate.floor = floor_index_;
+    if (rgb) {
+      const int m = config_.gate.crop_margin_px;
+      candidate.crop_jpeg = encode_jpeg(crop(*rgb, std::max(0, d.box.x0 - m), std::max(0, d.box.y0 - m),
+                                             std::min(rgb->width, d.box.x1 + m), std::min(rgb->height, d.box.y1 + m)));
+    }
+    pending_[candidate.candidate_id] = PendingCandidate{points, d.score, floor_index_};
+    ++counters_.gate_calls;
+    ++requests;
+    out.gate_requests.push_back(std::move(candidate));
+  }
+}
+
+void ReactiveBase::resolve_gate(uint32_t candidate_id, GateOutcome outcome) {
+  auto it = pending_.find(candidate_id);
+  if (it == pending_.end()) return;  // a late or duplicate verdict
+  if (outcome == GateOutcome::Rejected) {
+    ++counters_.gate_vetoes;
+  } else {
+    if (outcome == GateOutcome::FailOpen) ++counters_.gate_fail_open;
+    if (auto f = floors_.find(it->second.floor); f != floors_.end()) {
+      f->second->goals.add_detection(it->second.points, it->second.score);
+    }
+  }
+  pending_.erase(it);
+}
+
+void ReactiveBase::update_frontiers() {
+  FloorState& f = here();
+  f.frontiers = extract_frontiers(f.occupancy, config_.frontiers.min_size_cells);
+  f.tracker.track(f.frontiers, keyframe_id_);
+  for (Frontier& fr : f.frontiers) {
+    fr.value = f.values.mean_around(fr.waypoint.x(), fr.waypoint.y(), config_.frontiers.value_radius_m);
+    fr.distance_m = (fr.waypoint - position()).norm();
+  }
+  std::erase_if(f.frontiers, [&](const Frontier& fr) { return suppressed(fr.waypoint); });
+  f.explored_history.push_back(f.occupancy.explored_m2());
+  if (static_cast<int>(f.explored_history.size()) > config_.triggers.floor_stall_window) {
+    f.explored_history.pop_front();
+  }
+  if (!f.frontiers.empty()) f.exhausted = false;
+}
+
+void ReactiveBase::write_memory(const StepInput& input, const std::vector<VisibleCell>& visible,
+                                const std::vector<ObjectSighting>& context, PerceptionOutput& out) {
+  const MemoryConfig& m = config_.memory;
+  const bool new_keyframe =
+      !last_keyframe_pose_ ||
+      std::hypot(pose_.x - last_keyframe_pose_->x, pose_.y - last_keyframe_pose_->y) >= m.keyframe_translation_m ||
+      std::abs(wrap_angle(pose_.yaw - last_keyframe_pose_->yaw)) >= m.keyframe_rotation_rad;
+  if (new_keyframe) {
+    std::vector<std::string> errors;
+    if (auto rgb = decode_rgb(input, errors)) {
+      KeyframeWrite k;
+      k.keyframe_id = ++keyframe_id_;
+      k.step = step_;
+      k.floor = floor_index_;
+      k.pose = pose_;
+      k.hfov_rad = static_cast<float>(input.camera.hfov_rad);
+      k.jpeg = encode_jpeg(resize(*rgb, m.thumbnail_width, m.thumbnail_height));
+      k.visible_objects = context;
+      last_keyframe_pose_ = pose_;
+      out.keyframes.push_back(std::move(k));
+    }
+    for (auto& e : errors) out.input_errors.push_back(e + "; no keyframe");
+  }
+  SemanticWrite s;
+  s.step = step_;
+  s.floor = floor_index_;
+  s.pose = pose_;
+  s.keyframe_id = keyframe_id_;
+  const GridTransform& t = here().occupancy.transform();
+  s.grid_origin_x = t.origin_x;
+  s.grid_origin_y = t.origin_y;
+  s.grid_resolution_m = t.resolution;
+  s.room_probabilities = input.room_probabilities;
+  // One occupancy cell per covered semantic block: the memory aggregates by ⌊cell/8⌋ anyway.
+  std::set<std::pair<int, int>> blocks;
+  for (const VisibleCell& v : visible) blocks.emplace(v.cell.row / m.semantic_block, v.cell.col / m.semantic_block);
+  for (const auto& [r, c] : blocks) s.footprint.push_back(CellRef{r * m.semantic_block, c * m.semantic_block});
+  for (const ObjectSighting& o : context) {
+    if (o.category != episode_.goal_category) s.objects.push_back(o);
+  }
+  out.semantics.push_back(std::move(s));
+}
+
+// ---------------------------------------------------------------- triggers
+
+void ReactiveBase::emit(TriggerKind kind, PerceptionOutput& out) {
+  retrigger_.record(kind, step_);
+  raised_.push_back(kind);
+  ++counters_.triggers;
+  TriggerEvent e;
+  e.kind = kind;
+  e.step = step_;
+  e.pose = pose_;
+  e.floor = floor_index_;
+  e.frontiers = frontier_summaries();
+  e.floors = floor_summaries();
+  e.tried_headings_rad = tried_headings_;
+  e.keyframe_id = keyframe_id_;
+  spdlog::info("step {}: trigger {} ({} frontiers, floor {})", step_, to_string(kind), e.frontiers.size(),
+               floor_index_);
+  out.triggers.push_back(std::move(e));
+}
+
+void ReactiveBase::on_stall(TriggerKind kind, PerceptionOutput& out) {
+  ++firings_[static_cast<size_t>(kind)];
+  const bool recent_tier0 = last_tier0_step_ && step_ - *last_tier0_step_ <= config_.behaviour.escalation_window;
+  if (!recent_tier0) {
+    // Tier 0: suppress the pursued target and replan; no model call.
+    last_tier0_step_ = step_;
+    ++tier0_recoveries_;
+    tried_headings_.clear();
+    if (frontier_target_) {
+      suppress(frontier_target_->waypoint, config_.behaviour.suppress_radius_m,
+               step_ + config_.behaviour.suppress_steps);
+    }
+    frontier_target_.reset();
+    path_.reset();
+    spdlog::info("step {}: {} -> tier 0 (target suppressed, replanning)", step_, to_string(kind));
+    return;
+  }
+  last_tier0_step_.reset();
+  tried_headings_.push_back(static_cast<float>(pose_.yaw));
+  if (retrigger_.allowed(kind, step_)) {
+    emit(kind, out);
+  } else {
+    queue_base_recovery();
+  }
+}
+
+void ReactiveBase::detect_triggers(const StepInput& input, PerceptionOutput& out) {
+  FloorState& f = here();
+  const bool suspended = !macro_.empty() || stairs_.phase == StairPhase::Climb;
+  if (contact_.update(step_, input.collisions, suspended)) on_stall(TriggerKind::ContactStall, out);
+  if (displacement_.update(step_, position(), last_action_ == ActionKind::MoveForward, suspended)) {
+    on_stall(TriggerKind::NoDisplacement, out);
+  }
+  if (!macro_.empty() || stairs_.phase != StairPhase::Idle || f.scan_remaining > 0) return;
+  const bool goal_known = !goal_unreachable_ && f.goals.nearest_confirmed(pose_.x, pose_.y) != nullptr;
+  if (goal_known || persistent_valid()) return;
+
+  if (!f.frontiers.empty()) {
+    const bool choosing = !frontier_target_;
+    double nearest = INFINITY;
+    for (const Frontier& fr : f.frontiers) nearest = std::min(nearest, fr.distance_m);
+    const bool ask = (episode_.frontier_choice == FrontierChoice::DeliberateAll) ||
+                     (episode_.frontier_choice == FrontierChoice::DeliberateFar &&
+                      distant_frontier(nearest, config_.triggers.far_distance_m));
+    if (choosing && ask && retrigger_.allowed(TriggerKind::DistantFrontier, step_)) {
+      ++firings_[static_cast<size_t>(TriggerKind::DistantFrontier)];
+      emit(TriggerKind::DistantFrontier, out);
+    }
+  } else if (episode_.rescan && f.rescans < config_.triggers.rescans_per_floor &&
+             retrigger_.allowed(TriggerKind::FrontierExhaustion, step_)) {
+    ++firings_[static_cast<size_t>(TriggerKind::FrontierExhaustion)];
+    ++f.rescans;
+    ++counters_.rescans_fired;
+    emit(TriggerKind::FrontierExhaustion, out);
+  }
+
+  const bool window_full = static_cast<int>(f.explored_history.size()) >= config_.triggers.floor_stall_window;
+  const bool stalled = f.frontiers.empty() ||
+                       (window_full && f.explored_history.back() - f.explored_history.front() <
+                                           config_.triggers.floor_stall_min_gain_m2);
+  if (stalled && known_floor_count() >= 2 && retrigger_.allowed(TriggerKind::FloorStall, step_)) {
+    ++firings_[static_cast<size_t>(TriggerKind::FloorStall)];
+    emit(TriggerKind::FloorStall, out);
+  }
+}
+
+void ReactiveBase::apply_command(TriggerKind answered, const DeliberatorCommand& command) {
+  answered_.push_back(answered);
+  counters_.calls += command.calls;
+  counters_.image_calls += command.image_calls;
+  counters_.think_s += command.think_s;
+  if (answered == TriggerKind::FloorStall && command.calls > 0) ++counters_.floor_calls;
+  if (command.fallback || command.kind == CommandKind::None) {
+    ++counters_.fallbacks;
+    return;
+  }
+  switch (command.kind) {
+    case CommandKind::PersistentTarget: {
+      const Eigen::Vector2d target(command.target_x, command.target_y);
+      persistent_ = PersistentTarget{target, command.target_floor, step_ + std::max<long>(1, command.validity_steps)};
+      path_.reset();
+      if (answered == TriggerKind::FrontierExhaustion) {
+        ++counters_.rescans_yielding;
+        exhaustion_answered_ = true;
+        // Arriving there should regenerate frontiers: lift suppressions near the goal.
+        std::erase_if(suppressions_, [&](const Suppression& s) {
+          return s.floor == floor_index_ && (s.centre - target).norm() <= s.radius_m + config_.behaviour.suppress_radius_m;
+        });
+      }
+      break;
+    }
+    case CommandKind::EscapeMacro: queue_escape(command); break;
+    case CommandKind::DisableRegion:
+      suppress(Eigen::Vector2d(command.target_x, command.target_y), command.region_radius_m, LONG_MAX);
+      frontier_target_.reset();
+      path_.reset();
+      break;
+    case CommandKind::ChangeFloor: start_stairs(command.target_floor); break;
+    case CommandKind::None: break;
+  }
+}
+
+// ---------------------------------------------------------------- helpers
+
+bool ReactiveBase::suppressed(const Eigen::Vector2d& p) const {
+  return std::any_of(suppressions_.begin(), suppressions_.end(), [&](const Suppression& s) {
+    return s.floor == floor_index_ && s.until_step > step_ && (s.centre - p).norm() <= s.radius_m;
+  });
+}
+
+void ReactiveBase::suppress(const Eigen::Vector2d& p, double radius_m, long until_step) {
+  std::erase_if(suppressions_, [&](const Suppression& s) { return s.until_step <= step_; });
+  suppressions_.push_back(Suppression{p, radius_m, until_step, floor_index_});
+}
+
+bool ReactiveBase::persistent_valid() const {
+  return persistent_ && persistent_->floor == floor_index_ && persistent_->until_step > step_;
+}
+
+bool ReactiveBase::in_view(const ObjectInstance& instance) const {
+  const Eigen::Vector2d d = instance.centroid.head<2>() - position();
+  const double bearing = wrap_angle(std::atan2(d.y(), d.x()) - pose_.yaw);
+  return std::abs(bearing) <= hfov_rad_ / 2 && d.norm() <= max_depth_m_;
+}
+
+std::vector<FloorSummary> ReactiveBase::floor_summaries() const {
+  std::vector<FloorSummary> out;
+  for (const auto& [index, f] : floors_) {
+    out.push_back(FloorSummary{index, static_cast<float>(f->occupancy.explored_m2()),
+                               static_cast<uint32_t>(f->frontiers.size()), f->exhausted});
+  }
+  return out;
+}
+
+std::vector<FrontierSummary> ReactiveBase::frontier_summaries() const {
+  std::vector<FrontierSummary> out;
+  for (const Frontier& f : floors_.at(floor_index_)->frontiers) {
+    out.push_back(FrontierSummary{f.id, f.waypoint.x(), f.waypoint.y(), static_cast<float>(f.value),
+                                  static_cast<float>(f.distance_m), f.discovery_keyframe_id});
+  }
+  return out;
+}
+
+int ReactiveBase::known_floor_count() const {
+  std::set<int> known;
+  for (const auto& [index, f] : floors_) {
+    known.insert(index);
+    for (const StairLandmark& s : f->stairs(kStairUpHeight)) known.insert(s.leads_up ? index + 1 : index - 1);
+  }
+  return static_cast<int>(known.size());
+}
+
+}  // namespace fsnav::reactive

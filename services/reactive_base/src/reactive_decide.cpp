@@ -1,0 +1,323 @@
+// ReactiveBase, decision half: arbiter, motion toward the chosen target, stair FSM, recovery.
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+
+#include "fsnav/reactive/reactive_base.hpp"
+
+namespace fsnav::reactive {
+namespace {
+
+constexpr double kStairUpHeight = 0.2;
+constexpr int kMaxArbitrationRounds = 6;
+constexpr int kRecoveryHeadings = 12;
+constexpr double kRecoveryProbeM = 2.0;
+constexpr int kGoalRetrySteps = 30;
+
+}  // namespace
+
+Decision ReactiveBase::decide() {
+  apply_unanswered_triggers();
+  // Candidates the gate did not answer by now are fused as VLFM would (fail-open).
+  while (!pending_.empty()) resolve_gate(pending_.begin()->first, GateOutcome::FailOpen);
+
+  ControlMode mode = ControlMode::Stopped;
+  StopReason reason = StopReason::None;
+  Eigen::Vector2d target = position();
+  ActionKind action = ActionKind::TurnLeft;
+  if (have_pose_) {
+    for (int round = 0; round < kMaxArbitrationRounds; ++round) {
+      FloorState& f = here();
+      const bool goal = !goal_unreachable_ && f.goals.nearest_confirmed(pose_.x, pose_.y) != nullptr;
+      const ArbiterInputs in{!macro_.empty(),  stairs_.phase != StairPhase::Idle, goal, persistent_valid(),
+                             f.scan_remaining > 0, !f.frontiers.empty()};
+      const Authority authority = arbitrate(in);
+      bool retry = false;
+      action = act(authority, mode, reason, target);
+      // act() signals a source that could not act this step with mode Deliberating: re-arbitrate.
+      retry = mode == ControlMode::Deliberating;
+      if (!retry) break;
+    }
+    if (mode == ControlMode::Deliberating) {
+      mode = ControlMode::Recovery;
+      action = ActionKind::TurnLeft;
+    }
+  } else {
+    mode = ControlMode::Recovery;  // no valid pose yet: look around
+  }
+  if (deliberated_ && mode != ControlMode::Stopped) mode = ControlMode::Deliberating;
+  last_action_ = action;
+
+  Decision d;
+  d.action = action;
+  d.stop_reason = reason;
+  d.counters = counters_;
+  d.trace = StepTraceOut{step_, pose_, floor_index_, mode, target.x(), target.y(), action, !raised_.empty(),
+                         raised_.empty() ? TriggerKind::ContactStall : raised_.front()};
+  if (action == ActionKind::Stop) {
+    spdlog::info("step {}: STOP ({})", step_, reason == StopReason::GoalReached ? "goal reached" : "no frontier");
+  }
+  return d;
+}
+
+ActionKind ReactiveBase::act(Authority authority, ControlMode& mode, StopReason& reason, Eigen::Vector2d& target) {
+  FloorState& f = here();
+  // Deliberating here means "this source cannot act: arbitrate again".
+  mode = ControlMode::Deliberating;
+  switch (authority) {
+    case Authority::RecoveryMacro: {
+      mode = ControlMode::Recovery;
+      const ActionKind a = macro_.front();
+      macro_.pop_front();
+      return a;
+    }
+    case Authority::StairFsm:
+      if (auto a = act_stairs(target)) {
+        mode = ControlMode::Stairs;
+        return *a;
+      }
+      fail_stairs();
+      return ActionKind::TurnLeft;
+    case Authority::Goal:
+      if (auto a = act_goal(target, reason)) {
+        mode = *a == ActionKind::Stop ? ControlMode::Stopped : ControlMode::Goal;
+        return *a;
+      }
+      goal_unreachable_ = true;  // retried once the map has changed (see act_frontier)
+      return ActionKind::TurnLeft;
+    case Authority::PersistentTarget: {
+      target = persistent_->position;
+      if ((target - position()).norm() <= config_.frontiers.reached_radius_m) {
+        persistent_.reset();
+        return ActionKind::TurnLeft;
+      }
+      if (auto a = go_to(target, config_.frontiers.reached_radius_m)) {
+        mode = ControlMode::PersistentTarget;
+        return *a;
+      }
+      spdlog::info("step {}: persistent target unreachable, dropped", step_);
+      persistent_.reset();
+      return ActionKind::TurnLeft;
+    }
+    case Authority::Scan:
+      mode = ControlMode::Scan;
+      --f.scan_remaining;
+      return ActionKind::TurnLeft;
+    case Authority::Frontier:
+      if (auto a = act_frontier(target)) {
+        mode = ControlMode::Frontier;
+        return *a;
+      }
+      return ActionKind::TurnLeft;
+    case Authority::None: break;
+  }
+  // Nothing to explore on this floor: lift temporary suppressions first (the base's own
+  // recovery), then try another floor, then stop.
+  const bool had_suppressions = std::erase_if(suppressions_, [&](const auto& s) {
+    return s.floor == floor_index_ && s.until_step != LONG_MAX && s.until_step > step_;
+  }) > 0;
+  if (had_suppressions || goal_unreachable_) {
+    goal_unreachable_ = false;
+    mode = ControlMode::Recovery;
+    return ActionKind::TurnLeft;
+  }
+  f.exhausted = true;
+  if (start_stairs(std::nullopt)) {
+    if (auto a = act_stairs(target)) {
+      mode = ControlMode::Stairs;
+      return *a;
+    }
+    fail_stairs();
+  }
+  mode = ControlMode::Stopped;
+  reason = StopReason::NoFrontier;
+  return ActionKind::Stop;
+}
+
+std::optional<ActionKind> ReactiveBase::go_to(const Eigen::Vector2d& goal, double radius_m, bool force_replan) {
+  const OccupancyMap& map = here().occupancy;
+  bool replan = force_replan || !path_ || (path_goal_ - goal).norm() > 0.1 ||
+                step_ - path_step_ >= config_.planner.replan_interval;
+  if (!replan) {
+    replan = std::any_of(path_->cells.begin(), path_->cells.end(),
+                         [&](const Cell& c) { return map.state(c) == CellState::Obstacle; });
+  }
+  if (replan) {
+    path_ = planner_.plan(map, position(), goal, radius_m);
+    path_goal_ = goal;
+    path_step_ = step_;
+  }
+  if (!path_) return std::nullopt;
+  if (path_->points.size() < 2) {
+    const Eigen::Vector2d d = goal - position();
+    return face(pose_.yaw, std::atan2(d.y(), d.x()), config_.planner.turn_threshold_rad);
+  }
+  return follow_path(*path_, pose_.x, pose_.y, pose_.yaw, config_.planner);
+}
+
+std::optional<ActionKind> ReactiveBase::act_goal(Eigen::Vector2d& target, StopReason& reason) {
+  const ObjectInstance* goal = here().goals.nearest_confirmed(pose_.x, pose_.y);
+  // The instance's nearest observed point is what the success distance is measured to.
+  Eigen::Vector2d nearest = goal->centroid.head<2>();
+  double best = INFINITY;
+  for (const Eigen::Vector2d& p : goal->footprint) {
+    const double d = (p - position()).norm();
+    if (d < best) {
+      best = d;
+      nearest = p;
+    }
+  }
+  target = nearest;
+  if (best <= config_.behaviour.stop_distance_m) {
+    if (in_view(*goal)) {
+      reason = StopReason::GoalReached;
+      return ActionKind::Stop;
+    }
+    const Eigen::Vector2d d = goal->centroid.head<2>() - position();
+    const ActionKind turn = face(pose_.yaw, std::atan2(d.y(), d.x()), config_.planner.turn_threshold_rad);
+    return turn == ActionKind::MoveForward ? ActionKind::TurnLeft : turn;
+  }
+  return go_to(nearest, std::max(0.1, config_.behaviour.stop_distance_m - 0.15));
+}
+
+std::optional<ActionKind> ReactiveBase::act_frontier(Eigen::Vector2d& target) {
+  FloorState& f = here();
+  goal_unreachable_ = false;  // the map moved on: a known goal gets another chance next step
+  std::vector<Frontier>& candidates = f.frontiers;
+  // Keep following the current frontier if it still exists and is not reached.
+  const Frontier* current = nullptr;
+  if (frontier_target_) {
+    for (const Frontier& c : candidates) {
+      if (c.id == frontier_target_->id) current = &c;
+    }
+    if (current && (current->waypoint - position()).norm() <= config_.frontiers.reached_radius_m) current = nullptr;
+  }
+  for (size_t attempt = 0; attempt < 3 && !candidates.empty(); ++attempt) {
+    auto best = std::max_element(candidates.begin(), candidates.end(), [](const Frontier& a, const Frontier& b) {
+      // Highest value; among equal values, the nearer one.
+      if (std::abs(a.value - b.value) > 1e-6) return a.value < b.value;
+      return a.distance_m > b.distance_m;
+    });
+    const Frontier* chosen = &*best;
+    if (current && best->value <= current->value + config_.frontiers.switch_margin) chosen = current;
+    if (auto a = go_to(chosen->waypoint, config_.frontiers.reached_radius_m / 2)) {
+      frontier_target_ = *chosen;
+      target = chosen->waypoint;
+      return a;
+    }
+    // Unreachable: suppress it for a while and try the next best.
+    suppress(chosen->waypoint, 0.3, step_ + config_.behaviour.suppress_steps);
+    const uint32_t dropped = chosen->id;
+    std::erase_if(candidates, [&](const Frontier& c) { return c.id == dropped; });
+    current = nullptr;
+    frontier_target_.reset();
+  }
+  return std::nullopt;
+}
+
+bool ReactiveBase::start_stairs(std::optional<int> wanted_floor) {
+  const StairLandmark* best = nullptr;
+  double best_distance = INFINITY;
+  const auto landmarks = here().stairs(kStairUpHeight);
+  for (const StairLandmark& s : landmarks) {
+    const int destination = s.leads_up ? floor_index_ + 1 : floor_index_ - 1;
+    if (wanted_floor && destination != *wanted_floor) continue;
+    if (!wanted_floor) {
+      const FloorState* there = floor(destination);
+      if (there && there->exhausted) continue;
+    }
+    const bool failed = std::any_of(failed_stairs_.begin(), failed_stairs_.end(), [&](const Eigen::Vector2d& p) {
+      return (p - s.position).norm() <= config_.stairs.merge_radius_m;
+    });
+    const double d = (s.position - position()).norm();
+    if (!failed && d < best_distance) {
+      best_distance = d;
+      best = &s;
+    }
+  }
+  if (!best) return false;
+  stairs_ = StairRun{StairPhase::Approach, best->position, floor_index_, 0, step_};
+  path_.reset();
+  spdlog::info("step {}: stairs at ({:.2f}, {:.2f}) toward floor {}", step_, best->position.x(), best->position.y(),
+               best->leads_up ? floor_index_ + 1 : floor_index_ - 1);
+  return true;
+}
+
+void ReactiveBase::fail_stairs() {
+  spdlog::info("step {}: stairs at ({:.2f}, {:.2f}) did not change the floor", step_, stairs_.stair.x(),
+               stairs_.stair.y());
+  failed_stairs_.push_back(stairs_.stair);
+  stairs_ = StairRun{};
+  path_.reset();
+}
+
+std::optional<ActionKind> ReactiveBase::act_stairs(Eigen::Vector2d& target) {
+  target = stairs_.stair;
+  const long elapsed = step_ - stairs_.phase_start;
+  if (stairs_.phase == StairPhase::Approach) {
+    if (elapsed > config_.stairs.approach_max_steps) return std::nullopt;
+    const Eigen::Vector2d d = stairs_.stair - position();
+    if (d.norm() > config_.stairs.approach_radius_m) return go_to(stairs_.stair, config_.stairs.approach_radius_m);
+    stairs_.phase = StairPhase::Climb;
+    stairs_.climb_heading = std::atan2(d.y(), d.x());
+    stairs_.phase_start = step_;
+  }
+  if (step_ - stairs_.phase_start > config_.stairs.climb_max_steps) return std::nullopt;
+  // Climbing: hold the heading onto the stairs; the map is not used (the ramp looks like an obstacle).
+  return face(pose_.yaw, stairs_.climb_heading, config_.planner.turn_threshold_rad);
+}
+
+void ReactiveBase::queue_base_recovery() {
+  // Head for the direction with the longest clear run not tried yet, then move a few steps.
+  const OccupancyMap& map = here().occupancy;
+  double best_heading = pose_.yaw + M_PI;
+  double best_run = -1;
+  for (int k = 0; k < kRecoveryHeadings; ++k) {
+    const double heading = wrap_angle(pose_.yaw + k * 2 * M_PI / kRecoveryHeadings);
+    const bool tried = std::any_of(tried_headings_.begin(), tried_headings_.end(), [&](float h) {
+      return std::abs(wrap_angle(h - heading)) < M_PI / kRecoveryHeadings;
+    });
+    if (tried) continue;
+    double run = 0;
+    for (; run < kRecoveryProbeM; run += map.transform().resolution) {
+      const Cell c = map.transform().world_to_cell(pose_.x + run * std::cos(heading), pose_.y + run * std::sin(heading));
+      if (!map.contains(c) || map.state(c) == CellState::Obstacle || (run > 0.3 && map.inflated(c))) break;
+    }
+    if (run > best_run) {
+      best_run = run;
+      best_heading = heading;
+    }
+  }
+  tried_headings_.push_back(static_cast<float>(best_heading));
+  DeliberatorCommand escape;
+  escape.heading_rad = static_cast<float>(best_heading);
+  queue_escape(escape);
+  spdlog::info("step {}: base recovery toward heading {:.2f} rad", step_, best_heading);
+}
+
+void ReactiveBase::queue_escape(const DeliberatorCommand& command) {
+  macro_.clear();
+  path_.reset();
+  frontier_target_.reset();
+  if (!command.macro.empty()) {
+    macro_.assign(command.macro.begin(), command.macro.end());
+    return;
+  }
+  const double error = wrap_angle(command.heading_rad - pose_.yaw);
+  const int turns = static_cast<int>(std::lround(std::abs(error) / config_.behaviour.turn_rad));
+  for (int i = 0; i < turns; ++i) macro_.push_back(error > 0 ? ActionKind::TurnLeft : ActionKind::TurnRight);
+  for (int i = 0; i < config_.behaviour.recovery_forward_steps; ++i) macro_.push_back(ActionKind::MoveForward);
+}
+
+void ReactiveBase::apply_unanswered_triggers() {
+  for (TriggerKind kind : raised_) {
+    if (std::find(answered_.begin(), answered_.end(), kind) != answered_.end()) continue;
+    if (deliberated_) ++counters_.fallbacks;
+    if (kind == TriggerKind::ContactStall || kind == TriggerKind::NoDisplacement) queue_base_recovery();
+  }
+  answered_ = raised_;  // handled once
+}
+
+}  // namespace fsnav::reactive

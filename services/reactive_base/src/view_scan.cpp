@@ -1,0 +1,121 @@
+#include "fsnav/reactive/view_scan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fsnav::reactive {
+
+std::string validate_view(const CameraModel& camera, size_t depth_values) {
+  if (camera.width <= 0 || camera.height <= 0) return "camera size must be positive";
+  if (!(camera.fx > 0) || !(camera.fy > 0)) return "camera focal lengths must be positive";
+  if (!(camera.hfov_rad > 0 && camera.hfov_rad < M_PI)) return "camera hfov_rad must be in (0, pi)";
+  if (!(camera.max_depth_m > camera.min_depth_m) || camera.min_depth_m < 0) {
+    return "camera depth range must satisfy 0 <= min_depth_m < max_depth_m";
+  }
+  if (!std::isfinite(camera.height_m) || !std::isfinite(camera.tilt_rad)) return "camera height/tilt not finite";
+  const size_t expected = static_cast<size_t>(camera.width) * camera.height;
+  if (depth_values != expected) {
+    return "depth has " + std::to_string(depth_values) + " values, camera " + std::to_string(camera.width) + "x" +
+           std::to_string(camera.height) + " needs " + std::to_string(expected);
+  }
+  return {};
+}
+
+Eigen::Vector3d back_project(const CameraModel& camera, const Pose3& pose, double u, double v, double depth_m) {
+  // Camera frame: x right, y down, z forward; tilt rotates it about x (positive looks up).
+  const double cam_x = (u - camera.cx) / camera.fx * depth_m;
+  const double cam_y = (v - camera.cy) / camera.fy * depth_m;
+  const double cam_z = depth_m;
+  const double c = std::cos(camera.tilt_rad), s = std::sin(camera.tilt_rad);
+  const double forward = cam_z * c + cam_y * s;
+  const double up = -cam_y * c + cam_z * s;
+  const double left = -cam_x;
+  const double cy = std::cos(pose.yaw), sy = std::sin(pose.yaw);
+  return {pose.x + forward * cy - left * sy, pose.y + forward * sy + left * cy, camera.height_m + up};
+}
+
+int ViewScan::bin_of(double relative_bearing) const {
+  const double half = hfov_rad / 2;
+  if (relative_bearing < -half || relative_bearing > half) return -1;
+  const int bin = static_cast<int>((half - relative_bearing) / hfov_rad * bins());
+  return std::clamp(bin, 0, bins() - 1);
+}
+
+ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, const Pose3& pose,
+                    const MapConfig& config) {
+  const int stride = config.depth_stride;
+  ViewScan scan;
+  scan.x = pose.x;
+  scan.y = pose.y;
+  scan.yaw = pose.yaw;
+  scan.hfov_rad = camera.hfov_rad;
+  scan.max_range_m = camera.max_depth_m / std::cos(camera.hfov_rad / 2);
+  const int bins = std::max(1, camera.width / stride);
+  std::vector<float> farthest_return(bins, 0.0f);
+  std::vector<float> nearest_obstacle(bins, std::numeric_limits<float>::infinity());
+  const double cos_yaw = std::cos(pose.yaw), sin_yaw = std::sin(pose.yaw);
+  scan.reach_m.assign(bins, 0.0f);
+
+  for (int v = stride / 2; v < camera.height; v += stride) {
+    for (int u = stride / 2; u < camera.width; u += stride) {
+      const uint16_t mm = depth_mm[static_cast<size_t>(v) * camera.width + u];
+      if (mm == 0) continue;
+      const double depth = mm * 0.001;
+      if (depth < camera.min_depth_m || depth > camera.max_depth_m) continue;
+      const Eigen::Vector3d p = back_project(camera, pose, u, v, depth);
+      const double dx = p.x() - pose.x, dy = p.y() - pose.y;
+      const double forward = dx * cos_yaw + dy * sin_yaw;
+      const double left = -dx * sin_yaw + dy * cos_yaw;
+      const double range = std::hypot(forward, left);
+      const int bin = scan.bin_of(std::atan2(left, forward));
+      if (bin < 0) continue;
+      farthest_return[bin] = std::max(farthest_return[bin], static_cast<float>(range));
+      if (p.z() >= config.obstacle_min_height_m && p.z() <= config.obstacle_max_height_m) {
+        nearest_obstacle[bin] = std::min(nearest_obstacle[bin], static_cast<float>(range));
+        scan.obstacle_xy.emplace_back(p.x(), p.y());
+      }
+    }
+  }
+  for (int b = 0; b < bins; ++b) scan.reach_m[b] = std::min(farthest_return[b], nearest_obstacle[b]);
+  return scan;
+}
+
+std::vector<VisibleCell> visible_cells(const ViewScan& scan, const GridTransform& transform, int rows, int cols) {
+  std::vector<VisibleCell> out;
+  const float max_reach = scan.reach_m.empty() ? 0.0f : *std::max_element(scan.reach_m.begin(), scan.reach_m.end());
+  if (max_reach <= 0) return out;
+  const double reach = std::min<double>(max_reach, scan.max_range_m) + transform.resolution;
+  // Bounding box of the cone: the apex plus points along its arc.
+  double x_min = scan.x, x_max = scan.x, y_min = scan.y, y_max = scan.y;
+  for (int i = 0; i <= 8; ++i) {
+    const double a = scan.yaw - scan.hfov_rad / 2 + scan.hfov_rad * i / 8;
+    x_min = std::min(x_min, scan.x + reach * std::cos(a));
+    x_max = std::max(x_max, scan.x + reach * std::cos(a));
+    y_min = std::min(y_min, scan.y + reach * std::sin(a));
+    y_max = std::max(y_max, scan.y + reach * std::sin(a));
+  }
+  const Cell lo = transform.world_to_cell(x_min, y_min);
+  const Cell hi = transform.world_to_cell(x_max, y_max);
+  const int r0 = std::max(0, lo.row), r1 = std::min(rows - 1, hi.row);
+  const int c0 = std::max(0, lo.col), c1 = std::min(cols - 1, hi.col);
+  const float half_cell = static_cast<float>(transform.resolution / 2);
+  out.reserve(static_cast<size_t>(std::max(0, r1 - r0 + 1)) * std::max(0, c1 - c0 + 1) / 2);
+  for (int r = r0; r <= r1; ++r) {
+    const double cy = transform.origin_y + (r + 0.5) * transform.resolution - scan.y;
+    for (int c = c0; c <= c1; ++c) {
+      const double cx = transform.origin_x + (c + 0.5) * transform.resolution - scan.x;
+      const float range = static_cast<float>(std::hypot(cx, cy));
+      if (range > reach) continue;
+      const double bearing = wrap_angle(std::atan2(cy, cx) - scan.yaw);
+      const int bin = scan.bin_of(bearing);
+      if (bin < 0) continue;
+      const float bin_reach = scan.reach_m[bin];
+      if (range > bin_reach + half_cell) continue;  // occluded or beyond what the view reached
+      out.push_back(VisibleCell{Cell{r, c}, range, static_cast<float>(bearing), range < bin_reach - half_cell});
+    }
+  }
+  return out;
+}
+
+}  // namespace fsnav::reactive
