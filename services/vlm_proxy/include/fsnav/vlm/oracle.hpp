@@ -1,0 +1,54 @@
+#pragma once
+// The sim's ground truth for the simulated VLM (docs/oracle.md). The sim backend asks
+// through this interface so tests can inject a fake; DdsOracle asks sim_bridge over DDS.
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "fsnav/common/dds/participant.hpp"
+#include "fsnav/common/expected.hpp"
+
+namespace fsnav::vlm {
+
+enum class OracleKind { BehindFrontier, IsGoalInstance, FreeHeadings, KeyframePassage, GoalFloor };
+
+struct OracleQuestion {
+  OracleKind kind = OracleKind::BehindFrontier;
+  std::string episode_id;
+  int step = 0;
+  int floor = 0;
+  double x = 0.0;  // the frontier, the detection or the camera
+  double y = 0.0;
+  double yaw = 0.0;
+  double from_x = 0.0;  // the robot, for questions about a direction
+  double from_y = 0.0;
+  std::string category;
+};
+
+class Oracle {
+ public:
+  virtual ~Oracle() = default;
+  // The answer object of docs/oracle.md, or why there is none.
+  virtual Expected<nlohmann::json, std::string> ask(const OracleQuestion& question,
+                                                    std::chrono::steady_clock::time_point deadline) = 0;
+};
+
+// Asks sim_bridge over fsnav/sim/oracle_query → oracle_reply. One question at a time
+// (the requester is not thread-safe); each waits at most until its deadline.
+class DdsOracle final : public Oracle {
+ public:
+  DdsOracle(const dds::Participant& participant, const std::string& requester_name);
+  ~DdsOracle() override;
+  Expected<nlohmann::json, std::string> ask(const OracleQuestion& question,
+                                            std::chrono::steady_clock::time_point deadline) override;
+
+ private:
+  struct Impl;
+  std::mutex mutex_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fsnav::vlm

@@ -1,0 +1,49 @@
+#pragma once
+// config/vlm_proxy.yaml, validated at start (a wrong value stops the process naming the
+// key, the value and what is allowed). Relative paths resolve against the file's folder.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fsnav/common/config.hpp"
+#include "fsnav/vlm/budget.hpp"
+#include "fsnav/vlm/circuit_breaker.hpp"
+#include "fsnav/vlm/openai_backend.hpp"
+#include "fsnav/vlm/sim_backend.hpp"
+
+namespace fsnav::vlm {
+
+inline const std::vector<std::string> kBackendNames{"sim", "openai", "replay"};
+
+struct ProxySettings {
+  std::string source;    // the file it came from
+  std::string base_dir;  // where relative paths start
+  std::string listen = "127.0.0.1:50051";
+  std::string admin_token_file;
+  std::string backend;
+  BudgetLimits limits;
+  BreakerSettings breaker;
+  std::vector<double> latency_bounds_s;
+  double default_deadline_s = 120.0;  // for clients that send no deadline
+  std::string record_path;            // empty: no recording
+  std::shared_ptr<const Config> config;
+
+  // Throws ConfigError.
+  static ProxySettings load(const std::string& path);
+  static ProxySettings parse(const std::string& text, const std::string& source_name, const std::string& base_dir);
+
+  // The settings of a backend: `backends.<name>`, or the file its `config_file` names.
+  Config backend_settings(const std::string& name) const;
+  std::string resolve(const std::string& path) const;
+};
+
+// Reads the admin token (first line, trimmed); throws ConfigError when missing or empty.
+std::string read_token_file(const std::string& path);
+
+}  // namespace fsnav::vlm
+
+namespace fsnav::vlm {
+// Creates the token file with a fresh random token (mode 0600) when it does not exist,
+// so a first start works without a manual step; true when it created one.
+bool ensure_token_file(const std::string& path);
+}  // namespace fsnav::vlm

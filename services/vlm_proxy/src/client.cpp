@@ -1,0 +1,103 @@
+#include "fsnav/vlm/client.hpp"
+
+#include <grpcpp/grpcpp.h>
+
+#include "vlm.grpc.pb.h"
+
+namespace fsnav::vlm {
+
+namespace {
+
+std::chrono::system_clock::time_point system_deadline(std::chrono::steady_clock::time_point deadline) {
+  return std::chrono::system_clock::now() +
+         std::chrono::duration_cast<std::chrono::system_clock::duration>(deadline - std::chrono::steady_clock::now());
+}
+
+std::string describe(const grpc::Status& status) {
+  return "gRPC " + std::to_string(static_cast<int>(status.error_code())) + ": " + status.error_message();
+}
+
+template <class Reply, class Call>
+Expected<Reply, std::string> unary(std::chrono::steady_clock::time_point deadline, Call&& call) {
+  grpc::ClientContext context;
+  context.set_deadline(system_deadline(deadline));
+  Reply reply;
+  const grpc::Status status = call(&context, &reply);
+  if (!status.ok()) return unexpected(describe(status));
+  return reply;
+}
+
+}  // namespace
+
+struct VlmClient::Impl {
+  std::unique_ptr<Vlm::Stub> stub;
+};
+
+VlmClient::VlmClient(const std::string& address)
+    : impl_(std::make_unique<Impl>(
+          Impl{Vlm::NewStub(grpc::CreateChannel(address, grpc::InsecureChannelCredentials()))})) {}
+
+VlmClient::~VlmClient() = default;
+
+CompleteReply VlmClient::complete(const CompleteRequest& request, std::chrono::steady_clock::time_point deadline) {
+  grpc::ClientContext context;
+  context.set_deadline(system_deadline(deadline));
+  CompleteReply reply;
+  const grpc::Status status = impl_->stub->Complete(&context, request, &reply);
+  if (status.ok()) return reply;
+  CompleteReply failed;
+  failed.set_refusal(status.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED ? REFUSAL_TIMEOUT
+                                                                                 : REFUSAL_BACKEND_ERROR);
+  failed.set_message("vlm_proxy unreachable or failed: " + describe(status));
+  return failed;
+}
+
+Expected<Counters, std::string> VlmClient::run_counters(const std::string& run_id,
+                                                        std::chrono::steady_clock::time_point deadline) {
+  RunRequest request;
+  request.set_run_id(run_id);
+  return unary<Counters>(deadline, [&](grpc::ClientContext* c, Counters* r) {
+    return impl_->stub->RunCounters(c, request, r);
+  });
+}
+
+struct VlmAdminClient::Impl {
+  std::unique_ptr<VlmAdmin::Stub> stub;
+  std::string token;
+};
+
+VlmAdminClient::VlmAdminClient(const std::string& address, std::string token)
+    : impl_(std::make_unique<Impl>(
+          Impl{VlmAdmin::NewStub(grpc::CreateChannel(address, grpc::InsecureChannelCredentials())), std::move(token)})) {}
+
+VlmAdminClient::~VlmAdminClient() = default;
+
+Expected<StatsReply, std::string> VlmAdminClient::stats(std::chrono::steady_clock::time_point deadline) {
+  StatsRequest request;
+  request.set_token(impl_->token);
+  return unary<StatsReply>(deadline, [&](grpc::ClientContext* c, StatsReply* r) {
+    return impl_->stub->Stats(c, request, r);
+  });
+}
+
+Expected<AdminReply, std::string> VlmAdminClient::set_backend(const std::string& backend,
+                                                              const std::string& config_path,
+                                                              std::chrono::steady_clock::time_point deadline) {
+  SetBackendRequest request;
+  request.set_token(impl_->token);
+  request.set_backend(backend);
+  request.set_config_path(config_path);
+  return unary<AdminReply>(deadline, [&](grpc::ClientContext* c, AdminReply* r) {
+    return impl_->stub->SetBackend(c, request, r);
+  });
+}
+
+Expected<AdminReply, std::string> VlmAdminClient::reload(std::chrono::steady_clock::time_point deadline) {
+  ReloadRequest request;
+  request.set_token(impl_->token);
+  return unary<AdminReply>(deadline, [&](grpc::ClientContext* c, AdminReply* r) {
+    return impl_->stub->Reload(c, request, r);
+  });
+}
+
+}  // namespace fsnav::vlm

@@ -1,0 +1,334 @@
+#include "fsnav/vlm/sim_backend.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <thread>
+
+namespace fsnav::vlm {
+
+namespace {
+
+// FNV-1a: a seed that depends only on the request, so answers do not depend on the
+// order in which concurrent calls arrive.
+uint64_t fnv1a(uint64_t hash, std::string_view bytes) {
+  for (unsigned char c : bytes) {
+    hash ^= c;
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+bool chance(std::mt19937_64& rng, double p) { return std::uniform_real_distribution<double>(0.0, 1.0)(rng) < p; }
+
+double uniform(std::mt19937_64& rng, double low, double high) {
+  return std::uniform_real_distribution<double>(low, high)(rng);
+}
+
+size_t pick(std::mt19937_64& rng, size_t n) { return std::uniform_int_distribution<size_t>(0, n - 1)(rng); }
+
+std::string lower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+double wrap_pi(double angle) {
+  while (angle > std::numbers::pi) angle -= 2 * std::numbers::pi;
+  while (angle <= -std::numbers::pi) angle += 2 * std::numbers::pi;
+  return angle;
+}
+
+double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
+
+using Candidate = TaskContext::Candidate;
+
+// The view number of a montage image ("view 3" → 3), else its position (1-based).
+int view_number(const ImagePart& image, int position) {
+  const std::string& l = image.label();
+  size_t digits = l.size();
+  while (digits > 0 && std::isdigit(static_cast<unsigned char>(l[digits - 1]))) --digits;
+  if (digits == l.size()) return position;
+  return std::stoi(l.substr(digits, 9));
+}
+
+// A model asked about nothing answers in prose: the reply is unparsable, as it would be.
+constexpr const char* kNothingToAnswer = "I cannot answer: the request lists nothing to choose from.";
+
+}  // namespace
+
+struct SimBackend::Answer {
+  nlohmann::json reply;  // null when the model answers in prose (`prose`)
+  std::string prose;
+  std::string error;     // the oracle failed: a backend error
+};
+
+SimBackend::SimBackend(SimSettings settings, std::shared_ptr<Oracle> oracle)
+    : settings_(std::move(settings)), oracle_(std::move(oracle)) {}
+
+double SimBackend::image_call_accuracy(int images) const {
+  const double diluted = settings_.image_accuracy - settings_.dilution_per_image * std::max(0, images - 1);
+  return std::max(settings_.min_accuracy, diluted);
+}
+
+bool SimBackend::goal_relevant(const std::string& goal, const std::string& description) const {
+  const std::string text = lower(description);
+  std::string spaced = goal;
+  std::replace(spaced.begin(), spaced.end(), '_', ' ');
+  if (!goal.empty() && (text.find(goal) != std::string::npos || text.find(spaced) != std::string::npos)) return true;
+  const auto terms = settings_.affinity.find(goal);
+  if (terms == settings_.affinity.end()) return false;
+  return std::any_of(terms->second.begin(), terms->second.end(),
+                     [&](const std::string& term) { return text.find(term) != std::string::npos; });
+}
+
+Expected<nlohmann::json, std::string> SimBackend::ask(OracleQuestion question, const CompleteRequest& request,
+                                                      const CallContext& context) const {
+  question.episode_id = request.context().episode_id();
+  question.step = request.context().step();
+  const double wait_s = std::max(0.0, std::min(settings_.oracle_timeout_s, context.seconds_left()));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                               std::chrono::duration<double>(wait_s));
+  return oracle_->ask(question, deadline);
+}
+
+SimBackend::Answer SimBackend::frontier_choice(const CompleteRequest& request, std::mt19937_64& rng,
+                                               const CallContext& context) const {
+  const auto& ctx = request.context();
+  const auto& cands = ctx.candidates();
+  if (cands.empty()) return {nullptr, kNothingToAnswer, ""};
+  auto commit = [](const std::string& label, const std::string& reason) {
+    return Answer{{{"decision", "commit"}, {"choice", label}, {"reason", reason}}, "", ""};
+  };
+  if (cands.size() == 1) return commit(cands[0].label(), "the only candidate");
+
+  // What the oracle says lies behind a candidate: 2 goal within 3 m, 1 within 6 m, else 0.
+  auto truth = [&](const Candidate& c) -> Expected<double, std::string> {
+    OracleQuestion q{OracleKind::BehindFrontier, "", 0, c.floor(), c.x(), c.y(), 0.0, ctx.robot_x(), ctx.robot_y(), ""};
+    auto answer = ask(q, request, context);
+    if (!answer) return unexpected(answer.error());
+    const auto within = answer->value("goal_within_m", nlohmann::json::object());
+    if (within.value("3", false)) return 2.0;
+    return within.value("6", false) ? 1.0 : 0.0;
+  };
+
+  const int images = image_count(request);
+  if (images == 0) {
+    std::vector<int> relevant;
+    for (int i = 0; i < cands.size(); ++i) {
+      if (goal_relevant(ctx.goal_category(), cands[i].description())) relevant.push_back(i);
+    }
+    // Text separates candidates only when some descriptions are goal-relevant and some are not.
+    if (relevant.empty() || relevant.size() == static_cast<size_t>(cands.size())) {
+      nlohmann::json named = nlohmann::json::array({cands[0].label(), cands[1].label()});
+      return {{{"decision", "request_images"}, {"candidates", named},
+               {"reason", "the descriptions do not tell the candidates apart"}}, "", ""};
+    }
+    int best = relevant.front();
+    double best_value = -1.0;
+    for (int i : relevant) {
+      auto value = truth(cands[i]);
+      if (!value) return {nullptr, "", value.error()};
+      if (*value > best_value) best = i, best_value = *value;
+    }
+    if (!chance(rng, settings_.text_accuracy)) {
+      int other = static_cast<int>(pick(rng, cands.size() - 1));
+      best = other >= best ? other + 1 : other;
+    }
+    return commit(cands[best].label(), "its description fits a " + ctx.goal_category());
+  }
+
+  const double accuracy = image_call_accuracy(images);
+  const double half_fov = settings_.view_hfov_deg * std::numbers::pi / 360.0;
+  auto covered = [&](const Candidate& c) {
+    for (const auto& part : request.parts()) {
+      if (!part.has_image()) continue;
+      const auto& view = part.image();
+      const double dx = c.x() - view.x(), dy = c.y() - view.y();
+      if (view.floor() == c.floor() && std::hypot(dx, dy) <= settings_.view_range_m &&
+          std::abs(wrap_pi(std::atan2(dy, dx) - view.yaw())) <= half_fov) {
+        return true;
+      }
+    }
+    return false;
+  };
+  int best = 0;
+  double best_score = -1.0;
+  for (int i = 0; i < cands.size(); ++i) {
+    double score = goal_relevant(ctx.goal_category(), cands[i].description()) ? 0.75 : 0.25;
+    if (covered(cands[i])) {
+      auto value = truth(cands[i]);
+      if (!value) return {nullptr, "", value.error()};
+      score = *value;
+      if (!chance(rng, accuracy)) score = std::fmod(score + 1.0 + static_cast<double>(pick(rng, 2)), 3.0);
+    }
+    if (score > best_score) best = i, best_score = score;
+  }
+  return commit(cands[best].label(), best_score >= 1.0 ? "the view shows the way to the goal"
+                                                       : "nothing better is visible");
+}
+
+SimBackend::Answer SimBackend::verify(const CompleteRequest& request, std::mt19937_64& rng,
+                                      const CallContext& context) const {
+  const auto& ctx = request.context();
+  OracleQuestion q{OracleKind::IsGoalInstance, "", 0, ctx.floor(), ctx.robot_x(), ctx.robot_y(), 0.0, 0.0, 0.0,
+                   ctx.goal_category()};
+  if (!ctx.candidates().empty()) {
+    const auto& d = ctx.candidates(0);
+    q.floor = d.floor(), q.x = d.x(), q.y = d.y();
+  }
+  auto answer = ask(q, request, context);
+  if (!answer) return {nullptr, "", answer.error()};
+  const bool truth = answer->value("is_goal", false);
+  const int images = image_count(request);
+  const double accuracy = images > 0 ? image_call_accuracy(images) : settings_.verify_text_accuracy;
+  const bool correct = chance(rng, accuracy);
+  // A right answer tends to come with higher confidence than a wrong one.
+  const double confidence = correct ? uniform(rng, 0.7, 0.95) : uniform(rng, 0.5, 0.75);
+  return {{{"is_target", correct ? truth : !truth}, {"confidence", std::round(confidence * 100) / 100}}, "", ""};
+}
+
+SimBackend::Answer SimBackend::escape_heading(const CompleteRequest& request, std::mt19937_64& rng,
+                                              const CallContext& context) const {
+  const auto& ctx = request.context();
+  OracleQuestion q{OracleKind::FreeHeadings, "", 0, ctx.floor(), ctx.robot_x(), ctx.robot_y(), ctx.robot_yaw(),
+                   0.0, 0.0, ""};
+  auto answer = ask(q, request, context);
+  if (!answer) return {nullptr, "", answer.error()};
+  const auto headings = answer->value("headings_rad", std::vector<double>{});
+  const auto clearance = answer->value("clearance_m", std::vector<double>{});
+  if (headings.empty() || headings.size() != clearance.size()) return {nullptr, "", "oracle gave no free headings"};
+
+  // Tried directions (world frame) are negatives: nothing within 20° of one is proposed again.
+  std::vector<size_t> allowed;
+  for (size_t i = 0; i < headings.size(); ++i) {
+    const bool tried = std::any_of(ctx.tried_headings_rad().begin(), ctx.tried_headings_rad().end(),
+                                   [&](double t) { return std::abs(wrap_pi(headings[i] - t)) < 20.0 * std::numbers::pi / 180.0; });
+    if (!tried) allowed.push_back(i);
+  }
+  if (allowed.empty()) for (size_t i = 0; i < headings.size(); ++i) allowed.push_back(i);
+  const size_t best = *std::max_element(allowed.begin(), allowed.end(),
+                                        [&](size_t a, size_t b) { return clearance[a] < clearance[b]; });
+  // Without images the model cannot see which way is open: any untried direction.
+  const int images = image_count(request);
+  size_t chosen = allowed[pick(rng, allowed.size())];
+  if (images > 0 && chance(rng, image_call_accuracy(images))) chosen = best;
+  const double relative = std::round(degrees(wrap_pi(headings[chosen] - ctx.robot_yaw())));
+  return {{{"heading_deg", relative}, {"reason", clearance[chosen] >= 1.0 ? "open space that way" : "least blocked"}},
+          "",
+          ""};
+}
+
+SimBackend::Answer SimBackend::rescan(const CompleteRequest& request, std::mt19937_64& rng,
+                                      const CallContext& context) const {
+  const int images = image_count(request);
+  if (images == 0) return {{{"found", false}, {"reason", "no views were given"}}, "", ""};
+  const double p_detect = image_call_accuracy(images);
+  std::vector<int> numbers;
+  int position = 0;
+  for (const auto& part : request.parts()) {
+    if (!part.has_image()) continue;
+    const auto& view = part.image();
+    numbers.push_back(view_number(view, ++position));
+    OracleQuestion q{OracleKind::KeyframePassage, "", 0, view.floor(), view.x(), view.y(), view.yaw(), 0.0, 0.0, ""};
+    auto answer = ask(q, request, context);
+    if (!answer) return {nullptr, "", answer.error()};
+    if (answer->value("shows_passage", false) && chance(rng, p_detect)) {
+      return {{{"found", true}, {"view", numbers.back()},
+               {"reason", "a " + answer->value("kind", std::string("passage")) + " leads on"}}, "", ""};
+    }
+  }
+  if (chance(rng, settings_.rescan_false_alarm)) {
+    return {{{"found", true}, {"view", numbers[pick(rng, numbers.size())]}, {"reason", "an opening, maybe"}}, "", ""};
+  }
+  return {{{"found", false}, {"reason", "no overlooked passage"}}, "", ""};
+}
+
+SimBackend::Answer SimBackend::floor_change(const CompleteRequest& request, std::mt19937_64& rng,
+                                            const CallContext& context) const {
+  const auto& ctx = request.context();
+  OracleQuestion q{OracleKind::GoalFloor, "", 0, ctx.floor(), 0.0, 0.0, 0.0, 0.0, 0.0, ctx.goal_category()};
+  auto answer = ask(q, request, context);
+  if (!answer) return {nullptr, "", answer.error()};
+  const auto goal_floors = answer->value("goal_floors", std::vector<int>{});
+  const bool here = std::find(goal_floors.begin(), goal_floors.end(), ctx.floor()) != goal_floors.end();
+
+  std::vector<const Candidate*> others;
+  const Candidate* target = nullptr;
+  for (const auto& c : ctx.candidates()) {
+    if (c.floor() == ctx.floor()) continue;
+    others.push_back(&c);
+    if (!target && std::find(goal_floors.begin(), goal_floors.end(), c.floor()) != goal_floors.end()) target = &c;
+  }
+  // The summaries are the evidence: a goal floor whose summary names goal-relevant content is found reliably.
+  const bool evident = target && goal_relevant(ctx.goal_category(), target->description());
+  const bool correct = chance(rng, evident ? settings_.text_accuracy : settings_.min_accuracy);
+  const bool should_change = !here && target;
+  if (correct == should_change && target) return {{{"change", true}, {"floor", target->floor()}}, "", ""};
+  if (!correct && !should_change && !others.empty()) {
+    return {{{"change", true}, {"floor", others[pick(rng, others.size())]->floor()}}, "", ""};
+  }
+  return {{{"change", false}}, "", ""};
+}
+
+SimBackend::Answer SimBackend::answer(const CompleteRequest& request, std::mt19937_64& rng,
+                                      const CallContext& context) const {
+  switch (request.task()) {
+    case TASK_FRONTIER_CHOICE: return frontier_choice(request, rng, context);
+    case TASK_VERIFY: return verify(request, rng, context);
+    case TASK_ESCAPE_HEADING: return escape_heading(request, rng, context);
+    case TASK_RESCAN: return rescan(request, rng, context);
+    case TASK_FLOOR_CHANGE: return floor_change(request, rng, context);
+    default: return {nullptr, kNothingToAnswer, ""};
+  }
+}
+
+BackendResult SimBackend::complete(const CompleteRequest& request, const CallContext& context) {
+  std::mt19937_64 rng(fnv1a(1469598103934665603ull ^ settings_.seed, request.SerializeAsString()));
+  BackendResult result;
+  const int images = image_count(request);
+  result.latency_s = std::max(0.1, settings_.text_call_s + settings_.per_image_s * images +
+                                       uniform(rng, -settings_.jitter_s, settings_.jitter_s));
+  const double fault = uniform(rng, 0.0, 1.0);
+  if (fault < settings_.error_rate) {
+    result.latency_s *= 0.2;  // servers fail fast
+    result.message = "simulated backend error (fault model)";
+    return result;
+  }
+  if (fault < settings_.error_rate + settings_.timeout_rate) {
+    result.status = BackendStatus::Timeout;
+    result.latency_s = settings_.timeout_s;
+    result.message = "simulated timeout (fault model)";
+    return result;
+  }
+  Answer answer = this->answer(request, rng, context);
+  if (!answer.error.empty()) {
+    result.message = answer.error;
+    result.latency_s = 0.0;  // no model time was spent
+    return result;
+  }
+  result.status = BackendStatus::Ok;
+  if (answer.reply.is_null()) {
+    result.text = answer.prose;
+  } else if (chance(rng, settings_.malformed_rate)) {
+    const std::string json = answer.reply.dump();
+    result.text = "Sure! Here is my answer: " + json.substr(0, json.size() / 2);  // cut off mid-object
+  } else if (chance(rng, settings_.fence_rate)) {
+    result.text = "```json\n" + answer.reply.dump(2) + "\n```";
+  } else {
+    result.text = answer.reply.dump();
+  }
+  if (settings_.sleep_modelled_latency) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                              std::chrono::duration<double>(result.latency_s));
+    while (std::chrono::steady_clock::now() < until) {
+      if (context.is_cancelled()) return {BackendStatus::Cancelled, "", result.latency_s, "cancelled by the client"};
+      if (context.seconds_left() <= 0) return {BackendStatus::Timeout, "", result.latency_s, "deadline passed"};
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  return result;
+}
+
+}  // namespace fsnav::vlm
