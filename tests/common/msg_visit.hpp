@@ -1,127 +1,19 @@
 #pragma once
-// Field-by-field visitors of every IDL type, shared by the round-trip tests: one visit()
-// per type lists its fields once; Filler gives each field a distinct value and Comparer
-// checks two samples field by field (sequences element by element).
+// Filler gives each field of any IDL sample a distinct value and Comparer checks two
+// samples field by field (sequences element by element), over common/msg_fields.hpp.
 #include <gtest/gtest.h>
 
 #include <string>
 #include <type_traits>
 
-#include "fsnav/common/topics.hpp"
-
-#define FIELD(name) f(a.name, b.name, #name)
-
-template <class F> void visit(fsnav_msg_Pose& a, fsnav_msg_Pose& b, F& f) { FIELD(x); FIELD(y); FIELD(z); FIELD(yaw); }
-template <class F> void visit(fsnav_msg_Ablation& a, fsnav_msg_Ablation& b, F& f) {
-  FIELD(frontier_choice); FIELD(evidence); FIELD(semantic_grid); FIELD(rescan); FIELD(slow_layer);
-}
-template <class F> void visit(fsnav_msg_EpisodeSpec& a, fsnav_msg_EpisodeSpec& b, F& f) {
-  FIELD(episode_id); FIELD(step); FIELD(run_id); FIELD(arm); FIELD(building); FIELD(goal_category); FIELD(floor);
-  FIELD(start); FIELD(max_steps); FIELD(seed); FIELD(ablation);
-}
-template <class F> void visit(fsnav_msg_CameraInfo& a, fsnav_msg_CameraInfo& b, F& f) {
-  FIELD(width); FIELD(height); FIELD(fx); FIELD(fy); FIELD(cx); FIELD(cy); FIELD(hfov_rad); FIELD(min_depth_m);
-  FIELD(max_depth_m); FIELD(height_m); FIELD(tilt_rad);
-}
-template <class F> void visit(fsnav_msg_Observation& a, fsnav_msg_Observation& b, F& f) {
-  FIELD(episode_id); FIELD(step); FIELD(sim_time_s); FIELD(pose); FIELD(floor); FIELD(collisions); FIELD(camera);
-  FIELD(rgb_encoding); FIELD(rgb); FIELD(depth_mm);
-}
-template <class F> void visit(fsnav_msg_BoundingBox& a, fsnav_msg_BoundingBox& b, F& f) { FIELD(x0); FIELD(y0); FIELD(x1); FIELD(y1); }
-template <class F> void visit(fsnav_msg_Detection& a, fsnav_msg_Detection& b, F& f) {
-  FIELD(category); FIELD(score); FIELD(box); FIELD(median_depth_m);
-}
-template <class F> void visit(fsnav_msg_RoomProbability& a, fsnav_msg_RoomProbability& b, F& f) { FIELD(room_type); FIELD(probability); }
-template <class F> void visit(fsnav_msg_PerceptionFrame& a, fsnav_msg_PerceptionFrame& b, F& f) {
-  FIELD(episode_id); FIELD(step); FIELD(detections); FIELD(image_text_score); FIELD(room_probabilities); FIELD(compute_ms);
-}
-template <class F> void visit(fsnav_msg_EpisodeCounters& a, fsnav_msg_EpisodeCounters& b, F& f) {
-  FIELD(calls); FIELD(image_calls); FIELD(think_s); FIELD(gate_calls); FIELD(gate_vetoes); FIELD(gate_fail_open);
-  FIELD(floor_calls); FIELD(rescans_fired); FIELD(rescans_yielding); FIELD(triggers); FIELD(fallbacks);
-}
-template <class F> void visit(fsnav_msg_Action& a, fsnav_msg_Action& b, F& f) {
-  FIELD(episode_id); FIELD(step); FIELD(kind); FIELD(stop_reason); FIELD(counters);
-}
-template <class F> void visit(fsnav_msg_Clock& a, fsnav_msg_Clock& b, F& f) { FIELD(sim_time_s); FIELD(real_time); }
-template <class F> void visit(fsnav_msg_ObjectSighting& a, fsnav_msg_ObjectSighting& b, F& f) {
-  FIELD(category); FIELD(x); FIELD(y); FIELD(z); FIELD(score);
-}
-template <class F> void visit(fsnav_msg_Keyframe& a, fsnav_msg_Keyframe& b, F& f) {
-  FIELD(episode_id); FIELD(step); FIELD(keyframe_id); FIELD(floor); FIELD(pose); FIELD(hfov_rad); FIELD(jpeg);
-  FIELD(visible_objects);
-}
-template <class F> void visit(fsnav_msg_CellIndex& a, fsnav_msg_CellIndex& b, F& f) { FIELD(row); FIELD(col); }
-template <class F> void visit(fsnav_msg_SemanticObservation& a, fsnav_msg_SemanticObservation& b, F& f) {
-  FIELD(episode_id); FIELD(step); FIELD(floor); FIELD(pose); FIELD(keyframe_id); FIELD(grid_origin_x);
-  FIELD(grid_origin_y); FIELD(grid_resolution_m); FIELD(room_probabilities); FIELD(footprint); FIELD(objects);
-}
-template <class F> void visit(fsnav_msg_MemoryQuery& a, fsnav_msg_MemoryQuery& b, F& f) {
-  FIELD(request_id); FIELD(requester); FIELD(episode_id); FIELD(step); FIELD(kind); FIELD(floor); FIELD(x); FIELD(y);
-  FIELD(keyframe_id); FIELD(max_items);
-}
-template <class F> void visit(fsnav_msg_InstanceSummary& a, fsnav_msg_InstanceSummary& b, F& f) {
-  FIELD(category); FIELD(x); FIELD(y); FIELD(count);
-}
-template <class F> void visit(fsnav_msg_KeyframeRef& a, fsnav_msg_KeyframeRef& b, F& f) {
-  FIELD(keyframe_id); FIELD(score); FIELD(pose); FIELD(step); FIELD(room_type);
-}
-template <class F> void visit(fsnav_msg_FloorSummary& a, fsnav_msg_FloorSummary& b, F& f) {
-  FIELD(floor); FIELD(rooms_seen); FIELD(confirmed_objects); FIELD(explored_m2); FIELD(frontier_count);
-}
-template <class F> void visit(fsnav_msg_MemoryReply& a, fsnav_msg_MemoryReply& b, F& f) {
-  FIELD(request_id); FIELD(requester); FIELD(episode_id); FIELD(step); FIELD(status); FIELD(message); FIELD(rung);
-  FIELD(room_estimate); FIELD(room_confidence); FIELD(coverage); FIELD(instances); FIELD(keyframes); FIELD(floors);
-  FIELD(jpeg); FIELD(context);
-}
-template <class F> void visit(fsnav_msg_GateRequest& a, fsnav_msg_GateRequest& b, F& f) {
-  FIELD(request_id); FIELD(requester); FIELD(episode_id); FIELD(step); FIELD(candidate_id); FIELD(detection);
-  FIELD(crop_jpeg); FIELD(x); FIELD(y); FIELD(floor);
-}
-template <class F> void visit(fsnav_msg_GateReply& a, fsnav_msg_GateReply& b, F& f) {
-  FIELD(request_id); FIELD(requester); FIELD(episode_id); FIELD(step); FIELD(candidate_id); FIELD(verdict); FIELD(reason);
-}
-template <class F> void visit(fsnav_msg_FrontierInfo& a, fsnav_msg_FrontierInfo& b, F& f) {
-  FIELD(frontier_id); FIELD(x); FIELD(y); FIELD(value); FIELD(distance_m); FIELD(discovery_keyframe_id);
-}
-template <class F> void visit(fsnav_msg_FloorInfo& a, fsnav_msg_FloorInfo& b, F& f) {
-  FIELD(floor); FIELD(explored_m2); FIELD(frontier_count); FIELD(exhausted);
-}
-template <class F> void visit(fsnav_msg_Trigger& a, fsnav_msg_Trigger& b, F& f) {
-  FIELD(request_id); FIELD(requester); FIELD(episode_id); FIELD(step); FIELD(kind); FIELD(pose); FIELD(floor);
-  FIELD(frontiers); FIELD(floors); FIELD(tried_headings_rad); FIELD(keyframe_id);
-}
-template <class F> void visit(fsnav_msg_Command& a, fsnav_msg_Command& b, F& f) {
-  FIELD(request_id); FIELD(requester); FIELD(episode_id); FIELD(step); FIELD(kind); FIELD(fallback); FIELD(target_x);
-  FIELD(target_y); FIELD(target_floor); FIELD(validity_steps); FIELD(heading_rad); FIELD(macro); FIELD(region_radius_m);
-  FIELD(calls); FIELD(image_calls); FIELD(think_s); FIELD(rationale);
-}
-template <class F> void visit(fsnav_msg_EpisodeResult& a, fsnav_msg_EpisodeResult& b, F& f) {
-  FIELD(episode_id); FIELD(step); FIELD(run_id); FIELD(arm); FIELD(success); FIELD(spl); FIELD(steps);
-  FIELD(path_length_m); FIELD(geodesic_m); FIELD(failure_class); FIELD(counters);
-}
-template <class F> void visit(fsnav_msg_StepTrace& a, fsnav_msg_StepTrace& b, F& f) {
-  FIELD(episode_id); FIELD(step); FIELD(pose); FIELD(floor); FIELD(mode); FIELD(target_x); FIELD(target_y);
-  FIELD(action); FIELD(triggered); FIELD(trigger);
-}
-template <class F> void visit(fsnav_msg_OracleQuery& a, fsnav_msg_OracleQuery& b, F& f) {
-  FIELD(request_id); FIELD(requester); FIELD(episode_id); FIELD(step); FIELD(kind); FIELD(floor); FIELD(pose);
-  FIELD(from_x); FIELD(from_y); FIELD(category);
-}
-template <class F> void visit(fsnav_msg_OracleReply& a, fsnav_msg_OracleReply& b, F& f) {
-  FIELD(request_id); FIELD(requester); FIELD(episode_id); FIELD(step); FIELD(ok); FIELD(answer_json);
-}
-#undef FIELD
+#include "fsnav/common/msg_fields.hpp"
 
 namespace fsnav_test {
 
 template <class T>
 constexpr bool is_leaf = std::is_arithmetic_v<T> || std::is_enum_v<T>;
 
-template <class T, class = void>
-struct is_sequence : std::false_type {};
-template <class T>
-struct is_sequence<T, std::void_t<decltype(std::declval<T&>()._buffer), decltype(std::declval<T&>()._release)>>
-    : std::true_type {};
+using fsnav::msg::is_sequence;
 
 // Gives every field a distinct, valid value; sequences get three elements.
 struct Filler {

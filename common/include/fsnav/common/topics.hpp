@@ -47,3 +47,9 @@ inline const TopicSpec<fsnav_msg_OracleQuery> kOracleQuery{"fsnav/sim/oracle_que
 inline const TopicSpec<fsnav_msg_OracleReply> kOracleReply{"fsnav/sim/oracle_reply", {QosProfile::Request, 16}};
 
 }  // namespace fsnav::topics
+
+// Every topic constant above, for tools that handle all topics generically (fsnav-spy).
+#define FSNAV_FOR_EACH_TOPIC(X)                                                                            \
+  X(kEpisodeSpec) X(kEpisodeResult) X(kObservation) X(kPerception) X(kAction) X(kClock) X(kKeyframe)        \
+  X(kMemoryObservation) X(kMemoryQuery) X(kMemoryReply) X(kGateRequest) X(kGateReply) X(kTrigger) X(kCommand) \
+  X(kStepTrace) X(kOracleQuery) X(kOracleReply)

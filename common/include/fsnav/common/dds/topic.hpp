@@ -12,6 +12,7 @@ namespace fsnav::dds {
 
 template <class T>
 struct TopicSpec {
+  using value_type = T;
   const char* name;
   QosOptions qos;
 };

@@ -1,0 +1,5 @@
+add_library(fsnav_spy STATIC spy.cpp)
+target_include_directories(fsnav_spy PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fsnav_spy PUBLIC fsnav_common nlohmann_json::nlohmann_json PRIVATE fsnav_warnings)
+add_executable(fsnav-spy main.cpp)
+target_link_libraries(fsnav-spy PRIVATE fsnav_spy fsnav_warnings)

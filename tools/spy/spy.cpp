@@ -1,0 +1,177 @@
+#include "spy.hpp"
+
+#include <dds/dds.h>
+
+#include <algorithm>
+#include <iomanip>
+#include <ostream>
+#include <thread>
+
+#include "fsnav/common/dds/peer_monitor.hpp"
+#include "fsnav/common/dds/reader.hpp"
+#include "sample_json.hpp"
+
+namespace fsnav::spy {
+
+namespace {
+
+std::string property(const dds_qos_t* qos, const char* name) {
+  char* value = nullptr;
+  if (!qos || !dds_qget_prop(qos, name, &value) || !value) return "";
+  std::string out = value;
+  dds_free(value);
+  return out;
+}
+
+std::string fsnav_service(const dds_qos_t* qos) {
+  void* data = nullptr;
+  size_t size = 0;
+  if (!qos || !dds_qget_userdata(qos, &data, &size) || !data) return "";
+  std::string text(static_cast<const char*>(data), size);
+  dds_free(data);
+  const std::string prefix = dds::kServiceUserDataPrefix;
+  return text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : "";
+}
+
+EndpointQos qos_of(const dds_qos_t* qos) {
+  EndpointQos out;
+  dds_reliability_kind_t reliability;
+  dds_duration_t blocking;
+  if (dds_qget_reliability(qos, &reliability, &blocking))
+    out.reliability = reliability == DDS_RELIABILITY_RELIABLE ? "reliable" : "best_effort";
+  dds_durability_kind_t durability;
+  if (dds_qget_durability(qos, &durability)) {
+    const char* names[] = {"volatile", "transient_local", "transient", "persistent"};
+    out.durability = names[durability];
+  }
+  dds_history_kind_t history;
+  int32_t depth = 0;
+  if (dds_qget_history(qos, &history, &depth))
+    out.history = history == DDS_HISTORY_KEEP_ALL ? "keep_all" : "keep_last " + std::to_string(depth);
+  return out;
+}
+
+// Takes every sample of a built-in topic reader, calling `each` with the sample and its info.
+template <class Sample, class F>
+void drain(dds_entity_t reader, F each) {
+  constexpr size_t kBatch = 32;
+  void* samples[kBatch] = {};
+  dds_sample_info_t infos[kBatch];
+  for (;;) {
+    const dds_return_t n = dds_take(reader, samples, infos, kBatch, kBatch);
+    if (n <= 0) return;
+    for (dds_return_t i = 0; i < n; ++i)
+      if (infos[i].valid_data && infos[i].instance_state == DDS_IST_ALIVE)
+        each(*static_cast<const Sample*>(samples[i]));
+    dds_return_loan(reader, samples, n);
+  }
+}
+
+}  // namespace
+
+Snapshot discover(const dds::Participant& participant, std::chrono::milliseconds wait) {
+  dds::Entity participants(dds_create_reader(participant.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr));
+  dds::Entity publications(dds_create_reader(participant.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr));
+  dds::Entity subscriptions(dds_create_reader(participant.handle(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr));
+  std::this_thread::sleep_for(wait);
+
+  dds_guid_t own{};
+  dds_get_guid(participant.handle(), &own);
+  const std::string own_key = dds::guid_to_hex(own);
+  Snapshot snapshot;
+  drain<dds_builtintopic_participant_t>(participants.handle(), [&](const dds_builtintopic_participant_t& p) {
+    const std::string key = dds::guid_to_hex(p.key);
+    if (key == own_key) return;
+    snapshot.participants.push_back({key, fsnav_service(p.qos), property(p.qos, "__ProcessName"),
+                                     property(p.qos, "__Pid"), property(p.qos, "__Hostname")});
+  });
+  std::map<std::string, TopicInfo> topics;
+  auto add = [&](const dds_builtintopic_endpoint_t& e, bool writer) {
+    if (dds::guid_to_hex(e.participant_key) == own_key) return;
+    TopicInfo& topic = topics[e.topic_name];
+    topic.name = e.topic_name;
+    topic.type = e.type_name;
+    if (writer && topic.writers++ == 0) topic.writer_qos = qos_of(e.qos);
+    if (!writer) ++topic.readers;
+  };
+  drain<dds_builtintopic_endpoint_t>(publications.handle(), [&](const auto& e) { add(e, true); });
+  drain<dds_builtintopic_endpoint_t>(subscriptions.handle(), [&](const auto& e) { add(e, false); });
+  for (auto& [name, topic] : topics) snapshot.topics.push_back(topic);
+  std::sort(snapshot.participants.begin(), snapshot.participants.end(),
+            [](const auto& a, const auto& b) { return a.service + a.pid < b.service + b.pid; });
+  return snapshot;
+}
+
+void print_snapshot(const Snapshot& snapshot, std::ostream& out) {
+  out << "participants (" << snapshot.participants.size() << ")\n";
+  for (const auto& p : snapshot.participants) {
+    out << "  " << std::left << std::setw(20) << (p.service.empty() ? "-" : p.service) << std::setw(22) << p.process
+        << " pid " << std::setw(8) << p.pid << " host " << p.host << "\n";
+  }
+  out << "topics (" << snapshot.topics.size() << ")\n";
+  for (const auto& t : snapshot.topics) {
+    out << "  " << std::left << std::setw(28) << t.name << std::setw(30) << t.type << " writers " << t.writers
+        << " readers " << t.readers;
+    if (t.writers > 0)
+      out << "  [" << t.writer_qos.reliability << ", " << t.writer_qos.durability << ", " << t.writer_qos.history
+          << "]";
+    out << "\n";
+  }
+}
+
+nlohmann::json snapshot_json(const Snapshot& snapshot) {
+  nlohmann::json out{{"participants", nlohmann::json::array()}, {"topics", nlohmann::json::array()}};
+  for (const auto& p : snapshot.participants)
+    out["participants"].push_back(
+        {{"service", p.service}, {"process", p.process}, {"pid", p.pid}, {"host", p.host}, {"guid", p.key}});
+  for (const auto& t : snapshot.topics)
+    out["topics"].push_back({{"name", t.name},
+                             {"type", t.type},
+                             {"writers", t.writers},
+                             {"readers", t.readers},
+                             {"reliability", t.writer_qos.reliability},
+                             {"durability", t.writer_qos.durability},
+                             {"history", t.writer_qos.history}});
+  return out;
+}
+
+namespace {
+
+template <class T>
+class TypedTap final : public Tap {
+ public:
+  // The reader uses the topic's own QoS profile, so it matches the stack's writers
+  // (a transient-local topic replays its history to the spy).
+  TypedTap(const dds::Participant& participant, const dds::TopicSpec<T>& spec) : reader_(participant, spec) {}
+  bool wait(std::chrono::milliseconds timeout) override { return reader_.wait(timeout); }
+  std::vector<nlohmann::json> take() override {
+    std::vector<nlohmann::json> out;
+    for (auto& r : reader_.take_all()) out.push_back(to_json(*r.data));
+    return out;
+  }
+
+ private:
+  dds::Reader<T> reader_;
+};
+
+}  // namespace
+
+std::vector<std::string> known_topics() {
+  std::vector<std::string> names;
+#define FSNAV_TOPIC_NAME(spec) names.push_back(topics::spec.name);
+  FSNAV_FOR_EACH_TOPIC(FSNAV_TOPIC_NAME)
+#undef FSNAV_TOPIC_NAME
+  return names;
+}
+
+std::unique_ptr<Tap> open_tap(const dds::Participant& participant, const std::string& topic) {
+#define FSNAV_TOPIC_TAP(spec)                                                                     \
+  if (topic == topics::spec.name)                                                                 \
+    return std::make_unique<TypedTap<std::remove_cv_t<decltype(topics::spec)>::value_type>>(participant, \
+                                                                                              topics::spec);
+  FSNAV_FOR_EACH_TOPIC(FSNAV_TOPIC_TAP)
+#undef FSNAV_TOPIC_TAP
+  return nullptr;
+}
+
+}  // namespace fsnav::spy
