@@ -1,0 +1,59 @@
+#pragma once
+// Episodes in `fsnav-episodes/1` JSON Lines, the seeded episode sampler (generated or real
+// buildings) and the two built-in benchmark sets, generated on demand into a cache folder.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "fsnav/common/expected.hpp"
+#include "fsnav/sim/building.hpp"
+
+namespace fsnav::sim {
+
+inline constexpr const char* kEpisodesFormat = "fsnav-episodes/1";
+
+struct EpisodeRecord {
+  std::string episode_id;
+  std::string building;
+  std::string goal_category;
+  int floor = 0;
+  double start_x = 0, start_y = 0, start_yaw = 0;
+  double geodesic_m = 0;  // shortest path to a view point (extra field; readers may ignore it)
+};
+
+std::string to_json_line(const EpisodeRecord& e);
+// Parses one line; the error names the line number and the field.
+Expected<EpisodeRecord, std::string> parse_episode_line(const std::string& line, const std::string& source, int line_number);
+Expected<std::vector<EpisodeRecord>, std::string> load_episodes(const std::string& path);
+
+// Difficulty bins of the geodesic start→goal distance, as reported for ObjectNav val sets.
+struct Difficulty {
+  std::map<std::string, int> by_bin;  // "easy <4 m", "medium 4-8 m", "hard >=8 m"
+  std::map<std::string, int> by_category;
+  std::map<int, int> by_floor_count;  // episodes by number of floors of their building
+  double mean_geodesic_m = 0, median_geodesic_m = 0;
+  std::string describe() const;
+};
+Difficulty difficulty_of(const std::vector<EpisodeRecord>& episodes, const std::map<std::string, int>& floors_of_building = {});
+
+// Samples `count` episodes: a goal category among `categories` present with view points, a
+// navigable start with a finite geodesic ≥ 1 m, spread over the difficulty bins (30/40/30 %).
+std::vector<EpisodeRecord> sample_episodes(const Building& building, const std::vector<std::string>& categories, int count,
+                                           uint64_t seed);
+
+struct SetInfo {
+  std::string name;
+  std::string directory;       // <cache>/<name>
+  std::vector<std::string> building_paths;
+  std::string episodes_path;   // <cache>/<name>/episodes.jsonl
+  int episode_count = 0;
+  Difficulty difficulty;
+  bool from_cache = false;
+};
+
+const std::vector<std::string>& builtin_set_names();  // hm3d-like, mp3d-like
+// Generates the set into <cache>/<name> unless a complete copy of this version is there.
+Expected<SetInfo, std::string> make_builtin_set(const std::string& name, const std::string& cache_dir);
+
+}  // namespace fsnav::sim

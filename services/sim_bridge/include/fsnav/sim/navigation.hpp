@@ -1,0 +1,66 @@
+#pragma once
+// Geodesic distances over the navigable masks (8-connected, multi-floor through stair
+// ramps), exact grid segment traversal, and the view points of an object instance
+// (the data README's visibility rule).
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "fsnav/sim/building.hpp"
+
+namespace fsnav::sim {
+
+inline constexpr float kUnreachable = std::numeric_limits<float>::infinity();
+// The camera height the visibility rule tests boxes against (DESIGN.md §5).
+inline constexpr double kCameraHeightM = 0.88;
+
+struct FloorCell {
+  int floor = 0;
+  Cell cell;
+};
+
+// Geodesic distance in metres from a set of sources to every navigable cell of every floor.
+class DistanceField {
+ public:
+  DistanceField() = default;
+  explicit DistanceField(const Building& building);
+
+  float at(int floor, const Cell& cell) const;
+  float at_world(int floor, double x, double y) const;
+  float& ref(size_t floor_position, size_t cell_index) { return distances_[floor_position][cell_index]; }
+  const Building* building() const { return building_; }
+
+ private:
+  const Building* building_ = nullptr;
+  std::vector<std::vector<float>> distances_;  // per floor position, row-major
+};
+
+// Dijkstra from `sources` (distance 0) over navigable cells: 8 neighbours without cutting
+// corners, plus zero-length links between the two floors of a stair at every footprint cell
+// navigable on both (the ramp itself is navigable on both floors).
+DistanceField geodesic_field(const Building& building, const std::vector<FloorCell>& sources);
+
+// Calls `visit(row, col)` for every cell the segment a→b enters; through a grid corner
+// all four cells count. Stops early when `visit` returns false; returns false then.
+bool for_each_cell_on_segment(const GridTransform& grid, double ax, double ay, double bx, double by,
+                              const std::function<bool(int, int)>& visit);
+
+// Objects that are one object with `object_index`: boxes of its category that touch it,
+// transitively (the pieces of one split blob).
+std::vector<int> object_group(const Building& building, size_t object_index);
+
+// Navigable cells within `max_distance_m` of the box from whose centre a segment reaches
+// the centre of an exposed cell of the box, entering no solid cell and no box of another
+// object whose z span holds the camera height.
+std::vector<Cell> view_points(const Building& building, size_t object_index, double max_distance_m = 1.0);
+
+// View points of every instance of `category`, and the geodesic field from them.
+struct GoalField {
+  std::vector<FloorCell> view_points;
+  std::vector<size_t> instances_with_view_points;
+  DistanceField distance;
+  bool reachable_from(int floor, double x, double y) const;
+};
+GoalField goal_field(const Building& building, const std::string& category, double success_distance_m = 1.0);
+
+}  // namespace fsnav::sim

@@ -1,0 +1,118 @@
+#include "fsnav/sim/episode.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fsnav::sim {
+
+const char* to_string(Failure failure) {
+  switch (failure) {
+    case Failure::None: return "none";
+    case Failure::FalsePositive: return "false_positive";
+    case Failure::FalseNegative: return "false_negative";
+    case Failure::NoFrontier: return "no_frontier";
+    case Failure::StepOut: return "step_out";
+  }
+  return "unknown";
+}
+
+Failure classify_failure(bool success, bool stopped, StopReason reason, bool goal_seen_in_range) {
+  if (success) return Failure::None;
+  if (stopped && reason != StopReason::NoFrontier) return Failure::FalsePositive;
+  if (goal_seen_in_range) return Failure::FalseNegative;
+  if (stopped) return Failure::NoFrontier;
+  return Failure::StepOut;
+}
+
+double spl(bool success, double geodesic_m, double path_length_m) {
+  if (!success) return 0.0;
+  return geodesic_m / std::max({geodesic_m, path_length_m, 1e-9});
+}
+
+Episode::Episode(const Building& building, const Renderer& renderer, const Perception& perception, EpisodeSetup setup,
+                 ScoringParams scoring)
+    : building_(building),
+      renderer_(renderer),
+      perception_(perception),
+      setup_(std::move(setup)),
+      scoring_(scoring),
+      motion_(building),
+      rng_(setup_.seed) {
+  for (const auto& f : building.floors) explored_.emplace_back(f.navigable.cells.size(), 0);
+}
+
+Expected<std::unique_ptr<Episode>, std::string> Episode::start(const Building& building, const Renderer& renderer,
+                                                               const Perception& perception, EpisodeSetup setup,
+                                                               ScoringParams scoring) {
+  const std::string id = setup.episode_id;
+  std::unique_ptr<Episode> e(new Episode(building, renderer, perception, std::move(setup), scoring));
+  const EpisodeSetup& s = e->setup_;
+  if (!building.floor(s.floor)) return unexpected("episode " + id + ": floor " + std::to_string(s.floor) + " does not exist in " + building.name);
+  if (!e->motion_.place(e->agent_, s.floor, s.x, s.y, s.yaw))
+    return unexpected("episode " + id + ": start (" + std::to_string(s.x) + ", " + std::to_string(s.y) + ") on floor " +
+                      std::to_string(s.floor) + " is not navigable in " + building.name);
+  if (s.max_steps < 1) return unexpected("episode " + id + ": max_steps must be >= 1, got " + std::to_string(s.max_steps));
+  e->goal_ = goal_field(building, s.goal_category, scoring.success_distance_m);
+  if (e->goal_.instances_with_view_points.empty())
+    return unexpected("episode " + id + ": " + building.name + " has no instance of '" + s.goal_category + "' with a view point");
+  e->geodesic_m_ = e->goal_.distance.at_world(e->agent_.floor, e->agent_.x, e->agent_.y);
+  if (!std::isfinite(e->geodesic_m_))
+    return unexpected("episode " + id + ": no path from the start to a view point of '" + s.goal_category + "'");
+  return e;
+}
+
+void Episode::mark_explored(int floor, const Cell& cell) {
+  for (size_t p = 0; p < building_.floors.size(); ++p) {
+    const Floor& f = building_.floors[p];
+    if (f.index == floor && f.navigable.inside(cell.row, cell.col))
+      explored_[p][static_cast<size_t>(cell.row) * f.cols() + cell.col] = 1;
+  }
+}
+
+const StepView& Episode::observe() {
+  renderer_.render(agent_, view_.frame);
+  view_.perception = perception_.run(view_.frame, building_, agent_, setup_.goal_category, rng_);
+  for (const Cell& c : view_.frame.seen_cells) mark_explored(agent_.floor, c);
+  mark_explored(agent_.floor, building_.floor(agent_.floor)->grid.world_to_cell(agent_.x, agent_.y));
+  if (!goal_seen_) {
+    for (const auto& v : visible_instances(view_.frame)) {
+      const auto& o = building_.objects[static_cast<size_t>(v.object)];
+      if (o.category == setup_.goal_category && v.median_depth_m <= scoring_.detection_range_m &&
+          v.pixels >= perception_.params().detector.min_pixels)
+        goal_seen_ = true;
+    }
+  }
+  return view_;
+}
+
+StepOutcome Episode::apply(Action action, StopReason reason) {
+  if (finished_) return {};
+  ++steps_;
+  StepOutcome outcome;
+  if (action == Action::Stop) {
+    stopped_ = true;
+    stop_reason_ = reason;
+    finished_ = true;
+  } else {
+    outcome = motion_.apply(agent_, action);
+  }
+  if (steps_ >= setup_.max_steps) finished_ = true;
+  return outcome;
+}
+
+bool Episode::at_view_point() const {
+  return goal_.distance.at_world(agent_.floor, agent_.x, agent_.y) <= scoring_.view_point_tolerance_m + 1e-6;
+}
+
+EpisodeScore Episode::score() const {
+  EpisodeScore s;
+  s.success = stopped_ && at_view_point();
+  s.steps = steps_;
+  s.path_length_m = agent_.path_length_m;
+  s.geodesic_m = geodesic_m_;
+  s.spl = spl(s.success, geodesic_m_, agent_.path_length_m);
+  s.failure = finished_ ? classify_failure(s.success, stopped_, stop_reason_, goal_seen_) : Failure::None;
+  return s;
+}
+
+}  // namespace fsnav::sim

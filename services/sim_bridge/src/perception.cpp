@@ -1,0 +1,228 @@
+#include "fsnav/sim/perception.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "fsnav/sim/categories.hpp"
+
+namespace fsnav::sim {
+
+double ComputeParams::frame_ms() const {
+  double sum = 0;
+  for (const auto& m : models) sum += m.latency_ms;
+  return sum;
+}
+
+double ComputeParams::memory_gb() const {
+  double sum = 0;
+  for (const auto& m : models) sum += m.memory_gb;
+  return sum;
+}
+
+PerceptionParams load_perception_params(const Config& config) {
+  config.expect_only({"detector", "image_text", "room_classifier", "compute"});
+  PerceptionParams p;
+  const Config d = config.section("detector");
+  d.expect_only({"miss_base", "miss_per_metre", "miss_per_halving", "reference_area_fraction", "miss_max", "min_pixels",
+                 "max_range_m", "true_score_mean", "true_score_sd", "false_positives_per_frame",
+                 "false_positive_goal_share", "false_score_mean", "false_score_sd", "confusion_probability",
+                 "confusion_pairs"});
+  auto& det = p.detector;
+  det.miss_base = d.get_double("miss_base", 0, 1);
+  det.miss_per_metre = d.get_double("miss_per_metre", 0, 1);
+  det.miss_per_halving = d.get_double("miss_per_halving", 0, 1);
+  det.reference_area_fraction = d.get_double("reference_area_fraction", 1e-5, 1);
+  det.miss_max = d.get_double("miss_max", 0, 1);
+  det.min_pixels = static_cast<int>(d.get_int("min_pixels", 1, 100000));
+  det.max_range_m = d.get_double("max_range_m", 0.5, 20);
+  det.true_score_mean = d.get_double("true_score_mean", 0, 1);
+  det.true_score_sd = d.get_double("true_score_sd", 0, 1);
+  det.false_positives_per_frame = d.get_double("false_positives_per_frame", 0, 10);
+  det.false_positive_goal_share = d.get_double("false_positive_goal_share", 0, 1);
+  det.false_score_mean = d.get_double("false_score_mean", 0, 1);
+  det.false_score_sd = d.get_double("false_score_sd", 0, 1);
+  det.confusion_probability = d.get_double("confusion_probability", 0, 1);
+  for (const std::string& pair : d.get_string_list("confusion_pairs")) {
+    const auto slash = pair.find('/');
+    const std::string a = pair.substr(0, slash), b = slash == std::string::npos ? "" : pair.substr(slash + 1);
+    if (!is_known_category(a) || !is_known_category(b) || a == b)
+      throw ConfigError(config.source() + ": key 'detector.confusion_pairs': value '" + pair +
+                        "': allowed are 'a/b' with two different known categories");
+    det.confusion_partner[a] = b;
+    det.confusion_partner[b] = a;
+  }
+  const Config t = config.section("image_text");
+  t.expect_only({"base", "goal_weight", "goal_saturation_fraction", "cooccurrence_weight", "room_weight", "noise_sd"});
+  p.image_text = {t.get_double("base", 0, 1),       t.get_double("goal_weight", 0, 1),
+                  t.get_double("goal_saturation_fraction", 1e-4, 1), t.get_double("cooccurrence_weight", 0, 1),
+                  t.get_double("room_weight", 0, 1), t.get_double("noise_sd", 0, 1)};
+  const Config r = config.section("room_classifier");
+  r.expect_only({"accuracy", "top_probability_min", "top_probability_max"});
+  p.rooms = {r.get_double("accuracy", 0, 1), r.get_double("top_probability_min", 0, 1), r.get_double("top_probability_max", 0, 1)};
+  if (p.rooms.top_probability_max < p.rooms.top_probability_min)
+    throw ConfigError(config.source() + ": key 'room_classifier.top_probability_max': must be >= top_probability_min");
+  const Config c = config.section("compute");
+  c.expect_only({"gpu", "gpu_memory_gb", "models"});
+  p.compute.gpu = c.get_string("gpu");
+  p.compute.gpu_memory_gb = c.get_double("gpu_memory_gb", 1, 1024);
+  const Config models = c.section("models");
+  for (const std::string& name : models.keys()) {
+    const Config m = models.section(name);
+    m.expect_only({"role", "latency_ms", "memory_gb"});
+    p.compute.models.push_back({name, m.get_string("role"), m.get_double("latency_ms", 0, 10000), m.get_double("memory_gb", 0, 1024)});
+  }
+  if (p.compute.memory_gb() > p.compute.gpu_memory_gb) {
+    std::ostringstream s;
+    s << config.source() << ": key 'compute.models': the perception models need " << p.compute.memory_gb() << " GB but the "
+      << p.compute.gpu << " has " << p.compute.gpu_memory_gb << " GB (compute.gpu_memory_gb):";
+    for (const auto& m : p.compute.models) s << " " << m.name << " " << m.memory_gb << " GB;";
+    throw ConfigError(s.str());
+  }
+  return p;
+}
+
+std::vector<VisibleInstance> visible_instances(const Frame& frame) {
+  std::map<int, VisibleInstance> by_object;
+  std::map<int, std::vector<float>> depths;
+  const int w = frame.width();
+  for (size_t k = 0; k < frame.instance.size(); ++k) {
+    const int32_t id = frame.instance[k];
+    if (id < 0) continue;
+    const int x = static_cast<int>(k % w), y = static_cast<int>(k / w);
+    auto [it, added] = by_object.try_emplace(id, VisibleInstance{id, 0, x, y, x, y, 0});
+    VisibleInstance& v = it->second;
+    ++v.pixels;
+    v.x0 = std::min(v.x0, x), v.x1 = std::max(v.x1, x), v.y0 = std::min(v.y0, y), v.y1 = std::max(v.y1, y);
+    depths[id].push_back(frame.depth_m[k]);
+  }
+  std::vector<VisibleInstance> out;
+  for (auto& [id, v] : by_object) {
+    auto& d = depths[id];
+    std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+    v.median_depth_m = d[d.size() / 2];
+    out.push_back(v);
+  }
+  return out;
+}
+
+Perception::Perception(PerceptionParams params) : params_(std::move(params)), vocabulary_(known_categories()) {}
+
+double Perception::miss_probability(double distance_m, double area_fraction) const {
+  const auto& d = params_.detector;
+  const double halvings = area_fraction > 0 ? std::max(0.0, std::log2(d.reference_area_fraction / area_fraction)) : 30.0;
+  return std::clamp(d.miss_base + d.miss_per_metre * std::max(0.0, distance_m - 1.0) + d.miss_per_halving * halvings, 0.0,
+                    d.miss_max);
+}
+
+namespace {
+float clamp01(double v) { return static_cast<float>(std::clamp(v, 0.0, 1.0)); }
+
+float median_depth_in(const Frame& frame, int x0, int y0, int x1, int y1) {
+  std::vector<float> values;
+  for (int y = y0; y <= y1; y += 2)
+    for (int x = x0; x <= x1; x += 2) {
+      const float d = frame.depth_m[static_cast<size_t>(y) * frame.width() + x];
+      if (d > 0) values.push_back(d);
+    }
+  if (values.empty()) return 0;
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(values.size() / 2), values.end());
+  return values[values.size() / 2];
+}
+}  // namespace
+
+std::vector<SimDetection> Perception::detect(const std::vector<VisibleInstance>& visible, const Building& building,
+                                             const Frame& frame, const std::string& goal, Rng& rng) const {
+  const auto& d = params_.detector;
+  const double image_pixels = static_cast<double>(frame.width()) * frame.height();
+  std::vector<SimDetection> out;
+  for (const auto& v : visible) {
+    // One draw per instance and decision, always in the same order, so replays match.
+    const double u_miss = rng.uniform(), u_confuse = rng.uniform(), score = rng.normal(d.true_score_mean, d.true_score_sd);
+    if (v.pixels < d.min_pixels || v.median_depth_m > d.max_range_m) continue;
+    if (u_miss < miss_probability(v.median_depth_m, v.pixels / image_pixels)) continue;
+    std::string category = building.objects[static_cast<size_t>(v.object)].category;
+    const auto partner = d.confusion_partner.find(category);
+    if (partner != d.confusion_partner.end() && u_confuse < d.confusion_probability) category = partner->second;
+    out.push_back({category, clamp01(score), v.x0, v.y0, v.x1, v.y1, v.median_depth_m, v.object});
+  }
+  const int false_count = rng.poisson(d.false_positives_per_frame);
+  for (int n = 0; n < false_count; ++n) {
+    const std::string category = rng.chance(d.false_positive_goal_share) ? goal : vocabulary_[rng.below(vocabulary_.size())];
+    const int bw = std::max(4, static_cast<int>(frame.width() * rng.uniform(0.05, 0.25)));
+    const int bh = std::max(4, static_cast<int>(frame.height() * rng.uniform(0.05, 0.3)));
+    const int x0 = static_cast<int>(rng.below(static_cast<uint64_t>(frame.width() - bw)));
+    const int y0 = static_cast<int>(rng.below(static_cast<uint64_t>(frame.height() - bh)));
+    const double score = rng.normal(d.false_score_mean, d.false_score_sd);
+    out.push_back({category, clamp01(score), x0, y0, x0 + bw - 1, y0 + bh - 1, median_depth_in(frame, x0, y0, x0 + bw - 1, y0 + bh - 1), -1});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const SimDetection& a, const SimDetection& b) { return a.score > b.score; });
+  if (out.size() > 64) out.resize(64);
+  return out;
+}
+
+float Perception::image_text_score(const std::vector<VisibleInstance>& visible, const Building& building, const Frame& frame,
+                                   const std::string& room, const std::string& goal, Rng& rng) const {
+  const auto& p = params_.image_text;
+  const double image_pixels = static_cast<double>(frame.width()) * frame.height();
+  double goal_fraction = 0, context = 0;
+  for (const auto& v : visible) {
+    const std::string& category = building.objects[static_cast<size_t>(v.object)].category;
+    const double fraction = v.pixels / image_pixels;
+    if (category == goal)
+      goal_fraction += fraction;
+    else
+      context = std::max(context, object_cooccurrence(category, goal) * std::min(1.0, fraction / p.goal_saturation_fraction));
+  }
+  const double score = p.base + p.goal_weight * std::min(1.0, goal_fraction / p.goal_saturation_fraction) +
+                       p.cooccurrence_weight * context + p.room_weight * room_affinity(room, goal) +
+                       rng.normal(0.0, p.noise_sd);
+  return clamp01(score);
+}
+
+std::vector<std::pair<std::string, float>> Perception::classify_room(const std::string& true_room, Rng& rng) const {
+  const auto& p = params_.rooms;
+  const auto& types = known_room_types();  // [0] is "none"
+  const double u_correct = rng.uniform(), top = rng.uniform(p.top_probability_min, p.top_probability_max);
+  const size_t other_pick = 1 + rng.below(types.size() - 2);
+  std::vector<double> weights;
+  for (size_t i = 1; i < types.size(); ++i) weights.push_back(rng.uniform(0.05, 1.0));
+  if (true_room == "none") return {};
+  size_t truth = 1;
+  while (truth < types.size() && types[truth] != true_room) ++truth;
+  size_t predicted = truth;
+  if (u_correct >= p.accuracy) predicted = other_pick >= truth ? other_pick + 1 : other_pick;  // any room but the truth
+  if (predicted >= types.size()) predicted = 1;
+  double rest = 0;
+  for (size_t i = 1; i < types.size(); ++i)
+    if (i != predicted) rest += weights[i - 1];
+  std::vector<std::pair<std::string, float>> out;
+  for (size_t i = 1; i < types.size(); ++i)
+    out.emplace_back(types[i], static_cast<float>(i == predicted ? top : (1.0 - top) * weights[i - 1] / rest));
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  return out;
+}
+
+std::string Perception::room_in_view(const Frame& frame, const Floor& floor, const AgentState& agent) {
+  std::map<std::string, int> votes;
+  for (const Cell& c : frame.seen_cells) {
+    const std::string room = floor.room_at(c);
+    if (room != "none") ++votes[room];
+  }
+  if (votes.empty()) return floor.room_at(floor.grid.world_to_cell(agent.x, agent.y));
+  return std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+}
+
+PerceptionOutput Perception::run(const Frame& frame, const Building& building, const AgentState& agent, const std::string& goal,
+                                 Rng& rng) const {
+  PerceptionOutput out;
+  const auto visible = visible_instances(frame);
+  out.true_room = room_in_view(frame, *building.floor(agent.floor), agent);
+  out.detections = detect(visible, building, frame, goal, rng);
+  out.image_text_score = image_text_score(visible, building, frame, out.true_room, goal, rng);
+  out.room_probabilities = classify_room(out.true_room, rng);
+  out.compute_ms = static_cast<float>(params_.compute.frame_ms());
+  return out;
+}
+
+}  // namespace fsnav::sim

@@ -1,0 +1,265 @@
+#include "fsnav/sim/renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fsnav/sim/categories.hpp"
+
+namespace fsnav::sim {
+
+double CameraParams::fx() const { return 0.5 * width / std::tan(0.5 * hfov_rad); }
+
+// Per-pixel ray geometry for one tilt: which horizontal ray the pixel follows, the slope
+// of its 3-D direction (rise per horizontal metre) and 1/|horizontal part| (planar depth =
+// horizontal distance × that, because the un-normalised direction has unit forward part).
+struct Renderer::PixelRays {
+  double max_angle = 0;  // horizontal rays span [-max_angle, max_angle] about the heading
+  int ray_count = 0;
+  std::vector<int32_t> ray;
+  std::vector<float> slope;
+  std::vector<float> inv_horizontal;
+};
+
+namespace {
+
+enum class Face : uint8_t { X, Y, Top, Bottom };
+
+struct Span {
+  float s_in, s_out;  // horizontal distances along the ray
+  float z0, z1;       // relative to the floor
+  int32_t object;     // kPixelWall for the terminating wall
+  Face face;
+  float u;  // texture coordinate along the face where the ray enters
+};
+
+struct RayHits {
+  std::vector<Span> spans;  // objects, then at most one wall (last)
+  Cell last_free{-1, -1};
+};
+
+// 2-D slab test of a ray (origin o, direction d) against a box; false when missed.
+bool slab(double ox, double oy, double dx, double dy, const ObjectBox& b, double& s_in, double& s_out, Face& face) {
+  double t0 = -1e30, t1 = 1e30;
+  Face entry = Face::X;
+  auto axis = [&](double o, double d, double lo, double hi, Face f) {
+    if (std::abs(d) < 1e-12) return o >= lo && o <= hi;
+    double a = (lo - o) / d, c = (hi - o) / d;
+    if (a > c) std::swap(a, c);
+    if (a > t0) t0 = a, entry = f;
+    t1 = std::min(t1, c);
+    return true;
+  };
+  if (!axis(ox, dx, b.x_min, b.x_max, Face::X) || !axis(oy, dy, b.y_min, b.y_max, Face::Y)) return false;
+  if (t1 < std::max(t0, 0.0)) return false;
+  s_in = std::max(t0, 0.0), s_out = t1, face = entry;
+  return true;
+}
+
+uint32_t hash2(int32_t a, int32_t b) {
+  uint32_t h = static_cast<uint32_t>(a) * 0x8da6b343u ^ static_cast<uint32_t>(b) * 0xd8163841u;
+  h ^= h >> 13;
+  h *= 0x85ebca6bu;
+  return h ^ (h >> 16);
+}
+
+// A little texture: ±12 % of brightness from 2 cm cells of the surface.
+float texture(double u, double v) {
+  const uint32_t h = hash2(static_cast<int32_t>(std::floor(u * 50)), static_cast<int32_t>(std::floor(v * 50)));
+  return 0.88f + 0.24f * static_cast<float>(h & 0xff) / 255.0f;
+}
+
+void put(uint8_t* px, Rgb c, float shade) {
+  px[0] = static_cast<uint8_t>(std::clamp(c.r * shade, 0.0f, 255.0f));
+  px[1] = static_cast<uint8_t>(std::clamp(c.g * shade, 0.0f, 255.0f));
+  px[2] = static_cast<uint8_t>(std::clamp(c.b * shade, 0.0f, 255.0f));
+}
+
+}  // namespace
+
+Renderer::Renderer(const Building& building, CameraParams camera) : building_(building), camera_(camera) {}
+Renderer::~Renderer() = default;
+
+const Renderer::PixelRays& Renderer::rays_for_tilt(double tilt) const {
+  const long key = std::lround(tilt * 1e6);
+  auto& slot = rays_by_tilt_[key];
+  if (slot) return *slot;
+  auto rays = std::make_unique<PixelRays>();
+  const int w = camera_.width, h = camera_.height;
+  const double fx = camera_.fx(), ct = std::cos(tilt), st = std::sin(tilt);
+  std::vector<double> angle(static_cast<size_t>(w) * h);
+  rays->slope.resize(angle.size());
+  rays->inv_horizontal.resize(angle.size());
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const double a = (i + 0.5 - camera_.cx()) / fx, v = (j + 0.5 - camera_.cy()) / fx;
+      // direction = forward + a·right − v·up; its forward-horizontal part and vertical part:
+      const double along = std::max(ct + v * st, 1e-4);
+      const double horizontal = std::hypot(along, a);
+      const size_t k = static_cast<size_t>(j) * w + i;
+      angle[k] = std::atan2(a, along);  // positive = to the right
+      rays->slope[k] = static_cast<float>((st - v * ct) / horizontal);
+      rays->inv_horizontal[k] = static_cast<float>(1.0 / horizontal);
+      rays->max_angle = std::max(rays->max_angle, std::abs(angle[k]));
+    }
+  // Half a column of angular resolution: at 5 m that is under 3 mm sideways.
+  const double step = camera_.hfov_rad / w / 2.0;
+  rays->ray_count = static_cast<int>(std::ceil(2 * rays->max_angle / step)) + 1;
+  rays->ray.resize(angle.size());
+  for (size_t k = 0; k < angle.size(); ++k)
+    rays->ray[k] = static_cast<int32_t>(std::lround((angle[k] + rays->max_angle) / (2 * rays->max_angle) * (rays->ray_count - 1)));
+  slot = std::move(rays);
+  return *slot;
+}
+
+Frame Renderer::render(const AgentState& agent) const {
+  Frame frame;
+  render(agent, frame);
+  return frame;
+}
+
+void Renderer::render(const AgentState& agent, Frame& frame) const {
+  const Floor& floor = *building_.floor(agent.floor);
+  const PixelRays& rays = rays_for_tilt(agent.tilt);
+  const int w = camera_.width, h = camera_.height;
+  const double res = floor.grid.resolution;
+  const float wall_h = static_cast<float>(building_.wall_height_m);
+  const float eye = static_cast<float>(camera_.height_m + agent.z - floor.elevation_m);
+  // Horizontal reach that can still give depth ≤ max at the image corners.
+  const double reach = camera_.max_depth_m * 1.6;
+
+  std::vector<RayHits> hits(static_cast<size_t>(rays.ray_count));
+  std::vector<uint8_t> seen(floor.navigable.cells.size(), 0);
+  frame.seen_cells.clear();
+  for (int n = 0; n < rays.ray_count; ++n) {
+    const double phi = -rays.max_angle + 2 * rays.max_angle * n / std::max(1, rays.ray_count - 1);
+    const double heading = agent.yaw - phi;
+    const double dx = std::cos(heading), dy = std::sin(heading);
+    RayHits& out = hits[static_cast<size_t>(n)];
+    const bool in_view = std::abs(phi) <= 0.5 * camera_.hfov_rad;
+    // DDA through the cells; s is the horizontal distance where the ray enters a cell.
+    const double gx = (agent.x - floor.grid.origin_x) / res, gy = (agent.y - floor.grid.origin_y) / res;
+    int col = static_cast<int>(std::floor(gx)), row = static_cast<int>(std::floor(gy));
+    const int sc = dx > 0 ? 1 : -1, sr = dy > 0 ? 1 : -1;
+    const double tdx = std::abs(dx) > 1e-12 ? res / std::abs(dx) : 1e30, tdy = std::abs(dy) > 1e-12 ? res / std::abs(dy) : 1e30;
+    double tmx = std::abs(dx) > 1e-12 ? ((dx > 0 ? col + 1 - gx : gx - col) * tdx) : 1e30;
+    double tmy = std::abs(dy) > 1e-12 ? ((dy > 0 ? row + 1 - gy : gy - row) * tdy) : 1e30;
+    double s = 0;
+    Face face = Face::X;
+    std::vector<int> met;
+    while (s < reach) {
+      if (!floor.navigable.inside(row, col)) break;
+      if (floor.solid.at(row, col)) {
+        const double hx = agent.x + s * dx, hy = agent.y + s * dy;
+        out.spans.push_back({static_cast<float>(s), static_cast<float>(s), 0.0f, wall_h, kPixelWall, face,
+                             static_cast<float>(face == Face::X ? hy : hx)});
+        break;
+      }
+      const size_t k = static_cast<size_t>(row) * floor.cols() + col;
+      if (in_view && !seen[k] && s <= camera_.max_depth_m) {
+        seen[k] = 1;
+        frame.seen_cells.push_back({row, col});
+      }
+      for (int j : floor.objects_at(row, col)) {
+        if (std::find(met.begin(), met.end(), j) != met.end()) continue;
+        met.push_back(j);
+        const ObjectBox& b = building_.objects[static_cast<size_t>(j)];
+        double s_in, s_out;
+        Face f;
+        if (!slab(agent.x, agent.y, dx, dy, b, s_in, s_out, f)) continue;
+        const double ux = agent.x + s_in * dx, uy = agent.y + s_in * dy;
+        out.spans.push_back({static_cast<float>(s_in), static_cast<float>(s_out), static_cast<float>(b.z_min),
+                             static_cast<float>(b.z_max), j, f, static_cast<float>(f == Face::X ? uy : ux)});
+      }
+      out.last_free = {row, col};
+      if (tmx < tmy) {
+        s = tmx, tmx += tdx, col += sc, face = Face::X;
+      } else {
+        s = tmy, tmy += tdy, row += sr, face = Face::Y;
+      }
+    }
+  }
+
+  frame.rgb = make_image(w, h, 3);
+  frame.depth_mm.assign(static_cast<size_t>(w) * h, 0);
+  frame.depth_m.assign(static_cast<size_t>(w) * h, 0.0f);
+  frame.instance.assign(static_cast<size_t>(w) * h, kPixelNothing);
+  const Rgb wall_base{205, 200, 190}, ceiling{232, 232, 228};
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const size_t k = static_cast<size_t>(j) * w + i;
+      const RayHits& ray = hits[static_cast<size_t>(rays.ray[k])];
+      const float m = rays.slope[k];
+      float best = 1e30f;
+      const Span* hit = nullptr;
+      Face face = Face::X;
+      for (const Span& sp : ray.spans) {
+        if (sp.s_in >= best) continue;
+        const float z_in = eye + m * sp.s_in;
+        float s_hit = -1;
+        Face f = sp.face;
+        if (z_in >= sp.z0 && z_in <= sp.z1) {
+          s_hit = sp.s_in;
+        } else if (sp.object != kPixelWall) {
+          if (z_in > sp.z1 && m < 0) {
+            const float st = (sp.z1 - eye) / m;
+            if (st <= sp.s_out) s_hit = st, f = Face::Top;
+          } else if (z_in < sp.z0 && m > 0) {
+            const float sb = (sp.z0 - eye) / m;
+            if (sb <= sp.s_out) s_hit = sb, f = Face::Bottom;
+          }
+        }
+        if (s_hit >= 0 && s_hit < best) best = s_hit, hit = &sp, face = f;
+      }
+      int32_t what = hit ? hit->object : kPixelNothing;
+      // Floor or ceiling before the first hit?
+      if (m < 0) {
+        const float sf = eye / -m;
+        if (sf < best) best = sf, what = kPixelFloor;
+      } else if (m > 0) {
+        const float sc2 = (wall_h - eye) / m;
+        if (sc2 < best) best = sc2, what = kPixelCeiling;
+      }
+      if (what == kPixelNothing || best > reach) {
+        put(frame.rgb.at(j, i), Rgb{20, 20, 24}, 1.0f);
+        continue;
+      }
+      const float depth = best * rays.inv_horizontal[k];
+      frame.depth_m[k] = depth;
+      if (depth >= camera_.min_depth_m && depth <= camera_.max_depth_m)
+        frame.depth_mm[k] = static_cast<uint16_t>(std::lround(depth * 1000.0f));
+      frame.instance[k] = what;
+      const double heading = agent.yaw - (-rays.max_angle + 2 * rays.max_angle * rays.ray[k] / std::max(1, rays.ray_count - 1));
+      const double px = agent.x + best * std::cos(heading), py = agent.y + best * std::sin(heading);
+      const float pz = eye + m * best;
+      const float fog = 1.0f - 0.06f * std::min(depth, 8.0f);
+      uint8_t* out = frame.rgb.at(j, i);
+      if (what == kPixelFloor) {
+        const Cell c = floor.grid.world_to_cell(px, py);
+        const Rgb base = room_colour(floor.room_at(c));
+        // Planks 0.2 m wide along x with seams.
+        const bool seam = std::fmod(std::abs(py) + 1000.0, 0.2) < 0.01;
+        put(out, base, (seam ? 0.6f : 0.75f) * texture(px * 0.5, py * 4.0) * fog);
+      } else if (what == kPixelCeiling) {
+        put(out, ceiling, texture(px, py) * fog);
+      } else if (what == kPixelWall) {
+        Rgb base = wall_base;
+        if (ray.last_free.row >= 0) {
+          const Rgb tint = room_colour(floor.room_at(ray.last_free));
+          base = Rgb{static_cast<uint8_t>((wall_base.r + tint.r) / 2), static_cast<uint8_t>((wall_base.g + tint.g) / 2),
+                     static_cast<uint8_t>((wall_base.b + tint.b) / 2)};
+        }
+        const float shade = face == Face::X ? 0.95f : 0.8f;
+        const float skirting = pz < 0.08f ? 0.55f : 1.0f;
+        put(out, base, shade * skirting * texture(hit->u, pz) * fog);
+      } else {
+        const ObjectBox& b = building_.objects[static_cast<size_t>(what)];
+        const Rgb base = category_colour(b.category);
+        const float shade = face == Face::Top ? 1.0f : face == Face::X ? 0.85f : face == Face::Bottom ? 0.5f : 0.7f;
+        const double u = face == Face::Top || face == Face::Bottom ? px : hit->u;
+        const double v = face == Face::Top || face == Face::Bottom ? py : pz;
+        put(out, base, shade * texture(u * 2.0, v * 2.0) * fog);
+      }
+    }
+}
+
+}  // namespace fsnav::sim
