@@ -1,0 +1,89 @@
+// fsnav-spy sees a running domain without restarting anything: participants with their
+// service, topics with types and counts, samples as JSON with images summarised.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "fsnav/common/dds/writer.hpp"
+#include "fsnav/common/process.hpp"
+#include "fsnav/common/topics.hpp"
+#include "spy.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(Spy, ListsParticipantsTopicsAndQos) {
+  fsnav::dds::Participant sim(33, "sim_bridge");
+  fsnav::dds::Writer<fsnav_msg_EpisodeResult> results(sim, fsnav::topics::kEpisodeResult);
+  fsnav::dds::Participant spy(33, "fsnav-spy");
+
+  const auto snapshot = fsnav::spy::discover(spy, 1000ms);
+  ASSERT_EQ(snapshot.participants.size(), 1u);
+  EXPECT_EQ(snapshot.participants[0].service, "sim_bridge");
+  EXPECT_EQ(snapshot.participants[0].pid, std::to_string(::getpid()));
+  ASSERT_EQ(snapshot.topics.size(), 1u);
+  EXPECT_EQ(snapshot.topics[0].name, "fsnav/episode/result");
+  EXPECT_EQ(snapshot.topics[0].type, "fsnav::msg::EpisodeResult");
+  EXPECT_EQ(snapshot.topics[0].writers, 1);
+  EXPECT_EQ(snapshot.topics[0].writer_qos.durability, "transient_local");
+  EXPECT_EQ(snapshot.topics[0].writer_qos.history, "keep_last 64");
+}
+
+TEST(Spy, EchoesSamplesAsJsonWithImagesSummarised) {
+  fsnav::dds::Participant sim(34, "sim_bridge");
+  fsnav::dds::Writer<fsnav_msg_Observation> writer(sim, fsnav::topics::kObservation);
+  fsnav::dds::Participant spy(34, "fsnav-spy");
+  auto tap = fsnav::spy::open_tap(spy, "fsnav/sensors/observation");
+  ASSERT_NE(tap, nullptr);
+  ASSERT_TRUE(writer.wait_for_readers(1, 5000ms));
+
+  fsnav::dds::Sample<fsnav_msg_Observation> obs;
+  fsnav::dds::assign(obs->episode_id, "ep-1");
+  obs->step = 7;
+  obs->pose.yaw = 0.5;
+  fsnav::dds::assign_sequence(obs->rgb, std::vector<uint8_t>(1000, 3));
+  fsnav::dds::assign_sequence(obs->depth_mm, std::vector<uint16_t>(640, 1500));
+  writer.write(obs);
+  ASSERT_TRUE(tap->wait(5000ms));
+  const auto samples = tap->take();
+  ASSERT_EQ(samples.size(), 1u);
+  EXPECT_EQ(samples[0]["episode_id"], "ep-1");
+  EXPECT_EQ(samples[0]["step"], 7);
+  EXPECT_DOUBLE_EQ(samples[0]["pose"]["yaw"].get<double>(), 0.5);
+  EXPECT_EQ(samples[0]["rgb"]["bytes"], 1000);
+  EXPECT_EQ(samples[0]["depth_mm"]["count"], 640);
+}
+
+TEST(Spy, UnknownTopicIsRefused) {
+  fsnav::dds::Participant spy(35, "fsnav-spy");
+  EXPECT_EQ(fsnav::spy::open_tap(spy, "fsnav/no/such"), nullptr);
+  EXPECT_EQ(fsnav::spy::known_topics().size(), 17u);
+}
+
+TEST(Spy, CommandLineListsARunningProcess) {
+  fsnav::ProcessSpec spec;
+  spec.program = std::string(FSNAV_BIN_DIR) + "/memory_store";
+  spec.args = {"--domain", "36", "--config-dir", std::string(FSNAV_SOURCE_DIR) + "/config"};
+  spec.stdout_file = spec.stderr_file = "/dev/null";
+  fsnav::Process service(spec);
+  const std::string out_file = std::filesystem::temp_directory_path() / ("spy_" + std::to_string(::getpid()) + ".json");
+  fsnav::ProcessSpec spy_spec;
+  spy_spec.program = std::string(FSNAV_BIN_DIR) + "/fsnav-spy";
+  spy_spec.args = {"--domain", "36", "list", "--json", "--wait", "2"};
+  spy_spec.stdout_file = out_file;
+  fsnav::Process spy(spy_spec);
+  ASSERT_EQ(spy.wait(20000ms).value_or(-1), 0);
+  std::ifstream in(out_file);
+  const auto listing = nlohmann::json::parse(in);
+  std::filesystem::remove(out_file);
+  bool found = false;
+  for (const auto& p : listing["participants"]) found = found || p["service"] == "memory_store";
+  EXPECT_TRUE(found) << listing.dump();
+}
+
+}  // namespace
