@@ -67,8 +67,8 @@ TEST(Spy, UnknownTopicIsRefused) {
 
 TEST(Spy, CommandLineListsARunningProcess) {
   fsnav::ProcessSpec spec;
-  spec.program = std::string(FSNAV_BIN_DIR) + "/memory_store";
-  spec.args = {"--domain", "36", "--config-dir", std::string(FSNAV_SOURCE_DIR) + "/config"};
+  spec.program = std::string(FSNAV_BIN_DIR) + "/fsnav_test_dds_peer";
+  spec.args = {"36", "heartbeat"};
   spec.stdout_file = spec.stderr_file = "/dev/null";
   fsnav::Process service(spec);
   const std::string out_file = std::filesystem::temp_directory_path() / ("spy_" + std::to_string(::getpid()) + ".json");
@@ -81,9 +81,12 @@ TEST(Spy, CommandLineListsARunningProcess) {
   std::ifstream in(out_file);
   const auto listing = nlohmann::json::parse(in);
   std::filesystem::remove(out_file);
-  bool found = false;
-  for (const auto& p : listing["participants"]) found = found || p["service"] == "memory_store";
+  bool found = false;  // the heartbeat peer, and its topic with one writer
+  for (const auto& p : listing["participants"]) found = found || p["service"] == "dds_peer";
   EXPECT_TRUE(found) << listing.dump();
+  bool topic = false;
+  for (const auto& t : listing["topics"]) topic = topic || (t["name"] == "fsnav/test/heartbeat" && t["writers"] == 1);
+  EXPECT_TRUE(topic) << listing.dump();
 }
 
 }  // namespace
