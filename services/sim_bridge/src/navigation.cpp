@@ -186,7 +186,7 @@ std::vector<Cell> view_points(const Building& b, size_t object_index, double max
       static constexpr int kNeighbours[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
       for (const auto& n : kNeighbours) {
         const int nr = r + n[0], nc = c + n[1];
-        if (in_self(nr, nc) || !f.navigable.inside(nr, nc) || blocks_sight(b, f, nr, nc, {self})) continue;
+        if (in_self(nr, nc) || !f.navigable.inside(nr, nc) || blocks_sight(b, f, nr, nc, group)) continue;
         exposed.push_back({r, c});
         break;
       }

@@ -1,0 +1,27 @@
+#pragma once
+// Ground-truth answers for the simulated VLM (docs/oracle.md), about the running episode.
+#include <string>
+
+#include "fsnav/sim/episode.hpp"
+
+namespace fsnav::sim {
+
+// Same order as the IDL's OracleKind.
+enum class OracleKind { BehindFrontier, IsGoalInstance, FreeHeadings, KeyframePassage, GoalFloor };
+
+struct OracleQuestion {
+  OracleKind kind = OracleKind::GoalFloor;
+  int floor = 0;
+  double x = 0, y = 0, yaw = 0;  // the frontier, the detection or the (keyframe) pose
+  double from_x = 0, from_y = 0;
+  std::string category;
+};
+
+struct OracleAnswer {
+  bool ok = false;
+  std::string json;  // the answer, or {"error": "..."} when !ok
+};
+
+OracleAnswer answer_oracle(const Episode& episode, const OracleQuestion& question);
+
+}  // namespace fsnav::sim

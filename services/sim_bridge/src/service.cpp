@@ -1,0 +1,284 @@
+#include "fsnav/sim/service.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <thread>
+
+#include "fsnav/common/dds/reader.hpp"
+#include "fsnav/common/dds/request_reply.hpp"
+#include "fsnav/common/dds/waitset.hpp"
+#include "fsnav/common/dds/writer.hpp"
+#include "fsnav/common/image.hpp"
+#include "fsnav/common/topics.hpp"
+#include "fsnav/sim/oracle.hpp"
+
+namespace fsnav::sim {
+
+SimSettings load_sim_settings(const Config& config) {
+  config.expect_only({"mode", "actuation_s", "camera", "rgb_encoding", "jpeg_quality", "cache_dir", "republish_s"});
+  SimSettings s;
+  s.real_time = config.get_one_of("mode", {"fast", "real_time"}) == "real_time";
+  s.actuation_s = config.get_double("actuation_s", 0, 10);
+  const Config c = config.section("camera");
+  c.expect_only({"width", "height", "hfov_deg", "min_depth_m", "max_depth_m", "height_m"});
+  s.camera.width = static_cast<int>(c.get_int("width", 16, 4096));
+  s.camera.height = static_cast<int>(c.get_int("height", 16, 4096));
+  s.camera.hfov_rad = c.get_double("hfov_deg", 10, 170) * M_PI / 180.0;
+  s.camera.min_depth_m = c.get_double("min_depth_m", 0, 10);
+  s.camera.max_depth_m = c.get_double("max_depth_m", 0.1, 65);
+  s.camera.height_m = c.get_double("height_m", 0.1, 2.4);
+  if (s.camera.max_depth_m <= s.camera.min_depth_m)
+    throw ConfigError(config.source() + ": key 'camera.max_depth_m': must exceed camera.min_depth_m");
+  s.rgb_jpeg = config.get_one_of("rgb_encoding", {"jpeg", "raw"}) == "jpeg";
+  s.jpeg_quality = static_cast<int>(config.get_int("jpeg_quality", 10, 100));
+  s.cache_dir = config.get_string("cache_dir");
+  s.republish_s = config.get_double("republish_s", 0.05, 60);
+  return s;
+}
+
+struct SimService::Io {
+  explicit Io(dds::Participant& p)
+      : participant(p),
+        specs(p, topics::kEpisodeSpec),
+        actions(p, topics::kAction),
+        oracle(p, topics::kOracleQuery, topics::kOracleReply),
+        observations(p, topics::kObservation),
+        perception(p, topics::kPerception),
+        clock(p, topics::kClock),
+        results(p, topics::kEpisodeResult) {}
+  dds::Participant& participant;
+  dds::Reader<fsnav_msg_EpisodeSpec> specs;
+  dds::Reader<fsnav_msg_Action> actions;
+  dds::Replier<fsnav_msg_OracleQuery, fsnav_msg_OracleReply> oracle;
+  dds::Writer<fsnav_msg_Observation> observations;
+  dds::Writer<fsnav_msg_PerceptionFrame> perception;
+  dds::Writer<fsnav_msg_Clock> clock;
+  dds::Writer<fsnav_msg_EpisodeResult> results;
+  fsnav_msg_EpisodeCounters last_counters{};
+};
+
+SimService::SimService(dds::Participant& participant, SimSettings settings, PerceptionParams perception)
+    : settings_(std::move(settings)), perception_(std::move(perception)), io_(std::make_unique<Io>(participant)) {
+  spdlog::info("sim_bridge ready: {} mode, camera {}x{}, perception {:.1f} ms/frame, {:.1f} of {:.0f} GB on the {}",
+               settings_.real_time ? "real-time" : "fast", settings_.camera.width, settings_.camera.height,
+               perception_.params().compute.frame_ms(), perception_.params().compute.memory_gb(),
+               perception_.params().compute.gpu_memory_gb, perception_.params().compute.gpu);
+}
+
+SimService::~SimService() = default;
+
+void SimService::poll(std::chrono::milliseconds timeout) {
+  // Block on whichever reader has data first; then serve all three.
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < until) {
+    if (io_->actions.wait(std::chrono::milliseconds(0)) || io_->specs.wait(std::chrono::milliseconds(0)) ||
+        io_->oracle.requests().wait(std::chrono::milliseconds(0)))
+      break;
+    io_->actions.wait(std::chrono::milliseconds(2));
+  }
+  on_oracle();
+  on_spec();
+  on_action();
+  on_oracle();
+  if (episode_ && std::chrono::steady_clock::now() - last_publish_ > std::chrono::duration<double>(settings_.republish_s)) {
+    // Nobody answered: a subscriber may have joined late (sensor topics are volatile).
+    publish_step();
+  }
+}
+
+const Building* SimService::building_for(const std::string& name_or_path, std::string& error) {
+  std::string path = name_or_path;
+  if (!std::filesystem::exists(path)) {
+    // A built-in set's building name: <cache_dir>/<set>/<name>.json.
+    std::error_code ec;
+    for (const auto& dir : std::filesystem::directory_iterator(settings_.cache_dir, ec)) {
+      const auto candidate = dir.path() / (name_or_path + ".json");
+      if (std::filesystem::exists(candidate)) path = candidate.string();
+    }
+  }
+  auto it = buildings_.find(path);
+  if (it != buildings_.end()) return it->second.get();
+  auto loaded = load_building(path);
+  if (!loaded) {
+    error = loaded.error();
+    return nullptr;
+  }
+  auto& slot = buildings_[path];
+  slot = std::make_unique<Building>(std::move(*loaded));
+  renderers_[path] = std::make_unique<Renderer>(*slot, settings_.camera);
+  return slot.get();
+}
+
+void SimService::on_spec() {
+  for (auto& received : io_->specs.take_all()) {
+    const fsnav_msg_EpisodeSpec& spec = *received.data;
+    const std::string id = spec.episode_id;
+    if (done_.count(id) || (episode_ && episode_->setup().episode_id == id)) continue;
+    if (episode_) spdlog::warn("episode {} abandoned at step {}: spec for {} arrived", episode_->setup().episode_id, episode_->step(), id);
+    episode_.reset();
+    std::string error;
+    const Building* building = building_for(spec.building, error);
+    EpisodeSetup setup{id, spec.goal_category, spec.floor, spec.start.x, spec.start.y, spec.start.yaw,
+                       spec.max_steps > 0 ? spec.max_steps : 500, spec.seed};
+    done_.insert(id);
+    run_id_ = spec.run_id, arm_ = spec.arm;
+    if (building) {
+      auto started = Episode::start(*building, *renderers_[building->json_path], perception_, setup);
+      if (started) episode_ = std::move(*started);
+      else error = started.error();
+    }
+    if (!episode_) {
+      // The episode cannot run: say why, and publish a result so that the evaluator moves on.
+      spdlog::error("episode {} rejected: {}", id, error);
+      dds::Sample<fsnav_msg_EpisodeResult> result;
+      dds::assign(result->episode_id, id);
+      dds::assign(result->run_id, run_id_);
+      dds::assign(result->arm, arm_);
+      result->geodesic_m = -1;  // marks "could not start"
+      result->failure_class = fsnav_msg_FAILURE_NONE;
+      io_->results.write(result);
+      continue;
+    }
+    sim_time_s_ = 0, think_s_ = 0;
+    io_->last_counters = fsnav_msg_EpisodeCounters{};
+    episode_wall_start_ = std::chrono::steady_clock::now();
+    spdlog::info("episode {} started: {} goal {} floor {} geodesic {:.2f} m", id, building->name, setup.goal_category,
+                 setup.floor, episode_->geodesic_m());
+    publish_step();
+  }
+}
+
+void SimService::publish_step() {
+  const StepView& view = episode_->observe();
+  const AgentState& a = episode_->agent();
+  const std::string& id = episode_->setup().episode_id;
+  const CameraParams& cam = settings_.camera;
+  dds::Sample<fsnav_msg_Observation> obs;
+  dds::assign(obs->episode_id, id);
+  obs->step = episode_->step();
+  obs->sim_time_s = sim_time_s_;
+  obs->pose = fsnav_msg_Pose{a.x, a.y, a.z, a.yaw};
+  obs->floor = a.floor;
+  obs->collisions = static_cast<uint32_t>(a.collisions);
+  obs->camera = fsnav_msg_CameraInfo{static_cast<uint16_t>(cam.width), static_cast<uint16_t>(cam.height),
+                                     static_cast<float>(cam.fx()), static_cast<float>(cam.fx()), static_cast<float>(cam.cx()),
+                                     static_cast<float>(cam.cy()), static_cast<float>(cam.hfov_rad),
+                                     static_cast<float>(cam.min_depth_m), static_cast<float>(cam.max_depth_m),
+                                     static_cast<float>(cam.height_m), static_cast<float>(a.tilt)};
+  if (settings_.rgb_jpeg) {
+    obs->rgb_encoding = fsnav_msg_IMAGE_JPEG;
+    dds::assign_sequence(obs->rgb, encode_jpeg(view.frame.rgb, settings_.jpeg_quality));
+  } else {
+    obs->rgb_encoding = fsnav_msg_IMAGE_RGB8;
+    dds::assign_sequence(obs->rgb, view.frame.rgb.pixels);
+  }
+  dds::assign_sequence(obs->depth_mm, view.frame.depth_mm);
+  dds::Sample<fsnav_msg_PerceptionFrame> frame;
+  dds::assign(frame->episode_id, id);
+  frame->step = episode_->step();
+  const auto& p = view.perception;
+  dds::resize_sequence(frame->detections, p.detections.size());
+  for (size_t i = 0; i < p.detections.size(); ++i) {
+    const SimDetection& d = p.detections[i];
+    auto& out = frame->detections._buffer[i];
+    dds::assign(out.category, d.category);
+    out.score = d.score;
+    out.box = fsnav_msg_BoundingBox{static_cast<int16_t>(d.x0), static_cast<int16_t>(d.y0), static_cast<int16_t>(d.x1),
+                                    static_cast<int16_t>(d.y1)};
+    out.median_depth_m = d.median_depth_m;
+  }
+  frame->image_text_score = p.image_text_score;
+  const size_t rooms = std::min<size_t>(p.room_probabilities.size(), 16);
+  dds::resize_sequence(frame->room_probabilities, rooms);
+  for (size_t i = 0; i < rooms; ++i) {
+    dds::assign(frame->room_probabilities._buffer[i].room_type, p.room_probabilities[i].first);
+    frame->room_probabilities._buffer[i].probability = p.room_probabilities[i].second;
+  }
+  frame->compute_ms = p.compute_ms;
+  dds::Sample<fsnav_msg_Clock> clock;
+  clock->sim_time_s = sim_time_s_;
+  clock->real_time = settings_.real_time;
+  io_->clock.write(clock);
+  io_->perception.write(frame);
+  io_->observations.write(obs);
+  last_publish_ = std::chrono::steady_clock::now();
+}
+
+void SimService::on_action() {
+  for (auto& received : io_->actions.take_all()) {
+    const fsnav_msg_Action& action = *received.data;
+    if (!episode_ || episode_->setup().episode_id != action.episode_id || action.step != episode_->step()) {
+      ++ignored_actions_;
+      spdlog::debug("ignored action for {} step {} (running {} step {})", action.episode_id, action.step,
+                    episode_ ? episode_->setup().episode_id : "none", episode_ ? episode_->step() : -1);
+      continue;
+    }
+    if (action.kind < fsnav_msg_ACTION_STOP || action.kind > fsnav_msg_ACTION_LOOK_DOWN) {
+      ++ignored_actions_;
+      spdlog::warn("ignored action of unknown kind {} for {} step {}", static_cast<int>(action.kind), action.episode_id, action.step);
+      continue;
+    }
+    io_->last_counters = action.counters;
+    const double think_delta = std::max(0.0, action.counters.think_s - think_s_);
+    think_s_ = std::max(think_s_, action.counters.think_s);
+    const double compute_s = perception_.params().compute.frame_ms() / 1000.0;
+    episode_->apply(static_cast<Action>(action.kind), static_cast<StopReason>(std::clamp<int>(action.stop_reason, 0, 2)));
+    if (settings_.real_time) {
+      std::this_thread::sleep_for(std::chrono::duration<double>(compute_s + settings_.actuation_s));
+      sim_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - episode_wall_start_).count();
+    } else {
+      sim_time_s_ += compute_s + settings_.actuation_s + think_delta;
+    }
+    if (episode_->finished()) {
+      finish();
+      return;
+    }
+    publish_step();
+  }
+}
+
+void SimService::finish() {
+  const EpisodeScore score = episode_->score();
+  dds::Sample<fsnav_msg_EpisodeResult> result;
+  dds::assign(result->episode_id, episode_->setup().episode_id);
+  result->step = score.steps;
+  dds::assign(result->run_id, run_id_);
+  dds::assign(result->arm, arm_);
+  result->success = score.success;
+  result->spl = score.spl;
+  result->steps = score.steps;
+  result->path_length_m = score.path_length_m;
+  result->geodesic_m = score.geodesic_m;
+  result->failure_class = static_cast<fsnav_msg_FailureClass>(score.failure);
+  result->counters = io_->last_counters;
+  io_->results.write(result);
+  ++finished_episodes_;
+  spdlog::info("episode {} ended: success {} spl {:.3f} steps {} path {:.2f} m geodesic {:.2f} m failure {} ignored actions {}",
+               episode_->setup().episode_id, score.success, score.spl, score.steps, score.path_length_m, score.geodesic_m,
+               to_string(score.failure), ignored_actions_);
+  episode_.reset();
+}
+
+void SimService::on_oracle() {
+  for (auto& received : io_->oracle.take_requests()) {
+    const fsnav_msg_OracleQuery& q = *received.data;
+    OracleAnswer answer;
+    if (!episode_ || episode_->setup().episode_id != q.episode_id) {
+      answer = {false, std::string("{\"error\": \"episode ") + q.episode_id + " is not running\"}"};
+    } else if (q.kind < fsnav_msg_ORACLE_BEHIND_FRONTIER || q.kind > fsnav_msg_ORACLE_GOAL_FLOOR) {
+      answer = {false, "{\"error\": \"unknown oracle kind\"}"};
+    } else {
+      answer = answer_oracle(*episode_, OracleQuestion{static_cast<OracleKind>(q.kind), q.floor, q.pose.x, q.pose.y, q.pose.yaw,
+                                                       q.from_x, q.from_y, q.category});
+    }
+    dds::Sample<fsnav_msg_OracleReply> reply;
+    dds::assign(reply->episode_id, q.episode_id);
+    reply->step = q.step;
+    reply->ok = answer.ok;
+    dds::assign(reply->answer_json, answer.json);
+    io_->oracle.reply(q, *reply);
+  }
+}
+
+}  // namespace fsnav::sim

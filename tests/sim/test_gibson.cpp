@@ -1,0 +1,59 @@
+// The 25 real Gibson buildings load, and the visibility rule gives the data README's
+// figures: about 436 of the 503 goal-category boxes have at least one view point.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "fsnav/sim/categories.hpp"
+#include "fsnav/sim/episodes.hpp"
+#include "fsnav/sim/navigation.hpp"
+
+namespace fs = std::filesystem;
+using namespace fsnav::sim;
+
+namespace {
+std::vector<std::string> gibson_files() {
+  std::vector<std::string> out;
+  const fs::path dir = fs::path(FSNAV_SOURCE_DIR) / ".." / "shared" / "data" / "gibson-train";
+  if (!fs::exists(dir)) return out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".json") out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+}  // namespace
+
+TEST(SimGibson, AllLoadAndGoalBoxesSeenMatchTheDataReadme) {
+  const auto files = gibson_files();
+  if (files.empty()) GTEST_SKIP() << "gibson-train data not present";
+  ASSERT_EQ(files.size(), 25u);
+  int goal_boxes = 0, seen = 0;
+  for (const auto& f : files) {
+    auto b = load_building(f);
+    ASSERT_TRUE(b) << b.error();
+    for (size_t i = 0; i < b->objects.size(); ++i) {
+      const auto& goals = hm3d_categories();
+      if (std::find(goals.begin(), goals.end(), b->objects[i].category) == goals.end()) continue;
+      ++goal_boxes;
+      if (!view_points(*b, i).empty()) ++seen;
+    }
+  }
+  EXPECT_EQ(goal_boxes, 503);
+  // The README's converter counts 436; our implementation of its rule sees 433 (two chairs
+  // in chair rings and one plant differ, see docs/sim.md). Within 1 %.
+  EXPECT_NEAR(seen, 436, 5);
+}
+
+TEST(SimGibson, SamplerGivesReachableEpisodesOnRealBuildings) {
+  const auto files = gibson_files();
+  if (files.empty()) GTEST_SKIP() << "gibson-train data not present";
+  auto b = load_building(files.front());
+  ASSERT_TRUE(b) << b.error();
+  const auto episodes = sample_episodes(*b, hm3d_categories(), 20, 7);
+  ASSERT_EQ(episodes.size(), 20u);
+  for (const auto& e : episodes) {
+    EXPECT_TRUE(b->floor(e.floor)->navigable_at(e.start_x, e.start_y));
+    EXPECT_TRUE(std::isfinite(e.geodesic_m));
+    EXPECT_GE(e.geodesic_m, 1.0);
+  }
+}
