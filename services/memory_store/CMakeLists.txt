@@ -1,2 +1,14 @@
+add_library(fsnav_memory STATIC
+  src/coordinate_memory.cpp
+  src/keyframe_store.cpp
+  src/memory_config.cpp
+  src/memory_reads.cpp
+  src/memory_service.cpp
+  src/montage.cpp
+  src/semantic_grid.cpp
+  src/view_ranking.cpp)
+target_include_directories(fsnav_memory PUBLIC include)
+target_link_libraries(fsnav_memory PUBLIC fsnav_common PRIVATE fsnav_warnings)
+
 add_executable(memory_store main.cpp)
-target_link_libraries(memory_store PRIVATE fsnav_common fsnav_warnings)
+target_link_libraries(memory_store PRIVATE fsnav_memory fsnav_common fsnav_warnings)

@@ -1,0 +1,101 @@
+#include "fsnav/memory/memory_config.hpp"
+
+#include <set>
+
+namespace fsnav::memory {
+
+namespace {
+
+int as_int(const Config& c, const std::string& key, long long min, long long max) {
+  return static_cast<int>(c.get_int(key, min, max));
+}
+
+// Category names are lower_snake_case, unique and fit the IDL's string<31>.
+std::vector<std::string> category_list(const Config& c, const std::string& key) {
+  auto names = c.get_string_list(key);
+  if (names.empty()) throw ConfigError(c.source() + ": key '" + c.prefix() + "." + key + "' must not be empty");
+  std::set<std::string> seen;
+  for (const auto& name : names) {
+    const bool well_formed = !name.empty() && name.size() <= 31 &&
+                             name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string::npos;
+    if (!well_formed || !seen.insert(name).second) {
+      throw ConfigError(c.source() + ": key '" + c.prefix() + "." + key + "' entry '" + name +
+                        "': allowed are unique lower_snake_case names of at most 31 characters");
+    }
+  }
+  return names;
+}
+
+GridSettings grid_settings(const Config& c) {
+  c.expect_only({"coarsening", "max_occupancy_cells", "max_footprint_cells", "keyframe_ring", "instances_per_cell",
+                 "supports_per_instance", "confirm_sightings", "instance_merge_radius_m"});
+  GridSettings g;
+  g.coarsening = as_int(c, "coarsening", 1, 8);  // a cell's observed mask has 64 bits
+  g.max_occupancy_cells = as_int(c, "max_occupancy_cells", 8, 1 << 16);
+  g.max_footprint_cells = as_int(c, "max_footprint_cells", 1, 1 << 20);
+  g.keyframe_ring = as_int(c, "keyframe_ring", 1, 64);
+  g.instances_per_cell = as_int(c, "instances_per_cell", 1, 64);
+  g.supports_per_instance = as_int(c, "supports_per_instance", 1, 32);
+  g.confirm_sightings = as_int(c, "confirm_sightings", 1, 100);
+  g.instance_merge_radius_m = c.get_double("instance_merge_radius_m", 0.01, 5.0);
+  return g;
+}
+
+KeyframeSettings keyframe_settings(const Config& c) {
+  c.expect_only({"max_floors", "per_floor_capacity", "max_jpeg_bytes", "max_width", "max_height"});
+  KeyframeSettings k;
+  k.max_floors = as_int(c, "max_floors", 1, 8);  // MemoryReply.floors holds 8
+  k.per_floor_capacity = as_int(c, "per_floor_capacity", 1, 100000);
+  k.max_jpeg_bytes = as_int(c, "max_jpeg_bytes", 256, 1 << 22);
+  k.max_width = as_int(c, "max_width", 8, 4096);
+  k.max_height = as_int(c, "max_height", 8, 4096);
+  return k;
+}
+
+RetrievalSettings retrieval_settings(const Config& c) {
+  c.expect_only({"lambda_per_m", "min_distance_m", "max_distance_m", "relaxed_radius_cells", "instance_radius_m",
+                 "coverage_radius_m", "room_radius_m", "default_keyframes", "context_lines"});
+  RetrievalSettings r;
+  r.lambda_per_m = c.get_double("lambda_per_m", 0.0, 10.0);
+  r.min_distance_m = c.get_double("min_distance_m", 0.0, 50.0);
+  r.max_distance_m = c.get_double("max_distance_m", 0.1, 100.0);
+  if (r.max_distance_m <= r.min_distance_m) {
+    throw ConfigError(c.source() + ": key '" + c.prefix() + ".max_distance_m' = " + std::to_string(r.max_distance_m) +
+                      ": must be greater than min_distance_m");
+  }
+  r.relaxed_radius_cells = as_int(c, "relaxed_radius_cells", 1, 16);
+  r.instance_radius_m = c.get_double("instance_radius_m", 0.1, 50.0);
+  r.coverage_radius_m = c.get_double("coverage_radius_m", 0.1, 50.0);
+  r.room_radius_m = c.get_double("room_radius_m", 0.0, 50.0);
+  r.default_keyframes = as_int(c, "default_keyframes", 1, 32);  // MemoryReply.keyframes holds 32
+  r.context_lines = as_int(c, "context_lines", 1, 64);
+  return r;
+}
+
+MontageSettings montage_settings(const Config& c) {
+  c.expect_only({"max_tiles", "tile_width", "tile_height", "jpeg_quality"});
+  MontageSettings m;
+  m.max_tiles = as_int(c, "max_tiles", 1, 32);
+  m.tile_width = as_int(c, "tile_width", 16, 1024);
+  m.tile_height = as_int(c, "tile_height", 16, 1024);
+  m.jpeg_quality = as_int(c, "jpeg_quality", 10, 100);
+  return m;
+}
+
+}  // namespace
+
+MemoryConfig load_memory_config(const Config& config) {
+  config.expect_only({"grid", "keyframes", "retrieval", "montage", "categories"});
+  MemoryConfig out;
+  out.grid = grid_settings(config.section("grid"));
+  out.keyframes = keyframe_settings(config.section("keyframes"));
+  out.retrieval = retrieval_settings(config.section("retrieval"));
+  out.montage = montage_settings(config.section("montage"));
+  const Config categories = config.section("categories");
+  categories.expect_only({"objects", "rooms"});
+  out.object_categories = category_list(categories, "objects");
+  out.room_types = category_list(categories, "rooms");
+  return out;
+}
+
+}  // namespace fsnav::memory

@@ -1,0 +1,61 @@
+// config/memory_store.yaml loads, and a wrong value stops with the key, value and what is allowed.
+#include <gtest/gtest.h>
+
+#include "fsnav/common/image.hpp"
+#include "fsnav/memory/memory_config.hpp"
+
+namespace {
+
+using namespace fsnav;
+using namespace fsnav::memory;
+
+std::string error_of(const std::string& yaml) {
+  try {
+    load_memory_config(Config::parse(yaml, "memory_store.yaml"));
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string shipped_with(const std::string& from, const std::string& to) {
+  auto text = read_file(std::string(FSNAV_SOURCE_DIR) + "/config/memory_store.yaml");
+  std::string yaml(text->begin(), text->end());
+  const auto at = yaml.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return yaml.replace(at, from.size(), to);
+}
+
+TEST(MemoryConfig, TheShippedFileLoads) {
+  const MemoryConfig c = load_memory_config(Config::load(std::string(FSNAV_SOURCE_DIR) + "/config/memory_store.yaml"));
+  EXPECT_EQ(c.grid.coarsening, 8);
+  EXPECT_EQ(c.grid.confirm_sightings, 2);
+  EXPECT_EQ(c.montage.max_tiles, 8);
+  EXPECT_GE(c.object_categories.size(), 27u);
+  EXPECT_NE(std::find(c.object_categories.begin(), c.object_categories.end(), "tv_monitor"),
+            c.object_categories.end());
+}
+
+TEST(MemoryConfig, AWrongValueNamesKeyValueAndAllowed) {
+  const std::string e = error_of(shipped_with("max_floors: 8", "max_floors: 12"));
+  EXPECT_NE(e.find("keyframes.max_floors"), std::string::npos) << e;
+  EXPECT_NE(e.find("12"), std::string::npos) << e;
+  EXPECT_NE(e.find("[1, 8]"), std::string::npos) << e;
+}
+
+TEST(MemoryConfig, ATypoedKeyIsRefused) {
+  const std::string e = error_of(shipped_with("lambda_per_m:", "lamda_per_m:"));
+  EXPECT_NE(e.find("unknown key 'retrieval.lamda_per_m'"), std::string::npos) << e;
+}
+
+TEST(MemoryConfig, AnInvertedDistanceBandIsRefused) {
+  const std::string e = error_of(shipped_with("max_distance_m: 5.0", "max_distance_m: 0.2"));
+  EXPECT_NE(e.find("retrieval.max_distance_m"), std::string::npos) << e;
+}
+
+TEST(MemoryConfig, BadCategoryNamesAreRefused) {
+  EXPECT_NE(error_of(shipped_with("objects: [chair,", "objects: [Chair,")).find("lower_snake_case"), std::string::npos);
+  EXPECT_NE(error_of(shipped_with("rooms: [bedroom,", "rooms: [kitchen,")).find("kitchen"), std::string::npos);
+}
+
+}  // namespace

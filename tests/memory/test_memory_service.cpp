@@ -1,0 +1,116 @@
+// MemoryService: episode handling and every query kind answered into a MemoryReply sample.
+#include <gtest/gtest.h>
+
+#include "dds_builders.hpp"
+#include "fsnav/memory/memory_service.hpp"
+
+namespace {
+
+using namespace fsnav;
+using namespace fsnav::memory;
+using namespace fsnav::memory::fixtures;
+
+class Service : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(service.on_episode(*episode_sample("ep-1")).has_value());
+    // Views at (0.5, 5.1) and (0.5, 5.2) facing +x over the kitchen [2, 6) × [4, 6) with a sink seen twice.
+    for (uint32_t id : {1u, 2u}) {
+      ASSERT_FALSE(service.on_keyframe(*keyframe_sample("ep-1", id, 0, 0.5, 5.0 + 0.1 * id, 0.0)));
+      auto o = observation_sample("ep-1", id, 0, 2.0, 4.0, 6.0, 6.0, "kitchen");
+      set_objects(*o, {{"sink", 4.0, 5.0, 0.9, 0.8f}});
+      ASSERT_FALSE(service.on_observation(*o));
+    }
+  }
+
+  dds::Sample<fsnav_msg_MemoryReply> ask(const dds::Sample<fsnav_msg_MemoryQuery>& query) const {
+    dds::Sample<fsnav_msg_MemoryReply> reply;
+    service.answer(*query, *reply);
+    return reply;
+  }
+
+  MemoryService service{small_config()};
+};
+
+TEST_F(Service, RetrieveFillsRoomInstancesCoverageAndRankedKeyframes) {
+  auto q = query_sample("ep-1", fsnav_msg_MEMORY_RETRIEVE, 0, 4.1, 5.1);
+  q->max_items = 1;
+  const auto reply = ask(q);
+  EXPECT_EQ(reply->status, fsnav_msg_STATUS_OK) << reply->message;
+  EXPECT_EQ(reply->rung, fsnav_msg_RUNG_EXACT_FOOTPRINT);
+  EXPECT_STREQ(reply->room_estimate, "kitchen");
+  EXPECT_NEAR(reply->room_confidence, 1.0f, 1e-6);
+  EXPECT_GT(reply->coverage, 0.0f);
+  ASSERT_EQ(reply->instances._length, 1u);
+  EXPECT_STREQ(reply->instances._buffer[0].category, "sink");
+  EXPECT_EQ(reply->instances._buffer[0].count, 2u);
+  ASSERT_EQ(reply->keyframes._length, 1u);
+  EXPECT_EQ(reply->keyframes._buffer[0].keyframe_id, 1u);  // nearer the query's bearing
+  EXPECT_STREQ(reply->keyframes._buffer[0].room_type, "");  // 1.5 m from anything seen
+  EXPECT_STREQ(reply->episode_id, "ep-1");
+  EXPECT_STREQ(reply->context, "");
+}
+
+TEST_F(Service, RecallViewReturnsTheJpegAndAClearEmptyForAnUnknownId) {
+  const auto reply = ask(query_sample("ep-1", fsnav_msg_MEMORY_RECALL_VIEW, 0, 0, 0, 2));
+  EXPECT_EQ(reply->status, fsnav_msg_STATUS_OK);
+  EXPECT_EQ(std::vector<uint8_t>(reply->jpeg._buffer, reply->jpeg._buffer + reply->jpeg._length), thumbnail());
+  ASSERT_EQ(reply->keyframes._length, 1u);
+  EXPECT_NEAR(reply->keyframes._buffer[0].pose.y, 5.2, 1e-9);
+  const auto missing = ask(query_sample("ep-1", fsnav_msg_MEMORY_RECALL_VIEW, 0, 0, 0, 77));
+  EXPECT_EQ(missing->status, fsnav_msg_STATUS_EMPTY);
+  EXPECT_EQ(missing->jpeg._length, 0u);
+  EXPECT_NE(std::string(missing->message).find("77"), std::string::npos);
+}
+
+TEST_F(Service, MontageListsItsTilesInOrder) {
+  const auto reply = ask(query_sample("ep-1", fsnav_msg_MEMORY_MONTAGE, 0));
+  EXPECT_EQ(reply->status, fsnav_msg_STATUS_OK);
+  ASSERT_EQ(reply->keyframes._length, 2u);
+  EXPECT_EQ(reply->keyframes._buffer[0].keyframe_id, 1u);
+  EXPECT_EQ(reply->keyframes._buffer[1].keyframe_id, 2u);
+  EXPECT_GT(reply->jpeg._length, 0u);
+}
+
+TEST_F(Service, FloorSummaryListsRoomsObjectsAndArea) {
+  const auto reply = ask(query_sample("ep-1", fsnav_msg_MEMORY_FLOOR_SUMMARY, -1));
+  EXPECT_EQ(reply->status, fsnav_msg_STATUS_OK);
+  ASSERT_EQ(reply->floors._length, 1u);
+  const auto& floor = reply->floors._buffer[0];
+  EXPECT_EQ(floor.floor, 0);
+  ASSERT_EQ(floor.rooms_seen._length, 1u);
+  EXPECT_STREQ(floor.rooms_seen._buffer[0], "kitchen");
+  ASSERT_EQ(floor.confirmed_objects._length, 1u);
+  EXPECT_NEAR(floor.explored_m2, 8.0f, 1e-4);
+}
+
+TEST_F(Service, StepContextIsText) {
+  const auto reply = ask(query_sample("ep-1", fsnav_msg_MEMORY_STEP_CONTEXT, 0, 0.5, 5.0));
+  EXPECT_EQ(reply->status, fsnav_msg_STATUS_OK);
+  EXPECT_NE(std::string(reply->context).find("step 1: keyframe 1"), std::string::npos) << reply->context;
+}
+
+TEST_F(Service, QueriesOfAnotherEpisodeOrOfAnUnknownKindAreInvalid) {
+  EXPECT_EQ(ask(query_sample("ep-0", fsnav_msg_MEMORY_RETRIEVE, 0, 4, 5))->status, fsnav_msg_STATUS_INVALID);
+  auto q = query_sample("ep-1", fsnav_msg_MEMORY_RETRIEVE, 0, 4, 5);
+  q->kind = static_cast<fsnav_msg_MemoryQueryKind>(42);
+  EXPECT_EQ(ask(q)->status, fsnav_msg_STATUS_INVALID);
+  EXPECT_EQ(ask(query_sample("ep-1", fsnav_msg_MEMORY_RETRIEVE, 12, 4, 5))->status, fsnav_msg_STATUS_INVALID);
+}
+
+TEST_F(Service, ANewEpisodeResetsEverythingAndTheSameOneDoesNot) {
+  EXPECT_FALSE(service.on_episode(*episode_sample("ep-1")).has_value());
+  EXPECT_EQ(service.memory().keyframes().total(), 2u);
+  const auto reset = service.on_episode(*episode_sample("ep-2", false));
+  ASSERT_TRUE(reset.has_value());
+  EXPECT_EQ(reset->previous_episode, "ep-1");
+  EXPECT_EQ(reset->keyframes, 2u);
+  EXPECT_EQ(service.memory().keyframes().total(), 0u);
+  EXPECT_EQ(service.memory().grid().cell_count(), 0u);
+  EXPECT_FALSE(service.memory().semantic_grid_enabled());
+  const auto reply = ask(query_sample("ep-2", fsnav_msg_MEMORY_RETRIEVE, 0, 4.1, 5.1));
+  EXPECT_EQ(reply->status, fsnav_msg_STATUS_EMPTY) << reply->message;
+  EXPECT_EQ(reply->rung, fsnav_msg_RUNG_EMPTY);
+}
+
+}  // namespace
