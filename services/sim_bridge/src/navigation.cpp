@@ -199,10 +199,14 @@ std::vector<Cell> view_points(const Building& b, size_t object_index, double max
       if (!f.navigable.get(r, c)) continue;
       const auto from = f.grid.cell_center({r, c});
       if (o.distance_to(from.x(), from.y()) > max_distance_m) continue;
-      std::sort(exposed.begin(), exposed.end(), [&](const Cell& a, const Cell& d) {
-        return std::abs(a.row - r) + std::abs(a.col - c) < std::abs(d.row - r) + std::abs(d.col - c);
-      });
-      for (const Cell& target : exposed) {
+      // The nearest exposed cell is the likeliest visible one: try it first, then the rest.
+      size_t nearest = 0;
+      for (size_t i = 1; i < exposed.size(); ++i)
+        if (std::abs(exposed[i].row - r) + std::abs(exposed[i].col - c) <
+            std::abs(exposed[nearest].row - r) + std::abs(exposed[nearest].col - c))
+          nearest = i;
+      for (size_t n = 0; n < exposed.size(); ++n) {
+        const Cell& target = exposed[n == 0 ? nearest : (n == nearest ? 0 : n)];
         const auto to = f.grid.cell_center(target);
         const bool clear = for_each_cell_on_segment(f.grid, from.x(), from.y(), to.x(), to.y(), [&](int rr, int cc) {
           return in_group(f, rr, cc, group) || !blocks_sight(b, f, rr, cc, group);

@@ -1,0 +1,62 @@
+#pragma once
+// Small hand-made buildings for the sim tests.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "fsnav/common/image.hpp"
+#include "fsnav/sim/building.hpp"
+
+namespace fsnav::sim::testing {
+
+// One floor, `width_m` × `depth_m` at the origin, 5 cm cells: a one-cell solid wall around
+// the border and a navigable interior `margin_cells` away from it.
+inline Building box_room(double width_m, double depth_m, int margin_cells = 0) {
+  Building b;
+  b.name = "room";
+  b.resolution_m = 0.05;
+  b.wall_height_m = 2.5;
+  Floor f;
+  f.index = 0;
+  f.grid = GridTransform{0.0, 0.0, 0.05};
+  const int rows = static_cast<int>(std::lround(depth_m / 0.05)), cols = static_cast<int>(std::lround(width_m / 0.05));
+  f.navigable = make_mask(rows, cols, 0);
+  f.solid = make_mask(rows, cols, 0);
+  f.rooms = make_mask(rows, cols, 0);
+  f.room_types = {"none"};
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      const int edge = std::min({r, c, rows - 1 - r, cols - 1 - c});
+      if (edge == 0) f.solid.at(r, c) = 1;
+      if (edge > margin_cells) f.navigable.at(r, c) = 1;
+    }
+  b.floors.push_back(std::move(f));
+  derive_masks(b);
+  return b;
+}
+
+// A temporary folder removed with the object.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& tag) {
+    path_ = std::filesystem::temp_directory_path() / ("fsnav-sim-" + tag + "-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  std::string str() const { return path_.string(); }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+inline void write_grey_png(const std::string& path, int width, int height, uint8_t value) {
+  Image image = make_image(width, height, 1);
+  std::fill(image.pixels.begin(), image.pixels.end(), value);
+  write_file(path, encode_png(image));
+}
+
+}  // namespace fsnav::sim::testing
