@@ -1,0 +1,85 @@
+#include <gtest/gtest.h>
+
+#include "fsnav/vlm/reply_parser.hpp"
+#include "fsnav/vlm/reply_schemas.hpp"
+
+using namespace fsnav::vlm;
+
+namespace {
+std::string error_of(std::string_view text) {
+  auto parsed = parse_reply(text);
+  return parsed ? "parsed" : parsed.error();
+}
+}  // namespace
+
+TEST(ReplyParser, BareObject) {
+  auto parsed = parse_reply(R"({"decision":"commit","choice":"B","reason":"bedroom"})");
+  ASSERT_TRUE(parsed);
+  EXPECT_EQ((*parsed)["choice"], "B");
+}
+
+TEST(ReplyParser, JsonFenceWithTagAndWithout) {
+  auto tagged = parse_reply("Here you go:\n```json\n{\"is_target\": true, \"confidence\": 0.8}\n```\nDone.");
+  ASSERT_TRUE(tagged);
+  EXPECT_EQ((*tagged)["confidence"], 0.8);
+  auto untagged = parse_reply("```\n{\"found\": false}\n```");
+  ASSERT_TRUE(untagged);
+  auto inline_fence = parse_reply("```{\"found\": false}```");
+  ASSERT_TRUE(inline_fence);
+}
+
+TEST(ReplyParser, ObjectInProseWithBracesInStrings) {
+  auto parsed = parse_reply("I choose this: {\"heading_deg\": 90, \"reason\": \"a {door} \\\"left\\\"\"} ok?");
+  ASSERT_TRUE(parsed);
+  EXPECT_EQ((*parsed)["heading_deg"], 90);
+  EXPECT_EQ((*parsed)["reason"], "a {door} \"left\"");
+}
+
+TEST(ReplyParser, RejectsEachMalformedShapeWithAReason) {
+  EXPECT_EQ(error_of(""), "empty reply");
+  EXPECT_EQ(error_of("  \n "), "empty reply");
+  EXPECT_EQ(error_of("I think B is the best choice."), "no JSON object in the reply");
+  EXPECT_EQ(error_of("```json\n{\"found\": true"), "unterminated ``` code fence");
+  EXPECT_EQ(error_of("{\"change\": true, \"floor\": 1"), "unbalanced braces: the JSON object is cut off");
+  EXPECT_EQ(error_of("{'change': true}"), "the {...} in the reply is not valid JSON");
+  EXPECT_EQ(error_of("```\n[1, 2]\n```"), "no JSON object in the reply");
+  EXPECT_NE(error_of(std::string(kMaxReplyBytes + 1, ' ')).find("exceeds the limit"), std::string::npos);
+  std::string deep = "{\"a\":" + std::string(100, '[') + std::string(100, ']') + "}";
+  EXPECT_NE(error_of(deep).find("nesting deeper"), std::string::npos);
+}
+
+TEST(ReplySchemas, AcceptTheDocumentedExamples) {
+  auto ok = [](Task task, const char* text) { return !check_task_reply(task, nlohmann::json::parse(text)); };
+  EXPECT_TRUE(ok(TASK_FRONTIER_CHOICE, R"({"decision":"commit","choice":"B","reason":"..."})"));
+  EXPECT_TRUE(ok(TASK_FRONTIER_CHOICE, R"({"decision":"request_images","candidates":["B","C"]})"));
+  EXPECT_TRUE(ok(TASK_VERIFY, R"({"is_target": true, "confidence": 0.8})"));
+  EXPECT_TRUE(ok(TASK_ESCAPE_HEADING, R"({"heading_deg": 90, "reason": "..."})"));
+  EXPECT_TRUE(ok(TASK_RESCAN, R"({"found": true, "view": 3, "reason": "..."})"));
+  EXPECT_TRUE(ok(TASK_FLOOR_CHANGE, R"({"change": true, "floor": 1})"));
+  EXPECT_TRUE(ok(TASK_FLOOR_CHANGE, R"({"change": false})"));
+}
+
+TEST(ReplySchemas, RejectWrongShapesNamingTheField) {
+  auto error = [](Task task, const char* text) {
+    return check_task_reply(task, nlohmann::json::parse(text)).value_or("accepted");
+  };
+  EXPECT_EQ(error(TASK_FRONTIER_CHOICE, R"({"decision":"commit"})"), "missing \"choice\"");
+  EXPECT_EQ(error(TASK_FRONTIER_CHOICE, R"({"decision":"request_images","candidates":["A","B","C"]})"),
+            "\"candidates\" must be an array of 1 or 2 candidate labels");
+  EXPECT_EQ(error(TASK_FRONTIER_CHOICE, R"({"decision":"maybe"})"),
+            "\"decision\" must be \"commit\" or \"request_images\"");
+  EXPECT_EQ(error(TASK_VERIFY, R"({"is_target": "yes", "confidence": 0.8})"), "\"is_target\" must be a boolean");
+  EXPECT_EQ(error(TASK_VERIFY, R"({"is_target": true, "confidence": 1.5})"),
+            "\"confidence\" must be a number in [0, 1]");
+  EXPECT_EQ(error(TASK_ESCAPE_HEADING, R"({"heading_deg": 270})"), "\"heading_deg\" must be a number in [-180, 180]");
+  EXPECT_EQ(error(TASK_RESCAN, R"({"found": true})"), "missing \"view\"");
+  EXPECT_EQ(error(TASK_FLOOR_CHANGE, R"({"change": true})"), "missing \"floor\"");
+}
+
+TEST(ReplySchemas, EverySchemaIsValidJson) {
+  for (Task task : {TASK_FRONTIER_CHOICE, TASK_VERIFY, TASK_ESCAPE_HEADING, TASK_RESCAN, TASK_FLOOR_CHANGE}) {
+    const auto schema = nlohmann::json::parse(reply_schema(task), nullptr, false);
+    ASSERT_TRUE(schema.is_object()) << task_name(task);
+    EXPECT_EQ(schema["type"], "object");
+  }
+}

@@ -1,0 +1,246 @@
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "fsnav/vlm/reply_parser.hpp"
+#include "fsnav/vlm/sim_backend.hpp"
+
+using namespace fsnav::vlm;
+
+namespace {
+
+// Ground truth by hand: what lies behind each frontier point, and the other kinds.
+class FakeOracle final : public Oracle {
+ public:
+  std::map<std::pair<double, double>, nlohmann::json> behind;  // frontier (x, y) -> answer
+  nlohmann::json headings = {{"headings_rad", {0.0, 1.5707963, 3.1415926}}, {"clearance_m", {0.2, 3.0, 1.0}}};
+  bool is_goal = true;
+  std::map<std::pair<double, double>, bool> passage;  // camera (x, y) -> shows a passage
+  std::vector<int> goal_floors{1};
+  bool fail = false;
+  int questions = 0;
+
+  fsnav::Expected<nlohmann::json, std::string> ask(const OracleQuestion& q,
+                                                   std::chrono::steady_clock::time_point) override {
+    ++questions;
+    if (fail) return fsnav::unexpected(std::string("no sim_bridge serves the oracle"));
+    switch (q.kind) {
+      case OracleKind::BehindFrontier: return behind.at({q.x, q.y});
+      case OracleKind::IsGoalInstance: return nlohmann::json{{"is_goal", is_goal}};
+      case OracleKind::FreeHeadings: return headings;
+      case OracleKind::KeyframePassage: return nlohmann::json{{"shows_passage", passage[{q.x, q.y}]}, {"kind", "door"}};
+      case OracleKind::GoalFloor: return nlohmann::json{{"goal_floors", goal_floors}, {"robot_floor", 0}};
+    }
+    return fsnav::unexpected(std::string("unknown kind"));
+  }
+};
+
+SimSettings perfect() {
+  SimSettings s;
+  s.text_accuracy = 1.0;
+  s.image_accuracy = 1.0;
+  s.dilution_per_image = 0.0;
+  s.min_accuracy = 0.5;
+  s.affinity["bed"] = {"bedroom"};
+  return s;
+}
+
+nlohmann::json within(bool three, bool six) { return {{"goal_within_m", {{"3", three}, {"6", six}}}}; }
+
+CompleteRequest frontier_request(const std::vector<std::tuple<std::string, double, std::string>>& candidates) {
+  CompleteRequest r;
+  r.set_run_id("run");
+  r.set_decision_id("d1");
+  r.set_purpose(PURPOSE_DELIBERATION);
+  r.set_task(TASK_FRONTIER_CHOICE);
+  r.add_parts()->set_text("Which frontier?");
+  auto* ctx = r.mutable_context();
+  ctx->set_episode_id("ep");
+  ctx->set_goal_category("bed");
+  for (const auto& [label, x, description] : candidates) {
+    auto* c = ctx->add_candidates();
+    c->set_label(label);
+    c->set_x(x);
+    c->set_y(0.0);
+    c->set_description(description);
+  }
+  return r;
+}
+
+void add_view(CompleteRequest& r, const std::string& label, double x, double y, double yaw) {
+  auto* image = r.add_parts()->mutable_image();
+  image->set_jpeg("\xff\xd8\xff\xd9");
+  image->set_label(label);
+  image->set_x(x);
+  image->set_y(y);
+  image->set_yaw(yaw);
+}
+
+nlohmann::json answer(SimBackend& sim, const CompleteRequest& r) {
+  const CallContext ctx{std::chrono::steady_clock::now() + std::chrono::seconds(5), {}};
+  const BackendResult result = sim.complete(r, ctx);
+  EXPECT_EQ(result.status, BackendStatus::Ok) << result.message;
+  auto parsed = parse_reply(result.text);
+  EXPECT_TRUE(parsed) << result.text;
+  return parsed ? *parsed : nlohmann::json();
+}
+
+}  // namespace
+
+TEST(SimBackend, TextRoundCommitsWhenDescriptionsDifferInGoalRelevantContent) {
+  auto oracle = std::make_shared<FakeOracle>();
+  oracle->behind[{1.0, 0.0}] = within(false, false);
+  oracle->behind[{2.0, 0.0}] = within(true, true);
+  SimBackend sim(perfect(), oracle);
+  const auto reply = answer(sim, frontier_request({{"A", 1.0, "a hallway"}, {"B", 2.0, "a bedroom with a wardrobe"}}));
+  EXPECT_EQ(reply["decision"], "commit");
+  EXPECT_EQ(reply["choice"], "B");
+}
+
+TEST(SimBackend, TextRoundAsksForViewsWhenDescriptionsDoNotSeparate) {
+  auto oracle = std::make_shared<FakeOracle>();
+  oracle->behind[{1.0, 0.0}] = within(false, false);
+  oracle->behind[{2.0, 0.0}] = within(true, true);
+  SimBackend sim(perfect(), oracle);
+  // The truth says B, but nothing in the text says so: the model must ask, whatever the truth.
+  const auto reply = answer(sim, frontier_request({{"A", 1.0, "a hallway"}, {"B", 2.0, "a corridor"}, {"C", 3.0, "x"}}));
+  EXPECT_EQ(reply["decision"], "request_images");
+  EXPECT_EQ(reply["candidates"], nlohmann::json::array({"A", "B"}));
+  EXPECT_EQ(oracle->questions, 0) << "a text round that cannot decide needs no ground truth";
+}
+
+TEST(SimBackend, ImageRoundIsAsGoodAsWhatTheViewCovers) {
+  auto oracle = std::make_shared<FakeOracle>();
+  oracle->behind[{1.0, 0.0}] = within(false, false);
+  oracle->behind[{2.0, 0.0}] = within(true, true);
+  SimBackend sim(perfect(), oracle);
+  auto covering = frontier_request({{"A", 1.0, "a hallway"}, {"B", 2.0, "a corridor"}});
+  add_view(covering, "candidate A", 0.0, 0.0, 0.0);  // looks along +x: covers both points
+  EXPECT_EQ(answer(sim, covering)["choice"], "B");
+
+  // A view that looks away covers nothing: the model has only the (uninformative) text.
+  auto away = frontier_request({{"A", 1.0, "a hallway"}, {"B", 2.0, "a corridor"}});
+  add_view(away, "candidate A", 0.0, 0.0, 3.14159);
+  EXPECT_EQ(answer(sim, away)["choice"], "A");
+}
+
+TEST(SimBackend, AccuracyFallsWithImagesInOneCall) {
+  SimSettings s = perfect();
+  s.image_accuracy = 0.9;
+  s.dilution_per_image = 0.05;
+  s.min_accuracy = 0.5;
+  SimBackend sim(s, std::make_shared<FakeOracle>());
+  EXPECT_DOUBLE_EQ(sim.image_call_accuracy(1), 0.9);
+  EXPECT_DOUBLE_EQ(sim.image_call_accuracy(3), 0.8);
+  EXPECT_DOUBLE_EQ(sim.image_call_accuracy(20), 0.5);
+}
+
+TEST(SimBackend, VerifyEscapeRescanAndFloorAnswerFromTheOracle) {
+  auto oracle = std::make_shared<FakeOracle>();
+  SimBackend sim(perfect(), oracle);
+  CompleteRequest verify = frontier_request({{"det", 1.0, ""}});
+  verify.set_task(TASK_VERIFY);
+  add_view(verify, "crop", 0.0, 0.0, 0.0);
+  EXPECT_EQ(answer(sim, verify)["is_target"], true);
+  oracle->is_goal = false;
+  EXPECT_EQ(answer(sim, verify)["is_target"], false);
+
+  CompleteRequest escape = frontier_request({});
+  escape.set_task(TASK_ESCAPE_HEADING);
+  add_view(escape, "front", 0.0, 0.0, 0.0);
+  EXPECT_EQ(answer(sim, escape)["heading_deg"], 90);  // the clearest direction
+  escape.mutable_context()->add_tried_headings_rad(1.5707963);
+  EXPECT_EQ(answer(sim, escape)["heading_deg"], 180);  // the clearest one not tried yet
+
+  CompleteRequest rescan = frontier_request({});
+  rescan.set_task(TASK_RESCAN);
+  add_view(rescan, "view 1", 0.0, 0.0, 0.0);
+  add_view(rescan, "view 2", 5.0, 0.0, 0.0);
+  oracle->passage[{5.0, 0.0}] = true;
+  auto found = answer(sim, rescan);
+  EXPECT_EQ(found["found"], true);
+  EXPECT_EQ(found["view"], 2);
+
+  CompleteRequest floor = frontier_request({{"0", 0.0, "kitchen"}, {"1", 0.0, "two bedrooms"}});
+  floor.set_task(TASK_FLOOR_CHANGE);
+  floor.mutable_context()->mutable_candidates(1)->set_floor(1);
+  auto change = answer(sim, floor);
+  EXPECT_EQ(change["change"], true);
+  EXPECT_EQ(change["floor"], 1);
+}
+
+TEST(SimBackend, FaultsAndOracleFailures) {
+  auto oracle = std::make_shared<FakeOracle>();
+  oracle->behind[{1.0, 0.0}] = within(false, false);
+  oracle->behind[{2.0, 0.0}] = within(true, true);
+  const auto request = frontier_request({{"A", 1.0, "a hallway"}, {"B", 2.0, "a bedroom"}});
+  const CallContext ctx{std::chrono::steady_clock::now() + std::chrono::seconds(5), {}};
+
+  SimSettings errors = perfect();
+  errors.error_rate = 1.0;
+  EXPECT_EQ(SimBackend(errors, oracle).complete(request, ctx).status, BackendStatus::Error);
+
+  SimSettings hangs = perfect();
+  hangs.timeout_rate = 1.0;
+  hangs.timeout_s = 60.0;
+  const auto hung = SimBackend(hangs, oracle).complete(request, ctx);
+  EXPECT_EQ(hung.status, BackendStatus::Timeout);
+  EXPECT_DOUBLE_EQ(hung.latency_s, 60.0);
+
+  SimSettings garbled = perfect();
+  garbled.malformed_rate = 1.0;
+  const auto bad = SimBackend(garbled, oracle).complete(request, ctx);
+  EXPECT_EQ(bad.status, BackendStatus::Ok);
+  EXPECT_FALSE(parse_reply(bad.text));
+
+  SimSettings fenced = perfect();
+  fenced.fence_rate = 1.0;
+  const auto wrapped = SimBackend(fenced, oracle).complete(request, ctx);
+  EXPECT_EQ(wrapped.text.rfind("```json", 0), 0u);
+  EXPECT_TRUE(parse_reply(wrapped.text));
+
+  oracle->fail = true;
+  const auto lost = SimBackend(perfect(), oracle).complete(request, ctx);
+  EXPECT_EQ(lost.status, BackendStatus::Error);
+  EXPECT_NE(lost.message.find("oracle"), std::string::npos);
+}
+
+TEST(SimBackend, LatencyIsModelledAndGrowsWithImages) {
+  SimSettings s = perfect();
+  s.jitter_s = 0.0;
+  auto oracle = std::make_shared<FakeOracle>();
+  SimBackend sim(s, oracle);
+  CompleteRequest verify = frontier_request({{"det", 1.0, ""}});
+  verify.set_task(TASK_VERIFY);
+  const CallContext ctx{std::chrono::steady_clock::now() + std::chrono::seconds(5), {}};
+  add_view(verify, "crop", 0.0, 0.0, 0.0);
+  EXPECT_DOUBLE_EQ(sim.complete(verify, ctx).latency_s, s.text_call_s + s.per_image_s);
+  add_view(verify, "crop 2", 0.0, 0.0, 0.0);
+  EXPECT_DOUBLE_EQ(sim.complete(verify, ctx).latency_s, s.text_call_s + 2 * s.per_image_s);
+}
+
+TEST(SimBackend, SameRequestSameAnswer) {
+  SimSettings s = perfect();
+  s.text_accuracy = 0.5;
+  auto oracle = std::make_shared<FakeOracle>();
+  oracle->behind[{1.0, 0.0}] = within(false, false);
+  oracle->behind[{2.0, 0.0}] = within(true, true);
+  SimBackend sim(s, oracle);
+  const auto request = frontier_request({{"A", 1.0, "a hallway"}, {"B", 2.0, "a bedroom"}});
+  const auto first = answer(sim, request);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(answer(sim, request), first);
+}
+
+TEST(SimBackend, ReadsEveryParameterFromConfig) {
+  const auto config = fsnav::Config::load(std::string(FSNAV_SOURCE_DIR) + "/config/vlm_sim.yaml");
+  const SimSettings s = SimSettings::from_config(config);
+  EXPECT_GT(s.text_call_s, 0.0);
+  EXPECT_FALSE(s.affinity.at("bed").empty());
+  const auto typo = fsnav::Config::parse("seed: 1\nlatncy: {}\n", "bad_sim.yaml");
+  try {
+    SimSettings::from_config(typo);
+    FAIL() << "a typo must stop the process";
+  } catch (const fsnav::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("latncy"), std::string::npos) << e.what();
+  }
+}
