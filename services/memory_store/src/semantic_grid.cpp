@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <set>
 
 namespace fsnav::memory {
 
@@ -65,18 +64,25 @@ int SemanticGrid::add_view(int floor, const GridTransform& occupancy, const std:
     grid.semantic = occupancy.coarsened(settings_.coarsening);
   }
   const int k = settings_.coarsening;
-  std::set<int64_t> touched;
+  const uint64_t stamp = ++view_stamp_;
+  // Consecutive footprint cells mostly share a semantic cell: remember the last one.
+  int64_t last_key = 0;
+  SemanticCell* cell = nullptr;
   for (const Cell& written : footprint) {
     const Eigen::Vector2d world = occupancy.cell_center(written);
     const Cell fine = grid.occupancy.world_to_cell(world.x(), world.y());
     const Cell coarse{floor_div(fine.row, k), floor_div(fine.col, k)};
-    SemanticCell& cell = grid.cells[key(coarse)];
-    cell.observed_mask |= uint64_t{1} << (floor_mod(fine.row, k) * k + floor_mod(fine.col, k));
-    if (!touched.insert(key(coarse)).second) continue;
-    add_view_id(cell, keyframe);
+    if (!cell || key(coarse) != last_key) {
+      last_key = key(coarse);
+      cell = &grid.cells[last_key];  // node-based map: the pointer survives rehashing
+    }
+    cell->observed_mask |= uint64_t{1} << (floor_mod(fine.row, k) * k + floor_mod(fine.col, k));
+    if (cell->last_view == stamp) continue;  // views and votes count once per semantic cell
+    cell->last_view = stamp;
+    add_view_id(*cell, keyframe);
     if (votes.empty()) continue;
-    if (cell.room_votes.empty()) cell.room_votes.assign(room_type_count_, 0.0f);
-    for (const auto& vote : votes) cell.room_votes[vote.room_type] += vote.probability;
+    if (cell->room_votes.empty()) cell->room_votes.assign(room_type_count_, 0.0f);
+    for (const auto& vote : votes) cell->room_votes[vote.room_type] += vote.probability;
   }
   int dropped = 0;
   for (const auto& sighting : sightings) {

@@ -80,6 +80,7 @@ class SemanticGrid {
     uint64_t observed_mask = 0;     // bit (r·k + c): occupancy cell (r, c) of the k×k block was seen
     std::vector<KeyframeId> views;  // ring of at most keyframe_ring ids
     size_t next_view = 0;           // ring slot to overwrite once full
+    uint64_t last_view = 0;         // stamp of the last view that touched the cell
     std::vector<ObjectInstance> instances;
   };
   struct FloorGrid {
@@ -99,6 +100,7 @@ class SemanticGrid {
   GridSettings settings_;
   size_t room_type_count_;
   std::map<int, FloorGrid> floors_;
+  uint64_t view_stamp_ = 0;  // one per add_view
 };
 
 }  // namespace fsnav::memory
