@@ -1,2 +1,24 @@
+# The slow layer's ports (model, memory) and call helpers, shared with the verification gate.
+add_library(fsnav_slow STATIC src/ports.cpp src/model_call.cpp src/schema_check.cpp)
+target_include_directories(fsnav_slow PUBLIC include)
+target_link_libraries(fsnav_slow
+  PUBLIC fsnav_common fsnav_vlm_proto nlohmann_json::nlohmann_json PRIVATE fsnav_warnings)
+
+# The deliberator's logic: skills, registry, knowledge graph and the four loops.
+add_library(fsnav_delib STATIC
+  src/skill.cpp
+  src/builtin_skills.cpp
+  src/skill_registry.cpp
+  src/knowledge_graph.cpp
+  src/settings.cpp
+  src/deliberator.cpp
+  src/loop_context.cpp
+  src/recovery_loop.cpp
+  src/frontier_loop.cpp
+  src/rescan_loop.cpp
+  src/floor_loop.cpp)
+target_include_directories(fsnav_delib PUBLIC include PRIVATE src)
+target_link_libraries(fsnav_delib PUBLIC fsnav_slow PRIVATE fsnav_warnings)
+
 add_executable(deliberator main.cpp)
-target_link_libraries(deliberator PRIVATE fsnav_common fsnav_warnings)
+target_link_libraries(deliberator PRIVATE fsnav_delib fsnav_vlm_client fsnav_common fsnav_warnings)

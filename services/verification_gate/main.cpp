@@ -1,11 +1,59 @@
-// verification_gate: joins the domain and announces itself; the service logic lands in its library.
+// verification_gate: fsnav/gate/request -> fsnav/gate/reply through the vlm_proxy; fails open.
+#include <spdlog/spdlog.h>
+
 #include <chrono>
-#include <thread>
 
+#include "fsnav/common/config.hpp"
+#include "fsnav/common/dds/request_reply.hpp"
+#include "fsnav/common/dds/waitset.hpp"
 #include "fsnav/common/service.hpp"
+#include "fsnav/common/topics.hpp"
+#include "fsnav/gate/verification_gate.hpp"
+#include "fsnav/slow/vlm_port.hpp"
 
-int main(int argc, char** argv) {
-  return fsnav::run_service("verification_gate", argc, argv, [](fsnav::ServiceNode& node) {
-    node.run([] { std::this_thread::sleep_for(std::chrono::milliseconds(100)); });
-  });
+namespace {
+
+using namespace fsnav;
+
+void follow_episode(dds::Reader<fsnav_msg_EpisodeSpec>& reader, gate::VerificationGate& gate) {
+  auto specs = reader.take_all();
+  const dds::Received<fsnav_msg_EpisodeSpec>* newest = nullptr;
+  for (const auto& s : specs) {
+    if (!newest || s.info.source_timestamp > newest->info.source_timestamp) newest = &s;
+  }
+  if (!newest || gate.episode().episode_id == newest->data->episode_id) return;
+  const auto& spec = *newest->data;
+  gate.start_episode({spec.episode_id, slow::proxy_run_key(spec.run_id, spec.arm, spec.episode_id)});
 }
+
+void serve(ServiceNode& node) {
+  const gate::GateSettings settings = gate::load_gate_settings(Config::load(node.config_path("verification_gate.yaml")));
+  slow::VlmProxyPort model(settings.proxy_address);
+  gate::VerificationGate gate(settings, model);
+  dds::Reader<fsnav_msg_EpisodeSpec> episodes(node.participant(), topics::kEpisodeSpec);
+  dds::Replier<fsnav_msg_GateRequest, fsnav_msg_GateReply> replier(node.participant(), topics::kGateRequest,
+                                                                   topics::kGateReply);
+  dds::WaitSet waitset(node.participant());
+  waitset.attach(episodes.handle(), [&] { follow_episode(episodes, gate); });
+  waitset.attach(replier.requests().handle(), [&] {
+    follow_episode(episodes, gate);
+    for (const auto& request : replier.take_requests(16)) {
+      const gate::GateDecision decision = gate.decide(*request.data);
+      dds::Sample<fsnav_msg_GateReply> reply;
+      dds::assign(reply->episode_id, request.data->episode_id);
+      reply->step = request.data->step;
+      reply->candidate_id = request.data->candidate_id;
+      reply->verdict = decision.verdict;
+      dds::assign(reply->reason, decision.reason);
+      replier.reply(*request.data, *reply);
+    }
+  });
+  spdlog::info("verification gate ready: proxy {}, cap {} calls per episode", settings.proxy_address,
+               settings.cap_per_episode);
+  node.run([&] { waitset.dispatch(std::chrono::milliseconds(100)); });
+  gate.start_episode({});  // logs the last episode's veto rate
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return run_service("verification_gate", argc, argv, serve); }

@@ -1,0 +1,94 @@
+// The compiled-in registry: what the runtime uses for a skill whose file is missing or
+// invalid. Same loops, same caps, terser prompts; each one is parsed by the same loader.
+#include "fsnav/delib/builtin_skills.hpp"
+
+namespace fsnav::delib {
+
+namespace {
+
+constexpr const char* kRecovery = R"(---
+name: recovery
+triggers: [contact_stall, no_displacement]
+backend: vlm_proxy
+budget: {rounds: 3, images_per_call: 1, wall_clock_s: 60}
+reply_schema: '{"type":"object","required":["heading_deg"],"properties":{"heading_deg":{"type":"number","minimum":-180,"maximum":180},"reason":{"type":"string"}}}'
+---
+## system
+You steer an indoor robot that is stuck while searching for a {{goal}}. Answer only with one JSON object.
+## escape
+The image is the robot's current forward view (79° wide). Give the heading, in degrees relative to straight
+ahead (positive = left, -180..180), towards open floor it can drive into. Already tried, do not repeat within
+20°: {{tried_headings}}. Round {{round}} of {{rounds}}.
+Reply: {"heading_deg": <number>, "reason": "<short>"}
+)";
+
+constexpr const char* kDistantFrontier = R"(---
+name: distant_frontier
+triggers: [distant_frontier]
+backend: vlm_proxy
+budget: {rounds: 2, images_per_call: 2, wall_clock_s: 90}
+reply_schema: '{"type":"object","required":["decision"],"properties":{"decision":{"type":"string","enum":["commit","request_images"]},"choice":{"type":"string"},"candidates":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":2},"reason":{"type":"string"}}}'
+---
+## system
+You choose where an indoor robot searching for a {{goal}} explores next, among distant frontiers. Answer only with one JSON object.
+## text_round
+Rooms where a {{goal}} is usually found: {{affinities}}.
+Candidates:
+{{candidates}}
+Commit {"decision": "commit", "choice": "<letter>"} or ask to see at most {{max_images}}:
+{"decision": "request_images", "candidates": ["<letter>"]}
+## image_round
+Rooms where a {{goal}} is usually found: {{affinities}}.
+Candidates:
+{{candidates}}
+The images are remembered views towards candidates {{requested}}. Reply {"decision": "commit", "choice": "<letter>"}.
+## one_shot
+Rooms where a {{goal}} is usually found: {{affinities}}.
+Candidates:
+{{candidates}}
+The images are remembered views towards the candidates. Reply {"decision": "commit", "choice": "<letter>"}.
+)";
+
+constexpr const char* kRescan = R"(---
+name: rescan
+triggers: [frontier_exhaustion]
+backend: vlm_proxy
+budget: {rounds: 1, images_per_call: 1, wall_clock_s: 60}
+reply_schema: '{"type":"object","required":["found"],"properties":{"found":{"type":"boolean"},"view":{"type":"integer","minimum":1},"reason":{"type":"string"}}}'
+---
+## system
+An indoor robot searching for a {{goal}} has no unexplored frontier left on floor {{floor}}. Answer only with one JSON object.
+## montage
+The image is a grid of numbered remembered views:
+{{views}}
+Does a view show a door, corridor, archway or staircase into unexplored space?
+Reply {"found": true, "view": <number>} or {"found": false}.
+)";
+
+constexpr const char* kFloorChange = R"(---
+name: floor_change
+triggers: [floor_stall]
+backend: vlm_proxy
+budget: {rounds: 1, images_per_call: 0, wall_clock_s: 30}
+reply_schema: '{"type":"object","required":["change"],"properties":{"change":{"type":"boolean"},"floor":{"type":"integer"},"reason":{"type":"string"}}}'
+---
+## system
+An indoor robot searching a multi-storey house for a {{goal}} has stalled on floor {{current_floor}}. Answer only with one JSON object.
+## summaries
+Rooms where a {{goal}} is usually found: {{affinities}}.
+Floors:
+{{floors}}
+Reply {"change": true, "floor": <number>} to take the stairs, or {"change": false}.
+)";
+
+}  // namespace
+
+const std::vector<BuiltinSkill>& builtin_skills() {
+  static const std::vector<BuiltinSkill> skills{{"recovery", kRecovery},
+                                                {"distant_frontier", kDistantFrontier},
+                                                {"rescan", kRescan},
+                                                {"floor_change", kFloorChange}};
+  return skills;
+}
+
+}  // namespace fsnav::delib

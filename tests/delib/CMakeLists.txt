@@ -1,0 +1,3 @@
+fsnav_test(delib skills LIBS fsnav_delib)
+fsnav_test(delib schema LIBS fsnav_slow)
+fsnav_test(delib loops LIBS fsnav_delib)

@@ -1,0 +1,2 @@
+fsnav_test(gate verification_gate LIBS fsnav_gate)
+fsnav_test(gate service LIBS fsnav_gate LABELS multiprocess)
