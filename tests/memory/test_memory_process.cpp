@@ -76,7 +76,9 @@ TEST_F(MemoryProcess, AnswersEveryQueryKindOverDdsAndRejectsMalformedWrites) {
   ASSERT_TRUE(eventually(
       [&] {
         retrieved = ask(fsnav_msg_MEMORY_RETRIEVE, 0, 4.1, 5.1);
-        return retrieved && (*retrieved)->status == fsnav_msg_STATUS_OK && (*retrieved)->instances._length == 1;
+        // Keyframes and observations travel on separate topics: wait until both have landed.
+        return retrieved && (*retrieved)->status == fsnav_msg_STATUS_OK && (*retrieved)->instances._length == 1 &&
+               (*retrieved)->keyframes._length >= 2;
       },
       10000ms));
   const auto& r = **retrieved;
