@@ -1,0 +1,99 @@
+// The report: tables, charts through gnuplot, map links; a missing gnuplot degrades to a
+// report without charts.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "eval_fixtures.hpp"
+#include "fsnav/eval/report.hpp"
+#include "temp_dir.hpp"
+
+namespace fsnav::eval {
+namespace {
+
+using testing::finished;
+using testing::read_text;
+using testing::TempDir;
+
+ArmCatalog catalog() { return load_arms(Config::load(std::string(FSNAV_SOURCE_DIR) + "/config/arms.yaml")); }
+
+std::vector<EpisodeRecord> records() {
+  std::vector<EpisodeRecord> out;
+  for (int i = 0; i < 20; ++i) {
+    const std::string id = "E" + std::to_string(i);
+    auto full = finished(id, "full", i < 14 ? FailureClass::None : FailureClass::FalsePositive, 0.5);
+    full.counters.calls = 5;
+    full.counters.image_calls = 3;
+    auto greedy = finished(id, "greedy_frontier", i < 11 ? FailureClass::None : FailureClass::NoFrontier, 0.4);
+    greedy.counters.calls = 1;
+    out.push_back(full);
+    out.push_back(greedy);
+    auto other = finished(id, "full", i < 5 ? FailureClass::None : FailureClass::StepOut, 0.2);
+    other.benchmark = "mp3d-like";
+    out.push_back(other);
+  }
+  return out;
+}
+
+TEST(EvalReport, TablesChartsAndMapLinks) {
+  TempDir dir;
+  const std::string out = dir.path().string();
+  testing::write_text(map_path(out, "full", "E14"), "png");
+  ReportOptions options;
+  options.bootstrap = {1000, 1};
+  const ReportFiles files = write_report(records(), catalog(), out, options);
+  const std::string md = read_text(files.markdown);
+  EXPECT_NE(md.find("Table 1"), std::string::npos);
+  EXPECT_NE(md.find("bench SR"), std::string::npos);
+  EXPECT_NE(md.find("mp3d-like SPL"), std::string::npos);
+  EXPECT_NE(md.find("| Ours (Full) | 70.00 | 35.00 | 25.00 | 5.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("Table 2: ablations on bench"), std::string::npos);
+  EXPECT_NE(md.find("| Greedy Frontier | 55.00 | 22.00 | 1.00 | 0.00 | 0.0 | 15.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("[map](maps/full/E14.png)"), std::string::npos) << md;
+  EXPECT_NE(md.find("no map logged"), std::string::npos) << md;  // E15 has none
+  EXPECT_NE(read_text(files.html).find("<table>"), std::string::npos);
+  EXPECT_TRUE(files.warnings.empty()) << files.warnings.front();
+  // Two charts for bench; mp3d-like has no arm to compare, so only its SR-calls plot.
+  ASSERT_EQ(files.figures.size(), 3u);
+  for (const auto& png : files.figures) {
+    const std::string bytes = read_text(png);
+    ASSERT_GT(bytes.size(), 8u) << png;
+    EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
+  }
+}
+
+TEST(EvalReport, WithoutGnuplotTheReportIsStillWritten) {
+  TempDir dir;
+  ReportOptions options;
+  options.gnuplot = dir.file("no-such-gnuplot");
+  options.bootstrap = {200, 1};
+  const ReportFiles files = write_report(records(), catalog(), dir.path().string(), options);
+  EXPECT_TRUE(files.figures.empty());
+  EXPECT_FALSE(files.warnings.empty());
+  EXPECT_NE(read_text(files.markdown).find("Table 2"), std::string::npos);
+}
+
+TEST(EvalReport, MapRendererHookIsCalledForMissingMaps) {
+  TempDir dir;
+  ReportOptions options;
+  options.gnuplot.clear();
+  options.bootstrap = {200, 1};
+  options.maps_per_class = 1;
+  // A stand-in renderer: copies a file to {png}.
+  const std::string source = dir.file("source.png");
+  testing::write_text(source, "fake png");
+  options.map_command = {"/bin/cp", source, "{png}"};
+  const ReportFiles files = write_report(records(), catalog(), dir.path().string(), options);
+  EXPECT_TRUE(std::filesystem::exists(map_path(dir.path().string(), "full", "E14")));
+  EXPECT_FALSE(std::filesystem::exists(map_path(dir.path().string(), "full", "E15")));  // one per class
+  EXPECT_NE(read_text(files.markdown).find("[map](maps/full/E14.png)"), std::string::npos);
+}
+
+TEST(EvalReport, TerminalTablesListEveryArm) {
+  const auto text = format_tables(statistics_per_benchmark(records(), catalog(), {200, 1}), catalog());
+  EXPECT_NE(text.find("Greedy Frontier"), std::string::npos);
+  EXPECT_NE(text.find("rescan fired"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fsnav::eval

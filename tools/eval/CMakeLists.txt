@@ -1,0 +1,19 @@
+# fsnav_eval: episodes, arms, the run loop, the DDS stack client, statistics and the
+# report. main.cpp only parses the command line.
+add_library(fsnav_eval STATIC
+  src/arms.cpp
+  src/charts.cpp
+  src/commands.cpp
+  src/episodes.cpp
+  src/eval_config.cpp
+  src/record.cpp
+  src/report.cpp
+  src/results_file.cpp
+  src/runner.cpp
+  src/stack_client.cpp
+  src/stats.cpp)
+target_include_directories(fsnav_eval PUBLIC include PRIVATE src)
+target_link_libraries(fsnav_eval PUBLIC fsnav_common nlohmann_json::nlohmann_json PRIVATE fsnav_launch fsnav_warnings)
+
+add_executable(fsnav-eval main.cpp)
+target_link_libraries(fsnav-eval PRIVATE fsnav_eval fsnav_warnings)

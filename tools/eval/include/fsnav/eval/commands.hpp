@@ -1,0 +1,31 @@
+#pragma once
+// The subcommands of fsnav-eval. main() parses the command line into these; each returns
+// the process exit code and reports problems through spdlog.
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fsnav::eval {
+
+struct RunArgs {
+  std::string config_dir = "config";
+  std::string set;            // a built-in set, or:
+  std::string buildings_dir;  // with
+  std::string episodes_file;
+  std::string benchmark;      // label in the results; default: the set name or the file's stem
+  std::string arms;           // comma-separated; empty: arms.yaml's default
+  long limit = 0;
+  unsigned long long seed = 1;
+  std::string out = "eval-out";
+  std::string shard = "0/1";
+  std::optional<int> attach;  // use a stack already running on this domain
+  std::optional<double> timeout_s;
+  std::string log_level = "info";
+};
+
+int command_run(const RunArgs& args);
+int command_merge(const std::string& out, const std::vector<std::string>& inputs);
+int command_stats(const std::string& config_dir, const std::string& results, bool json);
+int command_report(const std::string& config_dir, const std::string& results, const std::string& out);
+
+}  // namespace fsnav::eval

@@ -1,0 +1,38 @@
+#pragma once
+// config/eval.yaml, validated at start: a wrong value stops fsnav-eval naming key, value
+// and what is allowed.
+#include <string>
+#include <vector>
+
+#include "fsnav/common/config.hpp"
+#include "fsnav/eval/stats.hpp"
+
+namespace fsnav::eval {
+
+struct EvalConfig {
+  int max_steps = 500;
+  double episode_timeout_s = 900;
+  double stack_ready_timeout_s = 120;
+  int first_domain = 160;
+  int last_domain = 230;
+  BootstrapOptions bootstrap;
+  std::string sets_cache_dir;      // where built-in sets are generated
+  std::string set_episodes;        // template with {cache} and {set}
+  std::string set_buildings;       // template with {cache} and {set}
+  std::string stack_bin_dir;       // empty: next to fsnav-eval
+  std::string gnuplot = "gnuplot";
+  int maps_per_class = 2;
+  std::vector<std::string> map_command;
+};
+
+EvalConfig load_eval_config(const Config& config);
+
+// "{cache}/{set}/episodes.jsonl" with both filled in.
+std::string expand_set_path(const std::string& pattern, const std::string& cache_dir, const std::string& set);
+
+// The first DDS domain in [first, last], starting the search at first + offset (so that
+// parallel shards start apart), whose participant-index-0 discovery port is free.
+// Returns -1 when every domain in the range is taken.
+int pick_free_domain(int first, int last, int offset);
+
+}  // namespace fsnav::eval

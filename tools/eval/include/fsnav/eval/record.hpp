@@ -1,0 +1,68 @@
+#pragma once
+// One line of a results file: the outcome of one episode under one arm (or the error that
+// kept it from finishing). Lines are JSON objects; parsing names the source and the line.
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace fsnav::eval {
+
+// The four failure classes of DESIGN.md §6, plus success (None). Same order as the IDL.
+enum class FailureClass { None, FalsePositive, FalseNegative, NoFrontier, StepOut };
+inline constexpr std::array<FailureClass, 4> kFailureClasses{FailureClass::FalsePositive, FailureClass::FalseNegative,
+                                                             FailureClass::NoFrontier, FailureClass::StepOut};
+const char* to_string(FailureClass failure);
+std::optional<FailureClass> failure_from_string(const std::string& text);
+
+// Cumulative slow-layer counters of one episode (IDL EpisodeCounters).
+struct Counters {
+  long calls = 0;
+  long image_calls = 0;
+  double think_s = 0;
+  long gate_calls = 0;
+  long gate_vetoes = 0;
+  long gate_fail_open = 0;
+  long floor_calls = 0;
+  long rescans_fired = 0;
+  long rescans_yielding = 0;
+  long triggers = 0;
+  long fallbacks = 0;
+};
+
+struct EpisodeRecord {
+  std::string episode_id;  // the benchmark's id, without the arm prefix
+  std::string arm;
+  std::string benchmark;
+  std::string building;
+  std::string goal;
+  unsigned long long seed = 0;
+  double wall_s = 0;
+  // Empty when the episode finished; otherwise why it did not (timeout, stack error). An
+  // error line carries no outcome and is left out of the statistics, but it is never lost.
+  std::string error;
+  bool success = false;
+  double spl = 0;  // fraction in [0, 1]
+  long steps = 0;
+  double path_length_m = 0;
+  double geodesic_m = 0;
+  FailureClass failure = FailureClass::None;
+  Counters counters;
+
+  bool ok() const { return error.empty(); }
+  // Identifies the record within a run: episode and arm.
+  std::string key() const { return arm + "/" + episode_id; }
+};
+
+class RecordError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::string to_json_line(const EpisodeRecord& record);  // no trailing newline
+// Throws RecordError naming `where` (e.g. "results.jsonl:12") and the offending field.
+EpisodeRecord parse_record(const std::string& line, const std::string& where);
+
+}  // namespace fsnav::eval

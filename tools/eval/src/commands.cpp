@@ -1,0 +1,225 @@
+#include "fsnav/eval/commands.hpp"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "fsnav/common/process.hpp"
+#include "fsnav/common/shutdown.hpp"
+#include "fsnav/eval/arms.hpp"
+#include "fsnav/eval/eval_config.hpp"
+#include "fsnav/eval/report.hpp"
+#include "fsnav/eval/results_file.hpp"
+#include "fsnav/eval/runner.hpp"
+#include "fsnav/eval/stack_client.hpp"
+#include "launcher.hpp"
+
+namespace fsnav::eval {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Settings {
+  EvalConfig eval;
+  ArmCatalog arms;
+};
+
+Settings load_settings(const std::string& config_dir) {
+  return {load_eval_config(Config::load(config_dir + "/eval.yaml")), load_arms(Config::load(config_dir + "/arms.yaml"))};
+}
+
+std::string stack_bin_dir(const EvalConfig& config) {
+  return config.stack_bin_dir.empty() ? fs::path(sibling_executable("x")).parent_path().string() : config.stack_bin_dir;
+}
+
+// Generates a built-in set through the sim's CLI unless it is already in the cache.
+void ensure_set(const RunArgs& args, const EvalConfig& config, const std::string& episodes) {
+  if (fs::exists(episodes)) return;
+  ProcessSpec spec;
+  spec.program = stack_bin_dir(config) + "/sim_bridge";
+  spec.args = {"--make-set", args.set, "--cache", config.sets_cache_dir, "--config-dir", args.config_dir};
+  spdlog::info("generating set {} into {}", args.set, config.sets_cache_dir);
+  Process make(spec);
+  const auto status = make.wait(std::chrono::hours(2));
+  if (!status || *status != 0 || !fs::exists(episodes))
+    throw std::runtime_error("sim_bridge --make-set " + args.set + " did not produce " + episodes);
+}
+
+struct Selection {
+  std::string benchmark;
+  std::string source;
+  std::vector<EpisodeEntry> episodes;
+};
+
+Selection select_episodes(const RunArgs& args, const EvalConfig& config) {
+  Selection selection;
+  std::string buildings;
+  if (!args.set.empty()) {
+    if (!args.episodes_file.empty() || !args.buildings_dir.empty())
+      throw std::invalid_argument("--set excludes --episodes and --buildings");
+    selection.source = expand_set_path(config.set_episodes, config.sets_cache_dir, args.set);
+    buildings = expand_set_path(config.set_buildings, config.sets_cache_dir, args.set);
+    ensure_set(args, config, selection.source);
+    selection.benchmark = args.set;
+  } else {
+    if (args.episodes_file.empty() || args.buildings_dir.empty())
+      throw std::invalid_argument("give --set NAME, or --buildings DIR with --episodes FILE.jsonl");
+    selection.source = args.episodes_file;
+    buildings = args.buildings_dir;
+    selection.benchmark = fs::path(args.episodes_file).stem().string();
+  }
+  if (!args.benchmark.empty()) selection.benchmark = args.benchmark;
+  const auto all = load_episodes(selection.source, buildings);
+  selection.episodes = shard_of(seeded_subset(all, args.limit, args.seed), parse_shard(args.shard));
+  spdlog::info("{}: {} episodes in {}, {} selected for shard {}", selection.benchmark, all.size(), selection.source,
+               selection.episodes.size(), args.shard);
+  selection.source = fs::absolute(selection.source).lexically_normal().string();
+  return selection;
+}
+
+std::string make_run_id(const Shard& shard) {
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  char text[64];
+  std::snprintf(text, sizeof text, "eval-%llx-%d-s%d", static_cast<unsigned long long>(
+                    std::chrono::duration_cast<std::chrono::milliseconds>(now).count()), static_cast<int>(::getpid()),
+                shard.index);
+  return text;
+}
+
+// The stack (started here or attached to), the DDS client and the loop.
+RunTally execute_plan(const RunArgs& args, const Settings& settings, const RunPlan& plan, const Shard& shard,
+                      const std::set<std::string>& recorded, ResultsWriter& writer) {
+  const int domain = args.attach ? *args.attach
+                                 : pick_free_domain(settings.eval.first_domain, settings.eval.last_domain, shard.index);
+  if (domain < 0) throw std::runtime_error("no free DDS domain in [" + std::to_string(settings.eval.first_domain) +
+                                           ", " + std::to_string(settings.eval.last_domain) + "]");
+  dds::Participant participant(domain, "fsnav-eval");
+  std::unique_ptr<launch::Launcher> launcher;
+  if (!args.attach) {
+    launch::LaunchOptions options;
+    options.domain = domain;
+    options.config_dir = args.config_dir;
+    options.log_dir = (fs::path(args.out) / "logs").string();
+    options.bin_dir = stack_bin_dir(settings.eval);
+    launcher = std::make_unique<launch::Launcher>(options);
+    launcher->start_all();
+  }
+  StackClientOptions client_options;
+  client_options.episode_timeout = std::chrono::milliseconds(
+      static_cast<long long>(1000 * args.timeout_s.value_or(settings.eval.episode_timeout_s)));
+  client_options.idle = [&] {
+    if (launcher) launcher->supervise();
+  };
+  client_options.stop = [] { return ShutdownSignal::requested(); };
+  StackClient client(participant, client_options);
+  const auto ready = std::chrono::milliseconds(static_cast<long long>(1000 * settings.eval.stack_ready_timeout_s));
+  if (!client.wait_for_stack(ready))
+    throw std::runtime_error("no stack answered on DDS domain " + std::to_string(domain) + " within " +
+                             std::to_string(ready.count() / 1000) + " s");
+  spdlog::info("stack ready on domain {}; run {}", domain, plan.run_id);
+  const bool terminal = ::isatty(STDOUT_FILENO);
+  const RunTally tally = run_episodes(
+      plan, recorded, client, writer,
+      [terminal](const Progress& p) {
+        if (terminal) std::cout << "\r" << format_progress(p) << std::flush;
+      },
+      [] { return ShutdownSignal::requested(); });
+  if (terminal) std::cout << "\n";
+  if (launcher) launcher->stop_all();
+  return tally;
+}
+
+void print_and_report(const Settings& settings, const std::vector<EpisodeRecord>& records, const std::string& out_dir) {
+  const auto statistics = statistics_per_benchmark(records, settings.arms, settings.eval.bootstrap);
+  std::cout << format_tables(statistics, settings.arms);
+  ReportOptions options;
+  options.gnuplot = settings.eval.gnuplot;
+  options.bootstrap = settings.eval.bootstrap;
+  options.maps_per_class = settings.eval.maps_per_class;
+  options.map_command = settings.eval.map_command;
+  options.log_dir = (fs::path(out_dir) / "logs").string();
+  const auto files = write_report(records, settings.arms, out_dir, options);
+  spdlog::info("report: {} and {} ({} figures)", files.markdown, files.html, files.figures.size());
+}
+
+}  // namespace
+
+int command_run(const RunArgs& args) {
+  const Settings settings = load_settings(args.config_dir);
+  const Shard shard = parse_shard(args.shard);
+  Selection selection = select_episodes(args, settings.eval);
+  fs::create_directories(args.out);
+  check_or_write_manifest(args.out, RunManifest{selection.benchmark, selection.source, args.seed, args.limit, args.shard,
+                                                settings.eval.max_steps});
+  RunPlan plan{selection.benchmark, std::move(selection.episodes), select_arms(settings.arms, args.arms),
+               make_run_id(shard), args.seed, settings.eval.max_steps};
+  validate_plan(plan);
+
+  const std::string results_path = (fs::path(args.out) / "episodes.jsonl").string();
+  const LoadedResults existing = load_results(results_path, TornTail::Tolerate);
+  if (existing.torn_tail) spdlog::warn("{}: dropping a torn last line left by a killed run", results_path);
+  std::set<std::string> recorded;
+  for (const auto& r : existing.records) recorded.insert(r.key());
+  ResultsWriter writer(results_path, existing.torn_tail ? existing.complete_bytes : -1);
+
+  const size_t total = plan.episodes.size() * plan.arms.size();
+  size_t already = 0;
+  for (const auto& e : plan.episodes)
+    for (const auto& a : plan.arms) already += recorded.count(a.name + "/" + e.episode_id);
+  if (already > 0) spdlog::info("resuming: {} of {} episode runs already recorded", already, total);
+  if (already < total) {
+    const RunTally tally = execute_plan(args, settings, plan, shard, recorded, writer);
+    spdlog::info("ran {} episode runs ({} errors), skipped {} recorded", tally.executed, tally.errors, tally.skipped);
+    if (tally.interrupted) {
+      spdlog::warn("interrupted; run the same command again to resume");
+      return 130;
+    }
+  }
+  print_and_report(settings, load_results(results_path).records, args.out);
+  return 0;
+}
+
+int command_merge(const std::string& out, const std::vector<std::string>& inputs) {
+  if (inputs.empty()) throw std::invalid_argument("merge needs shard results files");
+  const auto merged = merge_results(inputs);
+  write_results(out, merged);
+  spdlog::info("merged {} records from {} files into {}", merged.size(), inputs.size(), out);
+  return 0;
+}
+
+int command_stats(const std::string& config_dir, const std::string& results, bool json) {
+  const Settings settings = load_settings(config_dir);
+  const auto records = load_results(results).records;
+  if (records.empty()) throw std::runtime_error(results + ": no records");
+  const auto statistics = statistics_per_benchmark(records, settings.arms, settings.eval.bootstrap);
+  if (!json) {
+    std::cout << format_tables(statistics, settings.arms);
+    return 0;
+  }
+  std::vector<std::string> order;
+  for (const auto& arm : settings.arms.arms) order.push_back(arm.name);
+  // All records together at the top (the common single-benchmark case), and per benchmark.
+  nlohmann::json out = to_json(compute_statistics(records, order, settings.eval.bootstrap));
+  for (const auto& b : statistics) out["benchmarks"][b.benchmark] = to_json(b.statistics);
+  std::cout << out.dump(2) << "\n";
+  return 0;
+}
+
+int command_report(const std::string& config_dir, const std::string& results, const std::string& out) {
+  const Settings settings = load_settings(config_dir);
+  const auto records = load_results(results).records;
+  if (records.empty()) throw std::runtime_error(results + ": no records");
+  fs::create_directories(out);
+  print_and_report(settings, records, out);
+  return 0;
+}
+
+}  // namespace fsnav::eval

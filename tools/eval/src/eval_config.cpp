@@ -1,0 +1,78 @@
+#include "fsnav/eval/eval_config.hpp"
+
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+namespace fsnav::eval {
+
+namespace {
+
+std::string replace_all(std::string text, const std::string& key, const std::string& value) {
+  for (size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
+    text.replace(at, key.size(), value);
+  return text;
+}
+
+// Cyclone's unicast discovery port for participant index 0: PB + DG·domain + d1 + PG·0.
+int discovery_port(int domain) { return 7400 + 250 * domain + 10; }
+
+bool udp_port_free(int port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return false;
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<uint16_t>(port));
+  address.sin_addr.s_addr = htonl(INADDR_ANY);
+  const bool bound = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
+  ::close(fd);
+  return bound;
+}
+
+}  // namespace
+
+EvalConfig load_eval_config(const Config& config) {
+  config.expect_only({"max_steps", "episode_timeout_s", "stack_ready_timeout_s", "domains", "bootstrap", "sets", "stack",
+                      "report"});
+  EvalConfig c;
+  c.max_steps = static_cast<int>(config.get_int("max_steps", 1, 100000));
+  c.episode_timeout_s = config.get_double("episode_timeout_s", 0.1, 86400);
+  c.stack_ready_timeout_s = config.get_double("stack_ready_timeout_s", 0.1, 3600);
+  const Config domains = config.section("domains");
+  domains.expect_only({"first", "last"});
+  c.first_domain = static_cast<int>(domains.get_int("first", 0, 232));
+  c.last_domain = static_cast<int>(domains.get_int("last", c.first_domain, 232));
+  const Config bootstrap = config.section("bootstrap");
+  bootstrap.expect_only({"resamples", "seed"});
+  c.bootstrap.resamples = static_cast<int>(bootstrap.get_int("resamples", 100, 10000000));
+  c.bootstrap.seed = static_cast<uint64_t>(bootstrap.get_int("seed", 0, (1LL << 62)));
+  const Config sets = config.section("sets");
+  sets.expect_only({"cache_dir", "episodes", "buildings"});
+  c.sets_cache_dir = sets.get_string("cache_dir");
+  c.set_episodes = sets.get_string("episodes");
+  c.set_buildings = sets.get_string("buildings");
+  const Config stack = config.section("stack");
+  stack.expect_only({"bin_dir"});
+  c.stack_bin_dir = stack.get_string("bin_dir", "");
+  const Config report = config.section("report");
+  report.expect_only({"gnuplot", "maps_per_class", "map_command"});
+  c.gnuplot = report.get_string("gnuplot", "gnuplot");
+  c.maps_per_class = static_cast<int>(report.get_int("maps_per_class", 0, 100));
+  c.map_command = report.get_string_list("map_command");
+  return c;
+}
+
+std::string expand_set_path(const std::string& pattern, const std::string& cache_dir, const std::string& set) {
+  return replace_all(replace_all(pattern, "{cache}", cache_dir), "{set}", set);
+}
+
+int pick_free_domain(int first, int last, int offset) {
+  const int span = last - first + 1;
+  for (int k = 0; k < span; ++k) {
+    const int domain = first + (offset + k) % span;
+    if (udp_port_free(discovery_port(domain))) return domain;
+  }
+  return -1;
+}
+
+}  // namespace fsnav::eval

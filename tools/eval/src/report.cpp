@@ -1,0 +1,308 @@
+#include "fsnav/eval/report.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "charts.hpp"
+#include "fsnav/common/process.hpp"
+
+namespace fsnav::eval {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Table {
+  std::string title;
+  std::vector<std::string> headers;
+  std::vector<std::vector<std::string>> rows;
+};
+
+std::string fixed(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+std::string p_value(double p) { return p < 0.001 ? "<0.001" : fixed(p, 3); }
+
+std::string html_escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string to_markdown(const Table& t) {
+  std::string out = "**" + t.title + "**\n\n|";
+  for (const auto& h : t.headers) out += " " + h + " |";
+  out += "\n|";
+  for (size_t i = 0; i < t.headers.size(); ++i) out += i == 0 ? "---|" : "---:|";
+  out += "\n";
+  for (const auto& row : t.rows) {
+    out += "|";
+    for (const auto& cell : row) out += " " + cell + " |";
+    out += "\n";
+  }
+  return out + "\n";
+}
+
+std::string to_html(const Table& t) {
+  std::string out = "<h3>" + html_escape(t.title) + "</h3>\n<table>\n<tr>";
+  for (const auto& h : t.headers) out += "<th>" + html_escape(h) + "</th>";
+  out += "</tr>\n";
+  for (const auto& row : t.rows) {
+    out += "<tr>";
+    for (size_t i = 0; i < row.size(); ++i) out += (i == 0 ? "<td>" : "<td class=\"n\">") + html_escape(row[i]) + "</td>";
+    out += "</tr>\n";
+  }
+  return out + "</table>\n";
+}
+
+std::string to_text(const Table& t) {
+  std::vector<size_t> width(t.headers.size());
+  for (size_t i = 0; i < t.headers.size(); ++i) width[i] = t.headers[i].size();
+  for (const auto& row : t.rows)
+    for (size_t i = 0; i < row.size() && i < width.size(); ++i) width[i] = std::max(width[i], row[i].size());
+  auto line = [&](const std::vector<std::string>& cells) {
+    std::string out;
+    for (size_t i = 0; i < cells.size(); ++i) {
+      const std::string pad(width[i] - cells[i].size(), ' ');
+      out += i == 0 ? cells[i] + pad : "  " + pad + cells[i];
+    }
+    return out + "\n";
+  };
+  std::string out = t.title + "\n" + line(t.headers);
+  for (const auto& row : t.rows) out += line(row);
+  return out + "\n";
+}
+
+const Comparison* comparison_of(const Statistics& s, const std::string& arm) {
+  for (const auto& c : s.comparisons)
+    if (c.arm == arm) return &c;
+  return nullptr;
+}
+
+Table table_main(const std::vector<BenchmarkStatistics>& all, const ArmCatalog& catalog) {
+  Table t{"Table 1: SR and SPL (%) per benchmark", {"Method"}, {}};
+  std::vector<std::string> arms;
+  for (const auto& b : all) {
+    t.headers.push_back(b.benchmark + " SR");
+    t.headers.push_back(b.benchmark + " SPL");
+    for (const auto& s : b.statistics.arms)
+      if (std::find(arms.begin(), arms.end(), s.arm) == arms.end()) arms.push_back(s.arm);
+  }
+  for (const auto& arm : arms) {
+    std::vector<std::string> row{charts::label_of(catalog, arm)};
+    for (const auto& b : all) {
+      const auto it = std::find_if(b.statistics.arms.begin(), b.statistics.arms.end(),
+                                   [&](const ArmSummary& s) { return s.arm == arm; });
+      row.push_back(it == b.statistics.arms.end() ? "-" : fixed(it->sr, 2));
+      row.push_back(it == b.statistics.arms.end() ? "-" : fixed(it->spl, 2));
+    }
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+Table table_ablation(const BenchmarkStatistics& b, const ArmCatalog& catalog) {
+  Table t{"Table 2: ablations on " + b.benchmark,
+          {"Configuration", "SR", "SPL", "Calls", "Img", "Think (s)", "dSR vs full", "95% CI", "McNemar chi2", "p",
+           "episodes", "errors"},
+          {}};
+  for (const auto& s : b.statistics.arms) {
+    std::vector<std::string> row{charts::label_of(catalog, s.arm), fixed(s.sr, 2),       fixed(s.spl, 2),
+                                 fixed(s.calls, 2),                fixed(s.img, 2),      fixed(s.think_s, 1)};
+    if (const Comparison* c = comparison_of(b.statistics, s.arm)) {
+      row.insert(row.end(), {fixed(c->delta_sr, 2), "[" + fixed(c->ci95.lo, 2) + ", " + fixed(c->ci95.hi, 2) + "]",
+                             fixed(c->mcnemar.chi2, 2), p_value(c->mcnemar.p)});
+    } else {
+      row.insert(row.end(), {"-", "-", "-", "-"});
+    }
+    row.push_back(std::to_string(s.episodes));
+    row.push_back(std::to_string(s.errors));
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+Table table_failures(const BenchmarkStatistics& b, const ArmCatalog& catalog) {
+  Table t{"Failure classes on " + b.benchmark + " (% of episodes; in brackets, arm minus full in SR points)",
+          {"Configuration", "false positive", "false negative", "no frontier", "step-out", "gap total"},
+          {}};
+  for (const auto& s : b.statistics.arms) {
+    const Comparison* c = comparison_of(b.statistics, s.arm);
+    std::vector<std::string> row{charts::label_of(catalog, s.arm)};
+    for (size_t k = 0; k < kFailureClasses.size(); ++k)
+      row.push_back(fixed(s.failure_rate[k], 2) + (c ? " (" + fixed(c->failure_delta[k], 2) + ")" : ""));
+    row.push_back(c ? fixed(c->delta_sr, 2) : "-");
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+Table table_rates(const BenchmarkStatistics& b, const ArmCatalog& catalog) {
+  Table t{"Rescan and gate on " + b.benchmark + " (%)",
+          {"Configuration", "rescan fired (of episodes)", "rescan yield (of fired)", "gate veto", "gate fail-open"},
+          {}};
+  for (const auto& s : b.statistics.arms)
+    t.rows.push_back({charts::label_of(catalog, s.arm), fixed(s.rescan_trigger_rate, 1), fixed(s.rescan_yield_rate, 1),
+                      fixed(s.gate_veto_rate, 1), fixed(s.gate_fail_open_rate, 1)});
+  return t;
+}
+
+std::string sanitize(const std::string& id) {
+  std::string out = id;
+  for (char& c : out)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') c = '_';
+  return out;
+}
+
+std::string substitute(std::string text, const std::map<std::string, std::string>& values) {
+  for (const auto& [key, value] : values)
+    for (size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
+      text.replace(at, key.size(), value);
+  return text;
+}
+
+void render_map(const ReportOptions& options, const EpisodeRecord& r, const std::string& png,
+                std::vector<std::string>& warnings) {
+  fs::create_directories(fs::path(png).parent_path());
+  const std::map<std::string, std::string> values{
+      {"{episode}", r.episode_id}, {"{arm}", r.arm}, {"{log_dir}", options.log_dir}, {"{png}", png}};
+  ProcessSpec spec;
+  spec.program = substitute(options.map_command.front(), values);
+  for (size_t i = 1; i < options.map_command.size(); ++i) spec.args.push_back(substitute(options.map_command[i], values));
+  try {
+    Process process(spec);
+    const auto status = process.wait(std::chrono::seconds(60));
+    if (!status || *status != 0) warnings.push_back("map renderer failed for " + r.key());
+  } catch (const std::exception& e) {
+    warnings.push_back("map renderer cannot run: " + std::string(e.what()));
+  }
+}
+
+// Failed episodes of full (or of the first arm), a few per class, with their maps.
+Table table_maps(const BenchmarkStatistics& b, const std::vector<EpisodeRecord>& records, const std::string& out_dir,
+                 const ReportOptions& options, std::vector<std::string>& warnings) {
+  Table t{"Top-down maps of chosen failures on " + b.benchmark, {"episode", "arm", "failure", "steps", "map"}, {}};
+  if (b.statistics.arms.empty()) return t;
+  const bool has_reference = std::any_of(b.statistics.arms.begin(), b.statistics.arms.end(),
+                                         [](const ArmSummary& s) { return s.arm == kReferenceArm; });
+  const std::string arm = has_reference ? std::string(kReferenceArm) : b.statistics.arms.front().arm;
+  std::map<FailureClass, int> shown;
+  for (const auto& r : records) {
+    if (r.benchmark != b.benchmark || r.arm != arm || !r.ok() || r.success) continue;
+    if (shown[r.failure]++ >= options.maps_per_class) continue;
+    const std::string png = map_path(out_dir, r.arm, r.episode_id);
+    if (!fs::exists(png) && !options.map_command.empty()) render_map(options, r, png, warnings);
+    const std::string link = fs::exists(png) ? fs::relative(png, out_dir).string() : "";
+    t.rows.push_back({r.episode_id, r.arm, to_string(r.failure), std::to_string(r.steps), link});
+  }
+  return t;
+}
+
+std::string markdown_link(const std::string& path) { return path.empty() ? "no map logged" : "[map](" + path + ")"; }
+
+const char* kStyle =
+    "<style>body{font-family:sans-serif;max-width:72em;margin:2em auto;}table{border-collapse:collapse;margin:1em 0;}"
+    "th,td{border:1px solid #bbb;padding:0.25em 0.6em;}td.n{text-align:right;}th{background:#eef;}"
+    "img{max-width:100%;}</style>\n";
+
+}  // namespace
+
+std::vector<BenchmarkStatistics> statistics_per_benchmark(const std::vector<EpisodeRecord>& records,
+                                                          const ArmCatalog& catalog, const BootstrapOptions& options) {
+  std::vector<std::string> order;
+  for (const auto& arm : catalog.arms) order.push_back(arm.name);
+  std::vector<BenchmarkStatistics> all;
+  for (const auto& benchmark : benchmarks_of(records))
+    all.push_back({benchmark, compute_statistics(of_benchmark(records, benchmark), order, options)});
+  return all;
+}
+
+std::string format_tables(const std::vector<BenchmarkStatistics>& statistics, const ArmCatalog& catalog) {
+  std::string out = to_text(table_main(statistics, catalog));
+  for (const auto& b : statistics) {
+    out += to_text(table_ablation(b, catalog));
+    out += to_text(table_failures(b, catalog));
+    out += to_text(table_rates(b, catalog));
+  }
+  return out;
+}
+
+std::string map_path(const std::string& out_dir, const std::string& arm, const std::string& episode_id) {
+  return (fs::path(out_dir) / "maps" / sanitize(arm) / (sanitize(episode_id) + ".png")).string();
+}
+
+ReportFiles write_report(const std::vector<EpisodeRecord>& records, const ArmCatalog& catalog,
+                         const std::string& out_dir, const ReportOptions& options) {
+  fs::create_directories(fs::path(out_dir) / "figures");
+  ReportFiles files;
+  const auto all = statistics_per_benchmark(records, catalog, options.bootstrap);
+  const std::string intro =
+      "SR, SPL and failure rates in %; Calls, Img and Think per episode. dSR is full's SR minus the arm's on the "
+      "episodes both finished (positive: the arm loses), with a paired bootstrap 95% CI (" +
+      std::to_string(options.bootstrap.resamples) + " resamples, seed " + std::to_string(options.bootstrap.seed) +
+      ") and McNemar's chi-square with continuity correction. Per-class differences sum to dSR.";
+  std::string md = "# fsnav evaluation report\n\n" + intro + "\n\n" + to_markdown(table_main(all, catalog));
+  std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>fsnav evaluation report</title>" +
+                     std::string(kStyle) + "</head><body>\n<h1>fsnav evaluation report</h1>\n<p>" +
+                     html_escape(intro) + "</p>\n" + to_html(table_main(all, catalog));
+  for (const auto& b : all) {
+    md += "## " + b.benchmark + "\n\n";
+    html += "<h2>" + html_escape(b.benchmark) + "</h2>\n";
+    for (const Table& t : {table_ablation(b, catalog), table_failures(b, catalog), table_rates(b, catalog)}) {
+      md += to_markdown(t);
+      html += to_html(t);
+    }
+    if (!options.gnuplot.empty()) {
+      const std::string stem = (fs::path(out_dir) / "figures" / sanitize(b.benchmark)).string();
+      std::vector<charts::Chart> drawn{
+          charts::sr_against_calls(b.statistics, catalog, options.gnuplot, stem + "_sr_vs_calls")};
+      if (!b.statistics.comparisons.empty())
+        drawn.push_back(
+            charts::failure_decomposition(b.statistics, catalog, options.gnuplot, stem + "_failure_decomposition"));
+      for (const auto& chart : drawn) {
+        if (!chart.ok()) {
+          files.warnings.push_back(chart.error);
+          continue;
+        }
+        files.figures.push_back(chart.png);
+        const std::string rel = fs::relative(chart.png, out_dir).string();
+        md += "![" + rel + "](" + rel + ")\n\n";
+        html += "<p><img src=\"" + html_escape(rel) + "\" alt=\"" + html_escape(rel) + "\"></p>\n";
+      }
+    }
+    Table maps = table_maps(b, records, out_dir, options, files.warnings);
+    if (maps.rows.empty()) continue;
+    for (auto& row : maps.rows) row.back() = markdown_link(row.back());
+    md += to_markdown(maps);
+    html += "<h3>" + html_escape(maps.title) + "</h3>\n<ul>\n";
+    for (const auto& row : maps.rows) {
+      const std::string link = row.back().rfind("[map](", 0) == 0 ? row.back().substr(6, row.back().size() - 7) : "";
+      html += "<li>" + html_escape(row[0] + " (" + row[2] + ", " + row[3] + " steps)") +
+              (link.empty() ? " - no map logged" : ": <a href=\"" + html_escape(link) + "\">map</a>") + "</li>\n";
+    }
+    html += "</ul>\n";
+  }
+  html += "</body></html>\n";
+  files.markdown = (fs::path(out_dir) / "report.md").string();
+  files.html = (fs::path(out_dir) / "report.html").string();
+  std::ofstream(files.markdown) << md;
+  std::ofstream(files.html) << html;
+  for (const auto& w : files.warnings) spdlog::warn("report: {}", w);
+  return files;
+}
+
+}  // namespace fsnav::eval

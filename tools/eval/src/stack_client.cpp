@@ -1,0 +1,128 @@
+#include "fsnav/eval/stack_client.hpp"
+
+#include <cstring>
+#include <thread>
+
+namespace fsnav::eval {
+
+namespace {
+
+fsnav_msg_FrontierChoice to_idl(FrontierChoice choice) {
+  switch (choice) {
+    case FrontierChoice::Argmax: return fsnav_msg_FRONTIER_ARGMAX;
+    case FrontierChoice::DeliberateAll: return fsnav_msg_FRONTIER_DELIBERATE_ALL;
+    case FrontierChoice::DeliberateFar: break;
+  }
+  return fsnav_msg_FRONTIER_DELIBERATE_FAR;
+}
+
+FailureClass from_idl(fsnav_msg_FailureClass failure) {
+  switch (failure) {
+    case fsnav_msg_FAILURE_FALSE_POSITIVE: return FailureClass::FalsePositive;
+    case fsnav_msg_FAILURE_FALSE_NEGATIVE: return FailureClass::FalseNegative;
+    case fsnav_msg_FAILURE_NO_FRONTIER: return FailureClass::NoFrontier;
+    case fsnav_msg_FAILURE_STEP_OUT: return FailureClass::StepOut;
+    case fsnav_msg_FAILURE_NONE: break;
+  }
+  return FailureClass::None;
+}
+
+}  // namespace
+
+void fill_spec(const EpisodeRequest& request, fsnav_msg_EpisodeSpec& spec) {
+  const EpisodeEntry& e = *request.episode;
+  dds::assign(spec.episode_id, request.stack_episode_id);
+  spec.step = 0;
+  dds::assign(spec.run_id, request.run_id);
+  dds::assign(spec.arm, request.arm->name);
+  dds::assign(spec.building, e.building_path);
+  dds::assign(spec.goal_category, e.goal_category);
+  spec.floor = e.floor;
+  spec.start = fsnav_msg_Pose{e.x, e.y, 0.0, e.yaw};
+  spec.max_steps = request.max_steps;
+  spec.seed = request.seed;
+  const Ablation& a = request.arm->ablation;
+  spec.ablation.frontier_choice = to_idl(a.frontier_choice);
+  spec.ablation.evidence = a.evidence == EvidenceMode::OneShot ? fsnav_msg_EVIDENCE_ONE_SHOT : fsnav_msg_EVIDENCE_ADAPTIVE;
+  spec.ablation.semantic_grid = a.semantic_grid;
+  spec.ablation.rescan = a.rescan;
+  spec.ablation.slow_layer = a.slow_layer;
+}
+
+EpisodeOutcome outcome_from(const fsnav_msg_EpisodeResult& result) {
+  EpisodeOutcome o;
+  o.success = result.success;
+  o.spl = result.spl;
+  o.steps = result.steps;
+  o.path_length_m = result.path_length_m;
+  o.geodesic_m = result.geodesic_m;
+  o.failure = from_idl(result.failure_class);
+  const auto& c = result.counters;
+  o.counters = Counters{static_cast<long>(c.calls),          static_cast<long>(c.image_calls),
+                        c.think_s,                           static_cast<long>(c.gate_calls),
+                        static_cast<long>(c.gate_vetoes),    static_cast<long>(c.gate_fail_open),
+                        static_cast<long>(c.floor_calls),    static_cast<long>(c.rescans_fired),
+                        static_cast<long>(c.rescans_yielding), static_cast<long>(c.triggers),
+                        static_cast<long>(c.fallbacks)};
+  // A result the stack contradicts itself on is a stack error, not an outcome to average.
+  if (o.success != (o.failure == FailureClass::None))
+    o.error = "result says success=" + std::string(o.success ? "true" : "false") + " with failure class " +
+              to_string(o.failure);
+  else if (!(o.spl >= 0 && o.spl <= 1))
+    o.error = "result has SPL " + std::to_string(o.spl) + " outside [0, 1]";
+  else if (o.steps < 0)
+    o.error = "result has negative steps";
+  return o;
+}
+
+StackClient::StackClient(const dds::Participant& participant, StackClientOptions options)
+    : options_(std::move(options)),
+      spec_writer_(participant, topics::kEpisodeSpec),
+      result_reader_(participant, topics::kEpisodeResult) {}
+
+bool StackClient::wait_for_stack(std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (spec_writer_.matched_readers() == 0 || result_reader_.matched_writers() == 0) {
+    if (std::chrono::steady_clock::now() >= until || options_.stop()) return false;
+    options_.idle();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+EpisodeOutcome StackClient::execute(const EpisodeRequest& request) {
+  dds::Sample<fsnav_msg_EpisodeSpec> spec;
+  fill_spec(request, *spec);
+  spec_writer_.write(spec);
+  const auto deadline = std::chrono::steady_clock::now() + options_.episode_timeout;
+  EpisodeOutcome outcome;
+  bool answered = false;
+  while (!answered) {
+    if (options_.stop()) {
+      outcome.interrupted = true;
+      break;
+    }
+    if (std::chrono::steady_clock::now() >= deadline) {
+      outcome.error = "timeout: no episode/result within " +
+                      std::to_string(options_.episode_timeout.count() / 1000.0).substr(0, 6) + " s";
+      break;
+    }
+    options_.idle();
+    if (!result_reader_.wait(options_.poll)) continue;
+    for (const auto& received : result_reader_.take_all()) {
+      const auto& result = *received.data;
+      // Results of other runs (a shared stack, transient-local replays) are not ours.
+      if (std::strcmp(result.episode_id, request.stack_episode_id.c_str()) != 0 ||
+          std::strcmp(result.run_id, request.run_id.c_str()) != 0)
+        continue;
+      outcome = outcome_from(result);
+      answered = true;
+    }
+  }
+  // The episode is over for us: drop its spec so that a restarted service does not get it
+  // replayed as transient-local state.
+  dds_unregister_instance(spec_writer_.handle(), spec.get());
+  return outcome;
+}
+
+}  // namespace fsnav::eval
