@@ -60,3 +60,6 @@ memory:
   thumbnail_width: 160
   thumbnail_height: 120
   semantic_block: 8
+service:
+  gate_timeout_ms: 500        # per step, for all gate verdicts; unanswered candidates fail open
+  command_timeout_ms: 5000    # per trigger; the deliberator's own watchdog is longer in modelled time

@@ -25,5 +25,5 @@ list(REMOVE_ITEM pcl_include_dirs /usr/include)
 target_include_directories(fsnav_reactive SYSTEM PRIVATE ${pcl_include_dirs})
 target_link_libraries(fsnav_reactive PRIVATE ${PCL_LIBRARIES})
 
-add_executable(reactive_base main.cpp)
+add_executable(reactive_base main.cpp messages.cpp)
 target_link_libraries(reactive_base PRIVATE fsnav_reactive fsnav_common fsnav_warnings)

@@ -1,11 +1,174 @@
-// reactive_base: joins the domain and announces itself; the service logic lands in its library.
-#include <chrono>
-#include <thread>
+// reactive_base: wires DDS to the fsnav_reactive library. For each step k of the running
+// episode it pairs Observation k with PerceptionFrame k, runs perceive(), publishes memory
+// writes and triggers, consults the gate and the deliberator when they are present (never
+// in reactive_only), runs decide() and writes Action k.
+#include <spdlog/spdlog.h>
 
+#include <chrono>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "fsnav/common/config.hpp"
+#include "fsnav/common/dds/request_reply.hpp"
 #include "fsnav/common/service.hpp"
+#include "fsnav/common/topics.hpp"
+#include "fsnav/reactive/config.hpp"
+#include "fsnav/reactive/reactive_base.hpp"
+#include "messages.hpp"
+
+namespace {
+
+using namespace fsnav;
+using namespace fsnav::reactive;
+using Clock = std::chrono::steady_clock;
+
+class BaseNode {
+ public:
+  BaseNode(ServiceNode& node, ReactiveConfig config)
+      : config_(std::move(config)),
+        specs_(node.participant(), topics::kEpisodeSpec),
+        observations_(node.participant(), topics::kObservation),
+        frames_(node.participant(), topics::kPerception),
+        actions_(node.participant(), topics::kAction),
+        keyframes_(node.participant(), topics::kKeyframe),
+        semantics_(node.participant(), topics::kMemoryObservation),
+        traces_(node.participant(), topics::kStepTrace),
+        gate_(node.participant(), topics::kGateRequest, topics::kGateReply, "reactive_base"),
+        deliberator_(node.participant(), topics::kTrigger, topics::kCommand, "reactive_base") {}
+
+  void tick() {
+    observations_.wait(std::chrono::milliseconds(50));
+    take_specs();
+    for (auto& o : observations_.take_all()) {
+      if (episode_ && episode_id_ == o.data->episode_id) observations_by_step_.emplace(o.data->step, std::move(o.data));
+    }
+    for (auto& f : frames_.take_all()) {
+      if (episode_ && episode_id_ == f.data->episode_id) frames_by_step_.emplace(f.data->step, std::move(f.data));
+    }
+    run_ready_steps();
+  }
+
+ private:
+  void take_specs() {
+    for (auto& s : specs_.take_all()) {
+      const fsnav_msg_EpisodeSpec& spec = *s.data;
+      if (episode_ && episode_id_ == spec.episode_id) continue;  // the same episode again (durability)
+      episode_id_ = spec.episode_id;
+      slow_layer_ = spec.ablation.slow_layer;
+      episode_ = std::make_unique<ReactiveBase>(config_, to_context(spec));
+      observations_by_step_.clear();
+      frames_by_step_.clear();
+      spdlog::info("episode {}: goal {}, arm {}, slow layer {}", episode_id_, spec.goal_category, spec.arm,
+                   slow_layer_ ? "on" : "off");
+    }
+  }
+
+  void run_ready_steps() {
+    while (!observations_by_step_.empty()) {
+      auto obs = observations_by_step_.begin();
+      auto frame = frames_by_step_.find(obs->first);
+      if (frame == frames_by_step_.end()) {
+        // Frames for steps before this observation will never be used.
+        frames_by_step_.erase(frames_by_step_.begin(), frames_by_step_.lower_bound(obs->first));
+        return;
+      }
+      run_step(*obs->second, *frame->second);
+      frames_by_step_.erase(frames_by_step_.begin(), std::next(frame));
+      observations_by_step_.erase(observations_by_step_.begin(), std::next(obs));
+    }
+  }
+
+  void run_step(const fsnav_msg_Observation& obs, const fsnav_msg_PerceptionFrame& frame) {
+    ReactiveBase& base = *episode_;
+    const bool gate_present = slow_layer_ && gate_.replier_present();
+    base.set_gate_present(gate_present);
+    const PerceptionOutput out = base.perceive(to_input(obs, frame));
+    publish_memory(out);
+    if (gate_present) ask_gate(base, obs.step, out.gate_requests);
+    for (const TriggerEvent& t : out.triggers) deliberate(base, t);
+    const Decision d = base.decide();
+    dds::Sample<fsnav_msg_Action> action;
+    fill_action(*action, episode_id_, obs.step, d);
+    actions_.write(action);
+    dds::Sample<fsnav_msg_StepTrace> trace;
+    fill_trace(*trace, episode_id_, d.trace);
+    traces_.write(trace);
+  }
+
+  void publish_memory(const PerceptionOutput& out) {
+    for (const KeyframeWrite& k : out.keyframes) {
+      dds::Sample<fsnav_msg_Keyframe> s;
+      fill_keyframe(*s, episode_id_, k);
+      keyframes_.write(s);
+    }
+    for (const SemanticWrite& w : out.semantics) {
+      dds::Sample<fsnav_msg_SemanticObservation> s;
+      fill_semantic(*s, episode_id_, w);
+      semantics_.write(s);
+    }
+  }
+
+  // One request at a time: the requester keeps only the reply it waits for.
+  void ask_gate(ReactiveBase& base, long step, const std::vector<GateCandidate>& candidates) {
+    const auto deadline = Clock::now() + std::chrono::milliseconds(config_.service.gate_timeout_ms);
+    for (const GateCandidate& c : candidates) {
+      dds::Sample<fsnav_msg_GateRequest> request;
+      fill_gate_request(*request, episode_id_, step, c);
+      const std::string id = gate_.send(*request);
+      auto reply = gate_.wait_reply(id, deadline);
+      if (!reply) {
+        spdlog::info("step {}: gate {} for candidate {}: fail-open", step, dds::to_string(reply.error()),
+                     c.candidate_id);
+        continue;  // decide() fuses it (fail-open)
+      }
+      base.resolve_gate(c.candidate_id, to_outcome((*reply)->verdict));
+    }
+  }
+
+  // Every trigger is published; the base waits only when a deliberator is there to answer.
+  void deliberate(ReactiveBase& base, const TriggerEvent& t) {
+    dds::Sample<fsnav_msg_Trigger> trigger;
+    fill_trigger(*trigger, episode_id_, t);
+    const bool wait = slow_layer_ && deliberator_.replier_present();
+    const std::string id = deliberator_.send(*trigger);
+    if (!wait) return;
+    base.note_deliberating();
+    const auto deadline = Clock::now() + std::chrono::milliseconds(config_.service.command_timeout_ms);
+    auto command = deliberator_.wait_reply(id, deadline);
+    if (!command) {
+      spdlog::warn("step {}: deliberator {} on {}; continuing reactively", t.step, dds::to_string(command.error()),
+                   to_string(t.kind));
+      return;
+    }
+    base.apply_command(t.kind, to_command(**command));
+  }
+
+  ReactiveConfig config_;
+  dds::Reader<fsnav_msg_EpisodeSpec> specs_;
+  dds::Reader<fsnav_msg_Observation> observations_;
+  dds::Reader<fsnav_msg_PerceptionFrame> frames_;
+  dds::Writer<fsnav_msg_Action> actions_;
+  dds::Writer<fsnav_msg_Keyframe> keyframes_;
+  dds::Writer<fsnav_msg_SemanticObservation> semantics_;
+  dds::Writer<fsnav_msg_StepTrace> traces_;
+  dds::Requester<fsnav_msg_GateRequest, fsnav_msg_GateReply> gate_;
+  dds::Requester<fsnav_msg_Trigger, fsnav_msg_Command> deliberator_;
+
+  std::string episode_id_;
+  bool slow_layer_ = false;
+  std::unique_ptr<ReactiveBase> episode_;
+  std::map<long, dds::Sample<fsnav_msg_Observation>> observations_by_step_;
+  std::map<long, dds::Sample<fsnav_msg_PerceptionFrame>> frames_by_step_;
+};
+
+}  // namespace
 
 int main(int argc, char** argv) {
   return fsnav::run_service("reactive_base", argc, argv, [](fsnav::ServiceNode& node) {
-    node.run([] { std::this_thread::sleep_for(std::chrono::milliseconds(100)); });
+    const auto config =
+        fsnav::reactive::load_reactive_config(fsnav::Config::load(node.config_path("reactive_base.yaml")));
+    BaseNode base(node, config);
+    node.run([&] { base.tick(); });
   });
 }

@@ -119,10 +119,19 @@ MemoryConfig load_memory(const Config& c) {
   return m;
 }
 
+ServiceConfig load_service(const Config& c) {
+  c.expect_only({"gate_timeout_ms", "command_timeout_ms"});
+  ServiceConfig s;
+  s.gate_timeout_ms = as_int(c, "gate_timeout_ms", 1, 600000);
+  s.command_timeout_ms = as_int(c, "command_timeout_ms", 1, 600000);
+  return s;
+}
+
 }  // namespace
 
 ReactiveConfig load_reactive_config(const Config& config) {
-  config.expect_only({"map", "objects", "frontiers", "planner", "behaviour", "triggers", "stairs", "gate", "memory"});
+  config.expect_only({"map", "objects", "frontiers", "planner", "behaviour", "triggers", "stairs", "gate", "memory",
+                       "service"});
   ReactiveConfig r;
   r.map = load_map(config.section("map"));
   r.objects = load_objects(config.section("objects"));
@@ -133,6 +142,7 @@ ReactiveConfig load_reactive_config(const Config& config) {
   r.stairs = load_stairs(config.section("stairs"));
   r.gate = load_gate(config.section("gate"));
   r.memory = load_memory(config.section("memory"));
+  r.service = load_service(config.section("service"));
   return r;
 }
 

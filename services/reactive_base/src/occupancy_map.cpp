@@ -38,6 +38,10 @@ void OccupancyMap::mark_obstacle(const Cell& cell) {
   if (state_.contains(cell)) set_state(cell, CellState::Obstacle);
 }
 
+void OccupancyMap::mark_free(const Cell& cell) {
+  if (state_.contains(cell)) set_state(cell, CellState::Free);
+}
+
 void OccupancyMap::integrate(const ViewScan& scan, const std::vector<VisibleCell>& visible) {
   for (const Eigen::Vector2d& p : scan.obstacle_xy) mark_obstacle(transform_.world_to_cell(p.x(), p.y()));
   for (const VisibleCell& v : visible) {

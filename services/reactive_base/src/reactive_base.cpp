@@ -277,6 +277,8 @@ void ReactiveBase::on_stall(TriggerKind kind, PerceptionOutput& out) {
   if (!recent_tier0) {
     // Tier 0: suppress the pursued target and replan; no model call.
     last_tier0_step_ = step_;
+    tier0_position_ = position();
+    tier0_kind_ = kind;
     ++tier0_recoveries_;
     tried_headings_.clear();
     if (frontier_target_) {
@@ -288,6 +290,11 @@ void ReactiveBase::on_stall(TriggerKind kind, PerceptionOutput& out) {
     spdlog::info("step {}: {} -> tier 0 (target suppressed, replanning)", step_, to_string(kind));
     return;
   }
+  escalate(kind, out);
+}
+
+// Past tier 0: the slow layer is asked (when present); the base's own recovery otherwise.
+void ReactiveBase::escalate(TriggerKind kind, PerceptionOutput& out) {
   last_tier0_step_.reset();
   tried_headings_.push_back(static_cast<float>(pose_.yaw));
   if (retrigger_.allowed(kind, step_)) {
@@ -303,6 +310,14 @@ void ReactiveBase::detect_triggers(const StepInput& input, PerceptionOutput& out
   if (contact_.update(step_, input.collisions, suspended)) on_stall(TriggerKind::ContactStall, out);
   if (displacement_.update(step_, position(), last_action_ == ActionKind::MoveForward, suspended)) {
     on_stall(TriggerKind::NoDisplacement, out);
+  }
+  // Tier 0 did not get the robot away within the displacement window: escalate.
+  if (last_tier0_step_ && step_ - *last_tier0_step_ >= config_.triggers.displacement_window) {
+    if ((position() - tier0_position_).norm() < config_.triggers.displacement_min_m) {
+      escalate(tier0_kind_, out);
+    } else {
+      last_tier0_step_.reset();
+    }
   }
   if (!macro_.empty() || stairs_.phase != StairPhase::Idle || f.scan_remaining > 0) return;
   const bool goal_known = !goal_unreachable_ && f.goals.nearest_confirmed(pose_.x, pose_.y) != nullptr;

@@ -38,8 +38,8 @@ Eigen::Vector3d back_project(const CameraModel& camera, const Pose3& pose, doubl
 int ViewScan::bin_of(double relative_bearing) const {
   const double half = hfov_rad / 2;
   if (relative_bearing < -half || relative_bearing > half) return -1;
-  const int bin = static_cast<int>((half - relative_bearing) / hfov_rad * bins());
-  return std::clamp(bin, 0, bins() - 1);
+  const double u = cx - fx * std::tan(relative_bearing);  // image column of that bearing
+  return std::clamp(static_cast<int>(std::floor(u / stride)), 0, bins() - 1);
 }
 
 ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, const Pose3& pose,
@@ -51,6 +51,9 @@ ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_m
   scan.yaw = pose.yaw;
   scan.hfov_rad = camera.hfov_rad;
   scan.max_range_m = camera.max_depth_m / std::cos(camera.hfov_rad / 2);
+  scan.cx = camera.cx;
+  scan.fx = camera.fx;
+  scan.stride = stride;
   const int bins = std::max(1, camera.width / stride);
   std::vector<float> farthest_return(bins, 0.0f);
   std::vector<float> nearest_obstacle(bins, std::numeric_limits<float>::infinity());

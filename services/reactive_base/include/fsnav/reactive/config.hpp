@@ -86,6 +86,12 @@ struct MemoryConfig {
   int semantic_block = 8;          // Π = ⌊Π_px / 8⌋
 };
 
+// How long main.cpp waits for the slow layer within one step (wall-clock).
+struct ServiceConfig {
+  int gate_timeout_ms = 500;
+  int command_timeout_ms = 5000;
+};
+
 struct ReactiveConfig {
   MapConfig map;
   ObjectConfig objects;
@@ -96,6 +102,7 @@ struct ReactiveConfig {
   StairConfig stairs;
   GateConfig gate;
   MemoryConfig memory;
+  ServiceConfig service;
 };
 
 // Reads every key (all are required, so the file documents every default); throws

@@ -20,6 +20,7 @@ class OccupancyMap {
   // Where the robot stands is free whatever the depth said.
   void mark_footprint(double x, double y, double radius_m);
   void mark_obstacle(const Cell& cell);
+  void mark_free(const Cell& cell);
 
   CellState state(const Cell& c) const { return state_[c]; }
   bool inflated(const Cell& c) const { return inflation_[c] > 0; }

@@ -79,6 +79,7 @@ class ReactiveBase {
   void detect_triggers(const StepInput& input, PerceptionOutput& out);
   void emit(TriggerKind kind, PerceptionOutput& out);
   void on_stall(TriggerKind kind, PerceptionOutput& out);
+  void escalate(TriggerKind kind, PerceptionOutput& out);
 
   // decide() parts
   ActionKind act(Authority authority, ControlMode& mode, StopReason& reason, Eigen::Vector2d& target);
@@ -129,6 +130,8 @@ class ReactiveBase {
   std::vector<Eigen::Vector2d> failed_stairs_;
   std::vector<Suppression> suppressions_;
   std::optional<long> last_tier0_step_;
+  Eigen::Vector2d tier0_position_ = Eigen::Vector2d::Zero();
+  TriggerKind tier0_kind_ = TriggerKind::ContactStall;
   std::vector<float> tried_headings_;
   bool goal_unreachable_ = false;
 

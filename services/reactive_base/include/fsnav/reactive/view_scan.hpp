@@ -26,6 +26,11 @@ struct ViewScan {
   double yaw = 0;
   double hfov_rad = 0;
   double max_range_m = 0;
+  // Bins follow the sampled image columns (uniform in tan(bearing), like the pixels), so
+  // every bin receives depth samples.
+  double cx = 0;
+  double fx = 0;
+  int stride = 1;
   std::vector<float> reach_m;                 // per bearing bin: free up to here, occluded beyond
   std::vector<Eigen::Vector2d> obstacle_xy;   // points in the obstacle height band
 

@@ -1,0 +1,67 @@
+// Per-step time of the reactive base at 640×480 (mapping + frontiers + planning + decision)
+// over a closed-loop run in a synthetic multi-room world. Prints median, p99 and max.
+//   bench_reactive [--config FILE] [--steps N]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "fsnav/reactive/config.hpp"
+#include "fsnav/reactive/reactive_base.hpp"
+#include "synthetic_world.hpp"
+
+using namespace fsnav::reactive;
+
+int main(int argc, char** argv) {
+  std::string config_path = std::string(FSNAV_SOURCE_DIR) + "/config/reactive_base.yaml";
+  int steps = 300;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--config")) config_path = argv[i + 1];
+    if (!std::strcmp(argv[i], "--steps")) steps = std::stoi(argv[i + 1]);
+  }
+  const ReactiveConfig config = load_reactive_config(fsnav::Config::load(config_path));
+  // 16 m × 12 m: four rooms off a corridor, the goal in the farthest one.
+  testing::SyntheticWorld world(16.0);
+  world.add_box(testing::Box{0, 5.0, 7.0, 5.1, 2.5});
+  world.add_box(testing::Box{8.0, 5.0, 16.0, 5.1, 2.5});
+  world.add_box(testing::Box{8.0, 0, 8.1, 4.0, 2.5});
+  world.add_box(testing::Box{8.0, 6.0, 8.1, 16.0, 2.5});
+  world.add_box(testing::Box{3.0, 8.0, 4.0, 9.0, 0.7});  // a table
+  world.set_goal("chair", testing::Box{14.0, 14.0, 14.5, 14.5, 0.8});
+  const CameraModel camera = testing::test_camera(640, 480);
+  const std::vector<uint8_t> rgb = testing::grey_jpeg(640, 480);
+  EpisodeContext context{"bench:0", "chair", FrontierChoice::Argmax, true, 500};
+  ReactiveBase base(config, context);
+  Pose3 pose{2.0, 2.0, 0, 0};
+  uint64_t collisions = 0;
+  std::vector<double> ms;
+  int taken = 0;
+  for (int step = 0; step < steps; ++step) {
+    const auto depth = world.render_depth(camera, pose);
+    StepInput in;
+    in.step = step;
+    in.pose = pose;
+    in.collisions = collisions;
+    in.camera = camera;
+    in.rgb = rgb;
+    in.depth_mm = depth;
+    if (auto d = world.detect_goal(camera, pose, depth)) in.detections.push_back(*d);
+    in.image_text_score = in.detections.empty() ? 0.3f : 0.9f;
+    const auto t0 = std::chrono::steady_clock::now();
+    const Decision d = base.step(in);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ++taken;
+    if (d.action == ActionKind::Stop) break;
+    world.apply(d.action, pose, collisions);
+  }
+  std::vector<double> sorted = ms;
+  std::sort(sorted.begin(), sorted.end());
+  const auto pct = [&](double p) { return sorted[std::min(sorted.size() - 1, static_cast<size_t>(p * sorted.size()))]; };
+  std::printf("bench_reactive: %d steps at %dx%d, depth stride %d\n", taken, camera.width, camera.height,
+              config.map.depth_stride);
+  std::printf("  per-step ms: median %.2f  p99 %.2f  max %.2f  (explored %.1f m^2)\n", pct(0.5), pct(0.99),
+              sorted.back(), base.current_floor().occupancy.explored_m2());
+  return 0;
+}

@@ -1,0 +1,6 @@
+fsnav_test(reactive maps LIBS fsnav_reactive)
+fsnav_test(reactive frontiers LIBS fsnav_reactive)
+fsnav_test(reactive planner LIBS fsnav_reactive)
+fsnav_test(reactive triggers LIBS fsnav_reactive)
+fsnav_test(reactive objects LIBS fsnav_reactive)
+fsnav_test(reactive base LIBS fsnav_reactive)

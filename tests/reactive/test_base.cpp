@@ -1,0 +1,241 @@
+#include <gtest/gtest.h>
+
+#include "fsnav/reactive/config.hpp"
+#include "fsnav/reactive/reactive_base.hpp"
+#include "synthetic_world.hpp"
+
+namespace fsnav::reactive {
+namespace {
+
+using testing::Box;
+using testing::SyntheticWorld;
+
+ReactiveConfig base_config() {
+  return load_reactive_config(Config::load(std::string(FSNAV_SOURCE_DIR) + "/config/reactive_base.yaml"));
+}
+
+// Drives a ReactiveBase against a synthetic world, one lock-step at a time.
+struct Episode {
+  SyntheticWorld& world;
+  ReactiveBase base;
+  CameraModel camera = testing::test_camera();
+  Pose3 pose;
+  uint64_t collisions = 0;
+  std::vector<uint16_t> depth;
+  std::vector<uint8_t> rgb = testing::grey_jpeg(160, 120);
+  long step = 0;
+
+  Episode(SyntheticWorld& w, const Pose3& start, const ReactiveConfig& config, EpisodeContext context)
+      : world(w), base(config, std::move(context)), pose(start) {}
+
+  StepInput input() {
+    depth = world.render_depth(camera, pose);
+    StepInput in;
+    in.step = step;
+    in.pose = pose;
+    in.collisions = collisions;
+    in.camera = camera;
+    in.rgb = rgb;
+    in.depth_mm = depth;
+    if (auto d = world.detect_goal(camera, pose, depth)) in.detections.push_back(*d);
+    in.image_text_score = in.detections.empty() ? 0.3f : 0.9f;
+    return in;
+  }
+  void apply(const Decision& d) {
+    world.apply(d.action, pose, collisions);
+    ++step;
+  }
+};
+
+EpisodeContext chair_episode() {
+  EpisodeContext c;
+  c.episode_id = "test:0";
+  c.goal_category = "chair";
+  return c;
+}
+
+// Two rooms joined by a door; the chair is in the room the robot does not start in.
+SyntheticWorld two_rooms() {
+  SyntheticWorld world(8.0);
+  world.add_box(Box{4.0, 0.0, 4.1, 3.2, 2.5});
+  world.add_box(Box{4.0, 4.2, 4.1, 8.0, 2.5});
+  world.set_goal("chair", Box{6.4, 1.0, 6.9, 1.5, 0.8});
+  return world;
+}
+
+TEST(ReactiveBase, ClosedLoopFindsTheGoalInTheOtherRoom) {
+  SyntheticWorld world = two_rooms();
+  Episode e(world, Pose3{1.5, 5.0, 0, 0}, base_config(), chair_episode());
+  Decision d;
+  for (; e.step < 400; ) {
+    d = e.base.step(e.input());
+    if (d.action == ActionKind::Stop) break;
+    e.apply(d);
+  }
+  ASSERT_EQ(d.action, ActionKind::Stop) << "no STOP in 400 steps; at " << e.pose.x << "," << e.pose.y;
+  EXPECT_EQ(d.stop_reason, StopReason::GoalReached);
+  EXPECT_TRUE(world.goal_within(e.pose, 1.0)) << "stopped at " << e.pose.x << "," << e.pose.y;
+  EXPECT_EQ(d.trace.mode, ControlMode::Stopped);
+  EXPECT_GT(e.base.ungated_fusions(), 0u);
+}
+
+TEST(ReactiveBase, EmptyClosedRoomEndsWithNoFrontierAfterARescanTrigger) {
+  SyntheticWorld world(3.0);
+  Episode e(world, Pose3{1.5, 1.5, 0, 0}, base_config(), chair_episode());
+  Decision d;
+  size_t exhaustion_triggers = 0;
+  for (; e.step < 200; ) {
+    const PerceptionOutput out = e.base.perceive(e.input());
+    for (const auto& t : out.triggers) exhaustion_triggers += t.kind == TriggerKind::FrontierExhaustion;
+    d = e.base.decide();
+    if (d.action == ActionKind::Stop) break;
+    e.apply(d);
+  }
+  ASSERT_EQ(d.action, ActionKind::Stop);
+  EXPECT_EQ(d.stop_reason, StopReason::NoFrontier);
+  EXPECT_GE(exhaustion_triggers, 1u);
+  EXPECT_EQ(d.counters.rescans_fired, exhaustion_triggers);
+  EXPECT_EQ(d.counters.triggers, exhaustion_triggers);
+}
+
+TEST(ReactiveBase, InitialScanTurnsAFullCircle) {
+  SyntheticWorld world(8.0);
+  Episode e(world, Pose3{4, 4, 0, 0}, base_config(), chair_episode());
+  for (int i = 0; i < 12; ++i) {
+    const Decision d = e.base.step(e.input());
+    EXPECT_EQ(d.action, ActionKind::TurnLeft);
+    EXPECT_EQ(d.trace.mode, ControlMode::Scan);
+    e.apply(d);
+  }
+}
+
+TEST(ReactiveBase, MalformedInputIsReportedAndStillAnswered) {
+  SyntheticWorld world(8.0);
+  Episode e(world, Pose3{4, 4, 0, 0}, base_config(), chair_episode());
+  StepInput in = e.input();
+  std::vector<uint16_t> short_depth(100, 1000);
+  in.depth_mm = short_depth;
+  PerceptionOutput out = e.base.perceive(in);
+  ASSERT_FALSE(out.input_errors.empty());
+  EXPECT_NE(out.input_errors[0].find("depth has 100 values"), std::string::npos);
+  EXPECT_EQ(e.base.decide().action, ActionKind::TurnLeft);
+
+  in = e.input();
+  in.pose.x = NAN;
+  out = e.base.perceive(in);
+  ASSERT_FALSE(out.input_errors.empty());
+  EXPECT_NE(out.input_errors[0].find("pose is not finite"), std::string::npos);
+  e.base.decide();
+
+  in = e.input();
+  in.detections.push_back(DetectionInput{"chair", 0.9f, BoxPx{-5, 0, 400, 10}, 0});
+  out = e.base.perceive(in);
+  ASSERT_EQ(out.input_errors.size(), 1u);
+  EXPECT_NE(out.input_errors[0].find("outside"), std::string::npos);
+  EXPECT_GT(e.base.current_floor().occupancy.explored_m2(), 0.0);  // the rest of the frame was used
+  e.base.decide();
+
+  in = e.input();
+  const std::vector<uint8_t> garbage{1, 2, 3, 4};
+  in.rgb = garbage;
+  in.pose.yaw = 2.0;  // far enough from the last keyframe to want a new one
+  out = e.base.perceive(in);
+  ASSERT_FALSE(out.input_errors.empty());
+  EXPECT_NE(out.input_errors[0].find("rgb jpeg"), std::string::npos);
+  EXPECT_TRUE(out.keyframes.empty());
+  e.base.decide();
+}
+
+TEST(ReactiveBase, GatePathFusesOnlyAcceptedOrUnansweredCandidates) {
+  SyntheticWorld world(8.0);
+  world.set_goal("chair", Box{5.5, 3.8, 5.9, 4.2, 0.8});
+  Episode e(world, Pose3{3.5, 4.0, 0, 0}, base_config(), chair_episode());
+  e.base.set_gate_present(true);
+  auto candidate_step = [&](std::optional<GateOutcome> verdict) {
+    const PerceptionOutput out = e.base.perceive(e.input());
+    EXPECT_EQ(out.gate_requests.size(), 1u);
+    if (out.gate_requests.empty()) return;
+    EXPECT_FALSE(out.gate_requests[0].crop_jpeg.empty());
+    EXPECT_NEAR(out.gate_requests[0].x, 5.5, 0.2);
+    if (verdict) e.base.resolve_gate(out.gate_requests[0].candidate_id, *verdict);
+    e.base.decide();
+  };
+  candidate_step(GateOutcome::Rejected);
+  EXPECT_EQ(e.base.current_floor().goals.point_count(), 0u);
+  candidate_step(GateOutcome::Accepted);
+  const size_t after_accept = e.base.current_floor().goals.point_count();
+  EXPECT_GT(after_accept, 0u);
+  candidate_step(std::nullopt);  // no verdict by the decision: fail-open
+  EXPECT_GT(e.base.current_floor().goals.point_count(), after_accept);
+  const Counters& c = e.base.counters();
+  EXPECT_EQ(c.gate_calls, 3u);
+  EXPECT_EQ(c.gate_vetoes, 1u);
+  EXPECT_EQ(c.gate_fail_open, 1u);
+  EXPECT_EQ(e.base.ungated_fusions(), 0u);
+}
+
+TEST(ReactiveBase, ContactStallGoesTierZeroThenEscalatesOnce) {
+  SyntheticWorld world(8.0);
+  ReactiveConfig config = base_config();
+  config.triggers.displacement_window = 1000;  // isolate the contact detector
+  Episode e(world, Pose3{4, 4, 0, 0}, config, chair_episode());
+  std::vector<long> published;
+  uint64_t all_triggers = 0;
+  // Scripted contact: two stalls of a collision per step, 20–30 and 40–46.
+  for (; e.step < 60; ++e.step) {
+    if ((e.step >= 20 && e.step <= 30) || (e.step >= 40 && e.step <= 46)) ++e.collisions;
+    const PerceptionOutput out = e.base.perceive(e.input());
+    all_triggers += out.triggers.size();
+    for (const auto& t : out.triggers) {
+      if (t.kind == TriggerKind::ContactStall) published.push_back(e.step);
+      EXPECT_FALSE(t.floors.empty());
+    }
+    e.base.decide();
+  }
+  EXPECT_EQ(e.base.detector_firings(TriggerKind::ContactStall), 2u);  // latched: one event per stall
+  EXPECT_EQ(e.base.tier0_recoveries(), 1u);  // the first: suppress and replan, no call
+  EXPECT_EQ(published, (std::vector<long>{42}));  // the second, soon after: escalated and published
+  EXPECT_EQ(e.base.counters().triggers, all_triggers);  // every published trigger is counted
+}
+
+TEST(ReactiveBase, PersistentTargetIsFollowedUntilReached) {
+  SyntheticWorld world(8.0);
+  Episode e(world, Pose3{2, 4, 0, 0}, base_config(), chair_episode());
+  for (int i = 0; i < 12; ++i) e.apply(e.base.step(e.input()));  // the initial scan
+  DeliberatorCommand command;
+  command.kind = CommandKind::PersistentTarget;
+  command.target_x = 5.0;
+  command.target_y = 4.0;
+  command.validity_steps = 40;
+  command.calls = 2;
+  command.image_calls = 1;
+  e.base.perceive(e.input());
+  e.base.apply_command(TriggerKind::DistantFrontier, command);
+  Decision d = e.base.decide();
+  EXPECT_EQ(d.trace.mode, ControlMode::PersistentTarget);
+  EXPECT_EQ(d.counters.calls, 2u);
+  EXPECT_EQ(d.counters.image_calls, 1u);
+  for (int i = 0; i < 30 && d.trace.mode == ControlMode::PersistentTarget; ++i) {
+    e.apply(d);
+    d = e.base.step(e.input());
+  }
+  EXPECT_LT(std::hypot(e.pose.x - 5.0, e.pose.y - 4.0), 0.6);
+}
+
+TEST(ReactiveConfigFile, WrongValueNamesKeyAndRange) {
+  const std::string text =
+      "map: {resolution_m: 0.05, size_m: 60, depth_stride: 0, obstacle_min_height_m: 0.15,"
+      " obstacle_max_height_m: 1.6, agent_radius_m: 0.18}\n";
+  try {
+    load_reactive_config(Config::parse(text, "reactive_base.yaml"));
+    FAIL() << "accepted depth_stride 0";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("map.depth_stride"), std::string::npos) << what;
+    EXPECT_NE(what.find("reactive_base.yaml"), std::string::npos) << what;
+  }
+  EXPECT_NO_THROW(base_config());
+}
+
+}  // namespace
+}  // namespace fsnav::reactive

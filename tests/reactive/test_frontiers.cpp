@@ -1,0 +1,65 @@
+#include <gtest/gtest.h>
+
+#include "fsnav/reactive/frontiers.hpp"
+
+namespace fsnav::reactive {
+namespace {
+
+// A 2 m × 2 m free room (rows/cols 40..80) walled on three sides, open to the east.
+OccupancyMap drawn_room(double agent_radius) {
+  OccupancyMap map(GridTransform{0, 0, 0.05}, 160, 160, agent_radius);
+  for (int r = 40; r <= 80; ++r) {
+    for (int c = 40; c <= 80; ++c) map.mark_free(Cell{r, c});
+  }
+  for (int k = 39; k <= 81; ++k) {
+    map.mark_obstacle(Cell{39, k});
+    map.mark_obstacle(Cell{81, k});
+    map.mark_obstacle(Cell{k, 39});
+  }
+  return map;
+}
+
+TEST(Frontiers, OneFrontierOnTheOpenSideWithItsArcMidpoint) {
+  const OccupancyMap map = drawn_room(0.0);
+  const auto frontiers = extract_frontiers(map, 8);
+  ASSERT_EQ(frontiers.size(), 1u);
+  EXPECT_EQ(frontiers[0].size_cells, 41);
+  EXPECT_EQ(frontiers[0].waypoint_cell.col, 80);
+  EXPECT_EQ(frontiers[0].waypoint_cell.row, 60);
+  EXPECT_NEAR(frontiers[0].waypoint.x(), 80.5 * 0.05, 1e-9);
+}
+
+TEST(Frontiers, InflationBandAndMinimumSizeFilter) {
+  OccupancyMap map = drawn_room(0.18);
+  // The 3 cells (≤ 0.18 m) next to the north and south walls are not frontier: 41 − 2·3 remain.
+  auto frontiers = extract_frontiers(map, 8);
+  ASSERT_EQ(frontiers.size(), 1u);
+  EXPECT_EQ(frontiers[0].size_cells, 35);
+  // A 3-cell gap in the west wall is below the minimum size.
+  OccupancyMap gap = drawn_room(0.0);
+  for (int r = 59; r <= 61; ++r) gap.mark_free(Cell{r, 39});
+  frontiers = extract_frontiers(gap, 8);
+  EXPECT_EQ(frontiers.size(), 1u);
+  EXPECT_EQ(extract_frontiers(gap, 2).size(), 2u);
+}
+
+TEST(Frontiers, EnclosedRoomHasNone) {
+  OccupancyMap map = drawn_room(0.0);
+  for (int k = 39; k <= 81; ++k) map.mark_obstacle(Cell{k, 81});
+  EXPECT_TRUE(extract_frontiers(map, 1).empty());
+}
+
+TEST(Frontiers, TrackerKeepsIdsAndDiscoveryKeyframes) {
+  const OccupancyMap map = drawn_room(0.0);
+  FrontierTracker tracker(1.0);
+  auto first = extract_frontiers(map, 8);
+  tracker.track(first, 7);
+  auto second = extract_frontiers(map, 8);
+  tracker.track(second, 9);
+  ASSERT_EQ(second.size(), 1u);
+  EXPECT_EQ(second[0].id, first[0].id);
+  EXPECT_EQ(second[0].discovery_keyframe_id, 7u);
+}
+
+}  // namespace
+}  // namespace fsnav::reactive

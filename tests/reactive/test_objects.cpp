@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include "fsnav/reactive/detection.hpp"
+#include "fsnav/reactive/object_map.hpp"
+#include "synthetic_world.hpp"
+
+namespace fsnav::reactive {
+namespace {
+
+std::vector<Eigen::Vector3d> blob(double x, double y, int n = 10) {
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < n; ++i) points.emplace_back(x + 0.02 * i, y, 0.4);
+  return points;
+}
+
+TEST(ObjectMap, ClustersPerInstanceAndConfirmsWithSupport) {
+  ObjectConfig config;
+  config.min_support = 2;
+  ObjectMap map(config);
+  map.add_detection(blob(1.0, 1.0), 0.8f);
+  ASSERT_EQ(map.instances().size(), 1u);
+  EXPECT_FALSE(map.instances()[0].confirmed);
+  EXPECT_EQ(map.nearest_confirmed(0, 0), nullptr);
+  map.add_detection(blob(1.1, 1.05), 0.7f);  // the same chair from another frame
+  map.add_detection(blob(5.0, 5.0), 0.9f);   // another instance
+  ASSERT_EQ(map.instances().size(), 2u);
+  const ObjectInstance* near = map.nearest_confirmed(0, 0);
+  ASSERT_NE(near, nullptr);
+  EXPECT_EQ(near->support, 2);
+  EXPECT_NEAR(near->centroid.x(), 1.14, 0.02);
+  EXPECT_NEAR(near->distance_to(1.0, 0.0), 1.0, 1e-9);
+}
+
+TEST(Detection, BoxPixelsBackProjectToTheObject) {
+  testing::SyntheticWorld world(10.0);
+  world.set_goal("chair", testing::Box{5.0, 4.8, 5.4, 5.2, 0.8});
+  const CameraModel cam = testing::test_camera();
+  const Pose3 pose{3.0, 5.0, 0, 0};
+  const auto depth = world.render_depth(cam, pose);
+  const auto detection = world.detect_goal(cam, pose, depth);
+  ASSERT_TRUE(detection);
+  EXPECT_EQ(validate_detection(*detection, cam), "");
+  const auto points = detection_points(*detection, cam, pose, depth, 0.4);
+  ASSERT_FALSE(points.empty());
+  // Front face and top of the box, nothing of the floor or the wall behind.
+  for (const auto& p : points) {
+    EXPECT_GE(p.x(), 4.95);
+    EXPECT_LE(p.x(), 5.45);
+    EXPECT_NEAR(p.y(), 5.0, 0.25);
+    EXPECT_GT(p.z(), 0.05);
+    EXPECT_LT(p.z(), 0.85);
+  }
+}
+
+TEST(Detection, MalformedDetectionsAreNamed) {
+  const CameraModel cam = testing::test_camera();
+  DetectionInput d{"chair", 0.9f, BoxPx{10, 10, 20, 20}, 0};
+  EXPECT_EQ(validate_detection(d, cam), "");
+  d.box = BoxPx{150, 10, 170, 20};
+  EXPECT_NE(validate_detection(d, cam).find("outside the 160x120 image"), std::string::npos);
+  d.box = BoxPx{20, 10, 10, 20};
+  EXPECT_NE(validate_detection(d, cam).find("empty"), std::string::npos);
+  d = DetectionInput{"", 0.9f, BoxPx{10, 10, 20, 20}, 0};
+  EXPECT_NE(validate_detection(d, cam).find("category"), std::string::npos);
+  d = DetectionInput{"chair", 1.5f, BoxPx{10, 10, 20, 20}, 0};
+  EXPECT_NE(validate_detection(d, cam).find("score"), std::string::npos);
+  d = DetectionInput{"chair", 0.5f, BoxPx{10, 10, 20, 20}, NAN};
+  EXPECT_NE(validate_detection(d, cam).find("depth"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fsnav::reactive
