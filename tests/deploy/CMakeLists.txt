@@ -1,0 +1,1 @@
+fsnav_test(deploy compose)
