@@ -12,6 +12,8 @@
 #include <thread>
 #include <vector>
 
+#include <spdlog/spdlog.h>
+
 #include "fsnav/vlm/client.hpp"
 #include "fsnav/vlm/server.hpp"
 #include "fsnav/vlm/sim_backend.hpp"

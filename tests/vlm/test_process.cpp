@@ -52,13 +52,16 @@ backends:
   }
 
   void TearDown() override {
-    if (proxy) EXPECT_EQ(proxy->stop(), 0) << slurp(dir + "/proxy.log");
+    if (proxy) {
+      EXPECT_EQ(proxy->stop(), 0) << slurp(dir + "/proxy.log");
+    }
   }
 
   // Runs fsnav-ctl with `args`; its exit status, stdout in `out`.
   int ctl(const std::vector<std::string>& args, std::string& out) {
     std::vector<std::string> full{"--config-dir", dir, "--address", address};
     full.insert(full.end(), args.begin(), args.end());
+    std::filesystem::remove(dir + "/ctl.out");  // Process appends to its output files
     fsnav::Process p({fsnav::sibling_executable("fsnav-ctl"), full, {}, dir + "/ctl.out", dir + "/ctl.err"});
     const auto status = p.wait(std::chrono::seconds(20));
     out = slurp(dir + "/ctl.out");

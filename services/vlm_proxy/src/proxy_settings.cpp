@@ -37,7 +37,7 @@ BudgetLimits read_limits(const Config& c) {
   BudgetLimits l;
   l.deliberation_calls = static_cast<uint32_t>(c.get_int("deliberation_calls", 0, 1000));
   l.deliberation_image_calls = static_cast<uint32_t>(c.get_int("deliberation_image_calls", 0, l.deliberation_calls));
-  l.gate_calls = static_cast<uint32_t>(c.get_int("gate_calls", 0, 10000));
+  l.gate_calls = static_cast<uint32_t>(c.get_int("gate_calls", 0, 1000000000));
   l.floor_calls = static_cast<uint32_t>(c.get_int("floor_calls", 0, 1000));
   l.decision_limit_s = c.get_double("decision_limit_s", 1.0, 3600.0);
   l.max_tracked_runs = static_cast<size_t>(c.get_int("max_tracked_runs", 1, 1000000, 4096));
