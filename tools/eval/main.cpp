@@ -14,7 +14,7 @@ const char* kUsage =
     "usage:\n"
     "  fsnav-eval [run] (--set NAME | --buildings DIR --episodes FILE.jsonl) [--benchmark NAME]\n"
     "             [--arms a,b] [--limit N] [--seed S] [--out DIR] [--shard i/N] [--attach DOMAIN]\n"
-    "             [--timeout-s S] [--config-dir DIR] [--log-level L]\n"
+    "             [--timeout-s S] [--stack-bin-dir DIR] [--config-dir DIR] [--log-level L]\n"
     "  fsnav-eval merge --out FILE shard.jsonl...\n"
     "  fsnav-eval stats --results FILE.jsonl [--json] [--config-dir DIR]\n"
     "  fsnav-eval report --results FILE.jsonl --out DIR [--config-dir DIR]\n";
@@ -59,6 +59,7 @@ int run(Arguments& a) {
     else if (flag == "--attach") args.attach = static_cast<int>(to_number(flag, a.next(flag), 0));
     else if (flag == "--timeout-s") args.timeout_s = std::stod(a.next(flag));
     else if (flag == "--config-dir") args.config_dir = a.next(flag);
+    else if (flag == "--stack-bin-dir") args.stack_bin_dir = a.next(flag);
     else if (flag == "--log-level") args.log_level = a.next(flag);
     else throw std::invalid_argument("run: unknown argument " + flag);
   }

@@ -84,14 +84,19 @@ Chart sr_against_calls(const Statistics& statistics, const ArmCatalog& catalog, 
   }
   std::string script = kHeader;
   script += "set output '" + png + "'\n";
-  script += "set xlabel 'deliberative model calls per episode'\nset ylabel 'SR (%)'\nset key off\n";
-  script += "set offsets graph 0.1, graph 0.25, graph 0.1, graph 0.1\n";
+  script += "set xlabel 'deliberative model calls per episode'\nset ylabel 'SR (%)'\n";
+  script += "set key outside right top\nset offsets graph 0.1, graph 0.1, graph 0.1, graph 0.1\n";
   for (const auto& s : statistics.arms)
     if (s.arm == "greedy_frontier")
       script += "set arrow from graph 0, first " + std::to_string(s.sr) + " to graph 1, first " + std::to_string(s.sr) +
                 " nohead dt 2 lc rgb '#777777'\n";
-  script += "plot '" + data + "' using 2:3 with points pt 7 ps 1.6 lc rgb '#1f5fbf', '' using 2:3:1 with labels "
-            "offset char 1,0.8 left font 'sans,10'\n";
+  // One clause per arm (row k of the data), so each arm gets its own colour and key entry.
+  script += "plot ";
+  for (size_t k = 0; k < statistics.arms.size(); ++k)
+    script += std::string(k ? ", " : "") + "'" + data + "' using 2:3 every ::" + std::to_string(k) + "::" +
+              std::to_string(k) + " with points pt " + std::to_string(5 + 2 * (k % 4)) + " ps 1.8 title " +
+              quoted(label_of(catalog, statistics.arms[k].arm));
+  script += "\n";
   return run_gnuplot(gnuplot, stem + ".gp", script, png);
 }
 
@@ -110,7 +115,7 @@ Chart failure_decomposition(const Statistics& statistics, const ArmCatalog& cata
   }
   std::string script = kHeader;
   script += "set output '" + png + "'\n";
-  script += "set ylabel 'SR points lost against full'\nset key top right\n";
+  script += "set ylabel 'SR points lost against full'\nset key outside right top\n";
   script += "set style data histograms\nset style histogram clustered gap 1.5\nset style fill solid 0.85 border -1\n";
   script += "set xtics rotate by -20 scale 0\nset xzeroaxis lt -1\n";
   script += "plot '" + data + "' using 2:xtic(1) title 'false positive' lc rgb '#d95f02', "

@@ -36,17 +36,18 @@ Settings load_settings(const std::string& config_dir) {
   return {load_eval_config(Config::load(config_dir + "/eval.yaml")), load_arms(Config::load(config_dir + "/arms.yaml"))};
 }
 
-std::string stack_bin_dir(const EvalConfig& config) {
+std::string stack_bin_dir(const RunArgs& args, const EvalConfig& config) {
+  if (!args.stack_bin_dir.empty()) return args.stack_bin_dir;
   return config.stack_bin_dir.empty() ? fs::path(sibling_executable("x")).parent_path().string() : config.stack_bin_dir;
 }
 
-// Generates a built-in set through the sim's CLI unless it is already in the cache.
+// Has the sim generate a built-in set into the cache, or check the cached copy is complete
+// and current (the sim decides: it knows its set version).
 void ensure_set(const RunArgs& args, const EvalConfig& config, const std::string& episodes) {
-  if (fs::exists(episodes)) return;
   ProcessSpec spec;
-  spec.program = stack_bin_dir(config) + "/sim_bridge";
-  spec.args = {"--make-set", args.set, "--cache", config.sets_cache_dir, "--config-dir", args.config_dir};
-  spdlog::info("generating set {} into {}", args.set, config.sets_cache_dir);
+  spec.program = stack_bin_dir(args, config) + "/sim_bridge";
+  spec.args = {"--make-set", args.set, "--cache", config.sets_cache_dir};
+  spdlog::info("set {}: {} --make-set {} --cache {}", args.set, spec.program, args.set, config.sets_cache_dir);
   Process make(spec);
   const auto status = make.wait(std::chrono::hours(2));
   if (!status || *status != 0 || !fs::exists(episodes))
@@ -108,7 +109,7 @@ RunTally execute_plan(const RunArgs& args, const Settings& settings, const RunPl
     options.domain = domain;
     options.config_dir = args.config_dir;
     options.log_dir = (fs::path(args.out) / "logs").string();
-    options.bin_dir = stack_bin_dir(settings.eval);
+    options.bin_dir = stack_bin_dir(args, settings.eval);
     launcher = std::make_unique<launch::Launcher>(options);
     launcher->start_all();
   }

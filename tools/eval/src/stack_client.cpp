@@ -65,7 +65,9 @@ EpisodeOutcome outcome_from(const fsnav_msg_EpisodeResult& result) {
                         static_cast<long>(c.rescans_yielding), static_cast<long>(c.triggers),
                         static_cast<long>(c.fallbacks)};
   // A result the stack contradicts itself on is a stack error, not an outcome to average.
-  if (o.success != (o.failure == FailureClass::None))
+  if (result.geodesic_m < 0)  // the sim's mark for an episode it could not start
+    o.error = "the sim could not start the episode (its log says why)";
+  else if (o.success != (o.failure == FailureClass::None))
     o.error = "result says success=" + std::string(o.success ? "true" : "false") + " with failure class " +
               to_string(o.failure);
   else if (!(o.spl >= 0 && o.spl <= 1))

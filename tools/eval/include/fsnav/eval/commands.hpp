@@ -20,6 +20,7 @@ struct RunArgs {
   std::string shard = "0/1";
   std::optional<int> attach;  // use a stack already running on this domain
   std::optional<double> timeout_s;
+  std::string stack_bin_dir;  // the services' folder; empty: eval.yaml's, else next to fsnav-eval
   std::string log_level = "info";
 };
 
