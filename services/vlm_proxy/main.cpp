@@ -1,6 +1,7 @@
 // vlm_proxy: the gRPC service in front of the VLM backends (DESIGN.md §1). Wires the
 // configuration, the sim's oracle over DDS and SIGHUP to the logic in fsnav_vlm.
-//   vlm_proxy [--domain N] [--config-dir DIR] [--listen HOST:PORT] [--port-file FILE]
+//   vlm_proxy [--domain N] [--config-dir DIR] [--listen HOST:PORT] [--port-file FILE] [--backend NAME]
+#include <algorithm>
 #include <csignal>
 #include <ctime>
 #include <fstream>
@@ -17,6 +18,7 @@ namespace {
 struct ProxyFlags {
   std::string listen;     // overrides the config's listen address
   std::string port_file;  // the bound port is written here (for port 0)
+  std::string backend;    // overrides the config's backend (deployments choose it by environment)
 };
 
 ProxyFlags parse_flags(const std::vector<std::string>& extra) {
@@ -25,7 +27,9 @@ ProxyFlags parse_flags(const std::vector<std::string>& extra) {
     const bool has_value = i + 1 < extra.size();
     if (extra[i] == "--listen" && has_value) flags.listen = extra[++i];
     else if (extra[i] == "--port-file" && has_value) flags.port_file = extra[++i];
-    else throw std::invalid_argument("unknown argument '" + extra[i] + "' (allowed: --listen HOST:PORT, --port-file FILE)");
+    else if (extra[i] == "--backend" && has_value) flags.backend = extra[++i];
+    else throw std::invalid_argument("unknown argument '" + extra[i] +
+                                     "' (allowed: --listen HOST:PORT, --port-file FILE, --backend NAME)");
   }
   return flags;
 }
@@ -44,6 +48,14 @@ void serve(fsnav::ServiceNode& node) {
   const ProxyFlags flags = parse_flags(node.options().extra);
   ProxySettings settings = ProxySettings::load(node.config_path("vlm_proxy.yaml"));
   if (!flags.listen.empty()) settings.listen = flags.listen;
+  if (!flags.backend.empty()) {
+    if (std::find(kBackendNames.begin(), kBackendNames.end(), flags.backend) == kBackendNames.end()) {
+      std::string allowed;
+      for (const auto& name : kBackendNames) allowed += (allowed.empty() ? "" : ", ") + name;
+      throw std::invalid_argument("--backend '" + flags.backend + "': allowed values are " + allowed);
+    }
+    settings.backend = flags.backend;
+  }
   if (ensure_token_file(settings.admin_token_file)) spdlog::info("created admin token file {}", settings.admin_token_file);
 
   const BackendDeps deps{std::make_shared<DdsOracle>(node.participant(), "vlm_proxy"), settings.base_dir};
