@@ -77,9 +77,10 @@ void SimService::poll(std::chrono::milliseconds timeout) {
       break;
     io_->actions.wait(std::chrono::milliseconds(2));
   }
+  // Actions first: the last action of an episode may arrive just before the next spec.
   on_oracle();
-  on_spec();
   on_action();
+  on_spec();
   on_oracle();
   if (episode_ && std::chrono::steady_clock::now() - last_publish_ > std::chrono::duration<double>(settings_.republish_s)) {
     // Nobody answered: a subscriber may have joined late (sensor topics are volatile).

@@ -1,0 +1,2 @@
+add_executable(bench_sim bench_sim.cpp)
+target_link_libraries(bench_sim PRIVATE fsnav_sim fsnav_common benchmark::benchmark fsnav_warnings)

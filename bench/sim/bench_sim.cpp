@@ -1,0 +1,119 @@
+// bench_sim: render + perception frames/s at 640×480 and 320×240 in a generated building,
+// and steps/s of a scripted episode through the lock-step SimService over DDS (sim alone,
+// fast mode, in-process client on its own domain 59).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <thread>
+
+#include "fsnav/common/dds/reader.hpp"
+#include "fsnav/common/dds/writer.hpp"
+#include "fsnav/common/topics.hpp"
+#include "fsnav/sim/episodes.hpp"
+#include "fsnav/sim/generator.hpp"
+#include "fsnav/sim/service.hpp"
+
+using namespace fsnav::sim;
+
+namespace {
+
+const Building& bench_building() {
+  static const Building b = [] {
+    GeneratorParams g;
+    g.name = "bench";
+    g.seed = 17;
+    g.width_m = 18;
+    g.depth_m = 12;
+    return generate_building(g);
+  }();
+  return b;
+}
+
+PerceptionParams default_perception() {
+  PerceptionParams p;
+  p.compute.models = {{"detector", "detector", 20, 2}};
+  return p;
+}
+
+void BM_RenderAndPerceive(benchmark::State& state) {
+  const Building& b = bench_building();
+  CameraParams camera;
+  camera.width = static_cast<int>(state.range(0));
+  camera.height = static_cast<int>(state.range(1));
+  Renderer renderer(b, camera);
+  Perception perception(default_perception());
+  const auto episodes = sample_episodes(b, {"chair", "bed", "sofa"}, 16, 1);
+  Rng rng(3);
+  Frame frame;
+  size_t i = 0;
+  for (auto _ : state) {
+    const auto& e = episodes[i++ % episodes.size()];
+    AgentState a;
+    a.floor = e.floor, a.x = e.start_x, a.y = e.start_y, a.yaw = e.start_yaw;
+    renderer.render(a, frame);
+    benchmark::DoNotOptimize(perception.run(frame, b, a, e.goal_category, rng));
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RenderAndPerceive)->Args({640, 480})->Args({320, 240})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ScriptedEpisodeOverDds(benchmark::State& state) {
+  using namespace std::chrono_literals;
+  const std::string dir = "/tmp/fsnav-bench-sim";
+  auto path = write_building(bench_building(), dir);
+  if (!path) {
+    state.SkipWithError(path.error().c_str());
+    return;
+  }
+  const auto episode = sample_episodes(bench_building(), {"chair", "bed", "sofa"}, 1, 2).front();
+  fsnav::dds::Participant sim_participant(59, "sim_bridge");
+  SimSettings settings;
+  settings.camera.width = static_cast<int>(state.range(0));
+  settings.camera.height = static_cast<int>(state.range(1));
+  settings.cache_dir = dir;
+  SimService sim(sim_participant, settings, default_perception());
+  fsnav::dds::Participant client(59, "bench");
+  fsnav::dds::Writer<fsnav_msg_EpisodeSpec> specs(client, fsnav::topics::kEpisodeSpec);
+  fsnav::dds::Writer<fsnav_msg_Action> actions(client, fsnav::topics::kAction);
+  fsnav::dds::Reader<fsnav_msg_Observation> observations(client, fsnav::topics::kObservation);
+  std::atomic<bool> done{false};
+  std::thread sim_thread([&] {
+    while (!done) sim.poll(std::chrono::milliseconds(5));
+  });
+  specs.wait_for_readers(1, 5s);
+  actions.wait_for_readers(1, 5s);
+  int episode_number = 0;
+  long steps = 0;
+  for (auto _ : state) {
+    const std::string id = "bench:" + std::to_string(episode_number++);
+    fsnav::dds::Sample<fsnav_msg_EpisodeSpec> spec;
+    fsnav::dds::assign(spec->episode_id, id);
+    fsnav::dds::assign(spec->building, *path);
+    fsnav::dds::assign(spec->goal_category, episode.goal_category);
+    spec->start = fsnav_msg_Pose{episode.start_x, episode.start_y, 0, episode.start_yaw};
+    spec->max_steps = 100;
+    spec->seed = 1;
+    specs.write(spec);
+    for (int k = 0; k < 100; ++k) {
+      bool got = false;
+      while (!got) {
+        observations.wait(100ms);
+        for (auto& r : observations.take_all()) got = got || (id == r.data->episode_id && r.data->step == k);
+      }
+      fsnav::dds::Sample<fsnav_msg_Action> a;
+      fsnav::dds::assign(a->episode_id, id);
+      a->step = k;
+      a->kind = k % 5 == 4 ? fsnav_msg_ACTION_TURN_LEFT : fsnav_msg_ACTION_MOVE_FORWARD;
+      actions.write(a);
+      ++steps;
+    }
+  }
+  done = true;
+  sim_thread.join();
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ScriptedEpisodeOverDds)->Args({640, 480})->Args({320, 240})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();
