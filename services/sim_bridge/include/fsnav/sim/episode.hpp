@@ -44,10 +44,10 @@ struct EpisodeScore {
   Failure failure = Failure::None;
 };
 
-// The failure class of a finished episode (DESIGN.md §6): a stop that claimed the goal is a
-// false positive; otherwise a goal seen within range is a false negative; otherwise a stop
-// for lack of frontiers is no-frontier; anything else (the step cap, an unexplained stop) is a step-out
-// unless it stopped, in which case a STOP without reason counts as a claim of the goal.
+// The failure class of a finished episode (DESIGN.md §6): a STOP that is not a success and
+// not for lack of frontiers claimed the goal (false positive); otherwise a goal seen within
+// detection range is a false negative; otherwise a STOP for lack of frontiers is no-frontier;
+// otherwise the step cap ended it (step-out).
 Failure classify_failure(bool success, bool stopped, StopReason reason, bool goal_seen_in_range);
 
 double spl(bool success, double geodesic_m, double path_length_m);
