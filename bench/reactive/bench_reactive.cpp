@@ -1,6 +1,8 @@
 // Per-step time of the reactive base at 640×480 (mapping + frontiers + planning + decision)
 // over a closed-loop run in a synthetic multi-room world. Prints median, p99 and max.
 //   bench_reactive [--config FILE] [--steps N]
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -13,6 +15,21 @@
 #include "synthetic_world.hpp"
 
 using namespace fsnav::reactive;
+
+namespace {
+// CPU time of this thread: on a shared 2-core machine wall time mostly measures the neighbours.
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+void print_stats(const char* label, std::vector<double> ms) {
+  std::sort(ms.begin(), ms.end());
+  const auto pct = [&](double p) { return ms[std::min(ms.size() - 1, static_cast<size_t>(p * ms.size()))]; };
+  std::printf("  %s ms: median %.2f  p99 %.2f  max %.2f\n", label, pct(0.5), pct(0.99), ms.back());
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   std::string config_path = std::string(FSNAV_SOURCE_DIR) + "/config/reactive_base.yaml";
@@ -36,7 +53,7 @@ int main(int argc, char** argv) {
   ReactiveBase base(config, context);
   Pose3 pose{2.0, 2.0, 0, 0};
   uint64_t collisions = 0;
-  std::vector<double> ms;
+  std::vector<double> wall_ms, cpu_ms;
   int taken = 0;
   for (int step = 0; step < steps; ++step) {
     const auto depth = world.render_depth(camera, pose);
@@ -50,18 +67,23 @@ int main(int argc, char** argv) {
     if (auto d = world.detect_goal(camera, pose, depth)) in.detections.push_back(*d);
     in.image_text_score = in.detections.empty() ? 0.3f : 0.9f;
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = thread_cpu_ms();
     const Decision d = base.step(in);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    cpu_ms.push_back(thread_cpu_ms() - c0);
+    wall_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     ++taken;
     if (d.action == ActionKind::Stop) break;
     world.apply(d.action, pose, collisions);
   }
-  std::vector<double> sorted = ms;
-  std::sort(sorted.begin(), sorted.end());
-  const auto pct = [&](double p) { return sorted[std::min(sorted.size() - 1, static_cast<size_t>(p * sorted.size()))]; };
-  std::printf("bench_reactive: %d steps at %dx%d, depth stride %d\n", taken, camera.width, camera.height,
-              config.map.depth_stride);
-  std::printf("  per-step ms: median %.2f  p99 %.2f  max %.2f  (explored %.1f m^2)\n", pct(0.5), pct(0.99),
-              sorted.back(), base.current_floor().occupancy.explored_m2());
+  std::printf("bench_reactive: %d steps at %dx%d, depth stride %d, explored %.1f m^2\n", taken, camera.width,
+              camera.height, config.map.depth_stride, base.current_floor().occupancy.explored_m2());
+  print_stats("per-step cpu ", cpu_ms);
+  print_stats("per-step wall", wall_ms);
+  std::vector<size_t> order(cpu_ms.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cpu_ms[a] > cpu_ms[b]; });
+  std::printf("  slowest steps (cpu ms):");
+  for (size_t i = 0; i < std::min<size_t>(5, order.size()); ++i) std::printf(" %zu:%.1f", order[i], cpu_ms[order[i]]);
+  std::printf("\n");
   return 0;
 }

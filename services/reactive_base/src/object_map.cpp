@@ -14,7 +14,7 @@
 namespace fsnav::reactive {
 namespace {
 // Each detection contributes at most this many points, so re-clustering stays cheap.
-constexpr size_t kPointsPerDetection = 48;
+constexpr size_t kPointsPerDetection = 16;
 }  // namespace
 
 double ObjectInstance::distance_to(double x, double y) const {

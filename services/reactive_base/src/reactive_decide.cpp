@@ -136,9 +136,9 @@ ActionKind ReactiveBase::act(Authority authority, ControlMode& mode, StopReason&
   return ActionKind::Stop;
 }
 
-std::optional<ActionKind> ReactiveBase::go_to(const Eigen::Vector2d& goal, double radius_m, bool force_replan) {
+std::optional<ActionKind> ReactiveBase::go_to(const Eigen::Vector2d& goal, double radius_m, double goal_tolerance_m) {
   const OccupancyMap& map = here().occupancy;
-  bool replan = force_replan || !path_ || (path_goal_ - goal).norm() > 0.1 ||
+  bool replan = !path_ || (path_goal_ - goal).norm() > goal_tolerance_m ||
                 step_ - path_step_ >= config_.planner.replan_interval;
   if (!replan) {
     replan = std::any_of(path_->cells.begin(), path_->cells.end(),
@@ -179,7 +179,8 @@ std::optional<ActionKind> ReactiveBase::act_goal(Eigen::Vector2d& target, StopRe
     const ActionKind turn = face(pose_.yaw, std::atan2(d.y(), d.x()), config_.planner.turn_threshold_rad);
     return turn == ActionKind::MoveForward ? ActionKind::TurnLeft : turn;
   }
-  return go_to(nearest, std::max(0.1, config_.behaviour.stop_distance_m - 0.15));
+  // The nearest point shifts a little every step; only a real move of it forces a replan.
+  return go_to(nearest, std::max(0.1, config_.behaviour.stop_distance_m - 0.15), 0.5);
 }
 
 std::optional<ActionKind> ReactiveBase::act_frontier(Eigen::Vector2d& target) {

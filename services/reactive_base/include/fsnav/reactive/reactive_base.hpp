@@ -83,7 +83,9 @@ class ReactiveBase {
 
   // decide() parts
   ActionKind act(Authority authority, ControlMode& mode, StopReason& reason, Eigen::Vector2d& target);
-  std::optional<ActionKind> go_to(const Eigen::Vector2d& goal, double radius_m, bool force_replan = false);
+  // Replans when the goal moved by more than `goal_tolerance_m`, every replan_interval
+  // steps, or when the path runs into a new obstacle.
+  std::optional<ActionKind> go_to(const Eigen::Vector2d& goal, double radius_m, double goal_tolerance_m = 0.1);
   std::optional<ActionKind> act_goal(Eigen::Vector2d& target, StopReason& reason);
   std::optional<ActionKind> act_frontier(Eigen::Vector2d& target);
   std::optional<ActionKind> act_stairs(Eigen::Vector2d& target);
