@@ -47,6 +47,9 @@ void ensure_set(const RunArgs& args, const EvalConfig& config, const std::string
   ProcessSpec spec;
   spec.program = stack_bin_dir(args, config) + "/sim_bridge";
   spec.args = {"--make-set", args.set, "--cache", config.sets_cache_dir};
+  // Its summary goes to a log beside the set, not into our tables on stdout.
+  fs::create_directories(config.sets_cache_dir);
+  spec.stdout_file = (fs::path(config.sets_cache_dir) / (args.set + ".make-set.log")).string();
   spdlog::info("set {}: {} --make-set {} --cache {}", args.set, spec.program, args.set, config.sets_cache_dir);
   Process make(spec);
   const auto status = make.wait(std::chrono::hours(2));
@@ -102,6 +105,11 @@ RunTally execute_plan(const RunArgs& args, const Settings& settings, const RunPl
                                  : pick_free_domain(settings.eval.first_domain, settings.eval.last_domain, shard.index);
   if (domain < 0) throw std::runtime_error("no free DDS domain in [" + std::to_string(settings.eval.first_domain) +
                                            ", " + std::to_string(settings.eval.last_domain) + "]");
+  // Our participant must speak the same Cyclone configuration as the stack: the launcher's
+  // (config dir) for a stack we start, the caller's CYCLONEDDS_URI (else the launcher's) to attach.
+  const std::string dds_uri =
+      "file://" + fs::absolute(fs::path(args.config_dir) / "cyclonedds.xml").lexically_normal().string();
+  ::setenv("CYCLONEDDS_URI", dds_uri.c_str(), args.attach ? 0 : 1);
   dds::Participant participant(domain, "fsnav-eval");
   std::unique_ptr<launch::Launcher> launcher;
   if (!args.attach) {
@@ -122,7 +130,9 @@ RunTally execute_plan(const RunArgs& args, const Settings& settings, const RunPl
   client_options.stop = [] { return ShutdownSignal::requested(); };
   StackClient client(participant, client_options);
   const auto ready = std::chrono::milliseconds(static_cast<long long>(1000 * settings.eval.stack_ready_timeout_s));
-  if (!client.wait_for_stack(ready))
+  const bool stack_ready = client.wait_for_stack(ready);
+  if (!stack_ready && ShutdownSignal::requested()) return RunTally{0, 0, 0, true};
+  if (!stack_ready)
     throw std::runtime_error("no stack answered on DDS domain " + std::to_string(domain) + " within " +
                              std::to_string(ready.count() / 1000) + " s");
   spdlog::info("stack ready on domain {}; run {}", domain, plan.run_id);
