@@ -63,3 +63,6 @@ memory:
 service:
   gate_timeout_ms: 500        # per step, for all gate verdicts; unanswered candidates fail open
   command_timeout_ms: 5000    # per trigger; the deliberator's own watchdog is longer in modelled time
+episode_log:
+  dir: episodes               # per-episode logs for fsnav-map, written at episode end; relative: under the
+                              # service's --log-dir (off without one); empty: off; --episode-log-dir DIR overrides

@@ -1,9 +1,17 @@
 find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search segmentation)
 
+# The per-episode log format (fsnav-episode-log/1): written by the base, read by fsnav-map.
+add_library(fsnav_episode_log STATIC src/episode_log.cpp)
+target_include_directories(fsnav_episode_log PUBLIC include)
+target_link_libraries(fsnav_episode_log
+  PUBLIC fsnav_common
+  PRIVATE fsnav_warnings nlohmann_json::nlohmann_json OpenCV::core OpenCV::imgcodecs)
+
 add_library(fsnav_reactive STATIC
   src/arbiter.cpp
   src/config.cpp
   src/detection.cpp
+  src/episode_recorder.cpp
   src/frontiers.cpp
   src/names.cpp
   src/object_map.cpp
@@ -16,7 +24,7 @@ add_library(fsnav_reactive STATIC
   src/view_scan.cpp)
 target_include_directories(fsnav_reactive PUBLIC include)
 target_link_libraries(fsnav_reactive
-  PUBLIC fsnav_common Eigen3::Eigen
+  PUBLIC fsnav_common fsnav_episode_log Eigen3::Eigen
   PRIVATE fsnav_warnings OpenCV::core OpenCV::imgproc spdlog::spdlog)
 # PCL stays inside object_map.cpp. /usr/include must not become an -isystem path (it breaks
 # the C++ library's #include_next of math.h), so only PCL's own folders are added.

@@ -1,7 +1,8 @@
 // reactive_base: wires DDS to the fsnav_reactive library. For each step k of the running
 // episode it pairs Observation k with PerceptionFrame k, runs perceive(), publishes memory
 // writes and triggers, consults the gate and the deliberator when they are present (never
-// in reactive_only), runs decide() and writes Action k.
+// in reactive_only), runs decide() and writes Action k. At episode end (STOP, a new
+// episode, or shutdown) it writes the episode log for fsnav-map when episode_log.dir is set.
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -14,6 +15,7 @@
 #include "fsnav/common/service.hpp"
 #include "fsnav/common/topics.hpp"
 #include "fsnav/reactive/config.hpp"
+#include "fsnav/reactive/episode_recorder.hpp"
 #include "fsnav/reactive/reactive_base.hpp"
 #include "messages.hpp"
 
@@ -25,8 +27,9 @@ using Clock = std::chrono::steady_clock;
 
 class BaseNode {
  public:
-  BaseNode(ServiceNode& node, ReactiveConfig config)
+  BaseNode(ServiceNode& node, ReactiveConfig config, std::string episode_log_dir)
       : config_(std::move(config)),
+        episode_log_dir_(std::move(episode_log_dir)),
         specs_(node.participant(), topics::kEpisodeSpec),
         observations_(node.participant(), topics::kObservation),
         frames_(node.participant(), topics::kPerception),
@@ -49,14 +52,22 @@ class BaseNode {
     run_ready_steps();
   }
 
+  // The running episode's log, if it has not been written yet.
+  void finish() { write_episode_log("shutdown"); }
+
  private:
   void take_specs() {
     for (auto& s : specs_.take_all()) {
       const fsnav_msg_EpisodeSpec& spec = *s.data;
       if (episode_ && episode_id_ == spec.episode_id) continue;  // the same episode again (durability)
+      write_episode_log("new_episode");
       episode_id_ = spec.episode_id;
       slow_layer_ = spec.ablation.slow_layer;
       episode_ = std::make_unique<ReactiveBase>(config_, to_context(spec));
+      if (!episode_log_dir_.empty()) {
+        recorder_.emplace(EpisodeLogHeader{spec.episode_id, spec.arm, spec.building, spec.goal_category},
+                          config_.memory.semantic_block);
+      }
       observations_by_step_.clear();
       frames_by_step_.clear();
       spdlog::info("episode {}: goal {}, arm {}, slow layer {}", episode_id_, spec.goal_category, spec.arm,
@@ -84,6 +95,7 @@ class BaseNode {
     const bool gate_present = slow_layer_ && gate_.replier_present();
     base.set_gate_present(gate_present);
     const PerceptionOutput out = base.perceive(to_input(obs, frame));
+    if (recorder_) recorder_->record(obs.step, out);
     publish_memory(out);
     if (gate_present) ask_gate(base, obs.step, out.gate_requests);
     for (const TriggerEvent& t : out.triggers) deliberate(base, t);
@@ -94,6 +106,20 @@ class BaseNode {
     dds::Sample<fsnav_msg_StepTrace> trace;
     fill_trace(*trace, episode_id_, d.trace);
     traces_.write(trace);
+    if (recorder_) recorder_->record(d);
+    if (d.action == ActionKind::Stop) write_episode_log("stop");
+  }
+
+  // Once per episode, after the last action is out: the only costly part of the log.
+  void write_episode_log(const std::string& end) {
+    if (!recorder_ || !episode_) return;
+    const auto written = fsnav::reactive::write_episode_log(recorder_->finish(*episode_, end), episode_log_dir_);
+    if (written) {
+      spdlog::info("episode {}: log written to {}", episode_id_, *written);
+    } else {
+      spdlog::error("episode {}: episode log not written: {}", episode_id_, written.error());
+    }
+    recorder_.reset();
   }
 
   void publish_memory(const PerceptionOutput& out) {
@@ -145,6 +171,7 @@ class BaseNode {
   }
 
   ReactiveConfig config_;
+  std::string episode_log_dir_;  // empty: no episode logs
   dds::Reader<fsnav_msg_EpisodeSpec> specs_;
   dds::Reader<fsnav_msg_Observation> observations_;
   dds::Reader<fsnav_msg_PerceptionFrame> frames_;
@@ -158,17 +185,36 @@ class BaseNode {
   std::string episode_id_;
   bool slow_layer_ = false;
   std::unique_ptr<ReactiveBase> episode_;
+  std::optional<EpisodeRecorder> recorder_;  // while the running episode's log is unwritten
   std::map<long, dds::Sample<fsnav_msg_Observation>> observations_by_step_;
   std::map<long, dds::Sample<fsnav_msg_PerceptionFrame>> frames_by_step_;
 };
+
+// The service's own flag: --episode-log-dir DIR (overrides episode_log.dir; "" turns logs off).
+std::optional<std::string> episode_log_flag(const std::vector<std::string>& extra) {
+  std::optional<std::string> dir;
+  for (size_t i = 0; i < extra.size(); ++i) {
+    if (extra[i] == "--episode-log-dir" && i + 1 < extra.size()) {
+      dir = extra[++i];
+    } else {
+      throw std::invalid_argument("unknown argument '" + extra[i] +
+                                  "' (reactive_base takes the standard flags and --episode-log-dir DIR)");
+    }
+  }
+  return dir;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   return fsnav::run_service("reactive_base", argc, argv, [](fsnav::ServiceNode& node) {
-    const auto config =
-        fsnav::reactive::load_reactive_config(fsnav::Config::load(node.config_path("reactive_base.yaml")));
-    BaseNode base(node, config);
+    const fsnav::Config file = fsnav::Config::load(node.config_path("reactive_base.yaml"));
+    const auto config = fsnav::reactive::load_reactive_config(file);
+    const std::string episode_log_dir = fsnav::reactive::prepare_episode_log_dir(
+        file, config.episode_log, episode_log_flag(node.options().extra), node.options().log_dir);
+    if (!episode_log_dir.empty()) spdlog::info("episode logs go to {}", episode_log_dir);
+    BaseNode base(node, config, episode_log_dir);
     node.run([&] { base.tick(); });
+    base.finish();
   });
 }

@@ -1,5 +1,8 @@
 #include "fsnav/reactive/config.hpp"
 
+#include <filesystem>
+#include <system_error>
+
 namespace fsnav::reactive {
 namespace {
 
@@ -127,11 +130,18 @@ ServiceConfig load_service(const Config& c) {
   return s;
 }
 
+EpisodeLogConfig load_episode_log(const Config& c) {
+  c.expect_only({"dir"});
+  EpisodeLogConfig e;
+  e.dir = c.get_string("dir");
+  return e;
+}
+
 }  // namespace
 
 ReactiveConfig load_reactive_config(const Config& config) {
   config.expect_only({"map", "objects", "frontiers", "planner", "behaviour", "triggers", "stairs", "gate", "memory",
-                       "service"});
+                       "service", "episode_log"});
   ReactiveConfig r;
   r.map = load_map(config.section("map"));
   r.objects = load_objects(config.section("objects"));
@@ -143,7 +153,32 @@ ReactiveConfig load_reactive_config(const Config& config) {
   r.gate = load_gate(config.section("gate"));
   r.memory = load_memory(config.section("memory"));
   r.service = load_service(config.section("service"));
+  r.episode_log = load_episode_log(config.section("episode_log"));
   return r;
+}
+
+std::string prepare_episode_log_dir(const Config& config, const EpisodeLogConfig& episode_log,
+                                    const std::optional<std::string>& override_dir,
+                                    const std::string& service_log_dir) {
+  namespace fs = std::filesystem;
+  fs::path dir;
+  std::string origin;
+  if (override_dir) {
+    dir = *override_dir;
+    origin = "flag --episode-log-dir '" + *override_dir + "'";
+  } else {
+    dir = episode_log.dir;
+    origin = config.source() + ": key 'episode_log.dir' = '" + episode_log.dir + "'";
+    if (dir.is_relative() && !dir.empty()) dir = service_log_dir.empty() ? fs::path() : fs::path(service_log_dir) / dir;
+  }
+  if (dir.empty()) return "";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw ConfigError(origin + ": cannot create the directory " + dir.string() + " (" +
+                      (ec ? ec.message() : std::string("not a directory")) + ")");
+  }
+  return dir.string();
 }
 
 }  // namespace fsnav::reactive

@@ -1,5 +1,6 @@
 #pragma once
 // Every threshold of the reactive base, read and validated from config/reactive_base.yaml.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -92,6 +93,11 @@ struct ServiceConfig {
   int command_timeout_ms = 5000;
 };
 
+// Per-episode logs for fsnav-map (docs/map.md), written at episode end only.
+struct EpisodeLogConfig {
+  std::string dir;  // empty: off; relative: under the service's --log-dir (off without one)
+};
+
 struct ReactiveConfig {
   MapConfig map;
   ObjectConfig objects;
@@ -103,10 +109,19 @@ struct ReactiveConfig {
   GateConfig gate;
   MemoryConfig memory;
   ServiceConfig service;
+  EpisodeLogConfig episode_log;
 };
 
 // Reads every key (all are required, so the file documents every default); throws
 // ConfigError naming file, key, value and what is allowed.
 ReactiveConfig load_reactive_config(const Config& config);
+
+// The directory episode logs go to, created if needed; empty when logging is off.
+// `override_dir` (the --episode-log-dir flag, relative to the working directory) wins over
+// `episode_log.dir`; `service_log_dir` is the service's --log-dir. Throws ConfigError naming
+// the key (or flag) and the value when the directory cannot be created.
+std::string prepare_episode_log_dir(const Config& config, const EpisodeLogConfig& episode_log,
+                                    const std::optional<std::string>& override_dir,
+                                    const std::string& service_log_dir);
 
 }  // namespace fsnav::reactive
