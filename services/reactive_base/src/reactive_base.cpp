@@ -354,10 +354,14 @@ void ReactiveBase::detect_triggers(const StepInput& input, PerceptionOutput& out
 
 void ReactiveBase::apply_command(TriggerKind answered, const DeliberatorCommand& command) {
   answered_.push_back(answered);
-  counters_.calls += command.calls;
-  counters_.image_calls += command.image_calls;
+  // The floor decision has its own cap at the proxy: its calls are counted apart.
+  if (answered == TriggerKind::FloorStall) {
+    counters_.floor_calls += command.calls;
+  } else {
+    counters_.calls += command.calls;
+    counters_.image_calls += command.image_calls;
+  }
   counters_.think_s += command.think_s;
-  if (answered == TriggerKind::FloorStall && command.calls > 0) ++counters_.floor_calls;
   if (command.fallback || command.kind == CommandKind::None) {
     ++counters_.fallbacks;
     return;
