@@ -44,13 +44,37 @@ double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 
 using Candidate = TaskContext::Candidate;
 
-// The view number of a montage image ("view 3" → 3), else its position (1-based).
-int view_number(const ImagePart& image, int position) {
-  const std::string& l = image.label();
-  size_t digits = l.size();
-  while (digits > 0 && std::isdigit(static_cast<unsigned char>(l[digits - 1]))) --digits;
-  if (digits == l.size()) return position;
-  return std::stoi(l.substr(digits, 9));
+// The number at the end of a label ("view 3" → 3), else the position (1-based).
+int view_number(const std::string& label, int position) {
+  size_t digits = label.size();
+  while (digits > 0 && std::isdigit(static_cast<unsigned char>(label[digits - 1]))) --digits;
+  if (digits == label.size()) return position;
+  return std::stoi(label.substr(digits, 9));
+}
+
+// One view a rescan looks at: its number in the reply and where it was taken.
+struct RescanView {
+  int number;
+  int floor;
+  double x, y, yaw;
+};
+
+// A montage is one image whose tiles' poses travel in TaskContext.candidates ("view N");
+// separate images carry their own poses.
+std::vector<RescanView> rescan_views(const CompleteRequest& request) {
+  std::vector<RescanView> views;
+  for (const auto& tile : request.context().candidates()) {
+    const int position = static_cast<int>(views.size()) + 1;
+    views.push_back({view_number(tile.label(), position), tile.floor(), tile.x(), tile.y(), tile.yaw()});
+  }
+  if (!views.empty()) return views;
+  for (const auto& part : request.parts()) {
+    if (!part.has_image()) continue;
+    const auto& image = part.image();
+    const int position = static_cast<int>(views.size()) + 1;
+    views.push_back({view_number(image.label(), position), image.floor(), image.x(), image.y(), image.yaw()});
+  }
+  return views;
 }
 
 // A model asked about nothing answers in prose: the reply is unparsable, as it would be.
@@ -222,25 +246,21 @@ SimBackend::Answer SimBackend::escape_heading(const CompleteRequest& request, st
 
 SimBackend::Answer SimBackend::rescan(const CompleteRequest& request, std::mt19937_64& rng,
                                       const CallContext& context) const {
-  const int images = image_count(request);
-  if (images == 0) return {{{"found", false}, {"reason", "no views were given"}}, "", ""};
-  const double p_detect = image_call_accuracy(images);
-  std::vector<int> numbers;
-  int position = 0;
-  for (const auto& part : request.parts()) {
-    if (!part.has_image()) continue;
-    const auto& view = part.image();
-    numbers.push_back(view_number(view, ++position));
-    OracleQuestion q{OracleKind::KeyframePassage, "", 0, view.floor(), view.x(), view.y(), view.yaw(), 0.0, 0.0, ""};
+  if (image_count(request) == 0) return {{{"found", false}, {"reason", "no views were given"}}, "", ""};
+  const std::vector<RescanView> views = rescan_views(request);
+  // Every view packed into the call dilutes, tiles of a montage as much as separate images.
+  const double p_detect = image_call_accuracy(static_cast<int>(views.size()));
+  for (const RescanView& view : views) {
+    OracleQuestion q{OracleKind::KeyframePassage, "", 0, view.floor, view.x, view.y, view.yaw, 0.0, 0.0, ""};
     auto answer = ask(q, request, context);
     if (!answer) return {nullptr, "", answer.error()};
     if (answer->value("shows_passage", false) && chance(rng, p_detect)) {
-      return {{{"found", true}, {"view", numbers.back()},
+      return {{{"found", true}, {"view", view.number},
                {"reason", "a " + answer->value("kind", std::string("passage")) + " leads on"}}, "", ""};
     }
   }
   if (chance(rng, settings_.rescan_false_alarm)) {
-    return {{{"found", true}, {"view", numbers[pick(rng, numbers.size())]}, {"reason", "an opening, maybe"}}, "", ""};
+    return {{{"found", true}, {"view", views[pick(rng, views.size())].number}, {"reason", "an opening, maybe"}}, "", ""};
   }
   return {{{"found", false}, {"reason", "no overlooked passage"}}, "", ""};
 }
