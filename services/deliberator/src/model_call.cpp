@@ -34,9 +34,12 @@ const char* to_string(fsnav_msg_FallbackCause cause) {
   return "unknown";
 }
 
-bool counted_by_proxy(vlm::Refusal refusal) {
+bool counted_by_proxy(const vlm::CompleteReply& reply) {
+  // Every reply of the proxy carries the run's counters; a backend error without them is
+  // the client's own (the proxy was unreachable), so the proxy counted nothing.
+  if (reply.refusal() == vlm::REFUSAL_BACKEND_ERROR && !reply.has_counters()) return false;
   // Refused before admission: nothing was spent. Everything else was admitted and counted.
-  switch (refusal) {
+  switch (reply.refusal()) {
     case vlm::REFUSAL_CALL_BUDGET:
     case vlm::REFUSAL_IMAGE_BUDGET:
     case vlm::REFUSAL_PURPOSE_CAP:
@@ -57,7 +60,7 @@ bool has_image(const vlm::CompleteRequest& request) {
 CallOutcome call_model(ModelPort& model, const vlm::CompleteRequest& request, const nlohmann::json& schema,
                        SteadyTime deadline, DecisionTally& tally) {
   const vlm::CompleteReply reply = model.complete(request, deadline);
-  if (counted_by_proxy(reply.refusal())) {
+  if (counted_by_proxy(reply)) {
     ++tally.calls;
     if (has_image(request)) ++tally.image_calls;
     tally.think_s += reply.latency_s();

@@ -28,8 +28,9 @@ struct CallOutcome {
 fsnav_msg_FallbackCause fallback_of(vlm::Refusal refusal);
 const char* to_string(fsnav_msg_FallbackCause cause);
 
-// True when the proxy admitted the call and so counted it against the run's budget.
-bool counted_by_proxy(vlm::Refusal refusal);
+// True when the proxy admitted the call and so counted it against the run's budget
+// (false for a transport failure: the proxy never saw the call).
+bool counted_by_proxy(const vlm::CompleteReply& reply);
 
 bool has_image(const vlm::CompleteRequest& request);
 
