@@ -36,6 +36,6 @@ categories:
             sink, stool, towel, shower, bathtub, counter, fireplace, gym_equipment, seating, clothes,
             oven, refrigerator, dining_table, microwave, book, clock, vase, cup, bottle, lamp, desk,
             bookshelf, washing_machine, door, window, mirror, bench, shelf, wardrobe, dresser, nightstand,
-            pillow, clutter]
+            pillow, clutter, stairs]
   rooms: [bedroom, bathroom, kitchen, living_room, dining_room, hallway, office, laundry, laundry_room, closet,
           garage, stairs, entryway, family_room, utility_room, tv_room, gym, porch, balcony, lounge, other_room]

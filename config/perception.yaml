@@ -16,6 +16,16 @@ detector:
   confusion_probability: 0.15
   confusion_pairs: [cushion/pillow, chest_of_drawers/cabinet, tv_monitor/window, chair/stool, sofa/seating,
                     table/dining_table, towel/clothes, bathtub/shower, counter/cabinet, plant/vase]
+stairs_detector:                  # the `stairs` class: stair ramps, what the reactive base changes floors on
+  miss_base: 0.15                 # "stairs" is a weaker open-vocabulary class than furniture
+  miss_per_metre: 0.05
+  miss_per_halving: 0.08
+  reference_area_fraction: 0.05   # a flight of stairs is large: 5 % of the image is a typical near view
+  miss_max: 0.95
+  min_pixels: 100
+  max_range_m: 5.0
+  true_score_mean: 0.65
+  true_score_sd: 0.10
 image_text:
   base: 0.12
   goal_weight: 0.55

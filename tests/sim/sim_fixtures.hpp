@@ -35,6 +35,18 @@ inline Building box_room(double width_m, double depth_m, int margin_cells = 0) {
   return b;
 }
 
+// Two floors 3 m apart joined by a ramp from (1, 1) up to (4, 1).
+inline Building two_floors() {
+  Building b = box_room(6.0, 2.0, 2);
+  Floor upper = b.floors[0];
+  upper.index = 1;
+  upper.elevation_m = 3.0;
+  b.floors.push_back(upper);
+  b.stairs.push_back({1, 0, 1, 1.0, 1.0, 4.0, 1.0, 1.0});
+  derive_masks(b);
+  return b;
+}
+
 // A temporary folder removed with the object.
 class TempDir {
  public:

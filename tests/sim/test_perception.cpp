@@ -123,6 +123,8 @@ TEST(SimPerception, StackThatDoesNotFitTheCardIsRefused) {
 detector: {miss_base: 0.1, miss_per_metre: 0.06, miss_per_halving: 0.08, reference_area_fraction: 0.02, miss_max: 0.95,
   min_pixels: 30, max_range_m: 5, true_score_mean: 0.7, true_score_sd: 0.1, false_positives_per_frame: 0.05,
   false_positive_goal_share: 0.3, false_score_mean: 0.45, false_score_sd: 0.1, confusion_probability: 0.1, confusion_pairs: []}
+stairs_detector: {miss_base: 0.15, miss_per_metre: 0.05, miss_per_halving: 0.08, reference_area_fraction: 0.05,
+  miss_max: 0.95, min_pixels: 100, max_range_m: 5, true_score_mean: 0.65, true_score_sd: 0.1}
 image_text: {base: 0.1, goal_weight: 0.5, goal_saturation_fraction: 0.05, cooccurrence_weight: 0.2, room_weight: 0.1, noise_sd: 0.03}
 room_classifier: {accuracy: 0.7, top_probability_min: 0.4, top_probability_max: 0.9}
 compute:

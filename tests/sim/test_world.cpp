@@ -109,18 +109,6 @@ TEST(SimMotion, SlidesAlongAWallWhenHittingItObliquely) {
   EXPECT_TRUE(motion.walkable(0, a.x, a.y));
 }
 
-// Two floors 3 m apart joined by a ramp from (1, 1) up to (4, 1).
-Building two_floors() {
-  Building b = box_room(6.0, 2.0, 2);
-  Floor upper = b.floors[0];
-  upper.index = 1;
-  upper.elevation_m = 3.0;
-  b.floors.push_back(upper);
-  b.stairs.push_back({1, 0, 1, 1.0, 1.0, 4.0, 1.0, 1.0});
-  derive_masks(b);
-  return b;
-}
-
 TEST(SimMotion, StairsChangeFloorAndHeight) {
   const Building b = two_floors();
   Motion motion(b);

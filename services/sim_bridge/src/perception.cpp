@@ -20,24 +20,43 @@ double ComputeParams::memory_gb() const {
   return sum;
 }
 
+double MissModel::miss_probability(double distance_m, double area_fraction) const {
+  const double halvings = area_fraction > 0 ? std::max(0.0, std::log2(reference_area_fraction / area_fraction)) : 30.0;
+  return std::clamp(miss_base + miss_per_metre * std::max(0.0, distance_m - 1.0) + miss_per_halving * halvings, 0.0,
+                    miss_max);
+}
+
+namespace {
+const std::vector<std::string> kMissModelKeys{"miss_base",  "miss_per_metre", "miss_per_halving", "reference_area_fraction",
+                                              "miss_max",   "min_pixels",     "max_range_m",      "true_score_mean",
+                                              "true_score_sd"};
+
+void load_miss_model(const Config& d, MissModel& m) {
+  m.miss_base = d.get_double("miss_base", 0, 1);
+  m.miss_per_metre = d.get_double("miss_per_metre", 0, 1);
+  m.miss_per_halving = d.get_double("miss_per_halving", 0, 1);
+  m.reference_area_fraction = d.get_double("reference_area_fraction", 1e-5, 1);
+  m.miss_max = d.get_double("miss_max", 0, 1);
+  m.min_pixels = static_cast<int>(d.get_int("min_pixels", 1, 100000));
+  m.max_range_m = d.get_double("max_range_m", 0.5, 20);
+  m.true_score_mean = d.get_double("true_score_mean", 0, 1);
+  m.true_score_sd = d.get_double("true_score_sd", 0, 1);
+}
+}  // namespace
+
 PerceptionParams load_perception_params(const Config& config) {
-  config.expect_only({"detector", "image_text", "room_classifier", "compute"});
+  config.expect_only({"detector", "stairs_detector", "image_text", "room_classifier", "compute"});
   PerceptionParams p;
   const Config d = config.section("detector");
-  d.expect_only({"miss_base", "miss_per_metre", "miss_per_halving", "reference_area_fraction", "miss_max", "min_pixels",
-                 "max_range_m", "true_score_mean", "true_score_sd", "false_positives_per_frame",
-                 "false_positive_goal_share", "false_score_mean", "false_score_sd", "confusion_probability",
-                 "confusion_pairs"});
+  std::vector<std::string> detector_keys = kMissModelKeys;
+  detector_keys.insert(detector_keys.end(), {"false_positives_per_frame", "false_positive_goal_share", "false_score_mean",
+                                             "false_score_sd", "confusion_probability", "confusion_pairs"});
+  d.expect_only(detector_keys);
   auto& det = p.detector;
-  det.miss_base = d.get_double("miss_base", 0, 1);
-  det.miss_per_metre = d.get_double("miss_per_metre", 0, 1);
-  det.miss_per_halving = d.get_double("miss_per_halving", 0, 1);
-  det.reference_area_fraction = d.get_double("reference_area_fraction", 1e-5, 1);
-  det.miss_max = d.get_double("miss_max", 0, 1);
-  det.min_pixels = static_cast<int>(d.get_int("min_pixels", 1, 100000));
-  det.max_range_m = d.get_double("max_range_m", 0.5, 20);
-  det.true_score_mean = d.get_double("true_score_mean", 0, 1);
-  det.true_score_sd = d.get_double("true_score_sd", 0, 1);
+  load_miss_model(d, det);
+  const Config stairs = config.section("stairs_detector");
+  stairs.expect_only(kMissModelKeys);
+  load_miss_model(stairs, p.stairs);
   det.false_positives_per_frame = d.get_double("false_positives_per_frame", 0, 10);
   det.false_positive_goal_share = d.get_double("false_positive_goal_share", 0, 1);
   det.false_score_mean = d.get_double("false_score_mean", 0, 1);
@@ -82,37 +101,49 @@ PerceptionParams load_perception_params(const Config& config) {
   return p;
 }
 
-std::vector<VisibleInstance> visible_instances(const Frame& frame) {
-  std::map<int, VisibleInstance> by_object;
-  std::map<int, std::vector<float>> depths;
+namespace {
+// Instances of a frame by a dense index (`index_of` maps a pixel's id to it, or −1), in
+// index order, with their pixel count, box and median depth.
+template <typename IndexOf>
+std::vector<VisibleInstance> collect_instances(const Frame& frame, IndexOf index_of) {
+  std::vector<VisibleInstance> by_index;
+  std::vector<std::vector<float>> depths;
   const int w = frame.width();
   for (size_t k = 0; k < frame.instance.size(); ++k) {
-    const int32_t id = frame.instance[k];
-    if (id < 0) continue;
+    const int index = index_of(frame.instance[k]);
+    if (index < 0) continue;
     const int x = static_cast<int>(k % w), y = static_cast<int>(k / w);
-    auto [it, added] = by_object.try_emplace(id, VisibleInstance{id, 0, x, y, x, y, 0});
-    VisibleInstance& v = it->second;
-    ++v.pixels;
+    if (static_cast<size_t>(index) >= by_index.size()) {
+      by_index.resize(static_cast<size_t>(index) + 1, VisibleInstance{-1, 0, 0, 0, 0, 0, 0});
+      depths.resize(by_index.size());
+    }
+    VisibleInstance& v = by_index[static_cast<size_t>(index)];
+    if (v.pixels++ == 0) v = VisibleInstance{index, 1, x, y, x, y, 0};
     v.x0 = std::min(v.x0, x), v.x1 = std::max(v.x1, x), v.y0 = std::min(v.y0, y), v.y1 = std::max(v.y1, y);
-    depths[id].push_back(frame.depth_m[k]);
+    depths[static_cast<size_t>(index)].push_back(frame.depth_m[k]);
   }
   std::vector<VisibleInstance> out;
-  for (auto& [id, v] : by_object) {
-    auto& d = depths[id];
+  for (size_t i = 0; i < by_index.size(); ++i) {
+    if (by_index[i].pixels == 0) continue;
+    auto& d = depths[i];
     std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
-    v.median_depth_m = d[d.size() / 2];
-    out.push_back(v);
+    by_index[i].median_depth_m = d[d.size() / 2];
+    out.push_back(by_index[i]);
   }
   return out;
 }
+}  // namespace
+
+std::vector<VisibleInstance> visible_instances(const Frame& frame) {
+  return collect_instances(frame, [](int32_t id) { return id >= 0 ? static_cast<int>(id) : -1; });
+}
+
+std::vector<VisibleInstance> visible_stairs(const Frame& frame) { return collect_instances(frame, stair_at_pixel); }
 
 Perception::Perception(PerceptionParams params) : params_(std::move(params)), vocabulary_(known_categories()) {}
 
 double Perception::miss_probability(double distance_m, double area_fraction) const {
-  const auto& d = params_.detector;
-  const double halvings = area_fraction > 0 ? std::max(0.0, std::log2(d.reference_area_fraction / area_fraction)) : 30.0;
-  return std::clamp(d.miss_base + d.miss_per_metre * std::max(0.0, distance_m - 1.0) + d.miss_per_halving * halvings, 0.0,
-                    d.miss_max);
+  return params_.detector.miss_probability(distance_m, area_fraction);
 }
 
 namespace {
@@ -132,7 +163,8 @@ float median_depth_in(const Frame& frame, int x0, int y0, int x1, int y1) {
 }  // namespace
 
 std::vector<SimDetection> Perception::detect(const std::vector<VisibleInstance>& visible, const Building& building,
-                                             const Frame& frame, const std::string& goal, Rng& rng) const {
+                                             const Frame& frame, const std::string& goal, Rng& rng,
+                                             const std::vector<VisibleInstance>& stairs) const {
   const auto& d = params_.detector;
   const double image_pixels = static_cast<double>(frame.width()) * frame.height();
   std::vector<SimDetection> out;
@@ -145,6 +177,13 @@ std::vector<SimDetection> Perception::detect(const std::vector<VisibleInstance>&
     const auto partner = d.confusion_partner.find(category);
     if (partner != d.confusion_partner.end() && u_confuse < d.confusion_probability) category = partner->second;
     out.push_back({category, clamp01(score), v.x0, v.y0, v.x1, v.y1, v.median_depth_m, v.object});
+  }
+  const auto& sd = params_.stairs;
+  for (const auto& v : stairs) {
+    const double u_miss = rng.uniform(), score = rng.normal(sd.true_score_mean, sd.true_score_sd);
+    if (v.pixels < sd.min_pixels || v.median_depth_m > sd.max_range_m) continue;
+    if (u_miss < sd.miss_probability(v.median_depth_m, v.pixels / image_pixels)) continue;
+    out.push_back({kStairsCategory, clamp01(score), v.x0, v.y0, v.x1, v.y1, v.median_depth_m, -1, v.object});
   }
   const int false_count = rng.poisson(d.false_positives_per_frame);
   for (int n = 0; n < false_count; ++n) {
@@ -218,7 +257,7 @@ PerceptionOutput Perception::run(const Frame& frame, const Building& building, c
   PerceptionOutput out;
   const auto visible = visible_instances(frame);
   out.true_room = room_in_view(frame, *building.floor(agent.floor), agent);
-  out.detections = detect(visible, building, frame, goal, rng);
+  out.detections = detect(visible, building, frame, goal, rng, visible_stairs(frame));
   out.image_text_score = image_text_score(visible, building, frame, out.true_room, goal, rng);
   out.room_probabilities = classify_room(out.true_room, rng);
   out.compute_ms = static_cast<float>(params_.compute.frame_ms());

@@ -32,10 +32,89 @@ struct Span {
   float u;  // texture coordinate along the face where the ray enters
 };
 
+// A stair ramp crossed by a ray: ground height h(s) = a + b·s over [s_in, s_out], relative
+// to the rendered floor (≥ 0 on the ramp's lower floor, ≤ 0 on its upper floor).
+struct RampSpan {
+  float s_in, s_out;
+  float a, b;
+  int32_t what;  // kPixelStairs - stair index
+};
+
 struct RayHits {
   std::vector<Span> spans;  // objects, then at most one wall (last)
+  std::vector<RampSpan> ramps;
   Cell last_free{-1, -1};
 };
+
+// Walls reach this far below the floor, so that the opening of a descending ramp is closed.
+constexpr float kWallBelowFloor = 100.0f;
+
+// A ramp on the rendered floor: its footprint frame and its height relative to that floor.
+struct FloorRamp {
+  const Stair* stair;
+  int32_t what;
+  double axis_x, axis_y;  // unit vector bottom → top
+  double length;
+  double h_bottom, rise;  // height at the bottom relative to the floor, and bottom → top rise
+};
+
+std::vector<FloorRamp> ramps_on(const Building& building, const Floor& floor) {
+  std::vector<FloorRamp> out;
+  for (size_t k = 0; k < building.stairs.size(); ++k) {
+    const Stair& s = building.stairs[k];
+    if (s.lower_floor != floor.index && s.upper_floor != floor.index) continue;
+    const Floor* lower = building.floor(s.lower_floor);
+    const Floor* upper = building.floor(s.upper_floor);
+    const double length = s.length();
+    if (!lower || !upper || length <= 0) continue;
+    const double rise = upper->elevation_m - lower->elevation_m;
+    out.push_back({&s, kPixelStairs - static_cast<int32_t>(k), (s.top_x - s.bottom_x) / length,
+                   (s.top_y - s.bottom_y) / length, length, s.lower_floor == floor.index ? 0.0 : -rise, rise});
+  }
+  return out;
+}
+
+// The part of a ray (origin o, direction d) over a ramp's footprint, as a RampSpan.
+bool cross_ramp(double ox, double oy, double dx, double dy, const FloorRamp& r, RampSpan& out) {
+  const double rx = ox - r.stair->bottom_x, ry = oy - r.stair->bottom_y;
+  // Along (u) and lateral (v) coordinates of the footprint, each linear in s.
+  const double u0 = rx * r.axis_x + ry * r.axis_y, du = dx * r.axis_x + dy * r.axis_y;
+  const double v0 = -rx * r.axis_y + ry * r.axis_x, dv = -dx * r.axis_y + dy * r.axis_x;
+  double t0 = 0, t1 = 1e30;
+  auto clip = [&](double p0, double dp, double lo, double hi) {
+    if (std::abs(dp) < 1e-12) return p0 >= lo && p0 <= hi;
+    double a = (lo - p0) / dp, c = (hi - p0) / dp;
+    if (a > c) std::swap(a, c);
+    t0 = std::max(t0, a), t1 = std::min(t1, c);
+    return t0 <= t1;
+  };
+  const double half = 0.5 * r.stair->width_m;
+  if (!clip(u0, du, 0.0, r.length) || !clip(v0, dv, -half, half)) return false;
+  const double per_m = r.rise / r.length;
+  out = {static_cast<float>(t0), static_cast<float>(t1), static_cast<float>(r.h_bottom + per_m * u0),
+         static_cast<float>(per_m * du), r.what};
+  return true;
+}
+
+// Where the pixel ray z(s) = eye + m·s first meets a ramp's solid (wedge above the floor, or
+// the ground around and under an opening), or −1.
+float hit_ramp(const RampSpan& r, float eye, float m) {
+  const float z_in = eye + m * r.s_in;
+  if (z_in < r.a + r.b * r.s_in) return r.s_in;  // the face where the ray enters
+  if (m < r.b) {
+    const float s = (r.a - eye) / (m - r.b);  // down onto the sloped surface
+    if (s <= r.s_out) return s;
+  }
+  if (eye + m * r.s_out < 0) return r.s_out;  // under the floor at the far edge of an opening
+  return -1;
+}
+
+// The floor plane is missing over a descending ramp (the opening it goes down through).
+bool over_opening(const RayHits& ray, float s) {
+  for (const RampSpan& r : ray.ramps)
+    if (r.a + r.b * r.s_in <= 1e-4f && r.a + r.b * r.s_out <= 1e-4f && s >= r.s_in && s <= r.s_out) return true;
+  return false;
+}
 
 // 2-D slab test of a ray (origin o, direction d) against a box; false when missed.
 bool slab(double ox, double oy, double dx, double dy, const ObjectBox& b, double& s_in, double& s_out, Face& face) {
@@ -68,10 +147,23 @@ float texture(double u, double v) {
   return 0.88f + 0.24f * static_cast<float>(h & 0xff) / 255.0f;
 }
 
+// Stairs are carpeted rust red (a fixed colour, outside the hashed category/room palettes).
+constexpr Rgb kStairColour{168, 64, 40};
+
 void put(uint8_t* px, Rgb c, float shade) {
   px[0] = static_cast<uint8_t>(std::clamp(c.r * shade, 0.0f, 255.0f));
   px[1] = static_cast<uint8_t>(std::clamp(c.g * shade, 0.0f, 255.0f));
   px[2] = static_cast<uint8_t>(std::clamp(c.b * shade, 0.0f, 255.0f));
+}
+
+// Treads 0.25 m deep with a dark nosing on the sloped surface; the side faces darker.
+float stair_shade(const Building& building, const Floor& floor, const Stair& stair, double x, double y, double z) {
+  const double z0 = building.floor(stair.lower_floor)->elevation_m, z1 = building.floor(stair.upper_floor)->elevation_m;
+  const double along_m = std::clamp(stair.along(x, y), 0.0, 1.0) * stair.length();
+  const double surface_z = z0 + along_m * (z1 - z0) / stair.length();
+  const bool on_surface = std::abs(z + floor.elevation_m - surface_z) < 0.02;
+  const bool nosing = std::fmod(along_m, 0.25) < 0.04;
+  return (on_surface ? (nosing ? 0.55f : 1.0f) : 0.7f) * texture(along_m, stair.lateral(x, y));
 }
 
 }  // namespace
@@ -127,6 +219,7 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   // Horizontal reach that can still give depth ≤ max at the image corners.
   const double reach = camera_.max_depth_m * 1.6;
 
+  const std::vector<FloorRamp> ramps = ramps_on(building_, floor);
   std::vector<RayHits> hits(static_cast<size_t>(rays.ray_count));
   std::vector<uint8_t> seen(floor.navigable.cells.size(), 0);
   frame.seen_cells.clear();
@@ -150,7 +243,7 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
       if (!floor.navigable.inside(row, col)) break;
       if (floor.solid.at(row, col)) {
         const double hx = agent.x + s * dx, hy = agent.y + s * dy;
-        out.spans.push_back({static_cast<float>(s), static_cast<float>(s), 0.0f, wall_h, kPixelWall, face,
+        out.spans.push_back({static_cast<float>(s), static_cast<float>(s), -kWallBelowFloor, wall_h, kPixelWall, face,
                              static_cast<float>(face == Face::X ? hy : hx)});
         break;
       }
@@ -176,6 +269,11 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
       } else {
         s = tmy, tmy += tdy, row += sr, face = Face::Y;
       }
+    }
+    // Ramps before the end of the march (a wall, the map's edge or the reach).
+    for (const FloorRamp& r : ramps) {
+      RampSpan span;
+      if (cross_ramp(agent.x, agent.y, dx, dy, r, span) && span.s_in <= s) out.ramps.push_back(span);
     }
   }
 
@@ -211,10 +309,14 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
         if (s_hit >= 0 && s_hit < best) best = s_hit, hit = &sp, face = f;
       }
       int32_t what = hit ? hit->object : kPixelNothing;
+      for (const RampSpan& r : ray.ramps) {
+        const float s_hit = hit_ramp(r, eye, m);
+        if (s_hit >= 0 && s_hit < best) best = s_hit, what = r.what;
+      }
       // Floor or ceiling before the first hit?
       if (m < 0) {
         const float sf = eye / -m;
-        if (sf < best) best = sf, what = kPixelFloor;
+        if (sf > 0 && sf < best && !over_opening(ray, sf)) best = sf, what = kPixelFloor;
       } else if (m > 0) {
         const float sc2 = (wall_h - eye) / m;
         if (sc2 < best) best = sc2, what = kPixelCeiling;
@@ -251,6 +353,8 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
         const float shade = face == Face::X ? 0.95f : 0.8f;
         const float skirting = pz < 0.08f ? 0.55f : 1.0f;
         put(out, base, shade * skirting * texture(hit->u, pz) * fog);
+      } else if (const int k = stair_at_pixel(what); k >= 0) {
+        put(out, kStairColour, stair_shade(building_, floor, building_.stairs[static_cast<size_t>(k)], px, py, pz) * fog);
       } else {
         const ObjectBox& b = building_.objects[static_cast<size_t>(what)];
         const Rgb base = category_colour(b.category);

@@ -155,6 +155,8 @@ void SimService::publish_step() {
   const AgentState& a = episode_->agent();
   const std::string& id = episode_->setup().episode_id;
   const CameraParams& cam = settings_.camera;
+  // Above the plane of the floor the robot is on: on a ramp that is not the mounting height.
+  const double camera_above_floor = cam.height_m + a.z - episode_->building().floor(a.floor)->elevation_m;
   dds::Sample<fsnav_msg_Observation> obs;
   dds::assign(obs->episode_id, id);
   obs->step = episode_->step();
@@ -166,7 +168,7 @@ void SimService::publish_step() {
                                      static_cast<float>(cam.fx()), static_cast<float>(cam.fx()), static_cast<float>(cam.cx()),
                                      static_cast<float>(cam.cy()), static_cast<float>(cam.hfov_rad),
                                      static_cast<float>(cam.min_depth_m), static_cast<float>(cam.max_depth_m),
-                                     static_cast<float>(cam.height_m), static_cast<float>(a.tilt)};
+                                     static_cast<float>(camera_above_floor), static_cast<float>(a.tilt)};
   if (settings_.rgb_jpeg) {
     obs->rgb_encoding = fsnav_msg_IMAGE_JPEG;
     dds::assign_sequence(obs->rgb, encode_jpeg(view.frame.rgb, settings_.jpeg_quality));

@@ -14,8 +14,9 @@
 
 namespace fsnav::sim {
 
-struct DetectorParams {
-  double miss_base = 0.1;            // at ≤ 1 m with an object of reference area
+// When a visible instance is missed: by its median distance and its share of the image.
+struct MissModel {
+  double miss_base = 0.1;            // at ≤ 1 m with an instance of reference area
   double miss_per_metre = 0.08;      // added per metre beyond 1 m
   double miss_per_halving = 0.1;     // added per halving of pixel area below the reference
   double reference_area_fraction = 0.02;
@@ -23,12 +24,21 @@ struct DetectorParams {
   int min_pixels = 30;               // fewer visible pixels: never detected
   double max_range_m = 5.0;
   double true_score_mean = 0.72, true_score_sd = 0.1;
+
+  double miss_probability(double distance_m, double area_fraction) const;
+};
+
+// The object categories.
+struct DetectorParams : MissModel {
   double false_positives_per_frame = 0.05;
   double false_positive_goal_share = 0.3;  // FPs of the (prompted) goal category
   double false_score_mean = 0.45, false_score_sd = 0.1;
   double confusion_probability = 0.15;     // a detection of a confusable class reports its partner
   std::map<std::string, std::string> confusion_partner;  // symmetric
 };
+
+// The `stairs` class (stair ramps; the reactive base changes floors on these detections).
+struct StairDetectorParams : MissModel {};
 
 struct ImageTextParams {
   double base = 0.12;
@@ -61,6 +71,7 @@ struct ComputeParams {
 
 struct PerceptionParams {
   DetectorParams detector;
+  StairDetectorParams stairs;
   ImageTextParams image_text;
   RoomClassifierParams rooms;
   ComputeParams compute;
@@ -70,21 +81,26 @@ struct PerceptionParams {
 // also when the models do not fit the card (the message lists every model and its memory).
 PerceptionParams load_perception_params(const Config& config);
 
+inline constexpr const char* kStairsCategory = "stairs";
+
 // One instance seen in a frame.
 struct VisibleInstance {
-  int object = 0;
+  int object = 0;  // index into Building::objects (visible_stairs: into Building::stairs)
   int pixels = 0;
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // inclusive pixel box
   float median_depth_m = 0;
 };
 std::vector<VisibleInstance> visible_instances(const Frame& frame);
+// The stair ramps seen in a frame, by stair index.
+std::vector<VisibleInstance> visible_stairs(const Frame& frame);
 
 struct SimDetection {
   std::string category;
   float score = 0;
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   float median_depth_m = 0;
-  int object = -1;  // ground truth: the instance, -1 for a false positive
+  int object = -1;  // ground truth: the instance, -1 for a false positive or stairs
+  int stair = -1;   // ground truth of a `stairs` detection: the index into Building::stairs
 };
 
 struct PerceptionOutput {
@@ -100,8 +116,10 @@ class Perception {
   explicit Perception(PerceptionParams params);
 
   double miss_probability(double distance_m, double area_fraction) const;
+  // Objects, then stairs (`stairs` boxes from the stairs miss model), then false positives.
   std::vector<SimDetection> detect(const std::vector<VisibleInstance>& visible, const Building& building,
-                                   const Frame& frame, const std::string& goal, Rng& rng) const;
+                                   const Frame& frame, const std::string& goal, Rng& rng,
+                                   const std::vector<VisibleInstance>& stairs = {}) const;
   float image_text_score(const std::vector<VisibleInstance>& visible, const Building& building, const Frame& frame,
                          const std::string& room, const std::string& goal, Rng& rng) const;
   std::vector<std::pair<std::string, float>> classify_room(const std::string& true_room, Rng& rng) const;

@@ -1,7 +1,9 @@
 #pragma once
 // Pinhole RGB-D by ray casting (DESIGN.md §5): for each horizontal direction a 2-D march
 // through the floor grid collects the walls and object boxes it meets (boxes exactly, by
-// slab intersection), then each pixel tests its own slope against that list.
+// slab intersection) and the stair ramps it crosses, then each pixel tests its own slope
+// against that list. A ramp is a sloped ground surface: on its lower floor it rises out of
+// the floor (a solid wedge), on its upper floor it descends into an opening in the floor.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -31,12 +33,15 @@ inline constexpr int32_t kPixelWall = -1;
 inline constexpr int32_t kPixelFloor = -2;
 inline constexpr int32_t kPixelCeiling = -3;
 inline constexpr int32_t kPixelNothing = -4;  // beyond the march range
+// Stair ramp k of Building::stairs shows as kPixelStairs - k (the ramp surface and its faces).
+inline constexpr int32_t kPixelStairs = -16;
+inline int stair_at_pixel(int32_t what) { return what <= kPixelStairs ? kPixelStairs - what : -1; }
 
 struct Frame {
   Image rgb;
   std::vector<uint16_t> depth_mm;  // planar depth along the optical axis, 0 = outside [min, max]
   std::vector<float> depth_m;      // the same, unclipped (0 when nothing was hit)
-  std::vector<int32_t> instance;   // object index into Building::objects, or kPixel*
+  std::vector<int32_t> instance;   // object index into Building::objects, or kPixel* (stairs: stair_at_pixel)
   std::vector<Cell> seen_cells;    // floor cells crossed by the view within max depth
   int width() const { return rgb.width; }
   int height() const { return rgb.height; }
