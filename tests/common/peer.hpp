@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "fsnav/common/process.hpp"
+#include "fsnav/common/wait.hpp"
 
 namespace fsnav_test {
 
@@ -18,12 +19,7 @@ inline fsnav::Process start_peer(int domain, const std::string& mode) {
 // Polls `condition` every 5 ms until it holds or `timeout` passes.
 template <class F>
 bool eventually(F condition, std::chrono::milliseconds timeout) {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (!condition()) {
-    if (std::chrono::steady_clock::now() >= until) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
+  return fsnav::wait_until(condition, timeout);
 }
 
 }  // namespace fsnav_test

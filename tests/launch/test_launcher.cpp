@@ -11,6 +11,7 @@
 
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/service.hpp"
+#include "fsnav/common/wait.hpp"
 
 namespace {
 
@@ -25,12 +26,7 @@ std::string read_text(const std::filesystem::path& path) {
 
 template <class F>
 bool eventually(F condition, std::chrono::milliseconds timeout) {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (!condition()) {
-    if (std::chrono::steady_clock::now() >= until) return false;
-    std::this_thread::sleep_for(20ms);
-  }
-  return true;
+  return fsnav::wait_until(condition, timeout, 20ms);
 }
 
 bool pid_alive(pid_t pid) { return ::kill(pid, 0) == 0; }

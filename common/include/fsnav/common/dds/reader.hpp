@@ -5,10 +5,10 @@
 #include <chrono>
 #include <functional>
 #include <memory>
-#include <thread>
 #include <vector>
 
 #include "fsnav/common/dds/topic.hpp"
+#include "fsnav/common/wait.hpp"
 
 namespace fsnav::dds {
 
@@ -125,12 +125,7 @@ class Reader {
   }
 
   bool wait_for_writers(uint32_t count, std::chrono::milliseconds timeout) const {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    while (matched_writers() < count) {
-      if (std::chrono::steady_clock::now() >= until) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return true;
+    return wait_until([&] { return matched_writers() >= count; }, timeout);
   }
 
   dds_entity_t handle() const { return entity_.handle(); }

@@ -1,9 +1,9 @@
 #pragma once
 // Typed data writer with the topic's QoS profile and a 1 s AUTOMATIC liveliness lease.
 #include <chrono>
-#include <thread>
 
 #include "fsnav/common/dds/topic.hpp"
+#include "fsnav/common/wait.hpp"
 
 namespace fsnav::dds {
 
@@ -29,12 +29,7 @@ class Writer {
 
   // Waits until at least `count` readers match; false on timeout.
   bool wait_for_readers(uint32_t count, std::chrono::milliseconds timeout) const {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    while (matched_readers() < count) {
-      if (std::chrono::steady_clock::now() >= until) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return true;
+    return wait_until([&] { return matched_readers() >= count; }, timeout);
   }
 
   dds_entity_t handle() const { return entity_.handle(); }
