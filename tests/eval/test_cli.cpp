@@ -20,6 +20,8 @@ using testing::write_text;
 
 const std::string kBin = FSNAV_BIN_DIR;
 const std::string kConfig = std::string(FSNAV_SOURCE_DIR) + "/config";
+// Both ends get the loopback configuration explicitly, as the launcher does for a stack.
+const std::string kDdsUri = "file://" + kConfig + "/cyclonedds.xml";
 
 struct Workspace {
   TempDir dir;
@@ -43,6 +45,7 @@ std::unique_ptr<Process> fake_stack(int domain, std::vector<std::string> extra =
   spec.program = kBin + "/fsnav_test_eval_fake_stack";
   spec.args = {"--domain", std::to_string(domain)};
   spec.args.insert(spec.args.end(), extra.begin(), extra.end());
+  spec.env["CYCLONEDDS_URI"] = kDdsUri;
   return std::make_unique<Process>(spec);
 }
 
@@ -51,6 +54,7 @@ ProcessSpec eval_spec(const std::vector<std::string>& args, const std::string& o
   spec.program = kBin + "/fsnav-eval";
   spec.args = args;
   if (args.front() != "merge") spec.args.insert(spec.args.end(), {"--config-dir", kConfig});
+  spec.env["CYCLONEDDS_URI"] = kDdsUri;
   spec.stdout_file = output;
   spec.stderr_file = output + ".err";
   return spec;
@@ -192,6 +196,10 @@ TEST(EvalCli, ResumeWithOtherOptionsAndMalformedInputAreRefused) {
       << read_text(w.dir.file("bad.txt.err"));
   EXPECT_EQ(run_eval({"run", "--arms", "full", "--out", out}, w.dir.file("usage.txt")), 2);
   EXPECT_EQ(run_eval({"run", "--limit", "many"}, w.dir.file("limit.txt")), 2);
+  EXPECT_EQ(run_eval({"run", "--timeout-s", "soon"}, w.dir.file("timeout.txt")), 2);
+  EXPECT_NE(read_text(w.dir.file("timeout.txt.err")).find("--timeout-s"), std::string::npos);
+  EXPECT_EQ(run_eval({"stats", "--results", w.dir.file("missing.jsonl")}, w.dir.file("missing.txt")), 1);
+  EXPECT_NE(read_text(w.dir.file("missing.txt.err")).find("no such results file"), std::string::npos);
 }
 
 }  // namespace

@@ -43,6 +43,19 @@ long long to_number(const std::string& flag, const std::string& text, long long 
   return value;
 }
 
+double to_seconds(const std::string& flag, const std::string& text) {
+  size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(value > 0))
+    throw std::invalid_argument(flag + " \"" + text + "\": expected a positive number of seconds");
+  return value;
+}
+
 int run(Arguments& a) {
   fsnav::eval::RunArgs args;
   while (!a.done()) {
@@ -57,7 +70,7 @@ int run(Arguments& a) {
     else if (flag == "--out") args.out = a.next(flag);
     else if (flag == "--shard") args.shard = a.next(flag);
     else if (flag == "--attach") args.attach = static_cast<int>(to_number(flag, a.next(flag), 0));
-    else if (flag == "--timeout-s") args.timeout_s = std::stod(a.next(flag));
+    else if (flag == "--timeout-s") args.timeout_s = to_seconds(flag, a.next(flag));
     else if (flag == "--config-dir") args.config_dir = a.next(flag);
     else if (flag == "--stack-bin-dir") args.stack_bin_dir = a.next(flag);
     else if (flag == "--log-level") args.log_level = a.next(flag);

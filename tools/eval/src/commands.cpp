@@ -206,9 +206,17 @@ int command_merge(const std::string& out, const std::vector<std::string>& inputs
   return 0;
 }
 
+namespace {
+// Results for stats and report: the file must exist (a run treats a missing one as empty).
+std::vector<EpisodeRecord> existing_results(const std::string& results) {
+  if (!fs::exists(results)) throw std::runtime_error(results + ": no such results file");
+  return load_results(results).records;
+}
+}  // namespace
+
 int command_stats(const std::string& config_dir, const std::string& results, bool json) {
   const Settings settings = load_settings(config_dir);
-  const auto records = load_results(results).records;
+  const auto records = existing_results(results);
   if (records.empty()) throw std::runtime_error(results + ": no records");
   const auto statistics = statistics_per_benchmark(records, settings.arms, settings.eval.bootstrap);
   if (!json) {
@@ -226,7 +234,7 @@ int command_stats(const std::string& config_dir, const std::string& results, boo
 
 int command_report(const std::string& config_dir, const std::string& results, const std::string& out) {
   const Settings settings = load_settings(config_dir);
-  const auto records = load_results(results).records;
+  const auto records = existing_results(results);
   if (records.empty()) throw std::runtime_error(results + ": no records");
   fs::create_directories(out);
   print_and_report(settings, records, out);
