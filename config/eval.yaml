@@ -19,4 +19,7 @@ report:
   maps_per_class: 2          # failed episodes of full shown per failure class
   # Renderer for a chosen episode's top-down map when <out>/maps/<arm>/<episode>.png is
   # missing; arguments may hold {episode} {arm} {log_dir} {png}. Empty: link existing maps only.
-  map_command: []
+  # fsnav-map reads the reactive base's episode logs (<--log-dir>/episodes, episode_log.dir in
+  # reactive_base.yaml) and finds "<arm>/<episode>" there; the program path is relative to the
+  # working directory (the repository root for scripts/run).
+  map_command: [build/bin/fsnav-map, "{log_dir}/episodes", --episode, "{arm}/{episode}", --out, "{png}"]
