@@ -33,6 +33,7 @@ inline vlm::CompleteReply refusal(vlm::Refusal why, double latency_s = 0.0) {
   r.set_refusal(why);
   r.set_message(vlm::Refusal_Name(why));
   r.set_latency_s(latency_s);
+  r.mutable_counters();  // every reply of the proxy carries the run's counters
   return r;
 }
 
