@@ -383,7 +383,7 @@ Expected<std::string, std::string> write_episode_log(const EpisodeLog& log, cons
     const json document = episode_json(log, dir);
     const fs::path file = dir / kEpisodeLogFile;
     std::ofstream out(file);
-    out << document.dump(1) << "\n";
+    out << document.dump() << "\n";
     if (!out) return unexpected(file.string() + ": cannot write");
   } catch (const LogError& e) {
     return unexpected(std::string(e.what()));
