@@ -9,10 +9,13 @@ function(fsnav_test area unit)
   target_link_libraries(${target} PRIVATE ${ARG_LIBS} fsnav_common GTest::gtest GTest::gtest_main fsnav_warnings)
   target_compile_definitions(${target} PRIVATE
     FSNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FSNAV_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  # gtest_discover_tests re-splits PROPERTIES on ';': a list value must keep its
+  # separators escaped or its second item is read as a property name.
   set(labels ${area} ${ARG_LABELS})
+  string(REPLACE ";" "\\;" labels "${labels}")
   gtest_discover_tests(${target}
-    PROPERTIES LABELS "${labels}"
-               ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/config/cyclonedds.xml"
+    PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/config/cyclonedds.xml"
+               LABELS "${labels}"
     DISCOVERY_TIMEOUT 30)
 endfunction()
 
