@@ -113,9 +113,11 @@ class BaseNode {
   // Once per episode, after the last action is out: the only costly part of the log.
   void write_episode_log(const std::string& end) {
     if (!recorder_ || !episode_) return;
+    const auto start = Clock::now();
     const auto written = fsnav::reactive::write_episode_log(recorder_->finish(*episode_, end), episode_log_dir_);
     if (written) {
-      spdlog::info("episode {}: log written to {}", episode_id_, *written);
+      const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start).count();
+      spdlog::info("episode {}: log written to {} ({} ms)", episode_id_, *written, ms);
     } else {
       spdlog::error("episode {}: episode log not written: {}", episode_id_, written.error());
     }

@@ -31,9 +31,9 @@ const Rgb kKeyframeColour{200, 150, 0};
 const Rgb kStartColour{0, 200, 0};
 const Rgb kStopColour{220, 0, 0};
 const Rgb kTextColour{20, 20, 20};
-// Room tints (the tab10 palette), by room index.
+// Room tints (the tab10 palette, its grey swapped for a green unlike unseen floor), by room index.
 const std::array<Rgb, 10> kRoomPalette{{{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40}, {148, 103, 189},
-                                        {140, 86, 75}, {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}}};
+                                        {140, 86, 75}, {227, 119, 194}, {120, 200, 90}, {188, 189, 34}, {23, 190, 207}}};
 
 cv::Scalar bgr(const Rgb& c) { return cv::Scalar(c[2], c[1], c[0]); }
 cv::Vec3b bgr_pixel(const Rgb& c) { return cv::Vec3b(c[2], c[1], c[0]); }
@@ -241,11 +241,14 @@ class Painter {
     cv::line(canvas_, p, at(x + 0.6 * std::cos(yaw), y + 0.6 * std::sin(yaw), panel), bgr(colour), 3);
   }
 
+  // The end pose is a filled disc when the base said STOP, a ring when the episode ran out.
   void draw_start_stop(int panel) {
     const auto& t = log_.trajectory;
     if (t.empty()) return;
     if (t.front().floor == floor_.floor) draw_pose(t.front().x, t.front().y, t.front().yaw, kStartColour, panel);
-    if (t.back().floor == floor_.floor) draw_pose(t.back().x, t.back().y, t.back().yaw, kStopColour, panel);
+    if (t.back().floor != floor_.floor) return;
+    draw_pose(t.back().x, t.back().y, t.back().yaw, kStopColour, panel);
+    if (t.back().action != "STOP") cv::circle(canvas_, at(t.back().x, t.back().y, panel), 4, bgr(kFreeColour), cv::FILLED);
   }
 
   static std::string short_name(const std::string& kind) {
@@ -295,14 +298,17 @@ class Painter {
     const auto [low, high] = value_range();
     std::ostringstream heat_label;
     heat_label.precision(2);
-    heat_label << "value " << low << ".." << high;
-    swatch(p, heat(0.9), heat_label.str());
+    heat_label << low << " value " << high;
+    for (int i = 0; i < 40; ++i)
+      cv::line(canvas_, p + cv::Point(i, 0), p + cv::Point(i, 12), bgr(blend(kFreeColour, heat(i / 39.0), 0.65)));
+    p.x += 44;
+    swatch(p, blend(kFreeColour, heat(1.0), 0.65), heat_label.str());
     swatch(p, kObstacleColour, "obstacle");
     swatch(p, kUnknownColour, "unknown");
     if (building_floor_) swatch(p, kUnseenFloorColour, "unseen floor");
     swatch(p, kTrajectoryColour, "trajectory");
     swatch(p, kStartColour, "start");
-    swatch(p, kStopColour, "stop");
+    swatch(p, kStopColour, "STOP (ring: ran out)");
     swatch(p, kFrontierColour, "frontier");
     swatch(p, kInstanceColour, "goal instance");
     swatch(p, kGoalBoxColour, "goal (truth)");
