@@ -317,6 +317,15 @@ void ReactiveBase::apply_unanswered_triggers() {
     if (std::find(answered_.begin(), answered_.end(), kind) != answered_.end()) continue;
     if (deliberated_) ++counters_.fallbacks;
     if (kind == TriggerKind::ContactStall || kind == TriggerKind::NoDisplacement) queue_base_recovery();
+    // Nobody decided the floor question: the base's own answer is to take known stairs to a
+    // floor it has not been on (otherwise a floor whose frontiers never run out, e.g. ones
+    // it cannot reach, holds it for the whole episode). Known floors are left to the slow layer.
+    if (kind == TriggerKind::FloorStall && stairs_.phase == StairPhase::Idle) {
+      for (const StairLandmark& s : here().stairs(kStairUpHeight)) {
+        const int destination = s.leads_up ? floor_index_ + 1 : floor_index_ - 1;
+        if (!floor(destination) && start_stairs(destination)) break;
+      }
+    }
   }
   answered_ = raised_;  // handled once
 }
