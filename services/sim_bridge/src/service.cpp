@@ -187,8 +187,9 @@ void SimService::publish_step() {
     auto& out = frame->detections._buffer[i];
     dds::assign(out.category, d.category);
     out.score = d.score;
-    out.box = fsnav_msg_BoundingBox{static_cast<int16_t>(d.x0), static_cast<int16_t>(d.y0), static_cast<int16_t>(d.x1),
-                                    static_cast<int16_t>(d.y1)};
+    // On the wire boxes are half-open [x0, x1) × [y0, y1) (what the base reads); ours are inclusive.
+    out.box = fsnav_msg_BoundingBox{static_cast<int16_t>(d.x0), static_cast<int16_t>(d.y0), static_cast<int16_t>(d.x1 + 1),
+                                    static_cast<int16_t>(d.y1 + 1)};
     out.median_depth_m = d.median_depth_m;
   }
   frame->image_text_score = p.image_text_score;
