@@ -44,7 +44,13 @@ struct RayHits {
   std::vector<Span> spans;  // objects, then at most one wall (last)
   std::vector<RampSpan> ramps;
   Cell last_free{-1, -1};
+  double dx = 1, dy = 0;  // horizontal direction
+  Rgb wall{0, 0, 0};      // colour of the wall the ray ends at
 };
+
+// Horizontal reach that can still give depth ≤ max at the image corners.
+constexpr double kReachFactor = 1.6;
+constexpr Rgb kWallColour{205, 200, 190}, kCeilingColour{232, 232, 228}, kVoidColour{20, 20, 24};
 
 // Walls reach this far below the floor, so that the opening of a descending ramp is closed.
 constexpr float kWallBelowFloor = 100.0f;
@@ -141,19 +147,27 @@ uint32_t hash2(int32_t a, int32_t b) {
   return h ^ (h >> 16);
 }
 
+// std::floor to an integer without the library call (x within int32, as texture cells are).
+int32_t floor_to_int(double x) {
+  const int32_t i = static_cast<int32_t>(x);
+  return i - (x < i ? 1 : 0);
+}
+
 // A little texture: ±12 % of brightness from 2 cm cells of the surface.
 float texture(double u, double v) {
-  const uint32_t h = hash2(static_cast<int32_t>(std::floor(u * 50)), static_cast<int32_t>(std::floor(v * 50)));
+  const uint32_t h = hash2(floor_to_int(u * 50), floor_to_int(v * 50));
   return 0.88f + 0.24f * static_cast<float>(h & 0xff) / 255.0f;
 }
 
 // Stairs are carpeted rust red (a fixed colour, outside the hashed category/room palettes).
 constexpr Rgb kStairColour{168, 64, 40};
 
-void put(uint8_t* px, Rgb c, float shade) {
-  px[0] = static_cast<uint8_t>(std::clamp(c.r * shade, 0.0f, 255.0f));
-  px[1] = static_cast<uint8_t>(std::clamp(c.g * shade, 0.0f, 255.0f));
-  px[2] = static_cast<uint8_t>(std::clamp(c.b * shade, 0.0f, 255.0f));
+uint8_t to_byte(float v) { return static_cast<uint8_t>(std::clamp(v, 0.0f, 255.0f)); }
+
+inline void put(uint8_t* px, Rgb c, float shade) {
+  px[0] = to_byte(c.r * shade);
+  px[1] = to_byte(c.g * shade);
+  px[2] = to_byte(c.b * shade);
 }
 
 // Treads 0.25 m deep with a dark nosing on the sloped surface; the side faces darker.
@@ -168,7 +182,10 @@ float stair_shade(const Building& building, const Floor& floor, const Stair& sta
 
 }  // namespace
 
-Renderer::Renderer(const Building& building, CameraParams camera) : building_(building), camera_(camera) {}
+Renderer::Renderer(const Building& building, CameraParams camera)
+    : building_(building), camera_(camera), scratch_(std::make_unique<Scratch>()) {
+  for (const ObjectBox& o : building_.objects) object_colours_.push_back(category_colour(o.category));
+}
 Renderer::~Renderer() = default;
 
 const Renderer::PixelRays& Renderer::rays_for_tilt(double tilt) const {
@@ -203,31 +220,39 @@ const Renderer::PixelRays& Renderer::rays_for_tilt(double tilt) const {
   return *slot;
 }
 
+// Reused across frames so that a frame allocates nothing once the sizes are known.
+struct Renderer::Scratch {
+  std::vector<RayHits> hits;
+  std::vector<uint8_t> seen;  // floor cells already in Frame::seen_cells
+  std::vector<int> met;       // objects already tested by the current ray
+  std::vector<Rgb> room_colours;  // by room index of the rendered floor; the last entry is "none"
+};
+
 Frame Renderer::render(const AgentState& agent) const {
   Frame frame;
   render(agent, frame);
   return frame;
 }
 
-void Renderer::render(const AgentState& agent, Frame& frame) const {
-  const Floor& floor = *building_.floor(agent.floor);
-  const PixelRays& rays = rays_for_tilt(agent.tilt);
-  const int w = camera_.width, h = camera_.height;
+void Renderer::march_rays(const AgentState& agent, const Floor& floor, const PixelRays& rays, Frame& frame) const {
+  Scratch& scratch = *scratch_;
   const double res = floor.grid.resolution;
   const float wall_h = static_cast<float>(building_.wall_height_m);
-  const float eye = static_cast<float>(camera_.height_m + agent.z - floor.elevation_m);
-  // Horizontal reach that can still give depth ≤ max at the image corners.
-  const double reach = camera_.max_depth_m * 1.6;
-
+  const double reach = camera_.max_depth_m * kReachFactor;
   const std::vector<FloorRamp> ramps = ramps_on(building_, floor);
-  std::vector<RayHits> hits(static_cast<size_t>(rays.ray_count));
-  std::vector<uint8_t> seen(floor.navigable.cells.size(), 0);
+  scratch.hits.resize(static_cast<size_t>(rays.ray_count));
+  scratch.seen.assign(floor.navigable.cells.size(), 0);
   frame.seen_cells.clear();
+  const Rgb wall_base = kWallColour;
   for (int n = 0; n < rays.ray_count; ++n) {
     const double phi = -rays.max_angle + 2 * rays.max_angle * n / std::max(1, rays.ray_count - 1);
     const double heading = agent.yaw - phi;
     const double dx = std::cos(heading), dy = std::sin(heading);
-    RayHits& out = hits[static_cast<size_t>(n)];
+    RayHits& out = scratch.hits[static_cast<size_t>(n)];
+    out.spans.clear();
+    out.ramps.clear();
+    out.last_free = {-1, -1};
+    out.dx = dx, out.dy = dy;
     const bool in_view = std::abs(phi) <= 0.5 * camera_.hfov_rad;
     // DDA through the cells; s is the horizontal distance where the ray enters a cell.
     const double gx = (agent.x - floor.grid.origin_x) / res, gy = (agent.y - floor.grid.origin_y) / res;
@@ -238,7 +263,7 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
     double tmy = std::abs(dy) > 1e-12 ? ((dy > 0 ? row + 1 - gy : gy - row) * tdy) : 1e30;
     double s = 0;
     Face face = Face::X;
-    std::vector<int> met;
+    scratch.met.clear();
     while (s < reach) {
       if (!floor.navigable.inside(row, col)) break;
       if (floor.solid.at(row, col)) {
@@ -248,13 +273,13 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
         break;
       }
       const size_t k = static_cast<size_t>(row) * floor.cols() + col;
-      if (in_view && !seen[k] && s <= camera_.max_depth_m) {
-        seen[k] = 1;
+      if (in_view && !scratch.seen[k] && s <= camera_.max_depth_m) {
+        scratch.seen[k] = 1;
         frame.seen_cells.push_back({row, col});
       }
       for (int j : floor.objects_at(row, col)) {
-        if (std::find(met.begin(), met.end(), j) != met.end()) continue;
-        met.push_back(j);
+        if (std::find(scratch.met.begin(), scratch.met.end(), j) != scratch.met.end()) continue;
+        scratch.met.push_back(j);
         const ObjectBox& b = building_.objects[static_cast<size_t>(j)];
         double s_in, s_out;
         Face f;
@@ -275,13 +300,35 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
       RampSpan span;
       if (cross_ramp(agent.x, agent.y, dx, dy, r, span) && span.s_in <= s) out.ramps.push_back(span);
     }
+    // Walls take half the tint of the room the ray last crossed.
+    out.wall = wall_base;
+    if (out.last_free.row >= 0) {
+      const Rgb tint = room_colour(floor.room_at(out.last_free));
+      out.wall = Rgb{static_cast<uint8_t>((wall_base.r + tint.r) / 2), static_cast<uint8_t>((wall_base.g + tint.g) / 2),
+                     static_cast<uint8_t>((wall_base.b + tint.b) / 2)};
+    }
   }
+}
 
-  frame.rgb = make_image(w, h, 3);
+void Renderer::render(const AgentState& agent, Frame& frame) const {
+  const Floor& floor = *building_.floor(agent.floor);
+  const PixelRays& rays = rays_for_tilt(agent.tilt);
+  const int w = camera_.width, h = camera_.height;
+  const float wall_h = static_cast<float>(building_.wall_height_m);
+  const float eye = static_cast<float>(camera_.height_m + agent.z - floor.elevation_m);
+  const double reach = camera_.max_depth_m * kReachFactor;
+  march_rays(agent, floor, rays, frame);
+  const std::vector<RayHits>& hits = scratch_->hits;
+  std::vector<Rgb>& room_colours = scratch_->room_colours;
+  room_colours.clear();
+  for (const std::string& room : floor.room_types) room_colours.push_back(room_colour(room));
+  room_colours.push_back(room_colour("none"));  // indices beyond room_types
+
+  if (frame.rgb.width != w || frame.rgb.height != h || frame.rgb.channels != 3) frame.rgb = make_image(w, h, 3);
   frame.depth_mm.assign(static_cast<size_t>(w) * h, 0);
   frame.depth_m.assign(static_cast<size_t>(w) * h, 0.0f);
   frame.instance.assign(static_cast<size_t>(w) * h, kPixelNothing);
-  const Rgb wall_base{205, 200, 190}, ceiling{232, 232, 228};
+  const float min_depth = static_cast<float>(camera_.min_depth_m), max_depth = static_cast<float>(camera_.max_depth_m);
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
       const size_t k = static_cast<size_t>(j) * w + i;
@@ -321,43 +368,36 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
         const float sc2 = (wall_h - eye) / m;
         if (sc2 < best) best = sc2, what = kPixelCeiling;
       }
+      uint8_t* out = frame.rgb.at(j, i);
       if (what == kPixelNothing || best > reach) {
-        put(frame.rgb.at(j, i), Rgb{20, 20, 24}, 1.0f);
+        put(out, kVoidColour, 1.0f);
         continue;
       }
       const float depth = best * rays.inv_horizontal[k];
       frame.depth_m[k] = depth;
-      if (depth >= camera_.min_depth_m && depth <= camera_.max_depth_m)
-        frame.depth_mm[k] = static_cast<uint16_t>(std::lround(depth * 1000.0f));
+      // Rounds like std::lround for these positive depths (x + 0.5 is exact below 2^22 mm).
+      if (depth >= min_depth && depth <= max_depth) frame.depth_mm[k] = static_cast<uint16_t>(depth * 1000.0f + 0.5f);
       frame.instance[k] = what;
-      const double heading = agent.yaw - (-rays.max_angle + 2 * rays.max_angle * rays.ray[k] / std::max(1, rays.ray_count - 1));
-      const double px = agent.x + best * std::cos(heading), py = agent.y + best * std::sin(heading);
+      const double px = agent.x + best * ray.dx, py = agent.y + best * ray.dy;
       const float pz = eye + m * best;
       const float fog = 1.0f - 0.06f * std::min(depth, 8.0f);
-      uint8_t* out = frame.rgb.at(j, i);
       if (what == kPixelFloor) {
         const Cell c = floor.grid.world_to_cell(px, py);
-        const Rgb base = room_colour(floor.room_at(c));
+        const uint8_t room = floor.rooms.get(c.row, c.col);
+        const Rgb base = room_colours[std::min<size_t>(room, room_colours.size() - 1)];
         // Planks 0.2 m wide along x with seams.
         const bool seam = std::fmod(std::abs(py) + 1000.0, 0.2) < 0.01;
         put(out, base, (seam ? 0.6f : 0.75f) * texture(px * 0.5, py * 4.0) * fog);
       } else if (what == kPixelCeiling) {
-        put(out, ceiling, texture(px, py) * fog);
+        put(out, kCeilingColour, texture(px, py) * fog);
       } else if (what == kPixelWall) {
-        Rgb base = wall_base;
-        if (ray.last_free.row >= 0) {
-          const Rgb tint = room_colour(floor.room_at(ray.last_free));
-          base = Rgb{static_cast<uint8_t>((wall_base.r + tint.r) / 2), static_cast<uint8_t>((wall_base.g + tint.g) / 2),
-                     static_cast<uint8_t>((wall_base.b + tint.b) / 2)};
-        }
         const float shade = face == Face::X ? 0.95f : 0.8f;
         const float skirting = pz < 0.08f ? 0.55f : 1.0f;
-        put(out, base, shade * skirting * texture(hit->u, pz) * fog);
-      } else if (const int k = stair_at_pixel(what); k >= 0) {
-        put(out, kStairColour, stair_shade(building_, floor, building_.stairs[static_cast<size_t>(k)], px, py, pz) * fog);
+        put(out, ray.wall, shade * skirting * texture(hit->u, pz) * fog);
+      } else if (const int stair = stair_at_pixel(what); stair >= 0) {
+        put(out, kStairColour, stair_shade(building_, floor, building_.stairs[static_cast<size_t>(stair)], px, py, pz) * fog);
       } else {
-        const ObjectBox& b = building_.objects[static_cast<size_t>(what)];
-        const Rgb base = category_colour(b.category);
+        const Rgb base = object_colours_[static_cast<size_t>(what)];
         const float shade = face == Face::Top ? 1.0f : face == Face::X ? 0.85f : face == Face::Bottom ? 0.5f : 0.7f;
         const double u = face == Face::Top || face == Face::Bottom ? px : hit->u;
         const double v = face == Face::Top || face == Face::Bottom ? py : pz;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fsnav/common/image.hpp"
+#include "fsnav/sim/categories.hpp"
 #include "fsnav/sim/building.hpp"
 #include "fsnav/sim/motion.hpp"
 
@@ -54,17 +55,23 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
+  // Not reentrant: one renderer renders one frame at a time (it reuses its buffers).
   void render(const AgentState& agent, Frame& frame) const;
   Frame render(const AgentState& agent) const;
   const CameraParams& camera() const { return camera_; }
 
  private:
   struct PixelRays;
+  struct Scratch;
   const PixelRays& rays_for_tilt(double tilt) const;
+  // One 2-D march per horizontal ray: the walls, boxes and ramps it meets, the cells it sees.
+  void march_rays(const AgentState& agent, const Floor& floor, const PixelRays& rays, Frame& frame) const;
 
   const Building& building_;
   CameraParams camera_;
+  std::vector<Rgb> object_colours_;  // by object index
   mutable std::map<long, std::unique_ptr<PixelRays>> rays_by_tilt_;  // cache, keyed by tilt in µrad
+  mutable std::unique_ptr<Scratch> scratch_;
 };
 
 }  // namespace fsnav::sim
