@@ -128,6 +128,20 @@ TEST(Proxy, BreakerOpensOnFailuresAndProbesAfterCooldown) {
   EXPECT_EQ(proxy.stats().breaker_state().at("openai"), "closed");
 }
 
+TEST(Proxy, StaleRequestsTheBackendRejectsLeaveTheBreakerClosed) {
+  fsnav::ManualClock clock;
+  auto backend = std::make_shared<FakeBackend>("sim");
+  backend->status = BackendStatus::Rejected;  // e.g. the oracle says the episode already ended
+  VlmProxy proxy(options(), backend, clock);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(proxy.complete(request(PURPOSE_DELIBERATION, TASK_VERIFY, true), seconds(5)).refusal(),
+              REFUSAL_INVALID_REQUEST);
+  }
+  EXPECT_EQ(proxy.stats().breaker_state().at("sim"), "closed");
+  backend->status = BackendStatus::Ok;
+  EXPECT_EQ(proxy.complete(request(PURPOSE_DELIBERATION, TASK_VERIFY, true), seconds(5)).refusal(), REFUSAL_NONE);
+}
+
 TEST(Proxy, WatchdogDisablesTheRunAfterALongDecision) {
   fsnav::ManualClock clock;
   auto backend = std::make_shared<FakeBackend>("sim", R"({"found": false})");

@@ -53,7 +53,7 @@ Expected<nlohmann::json, std::string> DdsOracle::ask(const OracleQuestion& quest
   if (answer.is_discarded() || !answer.is_object()) {
     return unexpected(std::string("oracle answer is not a JSON object"));
   }
-  if (!(*reply)->ok) return unexpected("oracle refused: " + answer.value("error", std::string("no reason given")));
+  if (!(*reply)->ok) return unexpected(kOracleRefused + answer.value("error", std::string("no reason given")));
   return answer;
 }
 

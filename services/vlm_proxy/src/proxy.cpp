@@ -135,6 +135,10 @@ void VlmProxy::finish(const CompleteRequest& request, const BackendResult& resul
       breaker.on_abandon();
       refusal = REFUSAL_TIMEOUT;
       break;
+    case BackendStatus::Rejected:
+      breaker.on_abandon();
+      refusal = REFUSAL_INVALID_REQUEST;
+      break;
   }
   if (breaker.state() != before) {
     spdlog::info("breaker of backend {}: {} -> {}", reply.backend(), to_string(before), to_string(breaker.state()));

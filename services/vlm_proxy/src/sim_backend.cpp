@@ -326,6 +326,8 @@ BackendResult SimBackend::complete(const CompleteRequest& request, const CallCon
   if (!answer.error.empty()) {
     result.message = answer.error;
     result.latency_s = 0.0;  // no model time was spent
+    // A late call about an episode that already ended says nothing about the backend's health.
+    if (answer.error.rfind(kOracleRefused, 0) == 0) result.status = BackendStatus::Rejected;
     return result;
   }
   result.status = BackendStatus::Ok;

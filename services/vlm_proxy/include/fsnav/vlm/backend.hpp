@@ -26,6 +26,7 @@ enum class BackendStatus {
   Error,      // the backend failed; `message` says how
   Timeout,    // no reply before the deadline
   Cancelled,  // the client cancelled; not the backend's fault
+  Rejected,   // the backend is healthy but cannot answer this request (a stale episode): no breaker change
 };
 
 struct BackendResult {

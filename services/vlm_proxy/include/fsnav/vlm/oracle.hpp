@@ -28,6 +28,10 @@ struct OracleQuestion {
   std::string category;
 };
 
+// How an oracle error begins when sim_bridge answered but refused the question (it is
+// about an episode that is not running): the request is stale, the backend is healthy.
+inline constexpr const char* kOracleRefused = "oracle refused: ";
+
 class Oracle {
  public:
   virtual ~Oracle() = default;
