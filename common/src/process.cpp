@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -44,12 +45,16 @@ Process::Process(ProcessSpec spec) : spec_(std::move(spec)) {
   for (auto& e : env_strings) envp.push_back(const_cast<char*>(e.c_str()));
   envp.push_back(nullptr);
 
+  const pid_t parent = ::getpid();
   pid_ = ::fork();
   if (pid_ < 0) throw std::runtime_error("fork failed: " + std::string(std::strerror(errno)));
   if (pid_ == 0) {
     // Children get their own process group so a terminal's Ctrl-C reaches only the
     // launcher, which then stops them in order.
     ::setpgid(0, 0);
+    // A child never outlives the process that started it, even when that one is killed.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) _exit(125);  // the parent died before prctl took effect
     redirect(spec_.stdout_file, STDOUT_FILENO);
     if (!spec_.stderr_file.empty() && spec_.stderr_file == spec_.stdout_file)
       ::dup2(STDOUT_FILENO, STDERR_FILENO);

@@ -1,0 +1,192 @@
+#pragma once
+// A whole fsnav stack for chaos tests: a small generated building with sampled episodes,
+// the six services under the launcher (restart on) with a copy of config/ tuned for
+// speed and with model calls that really take their modelled time (so a deliberation
+// lasts long enough to be interrupted), a results file written through fsnav-eval's
+// run loop, and a listener on the deliberation trigger topic.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "fsnav/common/config.hpp"
+#include "fsnav/common/dds/reader.hpp"
+#include "fsnav/common/topics.hpp"
+#include "fsnav/eval/arms.hpp"
+#include "fsnav/eval/results_file.hpp"
+#include "fsnav/eval/runner.hpp"
+#include "fsnav/eval/stack_client.hpp"
+#include "fsnav/sim/building.hpp"
+#include "fsnav/sim/episodes.hpp"
+#include "fsnav/sim/generator.hpp"
+#include "launcher.hpp"
+
+namespace fsnav_chaos {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+inline std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+inline void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+// Replaces the first match of `pattern` in a config file (the copies are test-local).
+inline void edit_config(const fs::path& file, const std::string& pattern, const std::string& replacement) {
+  const std::string text = read_text(file);
+  const std::string edited = std::regex_replace(text, std::regex(pattern), replacement,
+                                                std::regex_constants::format_first_only);
+  ASSERT_NE(text, edited) << file << ": pattern not found: " << pattern;
+  write_text(file, edited);
+}
+
+inline bool pid_alive(pid_t pid) { return pid > 0 && ::kill(pid, 0) == 0; }
+
+class ChaosStack : public ::testing::Test {
+ protected:
+  // Each test passes its own domain; `tune` may edit the config copy before launch.
+  void start(int domain, const std::function<void(const fs::path& config)>& tune = {}) {
+    domain_ = domain;
+    dir_ = fs::temp_directory_path() / ("fsnav_chaos_" + std::to_string(::getpid()) + "_" + std::to_string(domain));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "buildings");
+    fs::copy(fs::path(FSNAV_SOURCE_DIR) / "config", dir_ / "config", fs::copy_options::recursive);
+    const fs::path config = dir_ / "config";
+    edit_config(config / "sim_bridge.yaml", "width: *640", "width: 320");
+    edit_config(config / "sim_bridge.yaml", "height: *480", "height: 240");
+    edit_config(config / "sim_bridge.yaml", "cache_dir: *[^ #\n]+", "cache_dir: " + (dir_ / "cache").string());
+    edit_config(config / "vlm_sim.yaml", "sleep: *false", "sleep: true");
+    edit_config(config / "vlm_sim.yaml", "text_call_s: *[0-9.]+", "text_call_s: 1.0");
+    edit_config(config / "vlm_sim.yaml", "error_rate: *[0-9.]+", "error_rate: 0.0");
+    edit_config(config / "vlm_sim.yaml", "timeout_rate: *[0-9.]+", "timeout_rate: 0.0");
+    edit_config(config / "vlm_sim.yaml", "malformed_rate: *[0-9.]+", "malformed_rate: 0.0");
+    if (tune) tune(config);
+    make_episodes();
+
+    // Our participant exists before the services start, as fsnav-eval's does: each new
+    // service then announces itself to it, instead of it having to catch their periodic
+    // announcements.
+    participant_ = std::make_unique<fsnav::dds::Participant>(domain, "chaos_test");
+    triggers_ = std::make_unique<fsnav::dds::Reader<fsnav_msg_Trigger>>(*participant_, fsnav::topics::kTrigger);
+
+    fsnav::launch::LaunchOptions options;
+    options.domain = domain;
+    options.config_dir = config.string();
+    options.log_dir = (dir_ / "logs").string();
+    options.bin_dir = FSNAV_BIN_DIR;
+    options.max_backoff = 1000ms;  // restarts come quickly in tests
+    launcher_ = std::make_unique<fsnav::launch::Launcher>(options);
+    launcher_->start_all();
+
+    fsnav::eval::StackClientOptions client_options;
+    client_options.episode_timeout = 240000ms;
+    client_options.idle = [this] { launcher_->supervise(); };
+    client_ = std::make_unique<fsnav::eval::StackClient>(*participant_, client_options);
+    ASSERT_TRUE(client_->wait_for_stack(30000ms)) << "the stack did not come up; logs in " << dir_.string();
+    arms_ = fsnav::eval::load_arms(fsnav::Config::load((config / "arms.yaml").string()));
+  }
+
+  void TearDown() override {
+    if (launcher_) {
+      std::vector<pid_t> pids;
+      for (const auto& s : {"sim_bridge", "reactive_base", "memory_store", "verification_gate", "deliberator",
+                            "vlm_proxy"})
+        pids.push_back(launcher_->pid_of(s));
+      client_.reset();
+      triggers_.reset();
+      participant_.reset();
+      launcher_->stop_all();
+      launcher_.reset();
+      for (pid_t pid : pids) EXPECT_FALSE(pid_alive(pid)) << "orphan process " << pid;
+    }
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+
+  // Episodes on one small one-floor building, the farthest first (they need deliberation).
+  void make_episodes() {
+    fsnav::sim::GeneratorParams params;
+    params.name = "chaos";
+    params.seed = 11;
+    params.width_m = 14;
+    params.depth_m = 10;
+    const auto building = fsnav::sim::generate_building(params);
+    const auto written = fsnav::sim::write_building(building, (dir_ / "buildings").string());
+    ASSERT_TRUE(written) << written.error();
+    building_path_ = written.value();
+    auto episodes = fsnav::sim::sample_episodes(building, {"bed", "toilet", "sofa", "tv_monitor", "plant"}, 6, 3);
+    ASSERT_FALSE(episodes.empty());
+    std::sort(episodes.begin(), episodes.end(), [](const auto& a, const auto& b) { return a.geodesic_m > b.geodesic_m; });
+    for (const auto& e : episodes) {
+      fsnav::eval::EpisodeEntry entry;
+      entry.episode_id = e.episode_id;
+      entry.building = e.building;
+      entry.building_path = building_path_;
+      entry.goal_category = e.goal_category;
+      entry.floor = e.floor;
+      entry.x = e.start_x;
+      entry.y = e.start_y;
+      entry.yaw = e.start_yaw;
+      episodes_.push_back(entry);
+    }
+  }
+
+  const fsnav::eval::Arm& arm(const std::string& name) const {
+    const fsnav::eval::Arm* found = fsnav::eval::find_arm(arms_, name);
+    if (!found) throw std::invalid_argument("no arm " + name);
+    return *found;
+  }
+
+  // Runs one episode under `arm_name`; `during` runs on a helper thread while it executes.
+  fsnav::eval::EpisodeOutcome run(size_t episode, const std::string& arm_name, int max_steps,
+                                  const std::function<void()>& during = {}) {
+    fsnav::eval::EpisodeRequest request;
+    request.arm = &arm(arm_name);
+    request.episode = &episodes_.at(episode);
+    request.run_id = "chaos" + std::to_string(domain_);
+    request.stack_episode_id = arm_name + "/" + episodes_.at(episode).episode_id + "/" + std::to_string(++runs_);
+    request.max_steps = max_steps;
+    request.seed = 5;
+    std::thread side;
+    if (during) side = std::thread(during);
+    auto outcome = client_->execute(request);
+    if (side.joinable()) side.join();
+    return outcome;
+  }
+
+  // Blocks until the base publishes a deliberation trigger (or the timeout passes).
+  bool wait_for_trigger(std::chrono::milliseconds timeout) {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < until) {
+      if (triggers_->wait(50ms) && !triggers_->take_all().empty()) return true;
+    }
+    return false;
+  }
+
+  pid_t pid_of(const std::string& service) const { return launcher_->pid_of(service); }
+
+  int domain_ = 0;
+  fs::path dir_;
+  std::string building_path_;
+  std::vector<fsnav::eval::EpisodeEntry> episodes_;
+  fsnav::eval::ArmCatalog arms_;
+  std::unique_ptr<fsnav::launch::Launcher> launcher_;
+  std::unique_ptr<fsnav::dds::Participant> participant_;
+  std::unique_ptr<fsnav::dds::Reader<fsnav_msg_Trigger>> triggers_;
+  std::unique_ptr<fsnav::eval::StackClient> client_;
+  int runs_ = 0;
+};
+
+}  // namespace fsnav_chaos
