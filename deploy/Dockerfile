@@ -17,7 +17,8 @@ RUN mkdir -p /opt/fsnav/lib /opt/fsnav/bin \
  && cp -r config skills /opt/fsnav/
 
 FROM debian:bookworm-slim AS runtime
-COPY --from=build /opt/fsnav /opt/fsnav
+# Owned by the runtime user: the proxy creates its admin token file under config/ on first start.
+COPY --from=build --chown=1000:1000 /opt/fsnav /opt/fsnav
 ENV LD_LIBRARY_PATH=/opt/fsnav/lib \
     PATH=/opt/fsnav/bin:$PATH \
     CYCLONEDDS_URI=file:///opt/fsnav/config/cyclonedds.xml
