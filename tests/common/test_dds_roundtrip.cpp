@@ -23,14 +23,19 @@ template <class T>
 class RoundTrip : public ::testing::Test {};
 TYPED_TEST_SUITE(RoundTrip, AllMessages);
 
+// Writes until the sample comes back: matching is not symmetric in time, so the far side's
+// writer may not know our reader yet when ours already sees it, and a volatile sample
+// written before that is never delivered. Every copy is identical, so any one will do.
 template <class T>
 void expect_round_trip(fsnav::dds::Writer<T>& writer, fsnav::dds::Reader<T>& reader) {
   fsnav::dds::Sample<T> sent;
   fsnav_test::fill(*sent);
-  writer.write(sent);
-  ASSERT_TRUE(reader.wait(5000ms)) << "no sample arrived";
-  auto received = reader.take();
-  ASSERT_EQ(received.size(), 1u);
+  std::vector<fsnav::dds::Received<T>> received;
+  for (int attempt = 0; attempt < 20 && received.empty(); ++attempt) {
+    writer.write(sent);
+    if (reader.wait(500ms)) received = reader.take(1);
+  }
+  ASSERT_FALSE(received.empty()) << "no sample came back";
   fsnav_test::expect_equal(*sent, *received[0].data);
 }
 

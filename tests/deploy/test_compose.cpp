@@ -29,6 +29,14 @@ YAML::Node resolved_compose() {
   return node;
 }
 
+// The argument that follows `flag` in a service's command list, or "" when absent.
+std::string argument_after(const YAML::Node& command, const std::string& flag) {
+  for (size_t i = 0; i + 1 < command.size(); ++i) {
+    if (command[i].as<std::string>() == flag) return command[i + 1].as<std::string>();
+  }
+  return "";
+}
+
 TEST(Compose, EveryServiceHasRestartHealthcheckAndDdsConfig) {
   const YAML::Node compose = resolved_compose();
   ASSERT_TRUE(compose["services"]);
@@ -39,9 +47,9 @@ TEST(Compose, EveryServiceHasRestartHealthcheckAndDdsConfig) {
     ASSERT_TRUE(service["healthcheck"]) << name;
     EXPECT_NE(YAML::Dump(service["healthcheck"]["test"]).find(name), std::string::npos) << name;
     EXPECT_NE(YAML::Dump(service["volumes"]).find("cyclonedds.xml"), std::string::npos) << name;
-    EXPECT_NE(YAML::Dump(service["command"]).find("'7'"), std::string::npos) << name << ": domain not substituted";
+    EXPECT_EQ(argument_after(service["command"], "--domain"), "7") << name << ": domain not substituted";
   }
-  EXPECT_NE(YAML::Dump(compose["services"]["vlm_proxy"]["command"]).find("openai"), std::string::npos)
+  EXPECT_EQ(argument_after(compose["services"]["vlm_proxy"]["command"], "--backend"), "openai")
       << "the backend is chosen by FSNAV_VLM_BACKEND";
 }
 
