@@ -54,18 +54,10 @@ int main(int argc, char** argv) {
   Pose3 pose{2.0, 2.0, 0, 0};
   uint64_t collisions = 0;
   std::vector<double> wall_ms, cpu_ms;
+  std::vector<uint16_t> depth;
   int taken = 0;
   for (int step = 0; step < steps; ++step) {
-    const auto depth = world.render_depth(camera, pose);
-    StepInput in;
-    in.step = step;
-    in.pose = pose;
-    in.collisions = collisions;
-    in.camera = camera;
-    in.rgb = rgb;
-    in.depth_mm = depth;
-    if (auto d = world.detect_goal(camera, pose, depth)) in.detections.push_back(*d);
-    in.image_text_score = in.detections.empty() ? 0.3f : 0.9f;
+    const StepInput in = world.step_input(camera, pose, step, collisions, rgb, depth);
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = thread_cpu_ms();
     const Decision d = base.step(in);

@@ -92,18 +92,10 @@ TEST(EpisodeRecorder, LogsAClosedLoopEpisodeAsTheBaseSawIt) {
   const std::vector<uint8_t> rgb = testing::grey_jpeg(160, 120);
   Pose3 pose{1.5, 5.0, 0, 0};
   uint64_t collisions = 0;
+  std::vector<uint16_t> depth;
   Decision d;
   for (long step = 0; step < 400; ++step) {
-    const std::vector<uint16_t> depth = world.render_depth(camera, pose);
-    StepInput in;
-    in.step = step;
-    in.pose = pose;
-    in.collisions = collisions;
-    in.camera = camera;
-    in.rgb = rgb;
-    in.depth_mm = depth;
-    if (auto det = world.detect_goal(camera, pose, depth)) in.detections.push_back(*det);
-    in.image_text_score = in.detections.empty() ? 0.3f : 0.9f;
+    StepInput in = world.step_input(camera, pose, step, collisions, rgb, depth);
     const bool left_room = pose.x < 4.0;
     in.room_probabilities = {{"kitchen", left_room ? 0.8f : 0.1f}, {"bedroom", left_room ? 0.2f : 0.9f}};
     recorder.record(step, base.perceive(in));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -115,6 +116,24 @@ class SyntheticWorld {
     d.score = 0.9f;
     d.box = BoxPx{x0, std::max(0, y0), x1, std::min(cam.height, y1)};
     return d;
+  }
+
+  // One step's input as the sim would send it: the depth seen from `pose`, rendered into
+  // `depth` (the input only points at it, so it must outlive the input), the goal's box when
+  // it is in sight, and an image-text score that is high exactly then.
+  StepInput step_input(const CameraModel& cam, const Pose3& pose, long step, uint64_t collisions,
+                       std::span<const uint8_t> rgb, std::vector<uint16_t>& depth) const {
+    depth = render_depth(cam, pose);
+    StepInput in;
+    in.step = step;
+    in.pose = pose;
+    in.collisions = collisions;
+    in.camera = cam;
+    in.rgb = rgb;
+    in.depth_mm = depth;
+    if (auto d = detect_goal(cam, pose, depth)) in.detections.push_back(*d);
+    in.image_text_score = in.detections.empty() ? 0.3f : 0.9f;
+    return in;
   }
 
   bool goal_within(const Pose3& pose, double distance_m) const {

@@ -28,19 +28,7 @@ struct Episode {
   Episode(SyntheticWorld& w, const Pose3& start, const ReactiveConfig& config, EpisodeContext context)
       : world(w), base(config, std::move(context)), pose(start) {}
 
-  StepInput input() {
-    depth = world.render_depth(camera, pose);
-    StepInput in;
-    in.step = step;
-    in.pose = pose;
-    in.collisions = collisions;
-    in.camera = camera;
-    in.rgb = rgb;
-    in.depth_mm = depth;
-    if (auto d = world.detect_goal(camera, pose, depth)) in.detections.push_back(*d);
-    in.image_text_score = in.detections.empty() ? 0.3f : 0.9f;
-    return in;
-  }
+  StepInput input() { return world.step_input(camera, pose, step, collisions, rgb, depth); }
   void apply(const Decision& d) {
     world.apply(d.action, pose, collisions);
     ++step;
