@@ -1,9 +1,14 @@
-// fsnav-spy: list | echo TOPIC | hz TOPIC on a running fsnav domain.
+// fsnav-spy: list | echo TOPIC | hz TOPIC on a running fsnav domain; record | replay | info
+// of recordings (recorder.hpp).
+#include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "fsnav/common/shutdown.hpp"
+#include "recorder.hpp"
 #include "spy.hpp"
 
 namespace {
@@ -13,18 +18,25 @@ using Clock = std::chrono::steady_clock;
 
 struct Options {
   std::string command;
-  std::string topic;
+  std::string operand;  // echo/hz: the topic; replay/info: the recording
   int domain = 0;
   bool json = false;
   long count = -1;     // echo: stop after this many samples
   double seconds = 0;  // echo/hz: stop after this long (0 = until Ctrl-C)
   double wait_s = 1.5; // list: discovery time
+  std::string out;                  // record: the recording to write
+  std::vector<std::string> topics;  // record/replay: --topic, repeatable (none: all)
+  double duration_s = 0;            // record: stop after this long (0 = until Ctrl-C)
+  double rate = 1;                  // replay: speed factor (0 = as fast as possible)
 };
 
 int usage() {
   std::cerr << "usage: fsnav-spy [--domain N] list [--json] [--wait S]\n"
                "       fsnav-spy [--domain N] echo TOPIC [--count N] [--seconds S]\n"
                "       fsnav-spy [--domain N] hz TOPIC [--seconds S]\n"
+               "       fsnav-spy [--domain N] record --out FILE [--topic NAME]... [--duration S]\n"
+               "       fsnav-spy [--domain N] replay FILE [--rate X] [--topic NAME]...\n"
+               "       fsnav-spy info FILE\n"
                "(set CYCLONEDDS_URI to the stack's config, e.g. file://$PWD/config/cyclonedds.xml)\n";
   return 2;
 }
@@ -42,8 +54,12 @@ Options parse(int argc, char** argv) {
     else if (arg == "--count") o.count = std::stol(next());
     else if (arg == "--seconds") o.seconds = std::stod(next());
     else if (arg == "--wait") o.wait_s = std::stod(next());
+    else if (arg == "--out") o.out = next();
+    else if (arg == "--topic") o.topics.push_back(next());
+    else if (arg == "--duration") o.duration_s = std::stod(next());
+    else if (arg == "--rate") o.rate = std::stod(next());
     else if (o.command.empty()) o.command = arg;
-    else if (o.topic.empty()) o.topic = arg;
+    else if (o.operand.empty()) o.operand = arg;
     else throw std::invalid_argument("unexpected argument '" + arg + "'");
   }
   return o;
@@ -75,12 +91,72 @@ int hz(fsnav::spy::Tap& tap, const Options& o) {
     if (tap.wait(100ms)) in_window += static_cast<long>(tap.take().size());
     const double elapsed = std::chrono::duration<double>(Clock::now() - window_start).count();
     if (elapsed >= 1.0) {
-      std::cout << o.topic << ": " << in_window / elapsed << " Hz\n" << std::flush;
+      std::cout << o.operand << ": " << in_window / elapsed << " Hz\n" << std::flush;
       window_start = Clock::now();
       in_window = 0;
     }
   }
   return 0;
+}
+
+int record(const fsnav::dds::Participant& participant, const Options& o) {
+  if (o.out.empty()) return usage();
+  const auto known = fsnav::spy::known_topics();
+  for (const auto& topic : o.topics)  // before the file is created
+    if (std::find(known.begin(), known.end(), topic) == known.end())
+      throw std::invalid_argument("'" + topic + "' is not an fsnav topic");
+  std::ofstream out(o.out);
+  if (!out) {
+    std::cerr << "fsnav-spy: cannot write '" << o.out << "'\n";
+    return 1;
+  }
+  const auto counts = fsnav::spy::record(participant, {o.topics, o.duration_s}, out);
+  size_t total = 0;
+  for (const auto& [topic, n] : counts) total += n;
+  std::cout << "fsnav-spy record: " << total << " samples to " << o.out << ": " << fsnav::spy::counts_text(counts)
+            << "\n";
+  return out ? 0 : 1;
+}
+
+int replay(const fsnav::dds::Participant& participant, const Options& o) {
+  std::ifstream in(o.operand);
+  if (!in) {
+    std::cerr << "fsnav-spy: cannot read '" << o.operand << "'\n";
+    return 1;
+  }
+  const auto summary = fsnav::spy::replay(participant, in, {o.rate, o.topics}, std::cerr);
+  std::cout << "fsnav-spy replay: " << fsnav::spy::counts_text(summary.published) << "; " << summary.malformed
+            << " malformed lines skipped" << (summary.torn_tail ? ", torn last line ignored" : "") << "\n";
+  return summary.malformed == 0 ? 0 : 1;
+}
+
+int info(const Options& o) {
+  std::ifstream in(o.operand);
+  if (!in) {
+    std::cerr << "fsnav-spy: cannot read '" << o.operand << "'\n";
+    return 1;
+  }
+  const auto info = fsnav::spy::inspect(in, std::cerr);
+  std::cout << o.operand << ": domain " << info.header.domain << ", started " << info.header.started_utc << ", "
+            << info.duration_s << " s\n";
+  for (const auto& [topic, n] : info.samples) std::cout << "  " << topic << " " << n << "\n";
+  std::cout << "malformed lines: " << info.malformed << (info.torn_tail ? " (and a torn last line)" : "") << "\n";
+  return 0;
+}
+
+// The recording commands; their errors (an unknown topic, an unreadable header) end the command.
+int recording_command(const Options& o) {
+  try {
+    if (o.command == "info") return info(o);
+    fsnav::dds::Participant participant(o.domain, "fsnav-spy");
+    return o.command == "record" ? record(participant, o) : replay(participant, o);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "fsnav-spy: " << e.what() << "\n";
+    return 1;
+  } catch (const fsnav::spy::RecordingError& e) {
+    std::cerr << "fsnav-spy: " << o.operand << ": " << e.what() << "\n";
+    return 1;
+  }
 }
 
 }  // namespace
@@ -95,6 +171,10 @@ int main(int argc, char** argv) {
     return usage();
   }
   if (o.command.empty()) return usage();
+  if (o.command == "record" || o.command == "replay" || o.command == "info") {
+    if (o.command != "record" && o.operand.empty()) return usage();
+    return recording_command(o);
+  }
   fsnav::dds::Participant participant(o.domain, "fsnav-spy");
   if (o.command == "list") {
     const auto snapshot = fsnav::spy::discover(participant, std::chrono::milliseconds(long(o.wait_s * 1000)));
@@ -105,9 +185,9 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (o.command != "echo" && o.command != "hz") return usage();
-  auto tap = fsnav::spy::open_tap(participant, o.topic);
+  auto tap = fsnav::spy::open_tap(participant, o.operand);
   if (!tap) {
-    std::cerr << "fsnav-spy: '" << o.topic << "' is not an fsnav topic; known topics:\n";
+    std::cerr << "fsnav-spy: '" << o.operand << "' is not an fsnav topic; known topics:\n";
     for (const auto& name : fsnav::spy::known_topics()) std::cerr << "  " << name << "\n";
     return 1;
   }

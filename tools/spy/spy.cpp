@@ -8,8 +8,6 @@
 #include <thread>
 
 #include "fsnav/common/dds/peer_monitor.hpp"
-#include "fsnav/common/dds/reader.hpp"
-#include "sample_json.hpp"
 
 namespace fsnav::spy {
 
@@ -135,43 +133,16 @@ nlohmann::json snapshot_json(const Snapshot& snapshot) {
   return out;
 }
 
-namespace {
-
-template <class T>
-class TypedTap final : public Tap {
- public:
-  // The reader uses the topic's own QoS profile, so it matches the stack's writers
-  // (a transient-local topic replays its history to the spy).
-  TypedTap(const dds::Participant& participant, const dds::TopicSpec<T>& spec) : reader_(participant, spec) {}
-  bool wait(std::chrono::milliseconds timeout) override { return reader_.wait(timeout); }
-  std::vector<nlohmann::json> take() override {
-    std::vector<nlohmann::json> out;
-    for (auto& r : reader_.take_all()) out.push_back(to_json(*r.data));
-    return out;
-  }
-
- private:
-  dds::Reader<T> reader_;
-};
-
-}  // namespace
-
 std::vector<std::string> known_topics() {
   std::vector<std::string> names;
-#define FSNAV_TOPIC_NAME(spec) names.push_back(topics::spec.name);
-  FSNAV_FOR_EACH_TOPIC(FSNAV_TOPIC_NAME)
-#undef FSNAV_TOPIC_NAME
+  for (const auto& codec : topic_codecs()) names.push_back(codec->name());
   return names;
 }
 
 std::unique_ptr<Tap> open_tap(const dds::Participant& participant, const std::string& topic) {
-#define FSNAV_TOPIC_TAP(spec)                                                                     \
-  if (topic == topics::spec.name)                                                                 \
-    return std::make_unique<TypedTap<std::remove_cv_t<decltype(topics::spec)>::value_type>>(participant, \
-                                                                                              topics::spec);
-  FSNAV_FOR_EACH_TOPIC(FSNAV_TOPIC_TAP)
-#undef FSNAV_TOPIC_TAP
-  return nullptr;
+  const auto codecs = topic_codecs();
+  const TopicCodec* codec = find_codec(codecs, topic);
+  return codec ? codec->open_tap(participant, Payloads::Summarised) : nullptr;
 }
 
 }  // namespace fsnav::spy

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "fsnav/common/dds/participant.hpp"
+#include "topic_codec.hpp"
 
 namespace fsnav::spy {
 
@@ -48,13 +49,8 @@ Snapshot discover(const dds::Participant& participant, std::chrono::milliseconds
 void print_snapshot(const Snapshot& snapshot, std::ostream& out);
 nlohmann::json snapshot_json(const Snapshot& snapshot);
 
-// A reader of one known fsnav topic that yields its samples as JSON.
-class Tap {
- public:
-  virtual ~Tap() = default;
-  virtual bool wait(std::chrono::milliseconds timeout) = 0;
-  virtual std::vector<nlohmann::json> take() = 0;
-};
+// A reader of one known fsnav topic that yields its samples as JSON (images summarised).
+using Tap = TopicTap;
 
 // The fsnav topic names the spy can open (all of common/topics.hpp).
 std::vector<std::string> known_topics();
