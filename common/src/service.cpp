@@ -33,6 +33,16 @@ int parse_domain(const std::string& text) {
   }
   return domain;
 }
+
+std::string parse_host_port(const std::string& text) {
+  const size_t colon = text.rfind(':');
+  const std::string port = colon == std::string::npos ? "" : text.substr(colon + 1);
+  const bool digits = !port.empty() && port.size() <= 5 && std::all_of(port.begin(), port.end(), ::isdigit);
+  if (colon == 0 || !digits || std::stoi(port) > 65535) {
+    throw std::invalid_argument("--vlm-address '" + text + "': allowed values are HOST:PORT, e.g. 127.0.0.1:50051");
+  }
+  return text;
+}
 }  // namespace
 
 ServiceOptions parse_service_args(const std::string& name, int argc, char** argv) {
@@ -48,6 +58,8 @@ ServiceOptions parse_service_args(const std::string& name, int argc, char** argv
       options.log_level = value_of(i, argc, argv);
     else if (arg == "--log-dir")
       options.log_dir = value_of(i, argc, argv);
+    else if (arg == "--vlm-address")
+      options.vlm_address = parse_host_port(value_of(i, argc, argv));
     else
       options.extra.push_back(arg);
   }

@@ -24,8 +24,11 @@ void follow_episode(dds::Reader<fsnav_msg_EpisodeSpec>& reader, delib::Deliberat
   for (const auto& s : specs) {
     if (!newest || s.info.source_timestamp > newest->info.source_timestamp) newest = &s;
   }
-  if (!newest || deliberator.episode().episode_id == newest->data->episode_id) return;
-  deliberator.start_episode(delib::episode_settings(*newest->data));
+  if (!newest) return;
+  delib::EpisodeSettings episode = delib::episode_settings(*newest->data);
+  // The run key names the run too: a later run of the same episode id is a new episode.
+  if (deliberator.episode().run_key == episode.run_key) return;
+  deliberator.start_episode(std::move(episode));
   const auto& e = deliberator.episode();
   spdlog::info("episode {} (goal {}, run {}): frontier_choice {} evidence {} semantic_grid {} rescan {}", e.episode_id,
                e.goal, e.run_key, static_cast<int>(e.frontier_choice), static_cast<int>(e.evidence), e.semantic_grid,
@@ -33,8 +36,9 @@ void follow_episode(dds::Reader<fsnav_msg_EpisodeSpec>& reader, delib::Deliberat
 }
 
 void serve(ServiceNode& node) {
-  const delib::DeliberatorSettings settings = delib::load_deliberator_settings(
+  delib::DeliberatorSettings settings = delib::load_deliberator_settings(
       Config::load(node.config_path("deliberator.yaml")), node.options().config_dir);
+  if (!node.options().vlm_address.empty()) settings.proxy_address = node.options().vlm_address;
   delib::SkillRegistry skills(settings.skills_dir);
   skills.load();
   slow::VlmProxyPort model(settings.proxy_address);

@@ -59,9 +59,11 @@ class BaseNode {
   void take_specs() {
     for (auto& s : specs_.take_all()) {
       const fsnav_msg_EpisodeSpec& spec = *s.data;
-      if (episode_ && episode_id_ == spec.episode_id) continue;  // the same episode again (durability)
+      // The same episode again (durability); a later run of the same episode id is a new one.
+      if (episode_ && episode_id_ == spec.episode_id && run_id_ == spec.run_id) continue;
       write_episode_log("new_episode");
       episode_id_ = spec.episode_id;
+      run_id_ = spec.run_id;
       slow_layer_ = spec.ablation.slow_layer;
       episode_ = std::make_unique<ReactiveBase>(config_, to_context(spec));
       if (!episode_log_dir_.empty()) {
@@ -146,7 +148,7 @@ class BaseNode {
       const std::string id = gate_.send(*request);
       auto reply = gate_.wait_reply(id, deadline);
       if (!reply) {
-        spdlog::info("step {}: gate {} for candidate {}: fail-open", step, dds::to_string(reply.error()),
+        spdlog::debug("step {}: gate {} for candidate {}: fail-open", step, dds::to_string(reply.error()),
                      c.candidate_id);
         continue;  // decide() fuses it (fail-open)
       }
@@ -158,18 +160,32 @@ class BaseNode {
   void deliberate(ReactiveBase& base, const TriggerEvent& t) {
     dds::Sample<fsnav_msg_Trigger> trigger;
     fill_trigger(*trigger, episode_id_, t);
-    const bool wait = slow_layer_ && deliberator_.replier_present();
+    const bool present = deliberator_.replier_present();
     const std::string id = deliberator_.send(*trigger);
-    if (!wait) return;
+    if (!slow_layer_) return;
+    if (!present) {
+      base.note_fallback(FallbackCause::NoDeliberator);
+      return;
+    }
     base.note_deliberating();
     const auto deadline = Clock::now() + std::chrono::milliseconds(config_.service.command_timeout_ms);
     auto command = deliberator_.wait_reply(id, deadline);
     if (!command) {
       spdlog::warn("step {}: deliberator {} on {}; continuing reactively", t.step, dds::to_string(command.error()),
                    to_string(t.kind));
+      base.note_fallback(cause_of(command.error()));
       return;
     }
     base.apply_command(t.kind, to_command(**command));
+  }
+
+  static FallbackCause cause_of(dds::RequestError error) {
+    switch (error) {
+      case dds::RequestError::ReplierLost: return FallbackCause::DeliberatorLost;
+      case dds::RequestError::NoReplier: return FallbackCause::NoDeliberator;
+      case dds::RequestError::Timeout: break;
+    }
+    return FallbackCause::Timeout;
   }
 
   ReactiveConfig config_;
@@ -185,6 +201,7 @@ class BaseNode {
   dds::Requester<fsnav_msg_Trigger, fsnav_msg_Command> deliberator_;
 
   std::string episode_id_;
+  std::string run_id_;
   bool slow_layer_ = false;
   std::unique_ptr<ReactiveBase> episode_;
   std::optional<EpisodeRecorder> recorder_;  // while the running episode's log is unwritten

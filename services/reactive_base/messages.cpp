@@ -1,6 +1,9 @@
 #include "messages.hpp"
 
 #include <algorithm>
+#include <type_traits>
+
+#include "fsnav/common/fallback_causes.hpp"
 
 namespace fsnav::reactive {
 namespace {
@@ -13,6 +16,8 @@ static_assert(static_cast<int>(TriggerKind::FloorStall) == fsnav_msg_TRIGGER_FLO
 static_assert(static_cast<int>(ControlMode::Stopped) == fsnav_msg_MODE_STOPPED);
 static_assert(static_cast<int>(CommandKind::ChangeFloor) == fsnav_msg_COMMAND_CHANGE_FLOOR);
 static_assert(static_cast<int>(FrontierChoice::DeliberateAll) == fsnav_msg_FRONTIER_DELIBERATE_ALL);
+static_assert(static_cast<int>(FallbackCause::NoDeliberator) == fsnav_msg_FALLBACK_NO_DELIBERATOR);
+static_assert(std::is_same_v<decltype(Counters::fallback_causes), msg::FallbackTally>);
 
 fsnav_msg_Pose to_msg(const Pose3& p) { return fsnav_msg_Pose{p.x, p.y, p.z, p.yaw}; }
 
@@ -69,7 +74,9 @@ StepInput to_input(const fsnav_msg_Observation& obs, const fsnav_msg_PerceptionF
 DeliberatorCommand to_command(const fsnav_msg_Command& command) {
   DeliberatorCommand c;
   c.kind = static_cast<CommandKind>(command.kind);
-  c.fallback = command.fallback != fsnav_msg_FALLBACK_NONE;
+  // A cause this base does not know (a newer deliberator) still ends in the base: counted as declined.
+  c.fallback = static_cast<size_t>(command.fallback) < kFallbackCauseCount ? static_cast<FallbackCause>(command.fallback)
+                                                           : FallbackCause::Declined;
   c.target_x = command.target_x;
   c.target_y = command.target_y;
   c.target_floor = command.target_floor;
@@ -103,7 +110,8 @@ void fill_action(fsnav_msg_Action& out, const std::string& episode_id, long step
                                            static_cast<uint32_t>(c.gate_calls),    static_cast<uint32_t>(c.gate_vetoes),
                                            static_cast<uint32_t>(c.gate_fail_open), static_cast<uint32_t>(c.floor_calls),
                                            static_cast<uint32_t>(c.rescans_fired), static_cast<uint32_t>(c.rescans_yielding),
-                                           static_cast<uint32_t>(c.triggers),      static_cast<uint32_t>(c.fallbacks)};
+                                           static_cast<uint32_t>(c.triggers),      static_cast<uint32_t>(c.fallbacks),
+                                           msg::to_counts(c.fallback_causes)};
 }
 
 void fill_trace(fsnav_msg_StepTrace& out, const std::string& episode_id, const StepTraceOut& t) {

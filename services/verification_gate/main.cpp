@@ -21,13 +21,14 @@ void follow_episode(dds::Reader<fsnav_msg_EpisodeSpec>& reader, gate::Verificati
   for (const auto& s : specs) {
     if (!newest || s.info.source_timestamp > newest->info.source_timestamp) newest = &s;
   }
-  if (!newest || gate.episode().episode_id == newest->data->episode_id) return;
+  if (!newest) return;
   const auto& spec = *newest->data;
-  gate.start_episode({spec.episode_id, slow::proxy_run_key(spec.run_id, spec.arm, spec.episode_id)});
+  gate.follow({spec.episode_id, slow::proxy_run_key(spec.run_id, spec.arm, spec.episode_id)});
 }
 
 void serve(ServiceNode& node) {
-  const gate::GateSettings settings = gate::load_gate_settings(Config::load(node.config_path("verification_gate.yaml")));
+  gate::GateSettings settings = gate::load_gate_settings(Config::load(node.config_path("verification_gate.yaml")));
+  if (!node.options().vlm_address.empty()) settings.proxy_address = node.options().vlm_address;
   slow::VlmProxyPort model(settings.proxy_address);
   gate::VerificationGate gate(settings, model);
   dds::Reader<fsnav_msg_EpisodeSpec> episodes(node.participant(), topics::kEpisodeSpec);

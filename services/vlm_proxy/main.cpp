@@ -47,6 +47,7 @@ void serve(fsnav::ServiceNode& node) {
   using namespace fsnav::vlm;
   const ProxyFlags flags = parse_flags(node.options().extra);
   ProxySettings settings = ProxySettings::load(node.config_path("vlm_proxy.yaml"));
+  if (!node.options().vlm_address.empty()) settings.listen = node.options().vlm_address;
   if (!flags.listen.empty()) settings.listen = flags.listen;
   if (!flags.backend.empty()) {
     if (std::find(kBackendNames.begin(), kBackendNames.end(), flags.backend) == kBackendNames.end()) {

@@ -7,7 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include "chaos_stack.hpp"
-#include "fsnav/common/loopback_port.hpp"
 #include "fsnav/common/process.hpp"
 #include "http_stub.hpp"
 
@@ -31,12 +30,9 @@ std::string stub_answer(const std::string& task) {
 class BackendSwap : public ChaosStack {
  protected:
   void start_stack() {
-    const std::string address = "127.0.0.1:" + std::to_string(fsnav::free_loopback_port());
+    // The fixture gives the proxy a port of its own (listen and proxy_address in the config).
     ASSERT_NO_FATAL_FAILURE(start(kDomain, [&](const fs::path& config) {
-      edit_config(config / "vlm_proxy.yaml", "listen: *[^ #\n]+", "listen: " + address);
       edit_config(config / "vlm_proxy.yaml", "base_url: *[^ #\n]+", "base_url: " + stub_.base_url());
-      edit_config(config / "verification_gate.yaml", "proxy_address: *[^ #\n]+", "proxy_address: " + address);
-      edit_config(config / "deliberator.yaml", "proxy_address: *[^ #\n]+", "proxy_address: " + address);
       edit_config(config / "vlm_sim.yaml", "sleep: *true", "sleep: false");  // modelled time only: fast
       edit_config(config / "eval.yaml", "max_steps: *[0-9]+", "max_steps: 150");
       edit_config(config / "eval.yaml", "gnuplot: *[^ #\n]+", "gnuplot: \"\"");

@@ -18,6 +18,12 @@ void expect_finished(const fsnav::eval::EpisodeOutcome& outcome) {
   EXPECT_LE(outcome.steps, kMaxSteps);
 }
 
+// How many slow-layer decisions of the episode ended in the base for `cause`.
+long cause_count(const fsnav::eval::EpisodeOutcome& outcome, const std::string& cause) {
+  const auto it = outcome.counters.fallback_causes.find(cause);
+  return it == outcome.counters.fallback_causes.end() ? 0 : it->second;
+}
+
 class Chaos : public ChaosStack {
  protected:
   // Waits until the launcher has restarted `service` (a new pid that is alive).
@@ -48,7 +54,7 @@ TEST_F(Chaos, DeliberatorKilledMidDeliberationFallsBackAndIsServedAgainAfterRest
   const auto outcome = run(0, "always_deliberate", kMaxSteps, kill_at_first_trigger("deliberator", killed));
   ASSERT_TRUE(killed) << "no deliberation happened";
   expect_finished(outcome);
-  EXPECT_GE(outcome.counters.fallbacks, 1) << "the record must say the deliberation fell back";
+  EXPECT_GE(cause_count(outcome, "deliberator_lost"), 1) << "the record must say the deliberator was lost";
 
   ASSERT_TRUE(restarted("deliberator", first));
   std::this_thread::sleep_for(2000ms);  // rediscovery of the restarted process
@@ -68,7 +74,7 @@ TEST_F(Chaos, ProxyKilledMakesGateAndDeliberatorFailOpenThenCallsResume) {
   const auto outcome = run(0, "always_deliberate", kMaxSteps, kill_at_first_trigger("vlm_proxy", killed));
   ASSERT_TRUE(killed);
   expect_finished(outcome);
-  EXPECT_GE(outcome.counters.fallbacks + outcome.counters.gate_fail_open, 1);
+  EXPECT_GE(cause_count(outcome, "outage") + outcome.counters.gate_fail_open, 1);
 
   ASSERT_TRUE(restarted("vlm_proxy", first));
   std::this_thread::sleep_for(2000ms);
@@ -92,7 +98,7 @@ TEST_F(Chaos, GarbageRepliesEndInTheReactiveBase) {
   const auto outcome = run(0, "always_deliberate", kMaxSteps);
   expect_finished(outcome);
   EXPECT_GT(outcome.counters.calls, 0);
-  EXPECT_GE(outcome.counters.fallbacks, 1);
+  EXPECT_GE(cause_count(outcome, "unparsable"), 1);
 }
 
 TEST_F(Chaos, BackendHangingPastTheWatchdogDisablesCallsForTheRun) {
@@ -103,7 +109,7 @@ TEST_F(Chaos, BackendHangingPastTheWatchdogDisablesCallsForTheRun) {
   }));
   const auto outcome = run(0, "always_deliberate", kMaxSteps);
   expect_finished(outcome);
-  EXPECT_GE(outcome.counters.fallbacks, 1);
+  EXPECT_GE(cause_count(outcome, "watchdog"), 1);
   // After the first decision passed 180 s, the watchdog refuses every later call of the run.
   EXPECT_LE(outcome.counters.calls, 2);
 }

@@ -78,4 +78,24 @@ TEST(RequestReply, ReplierKilledMidRequestIsReportedBeforeTheDeadline) {
   EXPECT_LE(Clock::now() - start, 2 * std::chrono::nanoseconds(fsnav::dds::kLivelinessLease) + 500ms);
 }
 
+// A supervisor restarts a killed replier faster than its lease runs out: the new one never
+// got the request, so the wait must still end as ReplierLost, not run into its deadline.
+TEST(RequestReply, ReplierRestartedBeforeTheLeaseEndsIsStillReportedLost) {
+  fsnav::dds::Participant participant(20, "test");
+  fsnav::Process first = fsnav_test::start_peer(20, "silent-replier");
+  Requester requester(participant, fsnav_test::kTestRequest, fsnav_test::kTestReply, "restarted");
+  ASSERT_TRUE(wait_for_replier(requester));
+  fsnav::dds::Sample<fsnav_msg_MemoryQuery> request;
+  const std::string id = requester.send(*request);
+  std::this_thread::sleep_for(100ms);
+  first.signal(SIGKILL);
+  fsnav::Process second = fsnav_test::start_peer(20, "silent-replier");
+  const auto start = Clock::now();
+  auto reply = requester.wait_reply(id, start + 20000ms);
+  ASSERT_FALSE(reply);
+  EXPECT_EQ(reply.error(), fsnav::dds::RequestError::ReplierLost);
+  EXPECT_LE(Clock::now() - start, 2 * std::chrono::nanoseconds(fsnav::dds::kLivelinessLease) + 500ms);
+  EXPECT_TRUE(wait_for_replier(requester)) << "the restarted replier serves the next request";
+}
+
 }  // namespace

@@ -2,6 +2,8 @@
 // torn tails, duplicates, merge.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "eval_fixtures.hpp"
 #include "fsnav/eval/results_file.hpp"
 #include "temp_dir.hpp"
@@ -46,6 +48,22 @@ TEST(EvalRecords, RoundTrip) {
   EXPECT_EQ(r.counters.think_s, 9.5);
   EXPECT_EQ(r.seed, 7u);
   EXPECT_EQ(to_json_line(parse_record(to_json_line(r), "y")), to_json_line(r));
+  EXPECT_TRUE(r.counters.fallback_causes.empty()) << "a line without causes (an older file) reads as none";
+}
+
+TEST(EvalRecords, FallbackCausesRoundTripAndMustAddUp) {
+  const std::string line = with(R"("fallbacks":1})", R"("fallbacks":3,"fallback_causes":{"budget":2,"timeout":1}})");
+  const EpisodeRecord r = parse_record(line, "x");
+  EXPECT_EQ(r.counters.fallbacks, 3);
+  EXPECT_EQ(r.counters.fallback_causes, (std::map<std::string, long>{{"budget", 2}, {"timeout", 1}}));
+  EXPECT_EQ(to_json_line(parse_record(to_json_line(r), "y")), to_json_line(r));
+
+  expect_rejected(with(R"("fallbacks":1})", R"("fallbacks":1,"fallback_causes":{"budget":2}})"),
+                  "'fallback_causes' sums to 2 but fallbacks is 1");
+  expect_rejected(with(R"("fallbacks":1})", R"("fallbacks":1,"fallback_causes":{"bored":1}})"), "unknown cause \"bored\"");
+  expect_rejected(with(R"("fallbacks":1})", R"("fallbacks":1,"fallback_causes":{"none":1}})"), "unknown cause \"none\"");
+  expect_rejected(with(R"("fallbacks":1})", R"("fallbacks":0,"fallback_causes":{"budget":0}})"), "positive integer");
+  expect_rejected(with(R"("fallbacks":1})", R"("fallbacks":1,"fallback_causes":["budget"]})"), "must be an object");
 }
 
 TEST(EvalRecords, ErrorLineRoundTrip) {

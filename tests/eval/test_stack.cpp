@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <map>
 
 #include "fsnav/eval/stack_client.hpp"
 
@@ -56,6 +57,9 @@ fsnav_msg_EpisodeResult result_of(bool success, fsnav_msg_FailureClass failure) 
   r.counters.think_s = 12.5;
   r.counters.gate_vetoes = 1;
   r.counters.rescans_yielding = 1;
+  r.counters.fallbacks = 3;
+  r.counters.fallback_causes.budget = 2;
+  r.counters.fallback_causes.deliberator_lost = 1;
   return r;
 }
 
@@ -69,6 +73,8 @@ TEST(EvalStack, ResultMapsToOutcome) {
   EXPECT_DOUBLE_EQ(o.counters.think_s, 12.5);
   EXPECT_EQ(o.counters.gate_vetoes, 1);
   EXPECT_EQ(o.counters.rescans_yielding, 1);
+  EXPECT_EQ(o.counters.fallbacks, 3);
+  EXPECT_EQ(o.counters.fallback_causes, (std::map<std::string, long>{{"budget", 2}, {"deliberator_lost", 1}}));
   EXPECT_EQ(outcome_from(result_of(true, fsnav_msg_FAILURE_NONE)).failure, FailureClass::None);
 }
 
@@ -81,6 +87,9 @@ TEST(EvalStack, ContradictoryOrUnstartedResultsAreErrors) {
   auto unstarted = result_of(false, fsnav_msg_FAILURE_NONE);
   unstarted.geodesic_m = -1;
   EXPECT_NE(outcome_from(unstarted).error.find("could not start"), std::string::npos);
+  auto causes_do_not_add_up = result_of(false, fsnav_msg_FAILURE_NO_FRONTIER);
+  causes_do_not_add_up.counters.fallbacks = 4;
+  EXPECT_NE(outcome_from(causes_do_not_add_up).error.find("fallback causes sum to 3"), std::string::npos);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -110,6 +111,10 @@ TEST(EvalStats, SummaryOfHandRecords) {
   r2.counters.gate_calls = 5;
   r2.counters.gate_fail_open = 2;
   r2.counters.rescans_fired = 2;
+  r2.counters.fallbacks = 3;
+  r2.counters.fallback_causes = {{"budget", 2}, {"timeout", 1}};
+  r1.counters.fallbacks = 1;
+  r1.counters.fallback_causes = {{"budget", 1}};
   auto r3 = finished("e3", "a", NF);
   r3.steps = 200;
   const auto other_arm = finished("e1", "b", S, 1.0);
@@ -130,6 +135,8 @@ TEST(EvalStats, SummaryOfHandRecords) {
   EXPECT_NEAR(s.rescan_yield_rate, 50.0, 1e-12);
   EXPECT_NEAR(s.gate_veto_rate, 10.0, 1e-12);
   EXPECT_NEAR(s.gate_fail_open_rate, 20.0, 1e-12);
+  EXPECT_NEAR(s.fallbacks, 4.0 / 3, 1e-12);
+  EXPECT_EQ(s.fallback_causes, (std::map<std::string, long>{{"budget", 3}, {"timeout", 1}}));
 }
 
 // Ten paired episodes. Full succeeds on 1-7, the arm on 1-4 and 8: b = 3 (5, 6, 7),

@@ -96,16 +96,36 @@ TEST_F(Gate, MalformedRequestsFailOpenWithoutACall) {
 TEST(GateCap, OwnCapFailsOpenAndResetsPerEpisode) {
   ScriptedModel model;
   gate::VerificationGate gate(settings(2), model);
-  gate.start_episode({"ep-1", "k1"});
+  gate.start_episode({"ep-9", "k1"});
   for (int i = 0; i < 3; ++i) model.replies.push_back(json_reply(R"({"is_target":false,"confidence":0.9})"));
   EXPECT_EQ(gate.decide(*request()).verdict, fsnav_msg_GATE_REJECT);
   EXPECT_EQ(gate.decide(*request()).verdict, fsnav_msg_GATE_REJECT);
   EXPECT_EQ(gate.decide(*request()).verdict, fsnav_msg_GATE_ACCEPT_FAIL_OPEN);
   EXPECT_EQ(gate.counters().over_cap, 1u);
   EXPECT_NEAR(gate.counters().veto_rate(), 2.0 / 3.0, 1e-9);
-  gate.start_episode({"ep-2", "k2"});
+  gate.start_episode({"ep-9", "k2"});  // the same episode id under another run (arm)
   EXPECT_EQ(gate.counters().requests, 0u);
   EXPECT_EQ(gate.decide(*request()).verdict, fsnav_msg_GATE_REJECT);
+}
+
+TEST(GateRunKey, ARequestAheadOfItsSpecIsChargedToItsOwnEpisode) {
+  ScriptedModel model;
+  gate::VerificationGate gate(settings(), model);
+  gate.start_episode({"ep-8", "run/full/ep-8"});
+  for (int i = 0; i < 2; ++i) model.replies.push_back(json_reply(R"({"is_target":true,"confidence":0.9})"));
+  EXPECT_EQ(gate.decide(*request()).verdict, fsnav_msg_GATE_ACCEPT);  // ep-9's request, ep-9's spec not seen yet
+  ASSERT_EQ(model.requests.size(), 1u);
+  EXPECT_EQ(model.requests[0].run_id(), "ep-9") << "never the previous episode's run";
+  EXPECT_EQ(gate.episode().episode_id, "ep-9");
+  gate.follow({"ep-9", "run/full/ep-9"});  // the spec arrives
+  EXPECT_EQ(gate.decide(*request()).verdict, fsnav_msg_GATE_ACCEPT);
+  EXPECT_EQ(model.requests[1].run_id(), "run/full/ep-9");
+  EXPECT_EQ(gate.counters().requests, 2u) << "the episode's counts are kept";
+  gate.follow({"ep-9", "run/full/ep-9"});  // the same spec again (durability): nothing changes
+  EXPECT_EQ(gate.counters().requests, 2u);
+  gate.follow({"ep-9", "run2/full/ep-9"});  // the same episode in a later run starts afresh
+  EXPECT_EQ(gate.counters().requests, 0u);
+  EXPECT_EQ(gate.episode().run_key, "run2/full/ep-9");
 }
 
 TEST(GateConfig, ShippedFileLoadsAndBadValuesStop) {

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "fsnav/common/loopback_port.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/service.hpp"
 #include "fsnav/common/wait.hpp"
@@ -42,8 +43,11 @@ class LauncherTest : public ::testing::Test {
   fsnav::Process launch(int domain) {
     fsnav::ProcessSpec spec;
     spec.program = std::string(FSNAV_BIN_DIR) + "/fsnav-launch";
+    // The stack's own proxy port (`-- ARGS` go to every service): the default one may be taken
+    // by a stack running beside the tests, or by the other launcher test under ctest -j.
     spec.args = {"--domain", std::to_string(domain), "--config-dir", std::string(FSNAV_SOURCE_DIR) + "/config",
-                 "--log-dir", log_dir_.string()};
+                 "--log-dir", log_dir_.string(), "--",
+                 "--vlm-address", "127.0.0.1:" + std::to_string(fsnav::free_loopback_port())};
     spec.stdout_file = spec.stderr_file = (log_dir_.string() + ".out");
     return fsnav::Process(spec);
   }

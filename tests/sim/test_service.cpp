@@ -64,11 +64,11 @@ struct RunResult {
 };
 
 RunResult drive(Client& c, const sim::EpisodeRecord& e, const std::string& building_path, const std::string& id,
-                const std::vector<fsnav_msg_ActionKind>& script) {
+                const std::vector<fsnav_msg_ActionKind>& script, const std::string& run_id = "run-1") {
   RunResult run;
   dds::Sample<fsnav_msg_EpisodeSpec> spec;
   dds::assign(spec->episode_id, id);
-  dds::assign(spec->run_id, "run-1");
+  dds::assign(spec->run_id, run_id);
   dds::assign(spec->arm, "scripted");
   dds::assign(spec->building, building_path);
   dds::assign(spec->goal_category, e.goal_category);
@@ -118,7 +118,7 @@ RunResult drive(Client& c, const sim::EpisodeRecord& e, const std::string& build
   while (!run.result && std::chrono::steady_clock::now() < until) {
     c.results.wait(50ms);
     for (auto& r : c.results.take_all())
-      if (id == r.data->episode_id) run.result = std::move(r.data);
+      if (id == r.data->episode_id && run_id == r.data->run_id) run.result = std::move(r.data);
   }
   return run;
 }
@@ -179,6 +179,12 @@ TEST(SimService, ScriptedEpisodeOverDdsReplaysBitIdentically) {
   ASSERT_TRUE(second.result);
   EXPECT_EQ(first.hash, second.hash);
   EXPECT_EQ((**second.result).path_length_m, r.path_length_m);
+
+  // A later run (another evaluation on the same stack) may replay an episode id: it runs again.
+  const RunResult rerun = drive(client, episodes[0], *path, "svc:first", script, "run-2");
+  ASSERT_TRUE(rerun.result) << "the sim must not refuse an episode id of an earlier run";
+  EXPECT_EQ(std::string((**rerun.result).run_id), "run-2");
+  EXPECT_EQ(first.hash, rerun.hash);
   EXPECT_EQ(sim_process.stop(), 0);
 }
 

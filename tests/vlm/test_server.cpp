@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <thread>
 
 #include "fake_backend.hpp"
@@ -65,6 +66,16 @@ TEST_F(ServerTest, CompleteOverGrpc) {
   const auto counters = client.run_counters("run", in(std::chrono::seconds(5)));
   ASSERT_TRUE(counters);
   EXPECT_EQ(counters->gate_calls(), 1u);
+}
+
+TEST_F(ServerTest, ASecondProxyOnATakenPortFailsToStart) {
+  // Two stacks on one machine must not share a port (gRPC would allow it by SO_REUSEPORT).
+  try {
+    VlmServer second(*proxy, *admin, address, 30.0);
+    ADD_FAILURE() << "a second server started on " << address;
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot listen on " + address), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(ServerTest, ClientMapsTransportFailuresToRefusals) {

@@ -39,7 +39,7 @@ void to_message(const Decision& d, const std::string& episode_id, long step, fsn
 Deliberator::Deliberator(DeliberatorSettings settings, const SkillRegistry& skills, KnowledgeGraph graph,
                          slow::ModelPort& model, slow::MemoryPort& memory)
     : settings_(std::move(settings)), skills_(skills), graph_(std::move(graph)), model_(model), memory_(memory) {
-  for (int c = fsnav_msg_FALLBACK_NONE; c <= fsnav_msg_FALLBACK_TIMEOUT; ++c) {
+  for (int c = fsnav_msg_FALLBACK_NONE; c <= fsnav_msg_FALLBACK_NO_DELIBERATOR; ++c) {
     fallbacks_[static_cast<fsnav_msg_FallbackCause>(c)] = 0;
   }
 }

@@ -1,5 +1,6 @@
 #include "fsnav/slow/model_call.hpp"
 
+#include "fsnav/common/fallback_causes.hpp"
 #include "fsnav/slow/schema_check.hpp"
 
 namespace fsnav::slow {
@@ -17,22 +18,7 @@ fsnav_msg_FallbackCause fallback_of(vlm::Refusal refusal) {
   }
 }
 
-const char* to_string(fsnav_msg_FallbackCause cause) {
-  switch (cause) {
-    case fsnav_msg_FALLBACK_NONE: return "none";
-    case fsnav_msg_FALLBACK_DECLINED: return "declined";
-    case fsnav_msg_FALLBACK_EMPTY_MEMORY: return "empty_memory";
-    case fsnav_msg_FALLBACK_OUTAGE: return "outage";
-    case fsnav_msg_FALLBACK_UNPARSABLE: return "unparsable";
-    case fsnav_msg_FALLBACK_BUDGET: return "budget";
-    case fsnav_msg_FALLBACK_WATCHDOG: return "watchdog";
-    case fsnav_msg_FALLBACK_BREAKER: return "breaker";
-    case fsnav_msg_FALLBACK_NO_SKILL: return "no_skill";
-    case fsnav_msg_FALLBACK_DELIBERATOR_LOST: return "deliberator_lost";
-    case fsnav_msg_FALLBACK_TIMEOUT: return "timeout";
-  }
-  return "unknown";
-}
+const char* to_string(fsnav_msg_FallbackCause cause) { return msg::fallback_cause_name(cause); }
 
 bool counted_by_proxy(const vlm::CompleteReply& reply) {
   // Every reply of the proxy carries the run's counters; a backend error without them is

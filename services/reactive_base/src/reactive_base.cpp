@@ -353,7 +353,6 @@ void ReactiveBase::detect_triggers(const StepInput& input, PerceptionOutput& out
 }
 
 void ReactiveBase::apply_command(TriggerKind answered, const DeliberatorCommand& command) {
-  answered_.push_back(answered);
   // The floor decision has its own cap at the proxy: its calls are counted apart.
   if (answered == TriggerKind::FloorStall) {
     counters_.floor_calls += command.calls;
@@ -362,10 +361,11 @@ void ReactiveBase::apply_command(TriggerKind answered, const DeliberatorCommand&
     counters_.image_calls += command.image_calls;
   }
   counters_.think_s += command.think_s;
-  if (command.fallback || command.kind == CommandKind::None) {
-    ++counters_.fallbacks;
+  if (command.fallback != FallbackCause::None || command.kind == CommandKind::None) {
+    note_fallback(command.fallback);
     return;
   }
+  answered_.push_back(answered);
   switch (command.kind) {
     case CommandKind::PersistentTarget: {
       const Eigen::Vector2d target(command.target_x, command.target_y);

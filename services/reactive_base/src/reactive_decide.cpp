@@ -298,6 +298,13 @@ void ReactiveBase::queue_base_recovery() {
   spdlog::info("step {}: base recovery toward heading {:.2f} rad", step_, best_heading);
 }
 
+void ReactiveBase::note_fallback(FallbackCause cause) {
+  // A command that commands nothing without saying why is the loop declining.
+  const FallbackCause counted = cause == FallbackCause::None ? FallbackCause::Declined : cause;
+  ++counters_.fallbacks;
+  ++counters_.fallback_causes[static_cast<size_t>(counted)];
+}
+
 void ReactiveBase::queue_escape(const DeliberatorCommand& command) {
   macro_.clear();
   path_.reset();
@@ -315,7 +322,6 @@ void ReactiveBase::queue_escape(const DeliberatorCommand& command) {
 void ReactiveBase::apply_unanswered_triggers() {
   for (TriggerKind kind : raised_) {
     if (std::find(answered_.begin(), answered_.end(), kind) != answered_.end()) continue;
-    if (deliberated_) ++counters_.fallbacks;
     if (kind == TriggerKind::ContactStall || kind == TriggerKind::NoDisplacement) queue_base_recovery();
     // Nobody decided the floor question: the base's own answer is to take known stairs to a
     // floor it has not been on (otherwise a floor whose frontiers never run out, e.g. ones

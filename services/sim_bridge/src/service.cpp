@@ -115,14 +115,15 @@ void SimService::on_spec() {
   for (auto& received : io_->specs.take_all()) {
     const fsnav_msg_EpisodeSpec& spec = *received.data;
     const std::string id = spec.episode_id;
-    if (done_.count(id) || (episode_ && episode_->setup().episode_id == id)) continue;
+    const std::string run_and_id = std::string(spec.run_id) + "/" + id;  // a later run may replay an episode id
+    if (done_.count(run_and_id)) continue;
     if (episode_) spdlog::warn("episode {} abandoned at step {}: spec for {} arrived", episode_->setup().episode_id, episode_->step(), id);
     episode_.reset();
     std::string error;
     const Building* building = building_for(spec.building, error);
     EpisodeSetup setup{id, spec.goal_category, spec.floor, spec.start.x, spec.start.y, spec.start.yaw,
                        spec.max_steps > 0 ? spec.max_steps : 500, spec.seed};
-    done_.insert(id);
+    done_.insert(run_and_id);
     run_id_ = spec.run_id, arm_ = spec.arm;
     if (building) {
       auto started = Episode::start(*building, *renderers_[building->json_path], perception_, setup);

@@ -38,12 +38,26 @@ void VerificationGate::start_episode(GateEpisode episode) {
   counters_ = {};
 }
 
+void VerificationGate::follow(GateEpisode episode) {
+  if (episode.episode_id == episode_.episode_id) {
+    if (episode.run_key == episode_.run_key) return;
+    if (episode_.run_key == episode_.episode_id) {  // provisional
+      episode_.run_key = std::move(episode.run_key);
+      return;
+    }
+  }
+  start_episode(std::move(episode));
+}
+
 GateDecision VerificationGate::fail_open(std::string reason) {
   ++counters_.fail_open;
   return {fsnav_msg_GATE_ACCEPT_FAIL_OPEN, std::move(reason)};
 }
 
 GateDecision VerificationGate::decide(const fsnav_msg_GateRequest& request) {
+  // A request can overtake its episode's spec (different writers): it belongs to its own
+  // episode, never to the previous one's budget and counts.
+  if (episode_.episode_id != request.episode_id) start_episode({request.episode_id, request.episode_id});
   ++counters_.requests;
   GateDecision decision;
   if (request.detection.category[0] == '\0' || request.crop_jpeg._length == 0) {
@@ -71,7 +85,7 @@ GateDecision VerificationGate::ask_model(const fsnav_msg_GateRequest& request) {
   std::string spoken = category;
   std::replace(spoken.begin(), spoken.end(), '_', ' ');
   vlm::CompleteRequest call;
-  call.set_run_id(episode_.run_key.empty() ? std::string(request.episode_id) : episode_.run_key);
+  call.set_run_id(episode_.run_key);
   call.set_decision_id(fmt::format("{}:gate:{}:{}", request.episode_id, request.step, request.candidate_id));
   call.set_purpose(vlm::PURPOSE_GATE);
   call.set_task(vlm::TASK_VERIFY);

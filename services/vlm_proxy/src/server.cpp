@@ -95,11 +95,16 @@ VlmServer::VlmServer(VlmProxy& proxy, ProxyAdmin& admin, const std::string& list
     : impl_(std::make_unique<Impl>(proxy, admin, default_deadline_s)) {
   grpc::EnableDefaultHealthCheckService(true);
   grpc::ServerBuilder builder;
+  // gRPC sets SO_REUSEPORT by default: a second stack's proxy on the same port would then
+  // share it silently, and the kernel would hand each client to either proxy (the wrong
+  // stack's budgets and oracle). One proxy per port: a taken port fails the start.
+  builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
   builder.AddListeningPort(listen, grpc::InsecureServerCredentials(), &impl_->port);
   builder.RegisterService(&impl_->vlm);
   builder.RegisterService(&impl_->admin_service);
   impl_->server = builder.BuildAndStart();
-  if (!impl_->server || impl_->port == 0) throw std::runtime_error("cannot listen on " + listen);
+  if (!impl_->server || impl_->port == 0)
+    throw std::runtime_error("cannot listen on " + listen + " (is another vlm_proxy using the port?)");
   spdlog::info("serving fsnav.vlm.Vlm and VlmAdmin on {} (port {})", listen, impl_->port);
 }
 

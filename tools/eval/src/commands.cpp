@@ -11,6 +11,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "fsnav/common/loopback_port.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/shutdown.hpp"
 #include "fsnav/eval/arms.hpp"
@@ -118,6 +119,10 @@ RunTally execute_plan(const RunArgs& args, const Settings& settings, const RunPl
     options.config_dir = args.config_dir;
     options.log_dir = (fs::path(args.out) / "logs").string();
     options.bin_dir = stack_bin_dir(args, settings.eval);
+    // Its own proxy port too: shards running side by side must not reach each other's proxy.
+    const std::string vlm_address = "127.0.0.1:" + std::to_string(free_loopback_port());
+    options.service_args = {"--vlm-address", vlm_address};
+    spdlog::info("stack's vlm_proxy on {} (fsnav-ctl --address {})", vlm_address, vlm_address);
     launcher = std::make_unique<launch::Launcher>(options);
     launcher->start_all();
   }

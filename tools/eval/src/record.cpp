@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fsnav/common/fallback_causes.hpp"
+
 namespace fsnav::eval {
 
 using nlohmann::json;
@@ -19,6 +21,8 @@ class FieldReader {
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
     throw RecordError(where_ + ": field '" + key + "' " + problem);
   }
+
+  bool has(const std::string& key) const { return object_.contains(key); }
 
   const json& require(const std::string& key) const {
     const auto it = object_.find(key);
@@ -70,7 +74,7 @@ class FieldReader {
 };
 
 json counters_to_json(const Counters& c) {
-  return json{{"calls", c.calls},
+  json out{{"calls", c.calls},
               {"image_calls", c.image_calls},
               {"think_s", c.think_s},
               {"gate_calls", c.gate_calls},
@@ -81,6 +85,28 @@ json counters_to_json(const Counters& c) {
               {"rescans_yielding", c.rescans_yielding},
               {"triggers", c.triggers},
               {"fallbacks", c.fallbacks}};
+  if (!c.fallback_causes.empty()) out["fallback_causes"] = c.fallback_causes;
+  return out;
+}
+
+// {"cause": count, ...}: known causes, positive counts, summing to `fallbacks`.
+std::map<std::string, long> read_fallback_causes(const FieldReader& in, long fallbacks) {
+  const json& value = in.require("fallback_causes");
+  if (!value.is_object()) in.fail("fallback_causes", "must be an object of cause: count, got " + value.dump());
+  std::map<std::string, long> causes;
+  long sum = 0;
+  for (const auto& [name, count] : value.items()) {
+    const auto cause = msg::fallback_cause_from_name(name);
+    if (!cause || *cause == fsnav_msg_FALLBACK_NONE)
+      in.fail("fallback_causes", "names an unknown cause \"" + name + "\"");
+    if (!count.is_number_integer() || count.get<long long>() <= 0)
+      in.fail("fallback_causes", "must count \"" + name + "\" with a positive integer, got " + count.dump());
+    causes[name] = count.get<long>();
+    sum += causes[name];
+  }
+  if (sum != fallbacks)
+    in.fail("fallback_causes", "sums to " + std::to_string(sum) + " but fallbacks is " + std::to_string(fallbacks));
+  return causes;
 }
 
 Counters read_counters(const FieldReader& in) {
@@ -96,6 +122,7 @@ Counters read_counters(const FieldReader& in) {
   c.rescans_yielding = in.count("rescans_yielding");
   c.triggers = in.count("triggers");
   c.fallbacks = in.count("fallbacks");
+  if (in.has("fallback_causes")) c.fallback_causes = read_fallback_causes(in, c.fallbacks);
   if (c.image_calls > c.calls) in.fail("image_calls", "exceeds calls (" + std::to_string(c.calls) + ")");
   if (c.gate_vetoes > c.gate_calls) in.fail("gate_vetoes", "exceeds gate_calls (" + std::to_string(c.gate_calls) + ")");
   if (c.rescans_yielding > c.rescans_fired)

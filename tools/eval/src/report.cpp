@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "charts.hpp"
 #include "fsnav/common/process.hpp"
@@ -161,6 +162,26 @@ Table table_rates(const BenchmarkStatistics& b, const ArmCatalog& catalog) {
   return t;
 }
 
+// Columns: every cause some arm fell back for (none in files older than the causes).
+Table table_fallbacks(const BenchmarkStatistics& b, const ArmCatalog& catalog) {
+  std::set<std::string> causes;
+  for (const auto& s : b.statistics.arms)
+    for (const auto& entry : s.fallback_causes) causes.insert(entry.first);
+  Table t{"Slow-layer decisions that ended in the reactive base on " + b.benchmark + " (per episode; totals by cause)",
+          {"Configuration", "fallbacks"},
+          {}};
+  t.headers.insert(t.headers.end(), causes.begin(), causes.end());
+  for (const auto& s : b.statistics.arms) {
+    std::vector<std::string> row{charts::label_of(catalog, s.arm), fixed(s.fallbacks, 2)};
+    for (const std::string& cause : causes) {
+      const auto it = s.fallback_causes.find(cause);
+      row.push_back(std::to_string(it == s.fallback_causes.end() ? 0 : it->second));
+    }
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
 std::string sanitize(const std::string& id) {
   std::string out = id;
   for (char& c : out)
@@ -262,7 +283,8 @@ ReportFiles write_report(const std::vector<EpisodeRecord>& records, const ArmCat
   for (const auto& b : all) {
     md += "## " + b.benchmark + "\n\n";
     html += "<h2>" + html_escape(b.benchmark) + "</h2>\n";
-    for (const Table& t : {table_ablation(b, catalog), table_failures(b, catalog), table_rates(b, catalog)}) {
+    for (const Table& t : {table_ablation(b, catalog), table_failures(b, catalog), table_rates(b, catalog),
+                           table_fallbacks(b, catalog)}) {
       md += to_markdown(t);
       html += to_html(t);
     }

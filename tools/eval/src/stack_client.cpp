@@ -1,7 +1,10 @@
 #include "fsnav/eval/stack_client.hpp"
 
 #include <cstring>
+#include <numeric>
 #include <thread>
+
+#include "fsnav/common/fallback_causes.hpp"
 
 namespace fsnav::eval {
 
@@ -64,6 +67,9 @@ EpisodeOutcome outcome_from(const fsnav_msg_EpisodeResult& result) {
                         static_cast<long>(c.floor_calls),    static_cast<long>(c.rescans_fired),
                         static_cast<long>(c.rescans_yielding), static_cast<long>(c.triggers),
                         static_cast<long>(c.fallbacks)};
+  const msg::FallbackTally causes = msg::to_tally(c.fallback_causes);
+  for (size_t cause = 1; cause < causes.size(); ++cause)
+    if (causes[cause] > 0) o.counters.fallback_causes[msg::kFallbackCauseNames[cause]] = static_cast<long>(causes[cause]);
   // A result the stack contradicts itself on is a stack error, not an outcome to average.
   if (result.geodesic_m < 0)  // the sim's mark for an episode it could not start
     o.error = "the sim could not start the episode (its log says why)";
@@ -74,6 +80,9 @@ EpisodeOutcome outcome_from(const fsnav_msg_EpisodeResult& result) {
     o.error = "result has SPL " + std::to_string(o.spl) + " outside [0, 1]";
   else if (o.steps < 0)
     o.error = "result has negative steps";
+  else if (const auto sum = std::accumulate(causes.begin(), causes.end(), uint64_t{0}); sum != c.fallbacks)
+    o.error = "result's fallback causes sum to " + std::to_string(sum) + " but it counts " + std::to_string(c.fallbacks) +
+              " fallbacks";
   return o;
 }
 

@@ -71,7 +71,7 @@ ArmSummary summarize(const std::string& arm, const std::vector<EpisodeRecord>& r
   ArmSummary s;
   s.arm = arm;
   double successes = 0, spl = 0, calls = 0, img = 0, think = 0, steps = 0;
-  double rescan_fired = 0, rescan_yielded = 0, gate_calls = 0, gate_vetoes = 0, gate_fail_open = 0;
+  double rescan_fired = 0, rescan_yielded = 0, gate_calls = 0, gate_vetoes = 0, gate_fail_open = 0, fallbacks = 0;
   std::array<double, 4> failures{};
   for (const auto& r : records) {
     if (r.arm != arm) continue;
@@ -94,6 +94,8 @@ ArmSummary summarize(const std::string& arm, const std::vector<EpisodeRecord>& r
     gate_calls += static_cast<double>(r.counters.gate_calls);
     gate_vetoes += static_cast<double>(r.counters.gate_vetoes);
     gate_fail_open += static_cast<double>(r.counters.gate_fail_open);
+    fallbacks += static_cast<double>(r.counters.fallbacks);
+    for (const auto& [cause, count] : r.counters.fallback_causes) s.fallback_causes[cause] += count;
   }
   const double n = static_cast<double>(s.episodes);
   s.sr = percent(successes, n);
@@ -103,6 +105,7 @@ ArmSummary summarize(const std::string& arm, const std::vector<EpisodeRecord>& r
     s.img = img / n;
     s.think_s = think / n;
     s.steps = steps / n;
+    s.fallbacks = fallbacks / n;
   }
   for (size_t c = 0; c < failures.size(); ++c) s.failure_rate[c] = percent(failures[c], n);
   s.rescan_trigger_rate = percent(rescan_fired, n);
@@ -206,7 +209,9 @@ nlohmann::json to_json(const Statistics& statistics) {
                        {"rescan_trigger_rate", s.rescan_trigger_rate},
                        {"rescan_yield_rate", s.rescan_yield_rate},
                        {"gate_veto_rate", s.gate_veto_rate},
-                       {"gate_fail_open_rate", s.gate_fail_open_rate}};
+                       {"gate_fail_open_rate", s.gate_fail_open_rate},
+                       {"fallbacks", s.fallbacks},
+                       {"fallback_causes", s.fallback_causes}};
   }
   for (const auto& c : statistics.comparisons) {
     json& arm = arms[c.arm];

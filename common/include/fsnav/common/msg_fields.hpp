@@ -43,9 +43,14 @@ template <class F> void visit(fsnav_msg_RoomProbability& a, fsnav_msg_RoomProbab
 template <class F> void visit(fsnav_msg_PerceptionFrame& a, fsnav_msg_PerceptionFrame& b, F& f) {
   FIELD(episode_id); FIELD(step); FIELD(detections); FIELD(image_text_score); FIELD(room_probabilities); FIELD(compute_ms);
 }
+template <class F> void visit(fsnav_msg_FallbackCounts& a, fsnav_msg_FallbackCounts& b, F& f) {
+  FIELD(declined); FIELD(empty_memory); FIELD(outage); FIELD(unparsable); FIELD(budget); FIELD(watchdog);
+  FIELD(breaker); FIELD(no_skill); FIELD(deliberator_lost); FIELD(timeout); FIELD(no_deliberator);
+}
 template <class F> void visit(fsnav_msg_EpisodeCounters& a, fsnav_msg_EpisodeCounters& b, F& f) {
   FIELD(calls); FIELD(image_calls); FIELD(think_s); FIELD(gate_calls); FIELD(gate_vetoes); FIELD(gate_fail_open);
   FIELD(floor_calls); FIELD(rescans_fired); FIELD(rescans_yielding); FIELD(triggers); FIELD(fallbacks);
+  FIELD(fallback_causes);
 }
 template <class F> void visit(fsnav_msg_Action& a, fsnav_msg_Action& b, F& f) {
   FIELD(episode_id); FIELD(step); FIELD(kind); FIELD(stop_reason); FIELD(counters);

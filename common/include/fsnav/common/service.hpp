@@ -22,11 +22,14 @@ struct ServiceOptions {
   std::string config_dir = "config";
   std::string log_level = "info";
   std::string log_dir;              // empty: stderr only
+  // HOST:PORT of this stack's vlm_proxy (it listens there; the gate and the deliberator call
+  // it), overriding the config files; empty: theirs. Lets two stacks share one machine.
+  std::string vlm_address;
   std::vector<std::string> extra;   // service-specific arguments, in order
 };
 
-// Parses --domain N, --config-dir DIR, --log-level L, --log-dir DIR; everything else goes
-// to `extra`. Throws std::invalid_argument with the offending flag and what is allowed.
+// Parses --domain N, --config-dir DIR, --log-level L, --log-dir DIR, --vlm-address HOST:PORT;
+// everything else goes to `extra`. Throws std::invalid_argument with the offending flag and what is allowed.
 ServiceOptions parse_service_args(const std::string& name, int argc, char** argv);
 
 class ServiceNode {

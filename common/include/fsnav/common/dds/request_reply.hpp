@@ -2,6 +2,7 @@
 // Request/reply over a pair of topics. Requests and replies carry `request_id` and
 // `requester` (bounded strings); a requester only takes replies addressed to it.
 // call() never blocks past its deadline and reports a replier that died mid-request.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstring>
@@ -16,7 +17,7 @@ namespace fsnav::dds {
 
 enum class RequestError {
   Timeout,      // the deadline passed without a reply
-  ReplierLost,  // the replier's liveliness was lost while we waited
+  ReplierLost,  // every replier the request went to lost its liveliness while we waited
   NoReplier,    // nobody serves the request topic
 };
 
@@ -47,13 +48,12 @@ class Requester {
   Expected<Sample<Rep>, RequestError> wait_reply(const std::string& request_id,
                                                  std::chrono::steady_clock::time_point deadline) {
     const uint64_t lost_at_start = lost_events_.load();
+    const std::vector<dds_instance_handle_t> answerers = matched_repliers();
     for (;;) {
       if (auto reply = take_matching(request_id)) return std::move(*reply);
       const auto now = std::chrono::steady_clock::now();
       if (now >= deadline) return unexpected(RequestError::Timeout);
-      if (lost_events_.load() != lost_at_start && reader_.alive_writers() == 0) {
-        return unexpected(RequestError::ReplierLost);
-      }
+      if (answerers_lost(answerers, lost_at_start)) return unexpected(RequestError::ReplierLost);
       // Short slices so a lost replier is noticed promptly even when no data arrives.
       const auto slice = std::min<std::chrono::steady_clock::duration>(deadline - now, std::chrono::milliseconds(20));
       reader_.wait(std::chrono::duration_cast<std::chrono::milliseconds>(slice) + std::chrono::milliseconds(1));
@@ -70,6 +70,30 @@ class Requester {
   const std::string& name() const { return name_; }
 
  private:
+  // Publication handles of the reply writers matched now.
+  std::vector<dds_instance_handle_t> matched_repliers() const {
+    std::vector<dds_instance_handle_t> handles(8);
+    for (;;) {
+      const dds_return_t n = dds_get_matched_publications(reader_.handle(), handles.data(), handles.size());
+      if (n < 0) return {};
+      const bool all = static_cast<size_t>(n) <= handles.size();
+      handles.resize(static_cast<size_t>(n));
+      if (all) return handles;
+    }
+  }
+
+  // The request reached the repliers matched when the wait began; one that appeared later (a
+  // restarted replier, back before the dead one's lease ran out) never received it. So the
+  // request is lost once a replier lost liveliness and every replier still alive may be a
+  // later one (liveliness is only counted per reader, not per writer).
+  bool answerers_lost(const std::vector<dds_instance_handle_t>& answerers, uint64_t lost_at_start) const {
+    if (lost_events_.load() == lost_at_start) return false;
+    size_t later = 0;
+    for (dds_instance_handle_t h : matched_repliers())
+      if (std::find(answerers.begin(), answerers.end(), h) == answerers.end()) ++later;
+    return reader_.alive_writers() <= later;
+  }
+
   std::optional<Sample<Rep>> take_matching(const std::string& request_id) {
     std::optional<Sample<Rep>> match;
     for (auto& received : reader_.take_all()) {

@@ -42,6 +42,7 @@ class MemoryService {
 
   CoordinateMemory memory_;
   std::string episode_id_;  // empty until the first episode spec or write
+  std::string run_id_;      // a later run may replay the same episode id: a new episode too
   std::array<uint64_t, kRejectReasonCount> rejected_{};
 };
 

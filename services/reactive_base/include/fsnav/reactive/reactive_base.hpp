@@ -29,6 +29,9 @@ class ReactiveBase {
   void resolve_gate(uint32_t candidate_id, GateOutcome outcome);
   // The deliberator's answer to a trigger of this step.
   void apply_command(TriggerKind answered, const DeliberatorCommand& command);
+  // The slow layer did not decide a trigger of this step (no deliberator, it was lost, it did
+  // not answer in time): counted by cause; decide() applies the base's own answer to it.
+  void note_fallback(FallbackCause cause);
   // Marks the step as spent waiting for the slow layer (shown in the trace).
   void note_deliberating() { deliberated_ = true; }
   Decision decide();

@@ -1,6 +1,8 @@
 #pragma once
 // Plain C++ inputs and outputs of the reactive base. They mirror the IDL messages
 // (idl/fsnav.idl) without depending on DDS; main.cpp converts between the two.
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -16,6 +18,10 @@ enum class ControlMode { Scan, Frontier, Goal, PersistentTarget, Recovery, Stair
 enum class CommandKind { None, PersistentTarget, EscapeMacro, DisableRegion, ChangeFloor };
 enum class FrontierChoice { DeliberateFar, Argmax, DeliberateAll };
 enum class GateOutcome { Accepted, Rejected, FailOpen };
+// Why a slow-layer decision ended in the base, in the order of the IDL's FallbackCause.
+enum class FallbackCause { None, Declined, EmptyMemory, Outage, Unparsable, Budget, Watchdog, Breaker, NoSkill,
+                           DeliberatorLost, Timeout, NoDeliberator };
+inline constexpr size_t kFallbackCauseCount = static_cast<size_t>(FallbackCause::NoDeliberator) + 1;
 
 const char* to_string(ActionKind kind);
 const char* to_string(TriggerKind kind);
@@ -182,6 +188,7 @@ struct Counters {
   uint64_t rescans_yielding = 0;
   uint64_t triggers = 0;
   uint64_t fallbacks = 0;
+  std::array<uint64_t, kFallbackCauseCount> fallback_causes{};  // by FallbackCause; they sum to fallbacks
 };
 
 struct StepTraceOut {
@@ -206,7 +213,7 @@ struct Decision {
 // ---------------------------------------------------------------- external inputs
 struct DeliberatorCommand {
   CommandKind kind = CommandKind::None;
-  bool fallback = false;  // the loop ended in the reactive base (any FallbackCause but NONE)
+  FallbackCause fallback = FallbackCause::None;  // anything but None: the loop ended in the reactive base
   double target_x = 0;
   double target_y = 0;
   int target_floor = 0;

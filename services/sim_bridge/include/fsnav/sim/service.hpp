@@ -58,7 +58,7 @@ class SimService {
   std::map<std::string, std::unique_ptr<Renderer>> renderers_;
   std::unique_ptr<Episode> episode_;
   std::string run_id_, arm_;
-  std::set<std::string> done_;  // episode ids already run (specs are replayed to late joiners)
+  std::set<std::string> done_;  // "<run_id>/<episode_id>" already run (specs are replayed to late joiners)
   double sim_time_s_ = 0;
   double think_s_ = 0;
   std::chrono::steady_clock::time_point episode_wall_start_, last_publish_;

@@ -23,7 +23,7 @@ GateSettings load_gate_settings(const Config& config);
 
 struct GateEpisode {
   std::string episode_id;
-  std::string run_key;  // slow::proxy_run_key
+  std::string run_key;  // slow::proxy_run_key; the episode id until the episode's spec is seen
 };
 
 struct GateCounters {
@@ -49,6 +49,10 @@ class VerificationGate {
   // Logs the finished episode's counts and veto rate, then resets them.
   void start_episode(GateEpisode episode);
   const GateEpisode& episode() const { return episode_; }
+  // The episode of the newest spec: a new episode or run starts afresh; the spec of the
+  // episode decide() already started under a provisional key (its requests came first)
+  // only brings the proper run key, and the counts are kept.
+  void follow(GateEpisode episode);
 
   GateDecision decide(const fsnav_msg_GateRequest& request);
   const GateCounters& counters() const { return counters_; }

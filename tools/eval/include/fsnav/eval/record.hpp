@@ -2,6 +2,7 @@
 // One line of a results file: the outcome of one episode under one arm (or the error that
 // kept it from finishing). Lines are JSON objects; parsing names the source and the line.
 #include <array>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -30,6 +31,9 @@ struct Counters {
   long rescans_yielding = 0;
   long triggers = 0;
   long fallbacks = 0;
+  // Non-zero counts by cause name (the IDL FallbackCause names but "none"); they sum to
+  // fallbacks. Empty in files written before the causes were recorded.
+  std::map<std::string, long> fallback_causes;
 };
 
 struct EpisodeRecord {

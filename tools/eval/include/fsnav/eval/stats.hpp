@@ -5,6 +5,7 @@
 // Rates and SR differences are in percentage points.
 #include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,8 @@ struct ArmSummary {
   double rescan_yield_rate = 0;    // % of those where one yielded a target
   double gate_veto_rate = 0;       // % of gate decisions that vetoed the candidate
   double gate_fail_open_rate = 0;  // % of gate decisions that failed open
+  double fallbacks = 0;                         // slow-layer decisions ending in the base, per episode
+  std::map<std::string, long> fallback_causes;  // their totals by cause
 };
 
 struct McNemarResult {
