@@ -58,8 +58,10 @@ inline bool pid_alive(pid_t pid) { return pid > 0 && ::kill(pid, 0) == 0; }
 
 class ChaosStack : public ::testing::Test {
  protected:
-  // Each test passes its own domain; `tune` may edit the config copy before launch.
-  void start(int domain, const std::function<void(const fs::path& config)>& tune = {}) {
+  // Each test passes its own domain; `tune` may edit the config copy before launch;
+  // `services` limits what is started (empty: all six).
+  void start(int domain, const std::function<void(const fs::path& config)>& tune = {},
+             std::vector<std::string> services = {}) {
     domain_ = domain;
     dir_ = fs::temp_directory_path() / ("fsnav_chaos_" + std::to_string(::getpid()) + "_" + std::to_string(domain));
     fs::remove_all(dir_);
@@ -95,6 +97,7 @@ class ChaosStack : public ::testing::Test {
     options.log_dir = (dir_ / "logs").string();
     options.bin_dir = FSNAV_BIN_DIR;
     options.max_backoff = 1000ms;  // restarts come quickly in tests
+    options.services = std::move(services);
     launcher_ = std::make_unique<fsnav::launch::Launcher>(options);
     launcher_->start_all();
 

@@ -67,6 +67,36 @@ TEST_F(Chaos, DeliberatorKilledMidDeliberationFallsBackAndIsServedAgainAfterRest
       << "the restarted deliberator must serve later episodes";
 }
 
+// The slow layer switched on, but no deliberator runs at all: every trigger ends in the base,
+// counted as no_deliberator, and no model call is made for deliberation.
+TEST_F(Chaos, DeliberatorAbsentFromTheStartEveryTriggerEndsInTheBase) {
+  ASSERT_NO_FATAL_FAILURE(
+      start(28, {}, {"sim_bridge", "reactive_base", "memory_store", "verification_gate", "vlm_proxy"}));
+  const auto outcome = run(0, "always_deliberate", kMaxSteps);
+  expect_finished(outcome);
+  ASSERT_GT(outcome.counters.triggers, 0) << "the episode never raised a trigger";
+  EXPECT_EQ(outcome.counters.calls, 0);
+  EXPECT_EQ(cause_count(outcome, "no_deliberator"), outcome.counters.triggers);
+  EXPECT_EQ(outcome.counters.fallbacks, outcome.counters.triggers);
+}
+
+// No proxy from the start: the gate fails open, deliberations that need the model fall back
+// as an outage, nothing hangs.
+TEST_F(Chaos, ProxyAbsentFromTheStartGateAndDeliberatorFailOpen) {
+  ASSERT_NO_FATAL_FAILURE(
+      start(29, {}, {"sim_bridge", "reactive_base", "memory_store", "verification_gate", "deliberator"}));
+  const auto outcome = run(0, "always_deliberate", kMaxSteps);
+  expect_finished(outcome);
+  EXPECT_EQ(outcome.counters.calls, 0);
+  EXPECT_EQ(outcome.counters.gate_vetoes, 0);
+  EXPECT_EQ(outcome.counters.gate_fail_open, outcome.counters.gate_calls);
+  ASSERT_GT(outcome.counters.triggers, 0) << "the episode never raised a trigger";
+  EXPECT_GE(cause_count(outcome, "outage"), 1);
+  EXPECT_LE(outcome.counters.fallbacks, outcome.counters.triggers);
+  EXPECT_EQ(cause_count(outcome, "no_deliberator") + cause_count(outcome, "deliberator_lost"), 0)
+      << "the deliberator runs and answers; only its model is missing";
+}
+
 TEST_F(Chaos, ProxyKilledMakesGateAndDeliberatorFailOpenThenCallsResume) {
   ASSERT_NO_FATAL_FAILURE(start(22));
   const pid_t first = pid_of("vlm_proxy");
