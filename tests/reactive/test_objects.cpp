@@ -31,6 +31,19 @@ TEST(ObjectMap, ClustersPerInstanceAndConfirmsWithSupport) {
   EXPECT_NEAR(near->distance_to(1.0, 0.0), 1.0, 1e-9);
 }
 
+TEST(ObjectMap, AnObjectSeenAtEveryStepStaysCheapToCluster) {
+  ObjectConfig config;
+  config.min_support = 2;
+  ObjectMap map(config);
+  for (int k = 0; k < 2000; ++k) map.add_detection(blob(2.0 + 0.001 * (k % 7), 3.0), 0.6f + 0.0001f * (k % 10));
+  ASSERT_EQ(map.instances().size(), 1u);
+  EXPECT_EQ(map.instances()[0].support, 2000);
+  EXPECT_EQ(map.point_count(), 20000u);
+  EXPECT_LE(map.voxel_count(), 4u) << "points of one small object must share voxels";
+  EXPECT_NEAR(map.instances()[0].centroid.x(), 2.09 + 0.003, 0.01);
+  EXPECT_FLOAT_EQ(map.instances()[0].best_score, 0.6009f);
+}
+
 TEST(Detection, BoxPixelsBackProjectToTheObject) {
   testing::SyntheticWorld world(10.0);
   world.set_goal("chair", testing::Box{5.0, 4.8, 5.4, 5.2, 0.8});

@@ -27,16 +27,31 @@ void ObjectMap::add_detection(const std::vector<Eigen::Vector3d>& points, float 
   if (points.empty()) return;
   const uint32_t id = detections_++;
   const size_t step = std::max<size_t>(1, points.size() / kPointsPerDetection);
-  for (size_t i = 0; i < points.size(); i += step) points_.push_back(TaggedPoint{points[i], id, score});
+  for (size_t i = 0; i < points.size(); i += step) add_point(points[i], id, score);
   recluster();
+}
+
+void ObjectMap::add_point(const Eigen::Vector3d& p, uint32_t detection, float score) {
+  const double size = config_.cluster_tolerance_m / 2;
+  const auto cell = [&](double v) { return static_cast<int64_t>(std::floor(v / size)) & 0x1fffff; };
+  const int64_t key = (cell(p.x()) << 42) | (cell(p.y()) << 21) | cell(p.z());
+  auto [it, added] = voxel_of_key_.try_emplace(key, voxels_.size());
+  if (added) voxels_.push_back(Voxel{p});
+  Voxel& v = voxels_[it->second];
+  v.sum += p;
+  ++v.points;
+  if (v.detections.empty() || v.detections.back() != detection) v.detections.push_back(detection);
+  v.best_score = std::max(v.best_score, score);
+  ++points_fused_;
 }
 
 void ObjectMap::recluster() {
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  cloud->reserve(points_.size());
-  for (const TaggedPoint& t : points_) {
-    cloud->push_back(pcl::PointXYZ(static_cast<float>(t.p.x()), static_cast<float>(t.p.y()),
-                                   static_cast<float>(t.p.z())));
+  cloud->reserve(voxels_.size());
+  for (const Voxel& v : voxels_) {
+    const Eigen::Vector3d mean = v.sum / static_cast<double>(v.points);
+    cloud->push_back(pcl::PointXYZ(static_cast<float>(mean.x()), static_cast<float>(mean.y()),
+                                   static_cast<float>(mean.z())));
   }
   pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
   tree->setInputCloud(cloud);
@@ -53,14 +68,16 @@ void ObjectMap::recluster() {
   for (const pcl::PointIndices& cluster : clusters) {
     ObjectInstance instance;
     std::set<uint32_t> supporting;
+    size_t points = 0;
     for (int index : cluster.indices) {
-      const TaggedPoint& t = points_[static_cast<size_t>(index)];
-      instance.centroid += t.p;
-      instance.footprint.emplace_back(t.p.x(), t.p.y());
-      instance.best_score = std::max(instance.best_score, t.score);
-      supporting.insert(t.detection);
+      const Voxel& v = voxels_[static_cast<size_t>(index)];
+      instance.centroid += v.sum;
+      points += v.points;
+      instance.footprint.emplace_back(v.first.x(), v.first.y());
+      instance.best_score = std::max(instance.best_score, v.best_score);
+      supporting.insert(v.detections.begin(), v.detections.end());
     }
-    instance.centroid /= static_cast<double>(cluster.indices.size());
+    instance.centroid /= static_cast<double>(points);
     instance.support = static_cast<int>(supporting.size());
     instance.confirmed = instance.support >= config_.min_support;
     instances_.push_back(std::move(instance));

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "fsnav/reactive/config.hpp"
@@ -30,20 +31,31 @@ class ObjectMap {
   const std::vector<ObjectInstance>& instances() const { return instances_; }
   // The confirmed instance nearest to (x, y), or nullptr.
   const ObjectInstance* nearest_confirmed(double x, double y) const;
-  size_t point_count() const { return points_.size(); }
+  size_t point_count() const { return points_fused_; }
+  // What clustering runs over: bounded by the objects' volume, not by how often they were seen.
+  size_t voxel_count() const { return voxels_.size(); }
 
  private:
-  struct TaggedPoint {
-    Eigen::Vector3d p;
-    uint32_t detection;
-    float score;
+  // Fused points are kept per voxel (half the cluster tolerance): an object seen at every
+  // step would otherwise pile up thousands of points in its volume, and clustering them
+  // costs seconds per step (seen on gibson-train). A voxel keeps its first point (for the
+  // footprint), the sum of its points (for the centroid) and the detections that hit it.
+  struct Voxel {
+    Eigen::Vector3d first;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    size_t points = 0;
+    std::vector<uint32_t> detections;  // ascending, distinct
+    float best_score = 0;
   };
+  void add_point(const Eigen::Vector3d& p, uint32_t detection, float score);
   void recluster();
 
   ObjectConfig config_;
-  std::vector<TaggedPoint> points_;
+  std::vector<Voxel> voxels_;
+  std::unordered_map<int64_t, size_t> voxel_of_key_;
   std::vector<ObjectInstance> instances_;
   uint32_t detections_ = 0;
+  size_t points_fused_ = 0;
 };
 
 }  // namespace fsnav::reactive
