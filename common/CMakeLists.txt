@@ -1,4 +1,5 @@
 add_library(fsnav_common STATIC
+  src/base64.cpp
   src/config.cpp
   src/image.cpp
   src/log.cpp

@@ -1,4 +1,4 @@
-add_library(fsnav_spy STATIC spy.cpp base64.cpp idl_ops.cpp topic_codec.cpp recording.cpp recorder.cpp)
+add_library(fsnav_spy STATIC spy.cpp idl_ops.cpp topic_codec.cpp recording.cpp recorder.cpp)
 target_include_directories(fsnav_spy PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fsnav_spy PUBLIC fsnav_common nlohmann_json::nlohmann_json PRIVATE fsnav_warnings)
 add_executable(fsnav-spy main.cpp)

@@ -10,7 +10,7 @@
 #include <string>
 #include <type_traits>
 
-#include "base64.hpp"
+#include "fsnav/common/base64.hpp"
 #include "fsnav/common/msg_fields.hpp"
 
 namespace fsnav::spy {

@@ -16,7 +16,7 @@
 #include <utility>
 #include <vector>
 
-#include "base64.hpp"
+#include "fsnav/common/base64.hpp"
 #include "fsnav/common/dds/sample.hpp"
 #include "fsnav/common/msg_fields.hpp"
 #include "idl_ops.hpp"

@@ -8,29 +8,15 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "fsnav/common/base64.hpp"
 #include "fsnav/vlm/reply_schemas.hpp"
 
 namespace fsnav::vlm {
 
 namespace {
 
-std::string base64(const std::string& bytes) {
-  static constexpr char table[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const uint32_t v = (uint8_t(bytes[i]) << 16) | (uint8_t(bytes[i + 1]) << 8) | uint8_t(bytes[i + 2]);
-    out += {table[v >> 18], table[(v >> 12) & 63], table[(v >> 6) & 63], table[v & 63]};
-  }
-  if (i + 1 == bytes.size()) {
-    const uint32_t v = uint8_t(bytes[i]) << 16;
-    out += {table[v >> 18], table[(v >> 12) & 63], '=', '='};
-  } else if (i + 2 == bytes.size()) {
-    const uint32_t v = (uint8_t(bytes[i]) << 16) | (uint8_t(bytes[i + 1]) << 8);
-    out += {table[v >> 18], table[(v >> 12) & 63], table[(v >> 6) & 63], '='};
-  }
-  return out;
+std::string base64_of(const std::string& bytes) {
+  return base64_encode(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
 }
 
 // The message of either error-body shape: {"error":{"message":...}} (OpenAI, llama.cpp),
@@ -182,7 +168,7 @@ std::string OpenAiBackend::request_body(const CompleteRequest& request) const {
     if (part.has_image()) {
       if (!part.image().label().empty()) content.push_back({{"type", "text"}, {"text", part.image().label() + ":"}});
       content.push_back({{"type", "image_url"},
-                         {"image_url", {{"url", "data:image/jpeg;base64," + base64(part.image().jpeg())}}}});
+                         {"image_url", {{"url", "data:image/jpeg;base64," + base64_of(part.image().jpeg())}}}});
     } else {
       content.push_back({{"type", "text"}, {"text", part.text()}});
     }

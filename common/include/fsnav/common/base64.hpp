@@ -1,5 +1,6 @@
 #pragma once
-// Standard base64 (RFC 4648, with padding) for octet sequences in recordings.
+// Standard base64 (RFC 4648, with padding): octet sequences in recordings, images in
+// OpenAI-style data URLs.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -7,10 +8,10 @@
 #include <string_view>
 #include <vector>
 
-namespace fsnav::spy {
+namespace fsnav {
 
 std::string base64_encode(const uint8_t* data, size_t size);
 // nullopt when `text` is not canonical padded base64.
 std::optional<std::vector<uint8_t>> base64_decode(std::string_view text);
 
-}  // namespace fsnav::spy
+}  // namespace fsnav

@@ -1,8 +1,8 @@
-#include "base64.hpp"
+#include "fsnav/common/base64.hpp"
 
 #include <array>
 
-namespace fsnav::spy {
+namespace fsnav {
 
 namespace {
 
@@ -56,4 +56,4 @@ std::optional<std::vector<uint8_t>> base64_decode(std::string_view text) {
   return out;
 }
 
-}  // namespace fsnav::spy
+}  // namespace fsnav
