@@ -15,6 +15,8 @@ namespace {
 
 using namespace fsnav;
 
+constexpr std::chrono::milliseconds kSpecGrace{200};
+
 void follow_episode(dds::Reader<fsnav_msg_EpisodeSpec>& reader, gate::VerificationGate& gate) {
   auto specs = reader.take_all();
   const dds::Received<fsnav_msg_EpisodeSpec>* newest = nullptr;
@@ -39,6 +41,9 @@ void serve(ServiceNode& node) {
   waitset.attach(replier.requests().handle(), [&] {
     follow_episode(episodes, gate);
     for (const auto& request : replier.take_requests(16)) {
+      // A request can overtake its episode's spec (another writer): give the spec a moment
+      // so the call is charged to the episode's run; decide() copes if it never comes.
+      if (!gate.follows_spec_of(request.data->episode_id) && episodes.wait(kSpecGrace)) follow_episode(episodes, gate);
       const gate::GateDecision decision = gate.decide(*request.data);
       dds::Sample<fsnav_msg_GateReply> reply;
       dds::assign(reply->episode_id, request.data->episode_id);

@@ -53,6 +53,10 @@ class VerificationGate {
   // episode decide() already started under a provisional key (its requests came first)
   // only brings the proper run key, and the counts are kept.
   void follow(GateEpisode episode);
+  // True when the spec of `episode_id` has been followed (its run key is known).
+  bool follows_spec_of(const std::string& episode_id) const {
+    return episode_.episode_id == episode_id && episode_.run_key != episode_.episode_id;
+  }
 
   GateDecision decide(const fsnav_msg_GateRequest& request);
   const GateCounters& counters() const { return counters_; }
