@@ -54,9 +54,11 @@ inline dds::Sample<fsnav_msg_SemanticObservation> observation_sample(const std::
   return o;
 }
 
-inline dds::Sample<fsnav_msg_EpisodeSpec> episode_sample(const std::string& episode, bool semantic_grid = true) {
+inline dds::Sample<fsnav_msg_EpisodeSpec> episode_sample(const std::string& episode, bool semantic_grid = true,
+                                                        const std::string& run_id = "") {
   dds::Sample<fsnav_msg_EpisodeSpec> spec;
   dds::assign(spec->episode_id, episode);
+  dds::assign(spec->run_id, run_id);
   spec->ablation.semantic_grid = semantic_grid;
   spec->ablation.rescan = true;
   spec->ablation.slow_layer = true;

@@ -113,4 +113,16 @@ TEST_F(Service, ANewEpisodeResetsEverythingAndTheSameOneDoesNot) {
   EXPECT_EQ(reply->rung, fsnav_msg_RUNG_EMPTY);
 }
 
+// The spec of the episode being written arrives late (another writer): its writes are kept.
+// A later run of the same episode id (another evaluation on the same stack) starts afresh.
+TEST_F(Service, ALateSpecKeepsTheWritesAndALaterRunOfTheSameIdResets) {
+  EXPECT_FALSE(service.on_episode(*episode_sample("ep-1", true, "run-A")).has_value());
+  EXPECT_EQ(service.memory().keyframes().total(), 2u);
+  EXPECT_FALSE(service.on_episode(*episode_sample("ep-1", true, "run-A")).has_value());
+  const auto reset = service.on_episode(*episode_sample("ep-1", true, "run-B"));
+  ASSERT_TRUE(reset.has_value());
+  EXPECT_EQ(reset->keyframes, 2u);
+  EXPECT_EQ(service.memory().keyframes().total(), 0u);
+}
+
 }  // namespace

@@ -106,6 +106,10 @@ void fill_floors(fsnav_msg_MemoryReply& reply, const std::vector<FloorSummary>& 
 
 std::optional<ResetEvent> MemoryService::on_episode(const fsnav_msg_EpisodeSpec& spec) {
   if (episode_id_ == spec.episode_id && run_id_ == spec.run_id) return std::nullopt;
+  if (episode_id_ == spec.episode_id && run_id_.empty()) {
+    run_id_ = spec.run_id;  // writes of this episode came before its spec: keep them
+    return std::nullopt;
+  }
   ResetEvent event{episode_id_, memory_.keyframes().total(), memory_.grid().cell_count(),
                    memory_.approximate_bytes()};
   episode_id_ = spec.episode_id;
