@@ -41,7 +41,7 @@ void VerificationGate::start_episode(GateEpisode episode) {
 void VerificationGate::follow(GateEpisode episode) {
   if (episode.episode_id == episode_.episode_id) {
     if (episode.run_key == episode_.run_key) return;
-    if (episode_.run_key == episode_.episode_id) {  // provisional
+    if (provisional()) {
       episode_.run_key = std::move(episode.run_key);
       return;
     }

@@ -55,13 +55,15 @@ class VerificationGate {
   void follow(GateEpisode episode);
   // True when the spec of `episode_id` has been followed (its run key is known).
   bool follows_spec_of(const std::string& episode_id) const {
-    return episode_.episode_id == episode_id && episode_.run_key != episode_.episode_id;
+    return episode_.episode_id == episode_id && !provisional();
   }
 
   GateDecision decide(const fsnav_msg_GateRequest& request);
   const GateCounters& counters() const { return counters_; }
 
  private:
+  // decide() started the episode from a request, before its spec: keyed by its id alone.
+  bool provisional() const { return episode_.run_key == episode_.episode_id; }
   GateDecision fail_open(std::string reason);
   GateDecision ask_model(const fsnav_msg_GateRequest& request);
 
