@@ -6,6 +6,7 @@
 
 #include "chaos_stack.hpp"
 #include "fsnav/common/dds/writer.hpp"
+#include "fsnav/common/wait.hpp"
 
 namespace fsnav_chaos {
 namespace {
@@ -175,8 +176,13 @@ TEST_F(Chaos, FloodOfMalformedSamplesIsRejectedAndCounted) {
   expect_finished(outcome);
 
   // The sim counted what it ignored (its episode line ends "ignored actions N", N > 0);
-  // the deliberator survived the garbage.
-  const std::string sim_log = read_text(dir_ / "logs" / "sim_bridge.log");
+  // the deliberator survived the garbage. The sim logs that line just after publishing the
+  // result, so give the log a moment to get it.
+  std::string sim_log;
+  fsnav::wait_until([&] {
+    sim_log = read_text(dir_ / "logs" / "sim_bridge.log");
+    return sim_log.find("ignored actions ") != std::string::npos;
+  }, 5000ms);
   const auto at = sim_log.find("ignored actions ");
   ASSERT_NE(at, std::string::npos);
   EXPECT_GT(std::stol(sim_log.substr(at + std::string("ignored actions ").size())), 0);
