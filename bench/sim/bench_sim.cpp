@@ -1,14 +1,18 @@
 // bench_sim: render + perception frames/s at 640×480 and 320×240 in a generated building,
-// and steps/s of a scripted episode through the lock-step SimService over DDS (sim alone,
-// fast mode, in-process client on its own domain 59).
+// steps/s of a scripted Episode in process (observe + apply: the per-step cost a stack pays
+// the sim, without DDS and JPEG), and steps/s of a scripted episode through the lock-step
+// SimService over DDS (sim alone, fast mode, in-process client on its own domain 59).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <iterator>
+#include <memory>
 #include <thread>
 
 #include "fsnav/common/dds/reader.hpp"
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/topics.hpp"
+#include "fsnav/sim/episode.hpp"
 #include "fsnav/sim/episodes.hpp"
 #include "fsnav/sim/generator.hpp"
 #include "fsnav/sim/service.hpp"
@@ -56,6 +60,39 @@ void BM_RenderAndPerceive(benchmark::State& state) {
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderAndPerceive)->Args({640, 480})->Args({320, 240})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Episodes of 100 steps from sampled starts: mostly forward, some turns, the camera tilted
+// down and back up now and then (so tilted frames are part of the mix).
+void BM_EpisodeStep(benchmark::State& state) {
+  const Building& b = bench_building();
+  CameraParams camera;
+  camera.width = static_cast<int>(state.range(0));
+  camera.height = static_cast<int>(state.range(1));
+  Renderer renderer(b, camera);
+  Perception perception(default_perception());
+  const auto episodes = sample_episodes(b, {"chair", "bed", "sofa"}, 8, 4);
+  const Action script[] = {Action::MoveForward, Action::MoveForward, Action::TurnLeft,  Action::MoveForward,
+                           Action::LookDown,    Action::MoveForward, Action::LookUp,    Action::TurnRight,
+                           Action::MoveForward, Action::TurnLeft};
+  size_t episode_index = 0, step = 0;
+  std::unique_ptr<Episode> episode;
+  for (auto _ : state) {
+    if (!episode || episode->finished()) {
+      const auto& e = episodes[episode_index++ % episodes.size()];
+      auto started = Episode::start(b, renderer, perception,
+                                    {e.episode_id, e.goal_category, e.floor, e.start_x, e.start_y, e.start_yaw, 100, 5});
+      if (!started) {
+        state.SkipWithError(started.error().c_str());
+        return;
+      }
+      episode = std::move(*started);
+    }
+    benchmark::DoNotOptimize(episode->observe());
+    episode->apply(script[step++ % std::size(script)]);
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_EpisodeStep)->Args({640, 480})->Args({320, 240})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_ScriptedEpisodeOverDds(benchmark::State& state) {
   using namespace std::chrono_literals;
