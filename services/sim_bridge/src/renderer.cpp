@@ -1,6 +1,7 @@
 #include "fsnav/sim/renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "fsnav/sim/categories.hpp"
@@ -153,16 +154,26 @@ int32_t floor_to_int(double x) {
   return i - (x < i ? 1 : 0);
 }
 
+// The brightness of texture value b = 0..255: the same expression the texture had per pixel,
+// tabulated (constexpr float arithmetic rounds like the run-time one, so it is bit-identical).
+constexpr std::array<float, 256> kTextureBrightness = [] {
+  std::array<float, 256> table{};
+  for (int b = 0; b < 256; ++b) table[static_cast<size_t>(b)] = 0.88f + 0.24f * static_cast<float>(b) / 255.0f;
+  return table;
+}();
+
 // A little texture: ±12 % of brightness from 2 cm cells of the surface.
-float texture(double u, double v) {
-  const uint32_t h = hash2(floor_to_int(u * 50), floor_to_int(v * 50));
-  return 0.88f + 0.24f * static_cast<float>(h & 0xff) / 255.0f;
+inline float texture(double u, double v) {
+  return kTextureBrightness[hash2(floor_to_int(u * 50), floor_to_int(v * 50)) & 0xff];
 }
 
 // Stairs are carpeted rust red (a fixed colour, outside the hashed category/room palettes).
 constexpr Rgb kStairColour{168, 64, 40};
 
-uint8_t to_byte(float v) { return static_cast<uint8_t>(std::clamp(v, 0.0f, 255.0f)); }
+// Colour channel × shade to a byte. Every shade is a product of positive factors (the fog is
+// at least 0.52), so only the upper clamp can apply; written as a select it is one min
+// instruction (std::clamp compiles to branches here).
+inline uint8_t to_byte(float v) { return static_cast<uint8_t>(static_cast<int>(v < 255.0f ? v : 255.0f)); }
 
 inline void put(uint8_t* px, Rgb c, float shade) {
   px[0] = to_byte(c.r * shade);
@@ -179,6 +190,17 @@ float stair_shade(const Building& building, const Floor& floor, const Stair& sta
   const bool nosing = std::fmod(along_m, 0.25) < 0.04;
   return (on_surface ? (nosing ? 0.55f : 1.0f) : 0.7f) * texture(along_m, stair.lateral(x, y));
 }
+
+// A pixel's colour is base · shade · texture(u, v) · fog (texture 1 when not textured), in
+// that order of float products. The first pass of a row finds what each pixel shows and fills
+// these; the second computes the colours with no branch on the kind of surface, so the
+// texture's long chain of arithmetic of neighbouring pixels overlaps.
+struct Surface {
+  double u = 0, v = 0;
+  float shade = 1, fog = 1;
+  Rgb base{0, 0, 0};
+  bool textured = false;
+};
 
 }  // namespace
 
@@ -226,6 +248,7 @@ struct Renderer::Scratch {
   std::vector<uint8_t> seen;  // floor cells already in Frame::seen_cells
   std::vector<int> met;       // objects already tested by the current ray
   std::vector<Rgb> room_colours;  // by room index of the rendered floor; the last entry is "none"
+  std::vector<Surface> row;       // the shading of one image row, between the two passes
 };
 
 Frame Renderer::render(const AgentState& agent) const {
@@ -310,6 +333,67 @@ void Renderer::march_rays(const AgentState& agent, const Floor& floor, const Pix
   }
 }
 
+namespace {
+
+// What a pixel's ray meets first: the horizontal distance, what it is, and for walls and
+// objects the span and the face.
+struct PixelHit {
+  float s = 1e30f;
+  int32_t what = kPixelNothing;
+  const Span* span = nullptr;
+  Face face = Face::X;
+};
+
+inline PixelHit first_hit(const RayHits& ray, float eye, float m, float wall_h) {
+  PixelHit hit;
+  for (const Span& sp : ray.spans) {
+    if (sp.s_in >= hit.s) continue;
+    const float z_in = eye + m * sp.s_in;
+    float s_hit = -1;
+    Face f = sp.face;
+    if (z_in >= sp.z0 && z_in <= sp.z1) {
+      s_hit = sp.s_in;
+    } else if (sp.object != kPixelWall) {
+      if (z_in > sp.z1 && m < 0) {
+        const float st = (sp.z1 - eye) / m;
+        if (st <= sp.s_out) s_hit = st, f = Face::Top;
+      } else if (z_in < sp.z0 && m > 0) {
+        const float sb = (sp.z0 - eye) / m;
+        if (sb <= sp.s_out) s_hit = sb, f = Face::Bottom;
+      }
+    }
+    if (s_hit >= 0 && s_hit < hit.s) hit.s = s_hit, hit.span = &sp, hit.face = f;
+  }
+  if (hit.span) hit.what = hit.span->object;
+  for (const RampSpan& r : ray.ramps) {
+    const float s_hit = hit_ramp(r, eye, m);
+    if (s_hit >= 0 && s_hit < hit.s) hit.s = s_hit, hit.what = r.what;
+  }
+  // Floor or ceiling before the first hit?
+  if (m < 0) {
+    const float sf = eye / -m;
+    if (sf > 0 && sf < hit.s && (ray.ramps.empty() || !over_opening(ray, sf))) hit.s = sf, hit.what = kPixelFloor;
+  } else if (m > 0) {
+    const float sc = (wall_h - eye) / m;
+    if (sc < hit.s) hit.s = sc, hit.what = kPixelCeiling;
+  }
+  return hit;
+}
+
+// std::fmod(x, period) < threshold for x ≥ 0 (the library fmod costs a call per floor pixel).
+// With the right quotient the remainder below is within x·2⁻⁵³ of fmod's exact one, and a
+// quotient one off puts it outside [0, period); so it decides unless it lies within the
+// margin of 0, the threshold or the period, where fmod itself decides: the same outcome.
+inline bool remainder_below(double x, double period, double threshold) {
+  const double r = x - static_cast<double>(static_cast<int64_t>(x / period)) * period;
+  const double margin = 1e-12 * (1.0 + x);
+  if (r > margin && r < threshold - margin) return true;
+  if (r > threshold + margin && r < period - margin) return false;
+  return std::fmod(x, period) < threshold;
+}
+
+}  // namespace
+
 void Renderer::render(const AgentState& agent, Frame& frame) const {
   const Floor& floor = *building_.floor(agent.floor);
   const PixelRays& rays = rays_for_tilt(agent.tilt);
@@ -325,85 +409,74 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   room_colours.push_back(room_colour("none"));  // indices beyond room_types
 
   if (frame.rgb.width != w || frame.rgb.height != h || frame.rgb.channels != 3) frame.rgb = make_image(w, h, 3);
-  frame.depth_mm.assign(static_cast<size_t>(w) * h, 0);
-  frame.depth_m.assign(static_cast<size_t>(w) * h, 0.0f);
-  frame.instance.assign(static_cast<size_t>(w) * h, kPixelNothing);
+  // Every pixel of every output is written below (no clearing pass).
+  const size_t pixels = static_cast<size_t>(w) * h;
+  frame.depth_mm.resize(pixels);
+  frame.depth_m.resize(pixels);
+  frame.instance.resize(pixels);
   const float min_depth = static_cast<float>(camera_.min_depth_m), max_depth = static_cast<float>(camera_.max_depth_m);
-  for (int j = 0; j < h; ++j)
+  std::vector<Surface>& row = scratch_->row;
+  row.resize(static_cast<size_t>(w));
+  for (int j = 0; j < h; ++j) {
+    const size_t row_start = static_cast<size_t>(j) * w;
     for (int i = 0; i < w; ++i) {
-      const size_t k = static_cast<size_t>(j) * w + i;
+      const size_t k = row_start + i;
       const RayHits& ray = hits[static_cast<size_t>(rays.ray[k])];
       const float m = rays.slope[k];
-      float best = 1e30f;
-      const Span* hit = nullptr;
-      Face face = Face::X;
-      for (const Span& sp : ray.spans) {
-        if (sp.s_in >= best) continue;
-        const float z_in = eye + m * sp.s_in;
-        float s_hit = -1;
-        Face f = sp.face;
-        if (z_in >= sp.z0 && z_in <= sp.z1) {
-          s_hit = sp.s_in;
-        } else if (sp.object != kPixelWall) {
-          if (z_in > sp.z1 && m < 0) {
-            const float st = (sp.z1 - eye) / m;
-            if (st <= sp.s_out) s_hit = st, f = Face::Top;
-          } else if (z_in < sp.z0 && m > 0) {
-            const float sb = (sp.z0 - eye) / m;
-            if (sb <= sp.s_out) s_hit = sb, f = Face::Bottom;
-          }
-        }
-        if (s_hit >= 0 && s_hit < best) best = s_hit, hit = &sp, face = f;
-      }
-      int32_t what = hit ? hit->object : kPixelNothing;
-      for (const RampSpan& r : ray.ramps) {
-        const float s_hit = hit_ramp(r, eye, m);
-        if (s_hit >= 0 && s_hit < best) best = s_hit, what = r.what;
-      }
-      // Floor or ceiling before the first hit?
-      if (m < 0) {
-        const float sf = eye / -m;
-        if (sf > 0 && sf < best && !over_opening(ray, sf)) best = sf, what = kPixelFloor;
-      } else if (m > 0) {
-        const float sc2 = (wall_h - eye) / m;
-        if (sc2 < best) best = sc2, what = kPixelCeiling;
-      }
-      uint8_t* out = frame.rgb.at(j, i);
+      const PixelHit hit = first_hit(ray, eye, m, wall_h);
+      const float best = hit.s;
+      const int32_t what = hit.what;
+      Surface& surface = row[static_cast<size_t>(i)];
       if (what == kPixelNothing || best > reach) {
-        put(out, kVoidColour, 1.0f);
+        frame.depth_mm[k] = 0;
+        frame.depth_m[k] = 0.0f;
+        frame.instance[k] = kPixelNothing;
+        surface = Surface{0, 0, 1.0f, 1.0f, kVoidColour, false};
         continue;
       }
       const float depth = best * rays.inv_horizontal[k];
       frame.depth_m[k] = depth;
       // Rounds like std::lround for these positive depths (x + 0.5 is exact below 2^22 mm).
-      if (depth >= min_depth && depth <= max_depth) frame.depth_mm[k] = static_cast<uint16_t>(depth * 1000.0f + 0.5f);
+      frame.depth_mm[k] = depth >= min_depth && depth <= max_depth ? static_cast<uint16_t>(depth * 1000.0f + 0.5f) : 0;
       frame.instance[k] = what;
       const double px = agent.x + best * ray.dx, py = agent.y + best * ray.dy;
       const float pz = eye + m * best;
-      const float fog = 1.0f - 0.06f * std::min(depth, 8.0f);
+      surface.fog = 1.0f - 0.06f * (depth < 8.0f ? depth : 8.0f);  // std::min, as one instruction
+      surface.textured = true;
       if (what == kPixelFloor) {
-        const Cell c = floor.grid.world_to_cell(px, py);
-        const uint8_t room = floor.rooms.get(c.row, c.col);
-        const Rgb base = room_colours[std::min<size_t>(room, room_colours.size() - 1)];
+        // As GridTransform::world_to_cell, with the integer floor that needs no library call.
+        const int cell_row = floor_to_int((py - floor.grid.origin_y) / floor.grid.resolution);
+        const int cell_col = floor_to_int((px - floor.grid.origin_x) / floor.grid.resolution);
+        const uint8_t room = floor.rooms.get(cell_row, cell_col);
+        surface.base = room_colours[std::min<size_t>(room, room_colours.size() - 1)];
         // Planks 0.2 m wide along x with seams.
-        const bool seam = std::fmod(std::abs(py) + 1000.0, 0.2) < 0.01;
-        put(out, base, (seam ? 0.6f : 0.75f) * texture(px * 0.5, py * 4.0) * fog);
+        surface.shade = remainder_below(std::abs(py) + 1000.0, 0.2, 0.01) ? 0.6f : 0.75f;
+        surface.u = px * 0.5, surface.v = py * 4.0;
       } else if (what == kPixelCeiling) {
-        put(out, kCeilingColour, texture(px, py) * fog);
+        surface.base = kCeilingColour, surface.shade = 1.0f;
+        surface.u = px, surface.v = py;
       } else if (what == kPixelWall) {
-        const float shade = face == Face::X ? 0.95f : 0.8f;
-        const float skirting = pz < 0.08f ? 0.55f : 1.0f;
-        put(out, ray.wall, shade * skirting * texture(hit->u, pz) * fog);
+        surface.base = ray.wall;
+        surface.shade = (hit.face == Face::X ? 0.95f : 0.8f) * (pz < 0.08f ? 0.55f : 1.0f);  // skirting
+        surface.u = hit.span->u, surface.v = pz;
       } else if (const int stair = stair_at_pixel(what); stair >= 0) {
-        put(out, kStairColour, stair_shade(building_, floor, building_.stairs[static_cast<size_t>(stair)], px, py, pz) * fog);
+        surface.base = kStairColour, surface.textured = false;
+        surface.shade = stair_shade(building_, floor, building_.stairs[static_cast<size_t>(stair)], px, py, pz);
       } else {
-        const Rgb base = object_colours_[static_cast<size_t>(what)];
-        const float shade = face == Face::Top ? 1.0f : face == Face::X ? 0.85f : face == Face::Bottom ? 0.5f : 0.7f;
-        const double u = face == Face::Top || face == Face::Bottom ? px : hit->u;
-        const double v = face == Face::Top || face == Face::Bottom ? py : pz;
-        put(out, base, shade * texture(u * 2.0, v * 2.0) * fog);
+        const Face face = hit.face;
+        const bool flat = face == Face::Top || face == Face::Bottom;
+        surface.base = object_colours_[static_cast<size_t>(what)];
+        surface.shade = face == Face::Top ? 1.0f : face == Face::X ? 0.85f : face == Face::Bottom ? 0.5f : 0.7f;
+        surface.u = (flat ? px : hit.span->u) * 2.0, surface.v = (flat ? py : pz) * 2.0;
       }
     }
+    uint8_t* out = frame.rgb.at(j, 0);
+    for (const Surface& surface : row) {
+      const float t = texture(surface.u, surface.v);
+      put(out, surface.base, surface.shade * (surface.textured ? t : 1.0f) * surface.fog);
+      out += 3;
+    }
+  }
 }
 
 }  // namespace fsnav::sim
