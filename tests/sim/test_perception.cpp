@@ -3,7 +3,9 @@
 // refuses a stack that does not fit the card.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "fsnav/sim/perception.hpp"
 #include "sim_fixtures.hpp"
@@ -32,6 +34,56 @@ Scene one_object(const std::string& category) {
 constexpr int kDraws = 20000;
 
 double tolerance(double p) { return 3.0 * std::sqrt(p * (1 - p) / kDraws); }
+
+// visible_in reads the instance image a run of equal ids at a time; compared here with a
+// per-pixel count, box and median (sorted) on a frame of random blocks of objects and stairs.
+TEST(SimPerception, VisibleInstancesMatchAPerPixelCount) {
+  const int w = 64, h = 48;
+  Frame frame;
+  frame.rgb = fsnav::make_image(w, h);
+  frame.instance.assign(static_cast<size_t>(w) * h, kPixelFloor);
+  frame.depth_m.assign(frame.instance.size(), 0.0f);
+  Rng rng(4);
+  const int32_t ids[] = {0, 3, 7, kPixelStairs - 0, kPixelStairs - 2, kPixelWall};
+  for (int block = 0; block < 40; ++block) {
+    const int32_t id = ids[rng.below(std::size(ids))];
+    const int x0 = static_cast<int>(rng.below(w)), y0 = static_cast<int>(rng.below(h));
+    const int x1 = std::min(w - 1, x0 + static_cast<int>(rng.below(12))), y1 = std::min(h - 1, y0 + static_cast<int>(rng.below(9)));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) frame.instance[static_cast<size_t>(y) * w + x] = id;
+  }
+  for (float& d : frame.depth_m) d = static_cast<float>(rng.uniform(0.5, 6.0));
+  const VisibleSet seen = visible_in(frame);
+  auto check = [&](const std::vector<VisibleInstance>& found, auto index_of, int count) {
+    size_t n = 0;
+    for (int index = 0; index < count; ++index) {
+      std::vector<float> depths;
+      int x0 = w, y0 = h, x1 = -1, y1 = -1;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+          if (index_of(frame.instance[static_cast<size_t>(y) * w + x]) == index) {
+            depths.push_back(frame.depth_m[static_cast<size_t>(y) * w + x]);
+            x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+          }
+      if (depths.empty()) continue;
+      ASSERT_LT(n, found.size());
+      const VisibleInstance& v = found[n++];
+      std::sort(depths.begin(), depths.end());
+      EXPECT_EQ(v.object, index);
+      EXPECT_EQ(v.pixels, static_cast<int>(depths.size())) << "instance " << index;
+      EXPECT_EQ(v.x0, x0);
+      EXPECT_EQ(v.y0, y0);
+      EXPECT_EQ(v.x1, x1);
+      EXPECT_EQ(v.y1, y1);
+      EXPECT_EQ(v.median_depth_m, depths[depths.size() / 2]) << "instance " << index;
+    }
+    EXPECT_EQ(n, found.size());
+  };
+  check(seen.objects, [](int32_t id) { return id >= 0 ? id : -1; }, 8);
+  check(seen.stairs, stair_at_pixel, 3);
+  EXPECT_GE(seen.objects.size(), 2u);
+  EXPECT_GE(seen.stairs.size(), 1u);
+}
 
 TEST(SimPerception, MissRateFollowsDistanceAndArea) {
   PerceptionParams params = shipped();

@@ -75,7 +75,7 @@ const StepView& Episode::observe() {
   for (const Cell& c : view_.frame.seen_cells) mark_explored(agent_.floor, c);
   mark_explored(agent_.floor, building_.floor(agent_.floor)->grid.world_to_cell(agent_.x, agent_.y));
   if (!goal_seen_) {
-    for (const auto& v : visible_instances(view_.frame)) {
+    for (const auto& v : view_.perception.visible) {
       const auto& o = building_.objects[static_cast<size_t>(v.object)];
       if (o.category == setup_.goal_category && v.median_depth_m <= scoring_.detection_range_m &&
           v.pixels >= perception_.params().detector.min_pixels)

@@ -102,43 +102,62 @@ PerceptionParams load_perception_params(const Config& config) {
 }
 
 namespace {
-// Instances of a frame by a dense index (`index_of` maps a pixel's id to it, or −1), in
-// index order, with their pixel count, box and median depth.
-template <typename IndexOf>
-std::vector<VisibleInstance> collect_instances(const Frame& frame, IndexOf index_of) {
-  std::vector<VisibleInstance> by_index;
-  std::vector<std::vector<float>> depths;
-  const int w = frame.width();
-  for (size_t k = 0; k < frame.instance.size(); ++k) {
-    const int index = index_of(frame.instance[k]);
-    if (index < 0) continue;
-    const int x = static_cast<int>(k % w), y = static_cast<int>(k / w);
-    if (static_cast<size_t>(index) >= by_index.size()) {
-      by_index.resize(static_cast<size_t>(index) + 1, VisibleInstance{-1, 0, 0, 0, 0, 0, 0});
-      depths.resize(by_index.size());
-    }
-    VisibleInstance& v = by_index[static_cast<size_t>(index)];
-    if (v.pixels++ == 0) v = VisibleInstance{index, 1, x, y, x, y, 0};
-    v.x0 = std::min(v.x0, x), v.x1 = std::max(v.x1, x), v.y0 = std::min(v.y0, y), v.y1 = std::max(v.y1, y);
-    depths[static_cast<size_t>(index)].push_back(frame.depth_m[k]);
-  }
+// An instance being collected: its box and pixel count, and the depths of its pixels.
+struct InstancePixels {
+  VisibleInstance instance{-1, 0, 0, 0, 0, 0, 0};
+  std::vector<float> depths;
+};
+
+// Adds the pixels [x0, x1) of row y, which all show instance `index`.
+void add_run(std::vector<InstancePixels>& by_index, int index, int y, int x0, int x1, const float* depth_row) {
+  if (static_cast<size_t>(index) >= by_index.size()) by_index.resize(static_cast<size_t>(index) + 1);
+  InstancePixels& p = by_index[static_cast<size_t>(index)];
+  VisibleInstance& v = p.instance;
+  if (v.pixels == 0) v = VisibleInstance{index, 0, x0, y, x0, y, 0};
+  v.pixels += x1 - x0;
+  v.x0 = std::min(v.x0, x0), v.x1 = std::max(v.x1, x1 - 1), v.y1 = y;  // rows come in order
+  p.depths.insert(p.depths.end(), depth_row + x0, depth_row + x1);
+}
+
+// The collected instances in index order, with their median depth (the value at the middle
+// rank, whatever order the pixels came in).
+std::vector<VisibleInstance> finish(std::vector<InstancePixels>& by_index) {
   std::vector<VisibleInstance> out;
-  for (size_t i = 0; i < by_index.size(); ++i) {
-    if (by_index[i].pixels == 0) continue;
-    auto& d = depths[i];
+  for (InstancePixels& p : by_index) {
+    if (p.instance.pixels == 0) continue;
+    auto& d = p.depths;
     std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
-    by_index[i].median_depth_m = d[d.size() / 2];
-    out.push_back(by_index[i]);
+    p.instance.median_depth_m = d[d.size() / 2];
+    out.push_back(p.instance);
   }
   return out;
 }
 }  // namespace
 
-std::vector<VisibleInstance> visible_instances(const Frame& frame) {
-  return collect_instances(frame, [](int32_t id) { return id >= 0 ? static_cast<int>(id) : -1; });
+// One pass over the instance image, a run of equal ids at a time.
+VisibleSet visible_in(const Frame& frame) {
+  std::vector<InstancePixels> objects, stairs;
+  const int w = frame.width(), h = frame.height();
+  for (int y = 0; y < h; ++y) {
+    const int32_t* ids = frame.instance.data() + static_cast<size_t>(y) * w;
+    const float* depths = frame.depth_m.data() + static_cast<size_t>(y) * w;
+    for (int x = 0; x < w;) {
+      const int32_t id = ids[x];
+      int end = x + 1;
+      while (end < w && ids[end] == id) ++end;
+      if (id >= 0)
+        add_run(objects, id, y, x, end, depths);
+      else if (const int stair = stair_at_pixel(id); stair >= 0)
+        add_run(stairs, stair, y, x, end, depths);
+      x = end;
+    }
+  }
+  return {finish(objects), finish(stairs)};
 }
 
-std::vector<VisibleInstance> visible_stairs(const Frame& frame) { return collect_instances(frame, stair_at_pixel); }
+std::vector<VisibleInstance> visible_instances(const Frame& frame) { return visible_in(frame).objects; }
+
+std::vector<VisibleInstance> visible_stairs(const Frame& frame) { return visible_in(frame).stairs; }
 
 Perception::Perception(PerceptionParams params) : params_(std::move(params)), vocabulary_(known_categories()) {}
 
@@ -255,12 +274,13 @@ std::string Perception::room_in_view(const Frame& frame, const Floor& floor, con
 PerceptionOutput Perception::run(const Frame& frame, const Building& building, const AgentState& agent, const std::string& goal,
                                  Rng& rng) const {
   PerceptionOutput out;
-  const auto visible = visible_instances(frame);
+  VisibleSet seen = visible_in(frame);
   out.true_room = room_in_view(frame, *building.floor(agent.floor), agent);
-  out.detections = detect(visible, building, frame, goal, rng, visible_stairs(frame));
-  out.image_text_score = image_text_score(visible, building, frame, out.true_room, goal, rng);
+  out.detections = detect(seen.objects, building, frame, goal, rng, seen.stairs);
+  out.image_text_score = image_text_score(seen.objects, building, frame, out.true_room, goal, rng);
   out.room_probabilities = classify_room(out.true_room, rng);
   out.compute_ms = static_cast<float>(params_.compute.frame_ms());
+  out.visible = std::move(seen.objects);
   return out;
 }
 

@@ -90,6 +90,12 @@ struct VisibleInstance {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // inclusive pixel box
   float median_depth_m = 0;
 };
+// The objects and the stair ramps (by stair index) seen in a frame, from one pass over it.
+struct VisibleSet {
+  std::vector<VisibleInstance> objects;
+  std::vector<VisibleInstance> stairs;
+};
+VisibleSet visible_in(const Frame& frame);
 std::vector<VisibleInstance> visible_instances(const Frame& frame);
 // The stair ramps seen in a frame, by stair index.
 std::vector<VisibleInstance> visible_stairs(const Frame& frame);
@@ -109,6 +115,7 @@ struct PerceptionOutput {
   std::vector<std::pair<std::string, float>> room_probabilities;  // empty without room labels
   std::string true_room;
   float compute_ms = 0;
+  std::vector<VisibleInstance> visible;  // ground truth: the objects in view (for scoring, not published)
 };
 
 class Perception {
