@@ -1,7 +1,6 @@
 #include "fsnav/sim/renderer.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include "fsnav/sim/categories.hpp"
@@ -154,18 +153,10 @@ int32_t floor_to_int(double x) {
   return i - (x < i ? 1 : 0);
 }
 
-// The brightness of texture value b = 0..255: the same expression the texture had per pixel,
-// tabulated (constexpr float arithmetic rounds like the run-time one, so it is bit-identical).
-constexpr std::array<float, 256> kTextureBrightness = [] {
-  std::array<float, 256> table{};
-  for (int b = 0; b < 256; ++b) table[static_cast<size_t>(b)] = 0.88f + 0.24f * static_cast<float>(b) / 255.0f;
-  return table;
-}();
-
 // A little texture: ±12 % of brightness from 2 cm cells of the surface.
-inline float texture(double u, double v) {
-  return kTextureBrightness[hash2(floor_to_int(u * 50), floor_to_int(v * 50)) & 0xff];
-}
+inline int32_t texture_cell(double u) { return floor_to_int(u * 50); }
+inline float brightness(uint32_t h) { return 0.88f + 0.24f * static_cast<float>(h & 0xff) / 255.0f; }
+inline float texture(double u, double v) { return brightness(hash2(texture_cell(u), texture_cell(v))); }
 
 // Stairs are carpeted rust red (a fixed colour, outside the hashed category/room palettes).
 constexpr Rgb kStairColour{168, 64, 40};
@@ -174,12 +165,6 @@ constexpr Rgb kStairColour{168, 64, 40};
 // at least 0.52), so only the upper clamp can apply; written as a select it is one min
 // instruction (std::clamp compiles to branches here).
 inline uint8_t to_byte(float v) { return static_cast<uint8_t>(static_cast<int>(v < 255.0f ? v : 255.0f)); }
-
-inline void put(uint8_t* px, Rgb c, float shade) {
-  px[0] = to_byte(c.r * shade);
-  px[1] = to_byte(c.g * shade);
-  px[2] = to_byte(c.b * shade);
-}
 
 // Treads 0.25 m deep with a dark nosing on the sloped surface; the side faces darker.
 float stair_shade(const Building& building, const Floor& floor, const Stair& stair, double x, double y, double z) {
@@ -192,15 +177,59 @@ float stair_shade(const Building& building, const Floor& floor, const Stair& sta
 }
 
 // A pixel's colour is base · shade · texture(u, v) · fog (texture 1 when not textured), in
-// that order of float products. The first pass of a row finds what each pixel shows and fills
-// these; the second computes the colours with no branch on the kind of surface, so the
-// texture's long chain of arithmetic of neighbouring pixels overlaps.
-struct Surface {
-  double u = 0, v = 0;
-  float shade = 1, fog = 1;
-  Rgb base{0, 0, 0};
-  bool textured = false;
+// that order of float products. The first pass over a row finds what each pixel shows and
+// fills these (one array per field); the second computes the colours with no branch on the
+// kind of surface, in blocks of kShadeBlock pixels: loops of a fixed count over arrays, which
+// the compiler turns into vector instructions (GCC at -O2 only vectorizes loops that need no
+// scalar remainder). Lane by lane these are the same IEEE operations, so the same bytes.
+constexpr int kShadeBlock = 16;
+
+struct RowSurfaces {
+  std::vector<double> u, v;
+  std::vector<float> shade, fog;
+  std::vector<Rgb> base;
+  std::vector<int32_t> textured;  // 1 or 0
+
+  void resize(int width) {
+    const size_t n = static_cast<size_t>((width + kShadeBlock - 1) / kShadeBlock * kShadeBlock);
+    for (auto* f : {&u, &v}) f->assign(n, 0.0);
+    for (auto* f : {&shade, &fog}) f->assign(n, 1.0f);
+    base.assign(n, Rgb{0, 0, 0});
+    textured.assign(n, 0);
+  }
+  void set(int i, double tu, double tv, float s, float f, Rgb colour, bool with_texture) {
+    const size_t k = static_cast<size_t>(i);
+    u[k] = tu, v[k] = tv, shade[k] = s, fog[k] = f, base[k] = colour;
+    textured[k] = with_texture ? 1 : 0;
+  }
 };
+
+// Colours of the pixels [start, start + count) of a row, count ≤ kShadeBlock, into `out`.
+void shade_block(const RowSurfaces& row, size_t start, int count, uint8_t* out) {
+  constexpr int n = kShadeBlock;
+  const double* u = row.u.data() + start;
+  const double* v = row.v.data() + start;
+  int32_t cu[n], cv[n];
+  for (int i = 0; i < n; ++i) {  // texture_cell, written as a select so that it vectorizes
+    const double x = u[i] * 50, y = v[i] * 50;
+    const int32_t tx = static_cast<int32_t>(x), ty = static_cast<int32_t>(y);
+    cu[i] = x < static_cast<double>(tx) ? tx - 1 : tx;
+    cv[i] = y < static_cast<double>(ty) ? ty - 1 : ty;
+  }
+  float light[n], factor[n];
+  for (int i = 0; i < n; ++i) light[i] = brightness(hash2(cu[i], cv[i]));  // for every pixel: no branch
+  const int32_t* textured = row.textured.data() + start;
+  const float* shade = row.shade.data() + start;
+  const float* fog = row.fog.data() + start;
+  for (int i = 0; i < n; ++i) light[i] = textured[i] ? light[i] : 1.0f;  // a select, apart from the products
+  for (int i = 0; i < n; ++i) factor[i] = shade[i] * light[i] * fog[i];
+  const Rgb* base = row.base.data() + start;
+  for (int i = 0; i < count; ++i, out += 3) {  // interleaved bytes: scalar is cheaper here
+    out[0] = to_byte(base[i].r * factor[i]);
+    out[1] = to_byte(base[i].g * factor[i]);
+    out[2] = to_byte(base[i].b * factor[i]);
+  }
+}
 
 }  // namespace
 
@@ -248,7 +277,7 @@ struct Renderer::Scratch {
   std::vector<uint8_t> seen;  // floor cells already in Frame::seen_cells
   std::vector<int> met;       // objects already tested by the current ray
   std::vector<Rgb> room_colours;  // by room index of the rendered floor; the last entry is "none"
-  std::vector<Surface> row;       // the shading of one image row, between the two passes
+  RowSurfaces row;                // the shading of one image row, between the two passes
 };
 
 Frame Renderer::render(const AgentState& agent) const {
@@ -415,8 +444,8 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   frame.depth_m.resize(pixels);
   frame.instance.resize(pixels);
   const float min_depth = static_cast<float>(camera_.min_depth_m), max_depth = static_cast<float>(camera_.max_depth_m);
-  std::vector<Surface>& row = scratch_->row;
-  row.resize(static_cast<size_t>(w));
+  RowSurfaces& row = scratch_->row;
+  row.resize(w);
   for (int j = 0; j < h; ++j) {
     const size_t row_start = static_cast<size_t>(j) * w;
     for (int i = 0; i < w; ++i) {
@@ -426,12 +455,11 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
       const PixelHit hit = first_hit(ray, eye, m, wall_h);
       const float best = hit.s;
       const int32_t what = hit.what;
-      Surface& surface = row[static_cast<size_t>(i)];
       if (what == kPixelNothing || best > reach) {
         frame.depth_mm[k] = 0;
         frame.depth_m[k] = 0.0f;
         frame.instance[k] = kPixelNothing;
-        surface = Surface{0, 0, 1.0f, 1.0f, kVoidColour, false};
+        row.set(i, 0, 0, 1.0f, 1.0f, kVoidColour, false);
         continue;
       }
       const float depth = best * rays.inv_horizontal[k];
@@ -441,41 +469,33 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
       frame.instance[k] = what;
       const double px = agent.x + best * ray.dx, py = agent.y + best * ray.dy;
       const float pz = eye + m * best;
-      surface.fog = 1.0f - 0.06f * (depth < 8.0f ? depth : 8.0f);  // std::min, as one instruction
-      surface.textured = true;
+      const float fog = 1.0f - 0.06f * (depth < 8.0f ? depth : 8.0f);  // std::min, as one instruction
       if (what == kPixelFloor) {
         // As GridTransform::world_to_cell, with the integer floor that needs no library call.
         const int cell_row = floor_to_int((py - floor.grid.origin_y) / floor.grid.resolution);
         const int cell_col = floor_to_int((px - floor.grid.origin_x) / floor.grid.resolution);
         const uint8_t room = floor.rooms.get(cell_row, cell_col);
-        surface.base = room_colours[std::min<size_t>(room, room_colours.size() - 1)];
         // Planks 0.2 m wide along x with seams.
-        surface.shade = remainder_below(std::abs(py) + 1000.0, 0.2, 0.01) ? 0.6f : 0.75f;
-        surface.u = px * 0.5, surface.v = py * 4.0;
+        const bool seam = remainder_below(std::abs(py) + 1000.0, 0.2, 0.01);
+        row.set(i, px * 0.5, py * 4.0, seam ? 0.6f : 0.75f, fog, room_colours[std::min<size_t>(room, room_colours.size() - 1)], true);
       } else if (what == kPixelCeiling) {
-        surface.base = kCeilingColour, surface.shade = 1.0f;
-        surface.u = px, surface.v = py;
+        row.set(i, px, py, 1.0f, fog, kCeilingColour, true);
       } else if (what == kPixelWall) {
-        surface.base = ray.wall;
-        surface.shade = (hit.face == Face::X ? 0.95f : 0.8f) * (pz < 0.08f ? 0.55f : 1.0f);  // skirting
-        surface.u = hit.span->u, surface.v = pz;
+        const float shade = (hit.face == Face::X ? 0.95f : 0.8f) * (pz < 0.08f ? 0.55f : 1.0f);  // skirting
+        row.set(i, hit.span->u, pz, shade, fog, ray.wall, true);
       } else if (const int stair = stair_at_pixel(what); stair >= 0) {
-        surface.base = kStairColour, surface.textured = false;
-        surface.shade = stair_shade(building_, floor, building_.stairs[static_cast<size_t>(stair)], px, py, pz);
+        const Stair& s = building_.stairs[static_cast<size_t>(stair)];
+        row.set(i, 0, 0, stair_shade(building_, floor, s, px, py, pz), fog, kStairColour, false);
       } else {
         const Face face = hit.face;
         const bool flat = face == Face::Top || face == Face::Bottom;
-        surface.base = object_colours_[static_cast<size_t>(what)];
-        surface.shade = face == Face::Top ? 1.0f : face == Face::X ? 0.85f : face == Face::Bottom ? 0.5f : 0.7f;
-        surface.u = (flat ? px : hit.span->u) * 2.0, surface.v = (flat ? py : pz) * 2.0;
+        const float shade = face == Face::Top ? 1.0f : face == Face::X ? 0.85f : face == Face::Bottom ? 0.5f : 0.7f;
+        row.set(i, (flat ? px : hit.span->u) * 2.0, (flat ? py : pz) * 2.0, shade, fog,
+                object_colours_[static_cast<size_t>(what)], true);
       }
     }
     uint8_t* out = frame.rgb.at(j, 0);
-    for (const Surface& surface : row) {
-      const float t = texture(surface.u, surface.v);
-      put(out, surface.base, surface.shade * (surface.textured ? t : 1.0f) * surface.fog);
-      out += 3;
-    }
+    for (int i = 0; i < w; i += kShadeBlock) shade_block(row, static_cast<size_t>(i), std::min(kShadeBlock, w - i), out + 3 * i);
   }
 }
 
