@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "fsnav/sim/categories.hpp"
 
@@ -329,7 +330,11 @@ void Renderer::march_rays(const AgentState& agent, const Floor& floor, const Pix
         scratch.seen[k] = 1;
         frame.seen_cells.push_back({row, col});
       }
-      for (int j : floor.objects_at(row, col)) {
+      // Floor::objects_at without its call and bounds check (the cell is inside).
+      const int32_t slot = floor.object_slot[k];
+      const std::span<const int> objects =
+          slot < 0 ? std::span<const int>() : std::span<const int>(floor.slot_objects[static_cast<size_t>(slot)]);
+      for (int j : objects) {
         if (std::find(scratch.met.begin(), scratch.met.end(), j) != scratch.met.end()) continue;
         scratch.met.push_back(j);
         const ObjectBox& b = building_.objects[static_cast<size_t>(j)];
