@@ -6,6 +6,8 @@ map:
   obstacle_min_height_m: 0.15 # points above the floor by more than this are obstacles ...
   obstacle_max_height_m: 1.6  # ... up to this height (the robot passes under higher geometry)
   agent_radius_m: 0.18        # inflation radius of the planner
+  mark_collisions: true       # a blocked forward move marks a segment just ahead an obstacle (what depth missed) ...
+  collision_mark_half_width_m: 0.09  # ... this far to each side of the heading (half the radius: less than a door's clearance)
 objects:
   cluster_tolerance_m: 0.4    # euclidean clustering of goal points into instances
   min_support: 2              # fused detections before an instance may authorize STOP

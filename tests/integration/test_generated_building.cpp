@@ -1,13 +1,16 @@
-// End to end in fast mode (DDS domain 176): sim_bridge and reactive_base as real processes,
-// reactive_only (no gate, no deliberator), in a building made by the sim's own generator from a
-// fixed seed: one 12 m × 8 m floor, a corridor with rooms on both sides. The episode is one the
-// sim's sampler draws, the first of them whose goal lies in a room of another type than the start's
-// room, so the base has to leave its room and explore before it can see the goal.
+// End to end in fast mode (DDS domains 176, 177): sim_bridge and reactive_base as real processes,
+// reactive_only (no gate, no deliberator), in buildings made by the sim's own generator from fixed
+// seeds: one 12 m × 8 m floor, a corridor with rooms on both sides. The episode is one the sim's
+// sampler draws, the first of them whose goal lies in a room of another type than the start's
+// room, so the base has to leave its room and explore before it can see the goal. Building seed 3
+// has a door jamb that the path clips, nearer than the depth's minimum range: without mapping its
+// collisions the base looped at it to the step cap.
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdio>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <thread>
 
@@ -28,17 +31,21 @@ using namespace std::chrono_literals;
 using sim::testing::TempDir;
 using sim::testing::write_text;
 
-constexpr int kDomain = 176;
 constexpr int kMaxSteps = 500;  // the ObjectNav challenge cap
-constexpr uint64_t kBuildingSeed = 4;
 constexpr uint64_t kEpisodeSeed = 3;
+
+struct GeneratedCase {
+  uint64_t building_seed;
+  int domain;
+};
+void PrintTo(const GeneratedCase& c, std::ostream* os) { *os << "building seed " << c.building_seed; }
 // Geodesic start → goal view point: a few metres, past the start room's door.
 constexpr double kMinGeodesicM = 3.0, kMaxGeodesicM = 8.0;
 
-sim::Building small_building() {
+sim::Building small_building(uint64_t seed) {
   sim::GeneratorParams g;
   g.name = "e2e";
-  g.seed = kBuildingSeed;
+  g.seed = seed;
   g.floors = 1;
   g.width_m = 12;  // the generator's smallest footprint
   g.depth_m = 8;
@@ -93,17 +100,20 @@ void write_configs(const TempDir& dir) {
   write_text(dir.file("reactive_base.yaml"), source_config("reactive_base.yaml"));
 }
 
-Process start(const TempDir& dir, const std::string& name) {
+Process start(const TempDir& dir, const std::string& name, int domain) {
   return Process(ProcessSpec{std::string(FSNAV_BIN_DIR) + "/" + name,
-                             {"--domain", std::to_string(kDomain), "--config-dir", dir.str(), "--log-level", "info"},
+                             {"--domain", std::to_string(domain), "--config-dir", dir.str(), "--log-level", "info"},
                              {},
                              dir.file(name + ".log"),
                              dir.file(name + ".log")});
 }
 
-TEST(GeneratedBuilding, ReactiveOnlyFindsTheGoalInAnotherRoom) {
+class GeneratedBuilding : public ::testing::TestWithParam<GeneratedCase> {};
+
+TEST_P(GeneratedBuilding, ReactiveOnlyFindsTheGoalInAnotherRoom) {
+  const int domain = GetParam().domain;
   TempDir dir("generated");
-  const sim::Building building = small_building();
+  const sim::Building building = small_building(GetParam().building_seed);
   const auto episode = episode_needing_exploration(building);
   ASSERT_TRUE(episode) << "the sampler drew no episode with the goal in another room";
   auto path = sim::write_building(building, dir.str());
@@ -112,12 +122,12 @@ TEST(GeneratedBuilding, ReactiveOnlyFindsTheGoalInAnotherRoom) {
 
   // The test's participant first: with unicast discovery on loopback, a participant that joins
   // after the services may not be matched by them.
-  dds::Participant participant(kDomain, "generated-building-test");
+  dds::Participant participant(domain, "generated-building-test");
   dds::Writer<fsnav_msg_EpisodeSpec> specs(participant, topics::kEpisodeSpec);
   dds::Reader<fsnav_msg_EpisodeResult> results(participant, topics::kEpisodeResult);
   dds::Reader<fsnav_msg_Action> actions(participant, topics::kAction);
-  Process sim_process = start(dir, "sim_bridge");
-  Process base_process = start(dir, "reactive_base");
+  Process sim_process = start(dir, "sim_bridge", domain);
+  Process base_process = start(dir, "reactive_base", domain);
   const auto logs = [&] {
     return "---- sim_bridge\n" + text_of(dir.file("sim_bridge.log")) + "---- reactive_base\n" +
            text_of(dir.file("reactive_base.log"));
@@ -162,6 +172,10 @@ TEST(GeneratedBuilding, ReactiveOnlyFindsTheGoalInAnotherRoom) {
   EXPECT_EQ(base_process.stop(), 0) << logs();
   EXPECT_EQ(sim_process.stop(), 0) << logs();
 }
+
+INSTANTIATE_TEST_SUITE_P(Seeds, GeneratedBuilding,
+                         ::testing::Values(GeneratedCase{4, 176}, GeneratedCase{3, 177}),
+                         [](const auto& info) { return "building_seed_" + std::to_string(info.param.building_seed); });
 
 }  // namespace
 }  // namespace fsnav::integration

@@ -1,7 +1,8 @@
 #pragma once
 // A tiny synthetic world for tests and the benchmark: a floor grid of cells with heights
 // (walls, furniture), one goal object, a pinhole depth renderer by ray marching, a detector
-// that boxes the goal when it is in sight, and discrete motion with collisions.
+// that boxes the goal when it is in sight, and discrete motion with collisions. Unseen boxes
+// (glass, say) block motion but never show in the depth.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -24,7 +25,7 @@ class SyntheticWorld {
   // `size_m` square world whose outside is walled; cells of `resolution_m`.
   SyntheticWorld(double size_m, double resolution_m = 0.05)
       : resolution_(resolution_m), cells_(static_cast<int>(size_m / resolution_m)),
-        height_(static_cast<size_t>(cells_) * cells_, 0.0f) {
+        height_(static_cast<size_t>(cells_) * cells_, 0.0f), unseen_(height_.size(), 0) {
     add_box(Box{0, 0, size_m, resolution_ * 2, 2.5});
     add_box(Box{0, size_m - resolution_ * 2, size_m, size_m, 2.5});
     add_box(Box{0, 0, resolution_ * 2, size_m, 2.5});
@@ -35,6 +36,13 @@ class SyntheticWorld {
     for (int r = cell(b.y0); r < cell(b.y1); ++r) {
       for (int c = cell(b.x0); c < cell(b.x1); ++c) {
         if (r >= 0 && c >= 0 && r < cells_ && c < cells_) height_[idx(r, c)] = static_cast<float>(b.height);
+      }
+    }
+  }
+  void add_unseen_box(const Box& b) {
+    for (int r = cell(b.y0); r < cell(b.y1); ++r) {
+      for (int c = cell(b.x0); c < cell(b.x1); ++c) {
+        if (r >= 0 && c >= 0 && r < cells_ && c < cells_) unseen_[idx(r, c)] = 1;
       }
     }
   }
@@ -152,7 +160,7 @@ class SyntheticWorld {
     const double nx = pose.x + 0.25 * std::cos(pose.yaw), ny = pose.y + 0.25 * std::sin(pose.yaw);
     for (double a = 0; a < 2 * M_PI; a += M_PI / 8) {
       for (double r : {0.0, radius_m / 2, radius_m}) {
-        if (height_at(nx + r * std::cos(a), ny + r * std::sin(a)) > 0) {
+        if (blocked(nx + r * std::cos(a), ny + r * std::sin(a))) {
           ++collisions;
           return;
         }
@@ -163,12 +171,17 @@ class SyntheticWorld {
   }
 
  private:
+  bool blocked(double x, double y) const {
+    const int r = cell(y), c = cell(x);
+    return height_at(x, y) > 0 || (r >= 0 && c >= 0 && r < cells_ && c < cells_ && unseen_[idx(r, c)]);
+  }
   int cell(double v) const { return static_cast<int>(std::floor(v / resolution_)); }
   size_t idx(int r, int c) const { return static_cast<size_t>(r) * cells_ + c; }
 
   double resolution_;
   int cells_;
   std::vector<float> height_;
+  std::vector<uint8_t> unseen_;  // blocks motion, invisible to the depth
   std::string goal_category_;
   std::optional<Box> goal_;
 };

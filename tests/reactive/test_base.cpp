@@ -67,6 +67,36 @@ TEST(ReactiveBase, ClosedLoopFindsTheGoalInTheOtherRoom) {
   EXPECT_GT(e.base.ungated_fusions(), 0u);
 }
 
+// A pane of glass fills the lower half of the door: the depth never shows it, so only the
+// collisions tell the base that the middle of the door is closed.
+Episode run_through_glass_door(SyntheticWorld& world, const ReactiveConfig& config, Decision& last) {
+  Episode e(world, Pose3{1.5, 3.0, 0, 0}, config, chair_episode());
+  for (; e.step < 400;) {
+    last = e.base.step(e.input());
+    if (last.action == ActionKind::Stop) break;
+    e.apply(last);
+  }
+  return e;
+}
+
+TEST(ReactiveBase, CollisionsMapWhatTheDepthMissedAndTheDoorIsPassed) {
+  SyntheticWorld world = two_rooms();
+  world.add_unseen_box(Box{3.9, 3.2, 4.2, 3.7, 2.5});
+  Decision d;
+  Episode e = run_through_glass_door(world, base_config(), d);
+  ASSERT_EQ(d.action, ActionKind::Stop) << "no STOP in 400 steps; at " << e.pose.x << "," << e.pose.y;
+  EXPECT_EQ(d.stop_reason, StopReason::GoalReached);
+  EXPECT_GT(e.base.mapped_collisions(), 0u);
+  EXPECT_LE(e.collisions, 12u) << "each blocked heading should be tried about once";
+
+  ReactiveConfig blind = base_config();
+  blind.map.mark_collisions = false;
+  Decision without;
+  Episode f = run_through_glass_door(world, blind, without);
+  EXPECT_EQ(f.base.mapped_collisions(), 0u);
+  EXPECT_GT(f.collisions, e.collisions) << "without mapping, the base keeps driving into the pane";
+}
+
 TEST(ReactiveBase, EmptyClosedRoomEndsWithNoFrontierAfterARescanTrigger) {
   SyntheticWorld world(3.0);
   Episode e(world, Pose3{1.5, 1.5, 0, 0}, base_config(), chair_episode());
@@ -213,7 +243,8 @@ TEST(ReactiveBase, PersistentTargetIsFollowedUntilReached) {
 TEST(ReactiveConfigFile, WrongValueNamesKeyAndRange) {
   const std::string text =
       "map: {resolution_m: 0.05, size_m: 60, depth_stride: 0, obstacle_min_height_m: 0.15,"
-      " obstacle_max_height_m: 1.6, agent_radius_m: 0.18}\n";
+      " obstacle_max_height_m: 1.6, agent_radius_m: 0.18, mark_collisions: true,"
+      " collision_mark_half_width_m: 0.09}\n";
   try {
     load_reactive_config(Config::parse(text, "reactive_base.yaml"));
     FAIL() << "accepted depth_stride 0";

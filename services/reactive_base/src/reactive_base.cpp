@@ -68,6 +68,8 @@ PerceptionOutput ReactiveBase::perceive(const StepInput& input) {
   raised_.clear();
   answered_.clear();
   deliberated_ = false;
+  const double previous_yaw = pose_.yaw;
+  const int previous_floor = floor_index_;
   if (finite_pose(input.pose)) {
     pose_ = input.pose;
     have_pose_ = true;
@@ -88,6 +90,7 @@ PerceptionOutput ReactiveBase::perceive(const StepInput& input) {
     map_view(input, out, visible);
     handle_detections(input, out, context);
   }
+  if (floor_index_ == previous_floor) map_collision(input, previous_yaw);
   here().occupancy.mark_footprint(pose_.x, pose_.y, config_.map.agent_radius_m);
   update_frontiers();
   if (view_error.empty()) write_memory(input, visible, context, out);
@@ -122,6 +125,34 @@ void ReactiveBase::map_view(const StepInput& input, PerceptionOutput&, std::vect
   if (std::isfinite(score)) {
     f.values.integrate(visible, input.camera.hfov_rad, std::clamp(score, 0.0f, 1.0f));
   }
+}
+
+void ReactiveBase::map_collision(const StepInput& input, double attempted_yaw) {
+  const bool collided = last_collisions_ && input.collisions > *last_collisions_;
+  last_collisions_ = input.collisions;
+  // On a ramp the robot collides with what it climbs.
+  if (!config_.map.mark_collisions || !collided || last_action_ != ActionKind::MoveForward ||
+      stairs_.phase == StairPhase::Climb) {
+    return;
+  }
+  // Whatever stopped the centre is within one radius of where it was heading. A short segment
+  // across the heading, one radius and one cell ahead, closes that heading to the planner (whose
+  // inflation is only a cost); narrower than a door's clearance, so a door stays open.
+  OccupancyMap& map = here().occupancy;
+  const double res = map.transform().resolution, half_width = config_.map.collision_mark_half_width_m;
+  const Eigen::Vector2d ahead(std::cos(attempted_yaw), std::sin(attempted_yaw)), across(-ahead.y(), ahead.x());
+  const Eigen::Vector2d centre = position() + (config_.map.agent_radius_m + res) * ahead;
+  bool marked = false;
+  for (double lateral = -half_width; lateral <= half_width + 1e-9; lateral += res / 2) {
+    const Eigen::Vector2d p = centre + lateral * across;
+    const Cell c = map.transform().world_to_cell(p.x(), p.y());
+    if (!map.contains(c) || map.state(c) == CellState::Obstacle) continue;
+    map.mark_obstacle(c);
+    marked = true;
+  }
+  if (!marked) return;
+  ++mapped_collisions_;
+  path_.reset();
 }
 
 void ReactiveBase::handle_detections(const StepInput& input, PerceptionOutput& out,

@@ -15,6 +15,10 @@ struct MapConfig {
   double obstacle_min_height_m = 0.15;
   double obstacle_max_height_m = 1.6;
   double agent_radius_m = 0.18;
+  // A forward move that collides marks the cell just ahead an obstacle: the depth misses what
+  // is nearer than its minimum range (a door jamb passed closely), thin or transparent.
+  bool mark_collisions = true;
+  double collision_mark_half_width_m = 0.09;  // the marked segment, across the heading, each side
 };
 
 struct ObjectConfig {

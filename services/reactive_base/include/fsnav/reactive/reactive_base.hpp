@@ -44,6 +44,7 @@ class ReactiveBase {
   const Counters& counters() const { return counters_; }
   uint64_t ungated_fusions() const { return ungated_fusions_; }
   uint64_t tier0_recoveries() const { return tier0_recoveries_; }
+  uint64_t mapped_collisions() const { return mapped_collisions_; }
   uint64_t detector_firings(TriggerKind kind) const { return firings_[static_cast<size_t>(kind)]; }
 
  private:
@@ -75,6 +76,7 @@ class ReactiveBase {
   // perceive() parts
   void switch_floor_if_needed(const StepInput& input);
   void map_view(const StepInput& input, PerceptionOutput& out, std::vector<VisibleCell>& visible);
+  void map_collision(const StepInput& input, double attempted_yaw);
   void handle_detections(const StepInput& input, PerceptionOutput& out, std::vector<ObjectSighting>& context);
   void update_frontiers();
   void write_memory(const StepInput& input, const std::vector<VisibleCell>& visible,
@@ -131,6 +133,8 @@ class ReactiveBase {
   Eigen::Vector2d path_goal_ = Eigen::Vector2d::Zero();
   long path_step_ = -1000;
   ActionKind last_action_ = ActionKind::TurnLeft;
+  std::optional<uint64_t> last_collisions_;
+  uint64_t mapped_collisions_ = 0;
   StairRun stairs_;
   std::vector<Eigen::Vector2d> failed_stairs_;
   std::vector<Suppression> suppressions_;
