@@ -44,10 +44,17 @@ class BaseNode {
     observations_.wait(std::chrono::milliseconds(50));
     take_specs();
     for (auto& o : observations_.take_all()) {
-      if (episode_ && episode_id_ == o.data->episode_id) observations_by_step_.emplace(o.data->step, std::move(o.data));
+      if (!episode_ || episode_id_ != o.data->episode_id) continue;
+      if (answered(o.data->step)) {
+        repeat_answer(o.data->step);
+        continue;
+      }
+      observations_by_step_.emplace(o.data->step, std::move(o.data));
     }
     for (auto& f : frames_.take_all()) {
-      if (episode_ && episode_id_ == f.data->episode_id) frames_by_step_.emplace(f.data->step, std::move(f.data));
+      if (episode_ && episode_id_ == f.data->episode_id && !answered(f.data->step)) {
+        frames_by_step_.emplace(f.data->step, std::move(f.data));
+      }
     }
     run_ready_steps();
   }
@@ -72,9 +79,21 @@ class BaseNode {
       }
       observations_by_step_.clear();
       frames_by_step_.clear();
+      last_answered_.reset();
       spdlog::info("episode {}: goal {}, arm {}, slow layer {}", episode_id_, spec.goal_category, spec.arm,
                    slow_layer_ ? "on" : "off");
     }
+  }
+
+  // The sim re-sends a step it got no action for within republish_s: the action was lost, or
+  // the step took longer (a deliberation). Running that step again would advance the base's
+  // state twice for one step; the stored answer is sent again instead (the sim ignores it if
+  // the first one arrived).
+  bool answered(long step) const { return last_answered_ && step <= (*last_answered_)->step; }
+  void repeat_answer(long step) {
+    if (step != (*last_answered_)->step) return;
+    spdlog::debug("step {}: received again, action repeated", step);
+    actions_.write(*last_answered_);
   }
 
   void run_ready_steps() {
@@ -105,6 +124,7 @@ class BaseNode {
     dds::Sample<fsnav_msg_Action> action;
     fill_action(*action, episode_id_, obs.step, d);
     actions_.write(action);
+    last_answered_ = std::move(action);
     dds::Sample<fsnav_msg_StepTrace> trace;
     fill_trace(*trace, episode_id_, d.trace);
     traces_.write(trace);
@@ -207,6 +227,7 @@ class BaseNode {
   std::optional<EpisodeRecorder> recorder_;  // while the running episode's log is unwritten
   std::map<long, dds::Sample<fsnav_msg_Observation>> observations_by_step_;
   std::map<long, dds::Sample<fsnav_msg_PerceptionFrame>> frames_by_step_;
+  std::optional<dds::Sample<fsnav_msg_Action>> last_answered_;  // of the running episode
 };
 
 // The service's own flag: --episode-log-dir DIR (overrides episode_log.dir; "" turns logs off).

@@ -1,8 +1,10 @@
-// The reactive_base process on its own DDS domain: it answers each lock-step with the action
-// of that step, without waiting, when no gate and no deliberator are present.
+// The reactive_base process on its own DDS domain (110, 111): it answers each lock-step with the
+// action of that step, without waiting, when no gate and no deliberator are present; a step the
+// sim sends again is answered again, not run again.
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <optional>
 #include <thread>
 
 #include "fsnav/common/dds/reader.hpp"
@@ -15,69 +17,133 @@ namespace fsnav {
 namespace {
 
 using namespace std::chrono_literals;
-constexpr int kDomain = 110;
 
-TEST(ReactiveService, AnswersEachStepWithItsAction) {
-  ProcessSpec spec;
-  spec.program = std::string(FSNAV_BIN_DIR) + "/reactive_base";
-  spec.args = {"--domain", std::to_string(kDomain), "--config-dir", std::string(FSNAV_SOURCE_DIR) + "/config",
-               "--log-level", "warn"};
-  Process base(spec);
+// A reactive_base process and the sim's side of the lock-step, in a synthetic 8 m room.
+class BaseUnderTest {
+ public:
+  explicit BaseUnderTest(int domain)
+      : base_(spec(domain)),
+        participant_(domain, "test_reactive_service"),
+        specs_(participant_, topics::kEpisodeSpec),
+        observations_(participant_, topics::kObservation),
+        frames_(participant_, topics::kPerception),
+        actions_(participant_, topics::kAction),
+        traces_(participant_, topics::kStepTrace),
+        world_(8.0) {}
 
-  dds::Participant participant(kDomain, "test_reactive_service");
-  dds::Writer<fsnav_msg_EpisodeSpec> specs(participant, topics::kEpisodeSpec);
-  dds::Writer<fsnav_msg_Observation> observations(participant, topics::kObservation);
-  dds::Writer<fsnav_msg_PerceptionFrame> frames(participant, topics::kPerception);
-  dds::Reader<fsnav_msg_Action> actions(participant, topics::kAction);
-  ASSERT_TRUE(observations.wait_for_readers(1, 15s)) << "reactive_base never subscribed";
-  ASSERT_TRUE(frames.wait_for_readers(1, 5s));
-  ASSERT_TRUE(actions.wait_for_writers(1, 5s));
+  bool ready() {
+    return observations_.wait_for_readers(1, 15s) && frames_.wait_for_readers(1, 5s) &&
+           actions_.wait_for_writers(1, 5s) && traces_.wait_for_writers(1, 5s);
+  }
 
-  dds::Sample<fsnav_msg_EpisodeSpec> episode;
-  dds::assign(episode->episode_id, "svc:0");
-  dds::assign(episode->goal_category, "chair");
-  episode->max_steps = 500;
-  episode->ablation.slow_layer = false;
-  specs.write(episode);
-  std::this_thread::sleep_for(200ms);  // the spec is state: let it arrive before step 0
+  void start_episode() {
+    dds::Sample<fsnav_msg_EpisodeSpec> episode;
+    dds::assign(episode->episode_id, "svc:0");
+    dds::assign(episode->goal_category, "chair");
+    episode->max_steps = 500;
+    episode->ablation.slow_layer = false;
+    specs_.write(episode);
+    std::this_thread::sleep_for(200ms);  // the spec is state: let it arrive before step 0
+  }
 
-  reactive::testing::SyntheticWorld world(8.0);
-  const reactive::CameraModel cam = reactive::testing::test_camera();
-  reactive::Pose3 pose{4, 4, 0, 0};
-  uint64_t collisions = 0;
-  for (int step = 0; step < 3; ++step) {
-    const auto depth = world.render_depth(cam, pose);
+  void send_step(int step) {
+    const auto depth = world_.render_depth(cam_, pose_);
     dds::Sample<fsnav_msg_Observation> obs;
     dds::assign(obs->episode_id, "svc:0");
     obs->step = step;
-    obs->pose = fsnav_msg_Pose{pose.x, pose.y, 0, pose.yaw};
-    obs->camera = fsnav_msg_CameraInfo{static_cast<uint16_t>(cam.width), static_cast<uint16_t>(cam.height),
-                                       static_cast<float>(cam.fx), static_cast<float>(cam.fy),
-                                       static_cast<float>(cam.cx), static_cast<float>(cam.cy),
-                                       static_cast<float>(cam.hfov_rad), 0.5f, 5.0f, 0.88f, 0.0f};
+    obs->pose = fsnav_msg_Pose{pose_.x, pose_.y, 0, pose_.yaw};
+    obs->camera = fsnav_msg_CameraInfo{static_cast<uint16_t>(cam_.width), static_cast<uint16_t>(cam_.height),
+                                       static_cast<float>(cam_.fx), static_cast<float>(cam_.fy),
+                                       static_cast<float>(cam_.cx), static_cast<float>(cam_.cy),
+                                       static_cast<float>(cam_.hfov_rad), 0.5f, 5.0f, 0.88f, 0.0f};
     dds::assign_sequence(obs->depth_mm, depth);
     dds::Sample<fsnav_msg_PerceptionFrame> frame;
     dds::assign(frame->episode_id, "svc:0");
     frame->step = step;
     frame->image_text_score = 0.3f;
-    observations.write(obs);
-    frames.write(frame);
+    observations_.write(obs);
+    frames_.write(frame);
+  }
 
-    std::optional<dds::Sample<fsnav_msg_Action>> answer;
+  std::optional<dds::Sample<fsnav_msg_Action>> action_for(int step) {
     const auto until = std::chrono::steady_clock::now() + 10s;
-    while (!answer && std::chrono::steady_clock::now() < until) {
-      actions.wait(100ms);
-      for (auto& a : actions.take_all()) {
-        if (a.data->step == step) answer = std::move(a.data);
+    while (std::chrono::steady_clock::now() < until) {
+      actions_.wait(100ms);
+      for (auto& a : actions_.take_all()) {
+        if (a.data->step == step) return std::move(a.data);
       }
     }
+    return std::nullopt;
+  }
+
+  // Step traces for `step` published so far: one per time the base ran that step.
+  int traces_of(int step) {
+    for (auto& t : traces_.take_all()) traces_seen_.push_back(t.data->step);
+    return static_cast<int>(std::count(traces_seen_.begin(), traces_seen_.end(), step));
+  }
+
+  void apply(reactive::ActionKind action) { world_.apply(action, pose_, collisions_); }
+  int stop() { return base_.stop(); }
+
+ private:
+  static ProcessSpec spec(int domain) {
+    ProcessSpec s;
+    s.program = std::string(FSNAV_BIN_DIR) + "/reactive_base";
+    s.args = {"--domain", std::to_string(domain), "--config-dir", std::string(FSNAV_SOURCE_DIR) + "/config",
+              "--log-level", "warn"};
+    return s;
+  }
+
+  Process base_;
+  dds::Participant participant_;
+  dds::Writer<fsnav_msg_EpisodeSpec> specs_;
+  dds::Writer<fsnav_msg_Observation> observations_;
+  dds::Writer<fsnav_msg_PerceptionFrame> frames_;
+  dds::Reader<fsnav_msg_Action> actions_;
+  dds::Reader<fsnav_msg_StepTrace> traces_;
+  reactive::testing::SyntheticWorld world_;
+  const reactive::CameraModel cam_ = reactive::testing::test_camera();
+  reactive::Pose3 pose_{4, 4, 0, 0};
+  uint64_t collisions_ = 0;
+  std::vector<long> traces_seen_;
+};
+
+TEST(ReactiveService, AnswersEachStepWithItsAction) {
+  BaseUnderTest t(110);
+  ASSERT_TRUE(t.ready()) << "reactive_base never matched the test's endpoints";
+  t.start_episode();
+  for (int step = 0; step < 3; ++step) {
+    t.send_step(step);
+    auto answer = t.action_for(step);
     ASSERT_TRUE(answer) << "no action for step " << step;
     EXPECT_STREQ((*answer)->episode_id, "svc:0");
     EXPECT_EQ((*answer)->kind, fsnav_msg_ACTION_TURN_LEFT);  // the initial scan
     EXPECT_EQ((*answer)->stop_reason, fsnav_msg_STOP_NONE);
-    world.apply(reactive::ActionKind::TurnLeft, pose, collisions);
+    t.apply(reactive::ActionKind::TurnLeft);
   }
-  EXPECT_EQ(base.stop(), 0);
+  EXPECT_EQ(t.stop(), 0);
+}
+
+// The sim re-sends a step whose action it did not get within republish_s. Running the step
+// again would advance the base twice for one step (the initial scan would end a turn early).
+TEST(ReactiveService, AStepSentAgainIsAnsweredAgainNotRunAgain) {
+  BaseUnderTest t(111);
+  ASSERT_TRUE(t.ready()) << "reactive_base never matched the test's endpoints";
+  t.start_episode();
+  t.send_step(0);
+  auto first = t.action_for(0);
+  ASSERT_TRUE(first) << "no action for step 0";
+  t.send_step(0);
+  auto again = t.action_for(0);
+  ASSERT_TRUE(again) << "a step sent again got no answer";
+  EXPECT_EQ((*again)->kind, (*first)->kind);
+  t.apply(reactive::ActionKind::TurnLeft);
+  t.send_step(1);
+  ASSERT_TRUE(t.action_for(1)) << "no action for step 1";
+  std::this_thread::sleep_for(200ms);  // traces are best effort: let the last one arrive
+  EXPECT_EQ(t.traces_of(0), 1) << "step 0 was run more than once";
+  EXPECT_EQ(t.traces_of(1), 1);
+  EXPECT_EQ(t.stop(), 0);
 }
 
 }  // namespace

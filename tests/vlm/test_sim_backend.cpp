@@ -231,6 +231,29 @@ TEST(SimBackend, SameRequestSameAnswer) {
   for (int i = 0; i < 5; ++i) EXPECT_EQ(answer(sim, request), first);
 }
 
+// The run id names an evaluation run, not the question: the same episode evaluated twice (or
+// in another shard) must get the same answers, latency and faults included.
+TEST(SimBackend, SameQuestionInAnotherRunSameAnswer) {
+  SimSettings s = perfect();
+  s.text_accuracy = 0.5;
+  s.jitter_s = 0.5;
+  auto oracle = std::make_shared<FakeOracle>();
+  oracle->behind[{1.0, 0.0}] = within(false, false);
+  oracle->behind[{2.0, 0.0}] = within(true, true);
+  SimBackend sim(s, oracle);
+  const CallContext ctx{std::chrono::steady_clock::now() + std::chrono::seconds(5), {}};
+  for (int step = 0; step < 10; ++step) {
+    auto request = frontier_request({{"A", 1.0, "a hallway"}, {"B", 2.0, "a bedroom"}});
+    request.mutable_context()->set_step(step);
+    request.set_run_id("eval-1a2703f6d6e-32136-s0");
+    const BackendResult first = sim.complete(request, ctx);
+    request.set_run_id("eval-1a2703f6c78-32143-s1");
+    const BackendResult second = sim.complete(request, ctx);
+    EXPECT_EQ(second.text, first.text) << "step " << step;
+    EXPECT_EQ(second.latency_s, first.latency_s) << "step " << step;
+  }
+}
+
 TEST(SimBackend, ReadsEveryParameterFromConfig) {
   const auto config = fsnav::Config::load(std::string(FSNAV_SOURCE_DIR) + "/config/vlm_sim.yaml");
   const SimSettings s = SimSettings::from_config(config);

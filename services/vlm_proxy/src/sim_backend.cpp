@@ -305,7 +305,11 @@ SimBackend::Answer SimBackend::answer(const CompleteRequest& request, std::mt199
 }
 
 BackendResult SimBackend::complete(const CompleteRequest& request, const CallContext& context) {
-  std::mt19937_64 rng(fnv1a(1469598103934665603ull ^ settings_.seed, request.SerializeAsString()));
+  // Seeded by the question without its run id: a run id names one evaluation run (its time
+  // and pid), and the same episode must get the same answers in every run and shard.
+  CompleteRequest question = request;
+  question.clear_run_id();
+  std::mt19937_64 rng(fnv1a(1469598103934665603ull ^ settings_.seed, question.SerializeAsString()));
   BackendResult result;
   const int images = image_count(request);
   result.latency_s = std::max(0.1, settings_.text_call_s + settings_.per_image_s * images +
