@@ -1,6 +1,7 @@
 // sim_bridge as a real process on its own DDS domain (45): an episode driven over DDS by a
 // scripted action list, with the oracle, stale actions ignored, the result carrying the
-// last action's counters, and a replay from the same seed that is bit-identical.
+// last action's counters, and a replay from the same seed that is bit-identical, also when
+// a step is answered so late that the sim re-sends it.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -30,11 +31,13 @@ struct Client {
       : specs(p, topics::kEpisodeSpec),
         actions(p, topics::kAction),
         observations(p, topics::kObservation),
+        frames(p, topics::kPerception),
         results(p, topics::kEpisodeResult),
         oracle(p, topics::kOracleQuery, topics::kOracleReply, "test-oracle") {}
   dds::Writer<fsnav_msg_EpisodeSpec> specs;
   dds::Writer<fsnav_msg_Action> actions;
   dds::Reader<fsnav_msg_Observation> observations;
+  dds::Reader<fsnav_msg_PerceptionFrame> frames;
   dds::Reader<fsnav_msg_EpisodeResult> results;
   dds::Requester<fsnav_msg_OracleQuery, fsnav_msg_OracleReply> oracle;
 };
@@ -56,6 +59,25 @@ std::optional<dds::Sample<fsnav_msg_Observation>> wait_observation(Client& c, co
   return std::nullopt;
 }
 
+std::optional<dds::Sample<fsnav_msg_PerceptionFrame>> wait_frame(Client& c, const std::string& id, int step) {
+  const auto until = std::chrono::steady_clock::now() + 20s;
+  while (std::chrono::steady_clock::now() < until) {
+    c.frames.wait(50ms);
+    for (auto& r : c.frames.take_all())
+      if (id == r.data->episode_id && r.data->step == step) return std::move(r.data);
+  }
+  return std::nullopt;
+}
+
+// The detections' bytes (scores and boxes carry the perception noise).
+uint64_t digest_detections(uint64_t h, const fsnav_msg_PerceptionFrame& f) {
+  for (const auto& d : dds::items(f.detections)) {
+    h = digest(h, &d.score, sizeof(d.score));
+    h = digest(h, &d.box, sizeof(d.box));
+  }
+  return digest(h, &f.image_text_score, sizeof(f.image_text_score));
+}
+
 struct RunResult {
   uint64_t hash = 1469598103934665603ull;
   std::optional<dds::Sample<fsnav_msg_EpisodeResult>> result;
@@ -64,7 +86,8 @@ struct RunResult {
 };
 
 RunResult drive(Client& c, const sim::EpisodeRecord& e, const std::string& building_path, const std::string& id,
-                const std::vector<fsnav_msg_ActionKind>& script, const std::string& run_id = "run-1") {
+                const std::vector<fsnav_msg_ActionKind>& script, const std::string& run_id = "run-1",
+                std::optional<size_t> late_step = std::nullopt) {
   RunResult run;
   dds::Sample<fsnav_msg_EpisodeSpec> spec;
   dds::assign(spec->episode_id, id);
@@ -83,6 +106,12 @@ RunResult drive(Client& c, const sim::EpisodeRecord& e, const std::string& build
       ADD_FAILURE() << "no observation for step " << k;
       return run;
     }
+    auto frame = wait_frame(c, id, static_cast<int>(k));
+    if (!frame) {
+      ADD_FAILURE() << "no perception frame for step " << k;
+      return run;
+    }
+    run.hash = digest_detections(run.hash, **frame);
     const auto& o = **obs;
     run.hash = digest(run.hash, &o.pose, sizeof(o.pose));
     run.hash = digest(run.hash, &o.collisions, sizeof(o.collisions));
@@ -105,6 +134,8 @@ RunResult drive(Client& c, const sim::EpisodeRecord& e, const std::string& build
       stale->kind = fsnav_msg_ACTION_STOP;
       c.actions.write(stale);
     }
+    // Past republish_s (0.5 s) twice: the sim re-sends the step, as when a deliberation runs long.
+    if (late_step == k) std::this_thread::sleep_for(1200ms);
     dds::Sample<fsnav_msg_Action> a;
     dds::assign(a->episode_id, id);
     a->step = static_cast<int32_t>(k);
@@ -185,6 +216,12 @@ TEST(SimService, ScriptedEpisodeOverDdsReplaysBitIdentically) {
   ASSERT_TRUE(rerun.result) << "the sim must not refuse an episode id of an earlier run";
   EXPECT_EQ(std::string((**rerun.result).run_id), "run-2");
   EXPECT_EQ(first.hash, rerun.hash);
+
+  // A step answered late is re-sent as it was: the episode's random stream (perception noise)
+  // must not depend on how often wall time ran out.
+  const RunResult late = drive(client, episodes[0], *path, "svc:late", script, "run-1", 3);
+  ASSERT_TRUE(late.result);
+  EXPECT_EQ(first.hash, late.hash) << "a re-sent step changed the episode";
   EXPECT_EQ(sim_process.stop(), 0);
 }
 

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
+#include <optional>
 #include <thread>
 
 #include "fsnav/common/dds/reader.hpp"
@@ -56,6 +57,9 @@ struct SimService::Io {
   dds::Writer<fsnav_msg_Clock> clock;
   dds::Writer<fsnav_msg_EpisodeResult> results;
   fsnav_msg_EpisodeCounters last_counters{};
+  // The current step as published, for re-sending it unchanged.
+  std::optional<dds::Sample<fsnav_msg_Observation>> last_observation;
+  std::optional<dds::Sample<fsnav_msg_PerceptionFrame>> last_frame;
 };
 
 SimService::SimService(dds::Participant& participant, SimSettings settings, PerceptionParams perception)
@@ -84,7 +88,7 @@ void SimService::poll(std::chrono::milliseconds timeout) {
   on_oracle();
   if (episode_ && std::chrono::steady_clock::now() - last_publish_ > std::chrono::duration<double>(settings_.republish_s)) {
     // Nobody answered: a subscriber may have joined late (sensor topics are volatile).
-    publish_step();
+    republish_step();
   }
 }
 
@@ -201,13 +205,28 @@ void SimService::publish_step() {
     frame->room_probabilities._buffer[i].probability = p.room_probabilities[i].second;
   }
   frame->compute_ms = p.compute_ms;
+  publish_clock();
+  io_->perception.write(frame);
+  io_->observations.write(obs);
+  io_->last_frame = std::move(frame);
+  io_->last_observation = std::move(obs);
+  last_publish_ = std::chrono::steady_clock::now();
+}
+
+// The same samples again, not a new observe(): that would draw the perception noise of the
+// step a second time and shift the episode's random stream by how often wall time ran out.
+void SimService::republish_step() {
+  publish_clock();
+  io_->perception.write(*io_->last_frame);
+  io_->observations.write(*io_->last_observation);
+  last_publish_ = std::chrono::steady_clock::now();
+}
+
+void SimService::publish_clock() {
   dds::Sample<fsnav_msg_Clock> clock;
   clock->sim_time_s = sim_time_s_;
   clock->real_time = settings_.real_time;
   io_->clock.write(clock);
-  io_->perception.write(frame);
-  io_->observations.write(obs);
-  last_publish_ = std::chrono::steady_clock::now();
 }
 
 void SimService::on_action() {

@@ -48,6 +48,8 @@ class SimService {
   void on_action();
   void on_oracle();
   void publish_step();
+  void republish_step();
+  void publish_clock();
   void finish();
   const Building* building_for(const std::string& name_or_path, std::string& error);
 
