@@ -4,3 +4,7 @@ fsnav_test(integration deliberator LIBS fsnav_sim fsnav_slow fsnav_vlm_client LA
 fsnav_test(integration base_counters LIBS fsnav_reactive)
 fsnav_test(integration episode LIBS fsnav_sim fsnav_slow fsnav_vlm_client LABELS multiprocess)
 fsnav_test(integration generated_building LIBS fsnav_sim LABELS multiprocess)
+# fsnav-eval run unsharded vs. two shards merged, on the real stack it launches (DDS domains 220-225).
+fsnav_test(integration reproducible_eval LIBS fsnav_sim nlohmann_json::nlohmann_json LABELS multiprocess)
+add_dependencies(test_integration_reproducible_eval fsnav-eval sim_bridge reactive_base memory_store verification_gate
+                 deliberator vlm_proxy)
