@@ -140,8 +140,12 @@ TEST_F(Chaos, BackendHangingPastTheWatchdogDisablesCallsForTheRun) {
   }));
   const auto outcome = run(0, "always_deliberate", kMaxSteps);
   expect_finished(outcome);
-  EXPECT_GE(cause_count(outcome, "watchdog"), 1);
-  // After the first decision passed 180 s, the watchdog refuses every later call of the run.
+  // The decision whose call hung past 180 s ends in the base as a timeout; any later one of
+  // the run is refused by the watchdog (an episode that finds its goal soon has none).
+  ASSERT_GT(outcome.counters.triggers, 0) << "the episode never raised a trigger";
+  EXPECT_GE(cause_count(outcome, "timeout") + cause_count(outcome, "watchdog"), 1);
+  EXPECT_NE(read_text(dir_ / "logs" / "vlm_proxy.log").find("model calls disabled for the run"), std::string::npos)
+      << "the proxy's watchdog must disable the run";
   EXPECT_LE(outcome.counters.calls, 2);
 }
 

@@ -27,6 +27,17 @@ Expected<Reply, std::string> unary(std::chrono::steady_clock::time_point deadlin
   return reply;
 }
 
+// gRPC backs off reconnecting up to 120 s by default: a proxy restarted after a crash would
+// stay unreachable to its clients long after it is back. On loopback a retry a second is cheap,
+// and calls still fail at once while the proxy is down (no wait-for-ready): fail-open stays fast.
+std::shared_ptr<grpc::Channel> proxy_channel(const std::string& address) {
+  grpc::ChannelArguments args;
+  args.SetInt(GRPC_ARG_INITIAL_RECONNECT_BACKOFF_MS, 250);
+  args.SetInt(GRPC_ARG_MIN_RECONNECT_BACKOFF_MS, 250);
+  args.SetInt(GRPC_ARG_MAX_RECONNECT_BACKOFF_MS, 1000);
+  return grpc::CreateCustomChannel(address, grpc::InsecureChannelCredentials(), args);
+}
+
 }  // namespace
 
 struct VlmClient::Impl {
@@ -35,7 +46,7 @@ struct VlmClient::Impl {
 
 VlmClient::VlmClient(const std::string& address)
     : impl_(std::make_unique<Impl>(
-          Impl{Vlm::NewStub(grpc::CreateChannel(address, grpc::InsecureChannelCredentials()))})) {}
+          Impl{Vlm::NewStub(proxy_channel(address))})) {}
 
 VlmClient::~VlmClient() = default;
 
@@ -68,7 +79,7 @@ struct VlmAdminClient::Impl {
 
 VlmAdminClient::VlmAdminClient(const std::string& address, std::string token)
     : impl_(std::make_unique<Impl>(
-          Impl{VlmAdmin::NewStub(grpc::CreateChannel(address, grpc::InsecureChannelCredentials())), std::move(token)})) {}
+          Impl{VlmAdmin::NewStub(proxy_channel(address)), std::move(token)})) {}
 
 VlmAdminClient::~VlmAdminClient() = default;
 
