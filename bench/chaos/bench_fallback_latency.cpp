@@ -23,8 +23,6 @@
 #include <iostream>
 #include <mutex>
 #include <optional>
-#include <regex>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -38,6 +36,7 @@
 #include "fsnav/common/topics.hpp"
 #include "fsnav/eval/arms.hpp"
 #include "fsnav/eval/stack_client.hpp"
+#include "../../tests/support/config_copy.hpp"
 #include "fsnav/sim/building.hpp"
 #include "fsnav/sim/episodes.hpp"
 #include "fsnav/sim/generator.hpp"
@@ -79,21 +78,11 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// Replaces the first match of `pattern` in a file of the config copy; a pattern that no
-// longer matches stops the bench (the figure would be measured on the wrong settings).
+// A pattern that no longer matches stops the bench (the figure would be measured on the wrong
+// settings).
 void edit_config(const fs::path& file, const std::string& pattern, const std::string& replacement) {
-  const std::string text = read_text(file);
-  const std::string edited =
-      std::regex_replace(text, std::regex(pattern), replacement, std::regex_constants::format_first_only);
-  if (edited == text) throw std::runtime_error(file.string() + ": pattern not found: " + pattern);
-  std::ofstream(file) << edited;
+  if (!fsnav::testing::replace_first(file, pattern, replacement))
+    throw std::runtime_error(file.string() + ": pattern not found: " + pattern);
 }
 
 // The config copy: the chaos tests' settings (320x240 frames, model calls that sleep their

@@ -13,8 +13,6 @@
 #include <fstream>
 #include <map>
 #include <memory>
-#include <regex>
-#include <sstream>
 #include <string>
 #include <thread>
 
@@ -30,28 +28,20 @@
 #include "fsnav/sim/episodes.hpp"
 #include "fsnav/sim/generator.hpp"
 #include "launcher.hpp"
+#include "../support/config_copy.hpp"
 
 namespace fsnav_chaos {
 
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
-inline std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using fsnav::testing::read_text;
 
 inline void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 
-// Replaces the first match of `pattern` in a config file (the copies are test-local).
+// Replaces the first match of `pattern` in a file of the config copy.
 inline void edit_config(const fs::path& file, const std::string& pattern, const std::string& replacement) {
-  const std::string text = read_text(file);
-  const std::string edited = std::regex_replace(text, std::regex(pattern), replacement,
-                                                std::regex_constants::format_first_only);
-  ASSERT_NE(text, edited) << file << ": pattern not found: " << pattern;
-  write_text(file, edited);
+  ASSERT_TRUE(fsnav::testing::replace_first(file, pattern, replacement)) << file << ": pattern not found: " << pattern;
 }
 
 inline bool pid_alive(pid_t pid) { return pid > 0 && ::kill(pid, 0) == 0; }

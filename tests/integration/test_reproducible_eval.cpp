@@ -15,8 +15,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,6 +23,7 @@
 #include "fsnav/sim/categories.hpp"
 #include "fsnav/sim/episodes.hpp"
 #include "fsnav/sim/generator.hpp"
+#include "../support/config_copy.hpp"
 
 namespace fsnav::integration {
 namespace {
@@ -39,20 +38,11 @@ constexpr double kMinGeodesicM = 3.0, kMaxGeodesicM = 8.0;  // short episodes ke
 constexpr int kMaxSteps = 200;                               // a failed episode ends at this cap
 constexpr auto kRunTimeout = 180s;                           // one fsnav-eval invocation, stack start included
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using fsnav::testing::read_text;
 
 // Replaces the first match of `pattern` in a config file of the test's copy.
 void edit_config(const fs::path& file, const std::string& pattern, const std::string& replacement) {
-  const std::string text = read_text(file);
-  const std::string edited =
-      std::regex_replace(text, std::regex(pattern), replacement, std::regex_constants::format_first_only);
-  ASSERT_NE(text, edited) << file << ": pattern not found: " << pattern;
-  std::ofstream(file) << edited;
+  ASSERT_TRUE(fsnav::testing::replace_first(file, pattern, replacement)) << file << ": pattern not found: " << pattern;
 }
 
 // The production configs (not the proxy's admin token: the proxy makes a fresh one), with the
