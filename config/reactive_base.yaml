@@ -65,6 +65,8 @@ memory:
 service:
   gate_timeout_ms: 500        # per step, for all gate verdicts; unanswered candidates fail open
   command_timeout_ms: 5000    # per trigger; the deliberator's own watchdog is longer in modelled time
+  gate_timeout_fast_ms: 10000     # the same waits while the sim runs in fast mode (its clock says so): there
+  command_timeout_fast_ms: 60000  # model latency is modelled time, these only guard against a hang
 episode_log:
   dir: episodes               # per-episode logs for fsnav-map, written at episode end; relative: under the
                               # service's --log-dir (off without one); empty: off; --episode-log-dir DIR overrides

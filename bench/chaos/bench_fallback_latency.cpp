@@ -255,9 +255,10 @@ int run(const Options& o) {
   };
   fsnav::eval::StackClient client(participant, client_options);
   if (!client.wait_for_stack(60000ms)) throw std::runtime_error("the stack did not come up; logs in " + launch.log_dir);
+  // The sim runs in fast mode, so the base waits for a command up to command_timeout_fast_ms.
   const auto command_timeout = std::chrono::milliseconds(fsnav::Config::load((config / "reactive_base.yaml").string())
                                                             .section("service")
-                                                            .get_int("command_timeout_ms", 1, 3600000));
+                                                            .get_int("command_timeout_fast_ms", 1, 3600000));
   FallbackTimer timer(participant, launcher, launcher_mutex, o.settle, command_timeout);
 
   std::vector<Fallback> fallbacks;

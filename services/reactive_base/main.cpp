@@ -37,12 +37,14 @@ class BaseNode {
         keyframes_(node.participant(), topics::kKeyframe),
         semantics_(node.participant(), topics::kMemoryObservation),
         traces_(node.participant(), topics::kStepTrace),
+        clock_(node.participant(), topics::kClock),
         gate_(node.participant(), topics::kGateRequest, topics::kGateReply, "reactive_base"),
         deliberator_(node.participant(), topics::kTrigger, topics::kCommand, "reactive_base") {}
 
   void tick() {
     observations_.wait(std::chrono::milliseconds(50));
     take_specs();
+    for (auto& c : clock_.take_all()) fast_sim_ = !c.data->real_time;
     for (auto& o : observations_.take_all()) {
       if (!episode_ || episode_id_ != o.data->episode_id) continue;
       if (answered(o.data->step)) {
@@ -161,7 +163,8 @@ class BaseNode {
 
   // One request at a time: the requester keeps only the reply it waits for.
   void ask_gate(ReactiveBase& base, long step, const std::vector<GateCandidate>& candidates) {
-    const auto deadline = Clock::now() + std::chrono::milliseconds(config_.service.gate_timeout_ms);
+    const auto deadline = Clock::now() + std::chrono::milliseconds(fast_sim_ ? config_.service.gate_timeout_fast_ms
+                                                                                : config_.service.gate_timeout_ms);
     for (const GateCandidate& c : candidates) {
       dds::Sample<fsnav_msg_GateRequest> request;
       fill_gate_request(*request, episode_id_, step, c);
@@ -188,7 +191,8 @@ class BaseNode {
       return;
     }
     base.note_deliberating();
-    const auto deadline = Clock::now() + std::chrono::milliseconds(config_.service.command_timeout_ms);
+    const auto deadline = Clock::now() + std::chrono::milliseconds(fast_sim_ ? config_.service.command_timeout_fast_ms
+                                                                                : config_.service.command_timeout_ms);
     auto command = deliberator_.wait_reply(id, deadline);
     if (!command) {
       spdlog::warn("step {}: deliberator {} on {}; continuing reactively", t.step, dds::to_string(command.error()),
@@ -217,12 +221,14 @@ class BaseNode {
   dds::Writer<fsnav_msg_Keyframe> keyframes_;
   dds::Writer<fsnav_msg_SemanticObservation> semantics_;
   dds::Writer<fsnav_msg_StepTrace> traces_;
+  dds::Reader<fsnav_msg_Clock> clock_;
   dds::Requester<fsnav_msg_GateRequest, fsnav_msg_GateReply> gate_;
   dds::Requester<fsnav_msg_Trigger, fsnav_msg_Command> deliberator_;
 
   std::string episode_id_;
   std::string run_id_;
   bool slow_layer_ = false;
+  bool fast_sim_ = false;  // the sim's clock says fast mode; real time until it says so
   std::unique_ptr<ReactiveBase> episode_;
   std::optional<EpisodeRecorder> recorder_;  // while the running episode's log is unwritten
   std::map<long, dds::Sample<fsnav_msg_Observation>> observations_by_step_;

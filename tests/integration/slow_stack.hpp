@@ -164,18 +164,7 @@ class SlowStack {
   void write_common_configs() {
     copy_config("perception.yaml");
     copy_config("memory_store.yaml");
-    // The base waits for the slow layer longer than in production: on a loaded test machine
-    // a verdict past the deadline would fail open after the proxy counted it.
-    auto base = read_file(std::string(FSNAV_SOURCE_DIR) + "/config/reactive_base.yaml");
-    if (!base) throw std::runtime_error(base.error());
-    std::string text(base->begin(), base->end());
-    for (const auto& [key, value] : {std::pair<std::string, std::string>{"gate_timeout_ms:", "gate_timeout_ms: 10000 #"},
-                                     {"command_timeout_ms:", "command_timeout_ms: 30000 #"}}) {
-      const size_t at = text.find(key);
-      if (at == std::string::npos) throw std::runtime_error("reactive_base.yaml has no " + key);
-      text.replace(at, key.size(), value);
-    }
-    write_text(dir_.file("reactive_base.yaml"), text);
+    copy_config("reactive_base.yaml");  // in fast mode it waits for the slow layer up to the *_fast_ms limits
     write_text(dir_.file("sim_bridge.yaml"),
                "mode: fast\nactuation_s: 0.25\ncamera: {width: 160, height: 120, hfov_deg: 79, min_depth_m: 0.5, "
                "max_depth_m: 5.0, height_m: 0.88}\nrgb_encoding: jpeg\njpeg_quality: 80\ncache_dir: " +

@@ -1,6 +1,7 @@
-// The reactive_base process on its own DDS domain (110, 111): it answers each lock-step with the
+// The reactive_base process on its own DDS domain (110-112): it answers each lock-step with the
 // action of that step, without waiting, when no gate and no deliberator are present; a step the
-// sim sends again is answered again, not run again.
+// sim sends again is answered again, not run again; how long it waits for a gate verdict follows
+// the sim's clock (real time or fast mode).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -8,6 +9,7 @@
 #include <thread>
 
 #include "fsnav/common/dds/reader.hpp"
+#include "fsnav/common/dds/request_reply.hpp"
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
@@ -29,6 +31,7 @@ class BaseUnderTest {
         frames_(participant_, topics::kPerception),
         actions_(participant_, topics::kAction),
         traces_(participant_, topics::kStepTrace),
+        clock_(participant_, topics::kClock),
         world_(8.0) {}
 
   bool ready() {
@@ -36,20 +39,29 @@ class BaseUnderTest {
            actions_.wait_for_writers(1, 5s) && traces_.wait_for_writers(1, 5s);
   }
 
-  void start_episode() {
+  void start_episode(const std::string& id = "svc:0", bool slow_layer = false) {
+    episode_id_ = id;
     dds::Sample<fsnav_msg_EpisodeSpec> episode;
-    dds::assign(episode->episode_id, "svc:0");
+    dds::assign(episode->episode_id, id);
     dds::assign(episode->goal_category, "chair");
     episode->max_steps = 500;
-    episode->ablation.slow_layer = false;
+    episode->ablation.slow_layer = slow_layer;
     specs_.write(episode);
     std::this_thread::sleep_for(200ms);  // the spec is state: let it arrive before step 0
   }
 
-  void send_step(int step) {
+  // What the sim publishes before each step.
+  void send_clock(bool real_time) {
+    dds::Sample<fsnav_msg_Clock> clock;
+    clock->real_time = real_time;
+    clock_.write(clock);
+  }
+
+  // `detection`: a chair box in the frame (the base asks the gate about it when one is there).
+  void send_step(int step, bool detection = false) {
     const auto depth = world_.render_depth(cam_, pose_);
     dds::Sample<fsnav_msg_Observation> obs;
-    dds::assign(obs->episode_id, "svc:0");
+    dds::assign(obs->episode_id, episode_id_);
     obs->step = step;
     obs->pose = fsnav_msg_Pose{pose_.x, pose_.y, 0, pose_.yaw};
     obs->camera = fsnav_msg_CameraInfo{static_cast<uint16_t>(cam_.width), static_cast<uint16_t>(cam_.height),
@@ -58,9 +70,17 @@ class BaseUnderTest {
                                        static_cast<float>(cam_.hfov_rad), 0.5f, 5.0f, 0.88f, 0.0f};
     dds::assign_sequence(obs->depth_mm, depth);
     dds::Sample<fsnav_msg_PerceptionFrame> frame;
-    dds::assign(frame->episode_id, "svc:0");
+    dds::assign(frame->episode_id, episode_id_);
     frame->step = step;
     frame->image_text_score = 0.3f;
+    if (detection) {
+      dds::resize_sequence(frame->detections, 1);
+      auto& d = frame->detections._buffer[0];
+      dds::assign(d.category, "chair");
+      d.score = 0.9f;
+      d.box = fsnav_msg_BoundingBox{70, 50, 90, 70};  // on the wall ahead: depth in the box
+      d.median_depth_m = 4.0f;
+    }
     observations_.write(obs);
     frames_.write(frame);
   }
@@ -101,7 +121,9 @@ class BaseUnderTest {
   dds::Writer<fsnav_msg_PerceptionFrame> frames_;
   dds::Reader<fsnav_msg_Action> actions_;
   dds::Reader<fsnav_msg_StepTrace> traces_;
+  dds::Writer<fsnav_msg_Clock> clock_;
   reactive::testing::SyntheticWorld world_;
+  std::string episode_id_ = "svc:0";
   const reactive::CameraModel cam_ = reactive::testing::test_camera();
   reactive::Pose3 pose_{4, 4, 0, 0};
   uint64_t collisions_ = 0;
@@ -143,6 +165,62 @@ TEST(ReactiveService, AStepSentAgainIsAnsweredAgainNotRunAgain) {
   std::this_thread::sleep_for(200ms);  // traces are best effort: let the last one arrive
   EXPECT_EQ(t.traces_of(0), 1) << "step 0 was run more than once";
   EXPECT_EQ(t.traces_of(1), 1);
+  EXPECT_EQ(t.stop(), 0);
+}
+
+// A gate whose verdict (REJECT) comes after `delay`, past the real-time limit (500 ms) and well
+// inside the fast-mode one (10 s).
+class SlowGate {
+ public:
+  SlowGate(dds::Participant& participant, std::chrono::milliseconds delay)
+      : replier_(participant, topics::kGateRequest, topics::kGateReply), delay_(delay) {}
+  // Answers every request that arrives within `window`; returns how many.
+  int serve(std::chrono::milliseconds window) {
+    int answered = 0;
+    const auto until = std::chrono::steady_clock::now() + window;
+    while (std::chrono::steady_clock::now() < until) {
+      replier_.requests().wait(50ms);
+      for (auto& r : replier_.take_requests()) {
+        std::this_thread::sleep_for(delay_);
+        dds::Sample<fsnav_msg_GateReply> reply;
+        dds::assign(reply->episode_id, r.data->episode_id);
+        reply->step = r.data->step;
+        reply->candidate_id = r.data->candidate_id;
+        reply->verdict = fsnav_msg_GATE_REJECT;
+        replier_.reply(*r.data, *reply);
+        ++answered;
+      }
+    }
+    return answered;
+  }
+
+ private:
+  dds::Replier<fsnav_msg_GateRequest, fsnav_msg_GateReply> replier_;
+  std::chrono::milliseconds delay_;
+};
+
+// In fast mode model latency is modelled time: a verdict that takes longer than the real-time
+// limit on a loaded machine must still count, or the run would depend on the load.
+TEST(ReactiveService, GateWaitFollowsTheSimClock) {
+  BaseUnderTest t(112);
+  dds::Participant gate_participant(112, "test_slow_gate");
+  SlowGate gate(gate_participant, 800ms);
+  ASSERT_TRUE(t.ready()) << "reactive_base never matched the test's endpoints";
+  std::this_thread::sleep_for(500ms);  // the base sees the gate as a replier
+  for (const bool real_time : {false, true}) {
+    const std::string id = real_time ? "svc:real-time" : "svc:fast";
+    t.start_episode(id, true);
+    t.send_clock(real_time);
+    std::this_thread::sleep_for(100ms);
+    t.send_step(0, true);
+    EXPECT_EQ(gate.serve(1500ms), 1) << id << ": the base asked the gate once";
+    auto action = t.action_for(0);
+    ASSERT_TRUE(action) << id << ": no action for step 0";
+    const fsnav_msg_EpisodeCounters& c = (*action)->counters;
+    EXPECT_EQ(c.gate_calls, 1u) << id;
+    EXPECT_EQ(c.gate_vetoes, real_time ? 0u : 1u) << id << ": the late REJECT counts only in fast mode";
+    EXPECT_EQ(c.gate_fail_open, real_time ? 1u : 0u) << id << ": in real time the late verdict fails open";
+  }
   EXPECT_EQ(t.stop(), 0);
 }
 

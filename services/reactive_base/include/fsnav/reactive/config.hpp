@@ -95,6 +95,10 @@ struct MemoryConfig {
 struct ServiceConfig {
   int gate_timeout_ms = 500;
   int command_timeout_ms = 5000;
+  // While the sim's clock says fast mode, model latency is modelled time and these waits only
+  // guard against a hang: a real-time limit there makes a run depend on the machine's load.
+  int gate_timeout_fast_ms = 10000;
+  int command_timeout_fast_ms = 60000;
 };
 
 // Per-episode logs for fsnav-map (docs/map.md), written at episode end only.
