@@ -39,12 +39,17 @@ PerceptionParams default_perception() {
   return p;
 }
 
-void BM_RenderAndPerceive(benchmark::State& state) {
-  const Building& b = bench_building();
+// The benchmark's arguments are the image width and height.
+CameraParams camera_of(const benchmark::State& state) {
   CameraParams camera;
   camera.width = static_cast<int>(state.range(0));
   camera.height = static_cast<int>(state.range(1));
-  Renderer renderer(b, camera);
+  return camera;
+}
+
+void BM_RenderAndPerceive(benchmark::State& state) {
+  const Building& b = bench_building();
+  Renderer renderer(b, camera_of(state));
   Perception perception(default_perception());
   const auto episodes = sample_episodes(b, {"chair", "bed", "sofa"}, 16, 1);
   Rng rng(3);
@@ -65,10 +70,7 @@ BENCHMARK(BM_RenderAndPerceive)->Args({640, 480})->Args({320, 240})->Unit(benchm
 // down and back up now and then (so tilted frames are part of the mix).
 void BM_EpisodeStep(benchmark::State& state) {
   const Building& b = bench_building();
-  CameraParams camera;
-  camera.width = static_cast<int>(state.range(0));
-  camera.height = static_cast<int>(state.range(1));
-  Renderer renderer(b, camera);
+  Renderer renderer(b, camera_of(state));
   Perception perception(default_perception());
   const auto episodes = sample_episodes(b, {"chair", "bed", "sofa"}, 8, 4);
   const Action script[] = {Action::MoveForward, Action::MoveForward, Action::TurnLeft,  Action::MoveForward,
@@ -105,8 +107,7 @@ void BM_ScriptedEpisodeOverDds(benchmark::State& state) {
   const auto episode = sample_episodes(bench_building(), {"chair", "bed", "sofa"}, 1, 2).front();
   fsnav::dds::Participant sim_participant(59, "sim_bridge");
   SimSettings settings;
-  settings.camera.width = static_cast<int>(state.range(0));
-  settings.camera.height = static_cast<int>(state.range(1));
+  settings.camera = camera_of(state);
   settings.cache_dir = dir;
   SimService sim(sim_participant, settings, default_perception());
   fsnav::dds::Participant client(59, "bench");
