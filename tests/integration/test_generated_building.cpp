@@ -42,16 +42,6 @@ void PrintTo(const GeneratedCase& c, std::ostream* os) { *os << "building seed "
 // Geodesic start → goal view point: a few metres, past the start room's door.
 constexpr double kMinGeodesicM = 3.0, kMaxGeodesicM = 8.0;
 
-sim::Building small_building(uint64_t seed) {
-  sim::GeneratorParams g;
-  g.name = "e2e";
-  g.seed = seed;
-  g.floors = 1;
-  g.width_m = 12;  // the generator's smallest footprint
-  g.depth_m = 8;
-  return sim::generate_building(g);
-}
-
 std::string room_of(const sim::Building& b, int floor, double x, double y) {
   const sim::Floor& f = *b.floor(floor);
   return f.room_at(f.grid.world_to_cell(x, y));
@@ -113,7 +103,7 @@ class GeneratedBuilding : public ::testing::TestWithParam<GeneratedCase> {};
 TEST_P(GeneratedBuilding, ReactiveOnlyFindsTheGoalInAnotherRoom) {
   const int domain = GetParam().domain;
   TempDir dir("generated");
-  const sim::Building building = small_building(GetParam().building_seed);
+  const sim::Building building = sim::testing::small_generated_building("e2e", GetParam().building_seed);
   const auto episode = episode_needing_exploration(building);
   ASSERT_TRUE(episode) << "the sampler drew no episode with the goal in another room";
   auto path = sim::write_building(building, dir.str());

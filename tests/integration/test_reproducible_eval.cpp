@@ -23,6 +23,7 @@
 #include "fsnav/sim/categories.hpp"
 #include "fsnav/sim/episodes.hpp"
 #include "fsnav/sim/generator.hpp"
+#include "../sim/sim_fixtures.hpp"
 #include "../support/config_copy.hpp"
 
 namespace fsnav::integration {
@@ -70,13 +71,7 @@ void write_configs(const fs::path& config, const fs::path& work) {
 // The first kEpisodes short episodes the sim's sampler draws in a small generated building,
 // as an fsnav-episodes/1 file; the building JSON goes to `buildings`.
 void write_episodes(const fs::path& buildings, const fs::path& episodes_file) {
-  sim::GeneratorParams params;
-  params.name = "repro";
-  params.seed = kBuildingSeed;
-  params.floors = 1;
-  params.width_m = 12;  // the generator's smallest footprint
-  params.depth_m = 8;
-  const sim::Building building = sim::generate_building(params);
+  const sim::Building building = sim::testing::small_generated_building("repro", kBuildingSeed);
   fs::create_directories(buildings);
   const auto written = sim::write_building(building, buildings.string());
   ASSERT_TRUE(written) << written.error();

@@ -6,8 +6,20 @@
 
 #include "fsnav/common/image.hpp"
 #include "fsnav/sim/building.hpp"
+#include "fsnav/sim/generator.hpp"
 
 namespace fsnav::sim::testing {
+
+// The generator's smallest building: one 12 m × 8 m floor, a corridor with rooms on both sides.
+inline Building small_generated_building(const std::string& name, uint64_t seed) {
+  GeneratorParams g;
+  g.name = name;
+  g.seed = seed;
+  g.floors = 1;
+  g.width_m = 12;
+  g.depth_m = 8;
+  return generate_building(g);
+}
 
 // One floor, `width_m` × `depth_m` at the origin, 5 cm cells: a one-cell solid wall around
 // the border and a navigable interior `margin_cells` away from it.

@@ -49,21 +49,13 @@ uint64_t digest(uint64_t h, const void* data, size_t n) {
   return h;
 }
 
-std::optional<dds::Sample<fsnav_msg_Observation>> wait_observation(Client& c, const std::string& id, int step) {
+// The sample of episode `id`, step `step`, from `reader` (observations or perception frames).
+template <class T>
+std::optional<dds::Sample<T>> wait_step(dds::Reader<T>& reader, const std::string& id, int step) {
   const auto until = std::chrono::steady_clock::now() + 20s;
   while (std::chrono::steady_clock::now() < until) {
-    c.observations.wait(50ms);
-    for (auto& r : c.observations.take_all())
-      if (id == r.data->episode_id && r.data->step == step) return std::move(r.data);
-  }
-  return std::nullopt;
-}
-
-std::optional<dds::Sample<fsnav_msg_PerceptionFrame>> wait_frame(Client& c, const std::string& id, int step) {
-  const auto until = std::chrono::steady_clock::now() + 20s;
-  while (std::chrono::steady_clock::now() < until) {
-    c.frames.wait(50ms);
-    for (auto& r : c.frames.take_all())
+    reader.wait(50ms);
+    for (auto& r : reader.take_all())
       if (id == r.data->episode_id && r.data->step == step) return std::move(r.data);
   }
   return std::nullopt;
@@ -101,12 +93,12 @@ RunResult drive(Client& c, const sim::EpisodeRecord& e, const std::string& build
   spec->seed = 1234;
   c.specs.write(spec);
   for (size_t k = 0; k < script.size(); ++k) {
-    auto obs = wait_observation(c, id, static_cast<int>(k));
+    auto obs = wait_step(c.observations, id, static_cast<int>(k));
     if (!obs) {
       ADD_FAILURE() << "no observation for step " << k;
       return run;
     }
-    auto frame = wait_frame(c, id, static_cast<int>(k));
+    auto frame = wait_step(c.frames, id, static_cast<int>(k));
     if (!frame) {
       ADD_FAILURE() << "no perception frame for step " << k;
       return run;
