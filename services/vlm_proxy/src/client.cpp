@@ -2,6 +2,8 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include <mutex>
+
 #include "vlm.grpc.pb.h"
 
 namespace fsnav::vlm {
@@ -27,26 +29,31 @@ Expected<Reply, std::string> unary(std::chrono::steady_clock::time_point deadlin
   return reply;
 }
 
-// gRPC backs off reconnecting up to 120 s by default: a proxy restarted after a crash would
-// stay unreachable to its clients long after it is back. On loopback a retry a second is cheap,
-// and calls still fail at once while the proxy is down (no wait-for-ready): fail-open stays fast.
-std::shared_ptr<grpc::Channel> proxy_channel(const std::string& address) {
-  grpc::ChannelArguments args;
-  args.SetInt(GRPC_ARG_INITIAL_RECONNECT_BACKOFF_MS, 250);
-  args.SetInt(GRPC_ARG_MIN_RECONNECT_BACKOFF_MS, 250);
-  args.SetInt(GRPC_ARG_MAX_RECONNECT_BACKOFF_MS, 1000);
-  return grpc::CreateCustomChannel(address, grpc::InsecureChannelCredentials(), args);
-}
-
 }  // namespace
 
+// A channel that failed to connect stays in TRANSIENT_FAILURE until gRPC's backoff (up to
+// 120 s) lets it retry, failing every call at once meanwhile: a proxy restarted after a crash
+// stayed unreachable long after it was back. Such a channel is replaced before a call; a fresh
+// one connects at once, and fails at once while the proxy is down, so fail-open stays fast.
 struct VlmClient::Impl {
-  std::unique_ptr<Vlm::Stub> stub;
+  std::string address;
+  std::mutex mutex;
+  std::shared_ptr<grpc::Channel> channel;
+  std::shared_ptr<Vlm::Stub> stub;  // shared: a replacement never pulls it from under a call
+
+  explicit Impl(std::string to) : address(std::move(to)) { connect(); }
+  void connect() {
+    channel = grpc::CreateChannel(address, grpc::InsecureChannelCredentials());
+    stub = Vlm::NewStub(channel);
+  }
+  std::shared_ptr<Vlm::Stub> usable_stub() {
+    std::lock_guard lock(mutex);
+    if (channel->GetState(false) == GRPC_CHANNEL_TRANSIENT_FAILURE) connect();
+    return stub;
+  }
 };
 
-VlmClient::VlmClient(const std::string& address)
-    : impl_(std::make_unique<Impl>(
-          Impl{Vlm::NewStub(proxy_channel(address))})) {}
+VlmClient::VlmClient(const std::string& address) : impl_(std::make_unique<Impl>(address)) {}
 
 VlmClient::~VlmClient() = default;
 
@@ -54,7 +61,7 @@ CompleteReply VlmClient::complete(const CompleteRequest& request, std::chrono::s
   grpc::ClientContext context;
   context.set_deadline(system_deadline(deadline));
   CompleteReply reply;
-  const grpc::Status status = impl_->stub->Complete(&context, request, &reply);
+  const grpc::Status status = impl_->usable_stub()->Complete(&context, request, &reply);
   if (status.ok()) return reply;
   CompleteReply failed;
   failed.set_refusal(status.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED ? REFUSAL_TIMEOUT
@@ -68,7 +75,7 @@ Expected<Counters, std::string> VlmClient::run_counters(const std::string& run_i
   RunRequest request;
   request.set_run_id(run_id);
   return unary<Counters>(deadline, [&](grpc::ClientContext* c, Counters* r) {
-    return impl_->stub->RunCounters(c, request, r);
+    return impl_->usable_stub()->RunCounters(c, request, r);
   });
 }
 
@@ -79,7 +86,7 @@ struct VlmAdminClient::Impl {
 
 VlmAdminClient::VlmAdminClient(const std::string& address, std::string token)
     : impl_(std::make_unique<Impl>(
-          Impl{VlmAdmin::NewStub(proxy_channel(address)), std::move(token)})) {}
+          Impl{VlmAdmin::NewStub(grpc::CreateChannel(address, grpc::InsecureChannelCredentials())), std::move(token)})) {}
 
 VlmAdminClient::~VlmAdminClient() = default;
 
