@@ -9,14 +9,23 @@ function(fsnav_test area unit)
   target_link_libraries(${target} PRIVATE ${ARG_LIBS} fsnav_common GTest::gtest GTest::gtest_main fsnav_warnings)
   target_compile_definitions(${target} PRIVATE
     FSNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FSNAV_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-  # gtest_discover_tests re-splits PROPERTIES on ';': a list value must keep its
-  # separators escaped or its second item is read as a property name.
-  set(labels ${area} ${ARG_LABELS})
-  string(REPLACE ";" "\\;" labels "${labels}")
   gtest_discover_tests(${target}
     PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/config/cyclonedds.xml"
-               LABELS "${labels}"
     DISCOVERY_TIMEOUT 30)
+  fsnav_label_discovered_tests(${target} ${area} ${ARG_LABELS})
+endfunction()
+
+# Labels go on the discovered tests from an include file CTest reads after the one
+# gtest_discover_tests wrote: through its PROPERTIES a list value loses its escaping
+# on the way to the discovery script, so a second label was read as a property name
+# (`ctest -L multiprocess` found nothing).
+function(fsnav_label_discovered_tests target)
+  set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
+  file(WRITE ${labels_file}
+    "if(DEFINED ${target}_TESTS)\n"
+    "  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${ARGN}\")\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
 endfunction()
 
 file(GLOB area_lists CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
