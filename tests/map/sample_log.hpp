@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "fsnav/reactive/episode_log.hpp"
+#include "../support/temp_dir.hpp"
 
 namespace fsnav::map::testing {
 
@@ -58,15 +59,6 @@ inline EpisodeLog sample_log() {
   return log;
 }
 
-// A fresh directory under the system temp dir, removed with the object.
-struct TempDir {
-  std::filesystem::path path;
-  explicit TempDir(const std::string& name)
-      : path(std::filesystem::temp_directory_path() / ("fsnav-map-" + name + "-" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() { std::filesystem::remove_all(path); }
-};
+using fsnav::testing::TempDir;
 
 }  // namespace fsnav::map::testing

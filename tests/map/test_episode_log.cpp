@@ -31,7 +31,7 @@ TEST(EpisodeLog, DirnameKeepsOnlySafeCharacters) {
 TEST(EpisodeLog, HandMadeLogRoundTrips) {
   TempDir tmp("roundtrip");
   const EpisodeLog log = sample_log();
-  const auto dir = write_episode_log(log, tmp.path.string());
+  const auto dir = write_episode_log(log, tmp.path().string());
   ASSERT_TRUE(dir) << dir.error();
   EXPECT_EQ(fs::path(*dir).filename(), "reactive_only_sample_7");
   const auto back = read_episode_log(*dir);
@@ -153,7 +153,7 @@ TEST(EpisodeRecorder, LogsAClosedLoopEpisodeAsTheBaseSawIt) {
 
   // And it survives the disk.
   TempDir tmp("recorder");
-  const auto dir = write_episode_log(log, tmp.path.string());
+  const auto dir = write_episode_log(log, tmp.path().string());
   ASSERT_TRUE(dir) << dir.error();
   const auto back = read_episode_log(*dir);
   ASSERT_TRUE(back) << back.error();
@@ -166,20 +166,20 @@ TEST(EpisodeRecorder, LogsAClosedLoopEpisodeAsTheBaseSawIt) {
 TEST(EpisodeLogDir, RelativeDirIsUnderTheServiceLogDir) {
   TempDir tmp("config");
   const Config file = Config::parse("{}", "reactive_base.yaml");
-  const std::string logs = (tmp.path / "logs").string();
+  const std::string logs = (tmp.path() / "logs").string();
   EXPECT_EQ(prepare_episode_log_dir(file, EpisodeLogConfig{"episodes"}, std::nullopt, logs),
             (fs::path(logs) / "episodes").string());
   EXPECT_TRUE(fs::is_directory(fs::path(logs) / "episodes"));
   EXPECT_EQ(prepare_episode_log_dir(file, EpisodeLogConfig{"episodes"}, std::nullopt, ""), "");
   EXPECT_EQ(prepare_episode_log_dir(file, EpisodeLogConfig{""}, std::nullopt, logs), "");
-  const std::string flag = (tmp.path / "by-flag").string();
+  const std::string flag = (tmp.path() / "by-flag").string();
   EXPECT_EQ(prepare_episode_log_dir(file, EpisodeLogConfig{""}, flag, logs), flag);
   EXPECT_EQ(prepare_episode_log_dir(file, EpisodeLogConfig{"episodes"}, std::string(), logs), "");
 }
 
 TEST(EpisodeLogDir, UncreatableDirNamesTheKey) {
   TempDir tmp("config-bad");
-  const fs::path blocker = tmp.path / "a-file";
+  const fs::path blocker = tmp.path() / "a-file";
   std::ofstream(blocker) << "x";
   const Config file = Config::parse("{}", "reactive_base.yaml");
   const std::string bad = (blocker / "episodes").string();

@@ -26,7 +26,7 @@ struct LogFixture : ::testing::Test {
   std::string dir;
 
   void SetUp() override {
-    const auto written = reactive::write_episode_log(sample_log(), tmp.path.string());
+    const auto written = reactive::write_episode_log(sample_log(), tmp.path().string());
     ASSERT_TRUE(written) << written.error();
     dir = *written;
   }
@@ -202,8 +202,8 @@ TEST_F(LogFixture, CliMalformedBuildingIsExitOne) {
 }
 
 TEST_F(LogFixture, CliWritesThePictureFindingTheEpisodeById) {
-  const std::string png = (tmp.path / "maps" / "m.png").string();
-  const Cli c = run({tmp.path.string(), "--episode", "reactive_only/sample:7", "--out", png});
+  const std::string png = (tmp.path() / "maps" / "m.png").string();
+  const Cli c = run({tmp.path().string(), "--episode", "reactive_only/sample:7", "--out", png});
   ASSERT_EQ(c.code, 0) << c.err;
   expect_has(c.err, "building '' not found");  // the sample log names no building
   const auto bytes = read_file(png);

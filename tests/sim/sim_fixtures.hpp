@@ -7,6 +7,7 @@
 #include "fsnav/common/image.hpp"
 #include "fsnav/sim/building.hpp"
 #include "fsnav/sim/generator.hpp"
+#include "../support/temp_dir.hpp"
 
 namespace fsnav::sim::testing {
 
@@ -59,23 +60,8 @@ inline Building two_floors() {
   return b;
 }
 
-// A temporary folder removed with the object.
-class TempDir {
- public:
-  explicit TempDir(const std::string& tag) {
-    path_ = std::filesystem::temp_directory_path() / ("fsnav-sim-" + tag + "-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string str() const { return path_.string(); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
-
-inline void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+using fsnav::testing::TempDir;
+using fsnav::testing::write_text;
 
 inline void write_grey_png(const std::string& path, int width, int height, uint8_t value) {
   Image image = make_image(width, height, 1);
