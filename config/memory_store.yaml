@@ -25,6 +25,7 @@ retrieval:
   room_radius_m: 1.2
   default_keyframes: 4
   context_lines: 8
+  wait_for_writes_s: 0.5        # a query of step k waits at most this long for the base's writes of step k
 montage:
   max_tiles: 8                  # the rescan loop's montage of ≤ 8 keyframes
   tile_width: 160

@@ -5,6 +5,7 @@ add_library(fsnav_memory STATIC
   src/memory_reads.cpp
   src/memory_service.cpp
   src/montage.cpp
+  src/query_queue.cpp
   src/semantic_grid.cpp
   src/view_ranking.cpp)
 target_include_directories(fsnav_memory PUBLIC include)

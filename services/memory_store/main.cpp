@@ -9,6 +9,7 @@
 #include "fsnav/common/service.hpp"
 #include "fsnav/common/topics.hpp"
 #include "fsnav/memory/memory_service.hpp"
+#include "fsnav/memory/query_queue.hpp"
 
 namespace {
 
@@ -47,6 +48,18 @@ void serve(ServiceNode& node) {
   dds::Reader<fsnav_msg_SemanticObservation> observations(node.participant(), topics::kMemoryObservation);
   dds::Replier<fsnav_msg_MemoryQuery, fsnav_msg_MemoryReply> replier(node.participant(), topics::kMemoryQuery,
                                                                     topics::kMemoryReply);
+  const auto wait = std::chrono::duration<double>(config.retrieval.wait_for_writes_s);
+  memory::QueryQueue queries(service, std::chrono::duration_cast<memory::QueryQueue::Clock::duration>(wait));
+  auto send = [&](const fsnav_msg_MemoryQuery& query, fsnav_msg_MemoryReply& reply, bool on_time) {
+    if (!on_time) {
+      spdlog::warn("query {} of step {} (episode '{}'): the writes of its step are not in after {:.2f} s; "
+                   "answered with what the memory holds",
+                   query.request_id, query.step, query.episode_id, wait.count());
+    }
+    replier.reply(query, reply);
+    spdlog::debug("query {} kind {} from {}: status {}", query.request_id, static_cast<int>(query.kind),
+                  query.requester, static_cast<int>(reply.status));
+  };
   dds_time_t episode_applied_at = 0;
   // Every handler first follows the episode, so writes of a new episode never meet the old one.
   auto episode = [&] { follow_episode(episodes, service, episode_applied_at); };
@@ -71,18 +84,16 @@ void serve(ServiceNode& node) {
   });
   waitset.attach(replier.requests().handle(), [&] {
     episode();
-    for (const auto& request : replier.take_requests(32)) {
-      dds::Sample<fsnav_msg_MemoryReply> reply;
-      service.answer(*request.data, *reply);
-      replier.reply(*request.data, *reply);
-      spdlog::debug("query {} kind {} from {}: status {}", request.data->request_id,
-                    static_cast<int>(request.data->kind), request.data->requester, static_cast<int>(reply->status));
-    }
+    for (auto& request : replier.take_requests(32)) queries.push(std::move(request.data), memory::QueryQueue::Clock::now());
   });
   spdlog::info("memory ready: {} floors x {} keyframes, {} object categories, {} room types",
                config.keyframes.max_floors, config.keyframes.per_floor_capacity, config.object_categories.size(),
                config.room_types.size());
-  node.run([&] { waitset.dispatch(std::chrono::milliseconds(100)); });
+  node.run([&] {
+    // While a query waits for writes, look again soon; its writes wake the waitset anyway.
+    waitset.dispatch(queries.empty() ? std::chrono::milliseconds(100) : std::chrono::milliseconds(5));
+    queries.answer_ready(memory::QueryQueue::Clock::now(), send);
+  });
 }
 
 }  // namespace

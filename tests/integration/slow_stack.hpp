@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -31,6 +32,7 @@
 #include "fsnav/sim/generator.hpp"
 #include "fsnav/sim/navigation.hpp"
 #include "fsnav/slow/ports.hpp"
+#include "../support/temp_dir.hpp"
 
 namespace fsnav::integration {
 
@@ -50,25 +52,8 @@ inline std::string slurp(const std::string& path) {
 
 inline double wrap_pi(double a) { return std::remainder(a, 2 * std::numbers::pi); }
 
-// A folder of configs and logs, removed with the object.
-class TempDir {
- public:
-  explicit TempDir(const std::string& tag)
-      : path_(fs::temp_directory_path() / ("fsnav-integ-" + tag + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  std::string str() const { return path_.string(); }
-
- private:
-  fs::path path_;
-};
-
-inline void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+using fsnav::testing::TempDir;
+using fsnav::testing::write_text;
 
 // A generated building on disk, and the ground truth the scenarios are placed with.
 struct World {
@@ -242,6 +227,9 @@ class Driver {
   ::testing::AssertionResult start_episode(const World& world, const std::string& id, const std::string& goal,
                                            int floor, double x, double y, double yaw, int max_steps = 500) {
     episode_id_ = id;
+    newest_keyframe_id_ = 0;
+    floor_grids_.clear();
+    for (const sim::Floor& f : world.building.floors) floor_grids_.push_back(memory_grid(f));
     dds::Sample<fsnav_msg_EpisodeSpec> spec;
     dds::assign(spec->episode_id, id);
     dds::assign(spec->run_id, kRunId);
@@ -308,21 +296,14 @@ class Driver {
     k->hfov_rad = static_cast<float>(kHfovRad);
     dds::assign_sequence(k->jpeg, encode_jpeg(thumbnail, 80));
     keyframes_.write(k);
+    newest_keyframe_id_ = std::max(newest_keyframe_id_, id);
   }
 
   // Room votes over a disc of occupancy cells around (x, y), as a view's footprint.
   void write_room(const sim::Floor& floor, long step, uint32_t keyframe_id, double x, double y, double radius_m,
                   const std::string& room) {
-    const GridTransform grid{floor.grid.origin_x - 5.0, floor.grid.origin_y - 5.0, 0.05};
-    dds::Sample<fsnav_msg_SemanticObservation> s;
-    dds::assign(s->episode_id, episode_id_);
-    s->step = static_cast<int32_t>(step);
-    s->floor = floor.index;
-    s->pose = fsnav_msg_Pose{x, y, 0, 0};
-    s->keyframe_id = keyframe_id;
-    s->grid_origin_x = grid.origin_x;
-    s->grid_origin_y = grid.origin_y;
-    s->grid_resolution_m = grid.resolution;
+    const GridTransform grid = memory_grid(floor);
+    auto s = semantic_observation(step, floor.index, fsnav_msg_Pose{x, y, 0, 0}, keyframe_id);
     dds::resize_sequence(s->room_probabilities, 1);
     dds::assign(s->room_probabilities._buffer[0].room_type, room);
     s->room_probabilities._buffer[0].probability = 1.0f;
@@ -386,7 +367,10 @@ class Driver {
     return t;
   }
 
+  // As the base does, the step's observation (here without a view) goes out before its
+  // trigger: the memory answers the deliberator's queries of step k once it has it.
   Expected<dds::Sample<fsnav_msg_Command>, dds::RequestError> deliberate(dds::Sample<fsnav_msg_Trigger>& t) {
+    semantics_.write(semantic_observation(t->step, t->floor, t->pose, newest_keyframe_id_));
     return triggers_.call(*t, 30000ms);
   }
 
@@ -410,6 +394,27 @@ class Driver {
   }
 
  private:
+  // The memory's view of a floor: a 5 cm grid with a margin around the building's own.
+  static GridTransform memory_grid(const sim::Floor& floor) {
+    return GridTransform{floor.grid.origin_x - 5.0, floor.grid.origin_y - 5.0, 0.05};
+  }
+
+  // An observation of `step` without footprint, room votes or objects.
+  dds::Sample<fsnav_msg_SemanticObservation> semantic_observation(long step, int floor, const fsnav_msg_Pose& pose,
+                                                                  uint32_t keyframe_id) const {
+    const GridTransform& grid = floor_grids_.at(static_cast<size_t>(floor));
+    dds::Sample<fsnav_msg_SemanticObservation> s;
+    dds::assign(s->episode_id, episode_id_);
+    s->step = static_cast<int32_t>(step);
+    s->floor = floor;
+    s->pose = pose;
+    s->keyframe_id = keyframe_id;
+    s->grid_origin_x = grid.origin_x;
+    s->grid_origin_y = grid.origin_y;
+    s->grid_resolution_m = grid.resolution;
+    return s;
+  }
+
   dds::Participant participant_;
   dds::Writer<fsnav_msg_EpisodeSpec> specs_;
   dds::Reader<fsnav_msg_Observation> observations_;
@@ -420,6 +425,8 @@ class Driver {
   dds::Requester<fsnav_msg_Trigger, fsnav_msg_Command> triggers_;
   dds::Requester<fsnav_msg_GateRequest, fsnav_msg_GateReply> gate_;
   std::string episode_id_;
+  std::vector<GridTransform> floor_grids_;  // by floor index, from the running episode's building
+  uint32_t newest_keyframe_id_ = 0;
 };
 
 }  // namespace fsnav::integration

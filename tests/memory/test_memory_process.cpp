@@ -1,11 +1,15 @@
 // The memory_store process over DDS (own domain 81): episode spec, keyframe and observation
 // writes, every reply kind through the request/reply pair, a malformed write that must not
-// land, and a clean stop on SIGTERM.
+// land, a query that overtook the writes of its step, and a clean stop on SIGTERM.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <future>
 #include <limits>
 #include <thread>
 
+#include "../support/config_copy.hpp"
+#include "../support/temp_dir.hpp"
 #include "dds_builders.hpp"
 #include "fsnav/common/dds/request_reply.hpp"
 #include "fsnav/common/process.hpp"
@@ -20,12 +24,24 @@ using Requester = dds::Requester<fsnav_msg_MemoryQuery, fsnav_msg_MemoryReply>;
 constexpr int kDomain = 81;
 const std::string kEpisode = "process-ep";
 
-Process start_memory_store() {
+Process start_memory_store(const std::string& config_dir) {
   ProcessSpec spec;
   spec.program = std::string(FSNAV_BIN_DIR) + "/memory_store";
-  spec.args = {"--domain", std::to_string(kDomain), "--config-dir", std::string(FSNAV_SOURCE_DIR) + "/config",
-               "--log-level", "warn"};
+  spec.args = {"--domain", std::to_string(kDomain), "--config-dir", config_dir, "--log-level", "warn"};
   return Process(spec);
+}
+
+// The shipped config with a query's wait for the writes of its step raised to 5 s, so a
+// loaded machine cannot make the writes arrive after the wait is over.
+std::string patient_config_dir() {
+  static const fsnav::testing::TempDir dir("memory-patient-config");
+  std::filesystem::copy(std::string(FSNAV_SOURCE_DIR) + "/config", dir.path(),
+                        std::filesystem::copy_options::recursive | std::filesystem::copy_options::overwrite_existing);
+  if (!fsnav::testing::replace_first(dir.file("memory_store.yaml"), "wait_for_writes_s: [0-9.]+",
+                                     "wait_for_writes_s: 5.0")) {
+    throw std::runtime_error("memory_store.yaml has no retrieval.wait_for_writes_s");
+  }
+  return dir.str();
 }
 
 template <class F>
@@ -40,6 +56,9 @@ bool eventually(F condition, std::chrono::milliseconds timeout) {
 
 class MemoryProcess : public ::testing::Test {
  protected:
+  explicit MemoryProcess(const std::string& config_dir = std::string(FSNAV_SOURCE_DIR) + "/config")
+      : store(start_memory_store(config_dir)) {}
+
   std::optional<dds::Sample<fsnav_msg_MemoryReply>> ask(fsnav_msg_MemoryQueryKind kind, int floor, double x, double y,
                                                          uint32_t keyframe = 0) {
     auto query = query_sample(kEpisode, kind, floor, x, y, keyframe);
@@ -48,7 +67,7 @@ class MemoryProcess : public ::testing::Test {
     return std::move(*reply);
   }
 
-  Process store = start_memory_store();
+  Process store;
   dds::Participant participant{kDomain, "memory-test-client"};
   dds::Writer<fsnav_msg_EpisodeSpec> episodes{participant, topics::kEpisodeSpec};
   dds::Writer<fsnav_msg_Keyframe> keyframes{participant, topics::kKeyframe};
@@ -124,6 +143,34 @@ TEST_F(MemoryProcess, AnswersEveryQueryKindOverDdsAndRejectsMalformedWrites) {
       10000ms));
 
   EXPECT_EQ(store.stop(5000ms), 0) << "memory_store exits cleanly on SIGTERM";
+}
+
+class PatientMemoryProcess : public MemoryProcess {
+ protected:
+  PatientMemoryProcess() : MemoryProcess(patient_config_dir()) {}
+};
+
+// The base writes a step's keyframe and observation before its trigger, but the deliberator's
+// query travels on another topic and may overtake them: it is answered once they have landed.
+TEST_F(PatientMemoryProcess, AQuerySentBeforeTheWritesOfItsStepIsAnsweredWithThem) {
+  ASSERT_TRUE(eventually([&] { return requester.replier_present(); }, 10000ms)) << "memory_store never appeared";
+  ASSERT_TRUE(keyframes.wait_for_readers(1, 5000ms));
+  ASSERT_TRUE(observations.wait_for_readers(1, 5000ms));
+  episodes.write(episode_sample(kEpisode));
+
+  auto query = query_sample(kEpisode, fsnav_msg_MEMORY_RETRIEVE, 0, 4.1, 5.1);
+  query->step = 1;
+  auto pending = std::async(std::launch::async, [&] { return requester.call(*query, 10000ms); });
+  std::this_thread::sleep_for(300ms);
+  keyframes.write(keyframe_sample(kEpisode, 1, 0, 0.5, 5.1, 0.0));
+  observations.write(observation_sample(kEpisode, 1, 0, 2.0, 4.0, 6.0, 6.0, "kitchen"));
+
+  auto reply = pending.get();
+  ASSERT_TRUE(reply) << "no answer";
+  EXPECT_EQ((*reply)->status, fsnav_msg_STATUS_OK) << (*reply)->message;
+  EXPECT_STREQ((*reply)->room_estimate, "kitchen");
+  ASSERT_EQ((*reply)->keyframes._length, 1u);
+  EXPECT_EQ((*reply)->keyframes._buffer[0].keyframe_id, 1u);
 }
 
 }  // namespace

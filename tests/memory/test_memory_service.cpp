@@ -1,6 +1,8 @@
 // MemoryService: episode handling and every query kind answered into a MemoryReply sample.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "dds_builders.hpp"
 #include "fsnav/memory/memory_service.hpp"
 
@@ -123,6 +125,41 @@ TEST_F(Service, ALateSpecKeepsTheWritesAndALaterRunOfTheSameIdResets) {
   ASSERT_TRUE(reset.has_value());
   EXPECT_EQ(reset->keyframes, 2u);
   EXPECT_EQ(service.memory().keyframes().total(), 0u);
+}
+
+// SetUp wrote keyframes 1, 2 and the observations of steps 1, 2.
+TEST_F(Service, AQueryOfAStepWaitsForThatStepsObservationAndTheKeyframeItNames) {
+  auto q = query_sample("ep-1", fsnav_msg_MEMORY_RETRIEVE, 0, 4.1, 5.1);
+  q->step = 2;
+  EXPECT_TRUE(service.writes_arrived_for(*q));
+  q->step = 3;
+  EXPECT_FALSE(service.writes_arrived_for(*q)) << "no observation of step 3 yet";
+  ASSERT_FALSE(service.on_observation(*observation_sample("ep-1", 3, 0, 2.0, 4.0, 3.0, 5.0, "kitchen")));
+  EXPECT_FALSE(service.writes_arrived_for(*q)) << "the observation names keyframe 3, which is not in";
+  ASSERT_FALSE(service.on_keyframe(*keyframe_sample("ep-1", 3, 0, 0.5, 5.3, 0.0)));
+  EXPECT_TRUE(service.writes_arrived_for(*q));
+  q->step = -1;
+  EXPECT_TRUE(service.writes_arrived_for(*q)) << "a negative step waits for nothing";
+}
+
+TEST_F(Service, ARejectedWriteOfTheStepCountsAsArrivedButItsKeyframeIdIsNotAwaited) {
+  auto broken = observation_sample("ep-1", 99, 0, 2.0, 4.0, 3.0, 5.0, "kitchen");
+  broken->step = 4;
+  broken->pose.x = std::numeric_limits<double>::quiet_NaN();
+  ASSERT_TRUE(service.on_observation(*broken));
+  auto q = query_sample("ep-1", fsnav_msg_MEMORY_RETRIEVE, 0, 4.1, 5.1);
+  q->step = 4;
+  EXPECT_TRUE(service.writes_arrived_for(*q));
+}
+
+TEST_F(Service, AQueryOfAnotherEpisodeWaitsAndANewEpisodeStartsFromNothing) {
+  auto q = query_sample("ep-2", fsnav_msg_MEMORY_RETRIEVE, 0, 4.1, 5.1);
+  q->step = 0;
+  EXPECT_FALSE(service.writes_arrived_for(*q)) << "the memory does not hold ep-2 yet";
+  ASSERT_TRUE(service.on_episode(*episode_sample("ep-2")).has_value());
+  EXPECT_FALSE(service.writes_arrived_for(*q)) << "nothing of ep-2 written yet";
+  ASSERT_FALSE(service.on_observation(*observation_sample("ep-2", 0, 0, 2.0, 4.0, 3.0, 5.0, "kitchen")));
+  EXPECT_TRUE(service.writes_arrived_for(*q));
 }
 
 }  // namespace

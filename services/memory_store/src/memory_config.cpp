@@ -54,7 +54,7 @@ KeyframeSettings keyframe_settings(const Config& c) {
 
 RetrievalSettings retrieval_settings(const Config& c) {
   c.expect_only({"lambda_per_m", "min_distance_m", "max_distance_m", "relaxed_radius_cells", "instance_radius_m",
-                 "coverage_radius_m", "room_radius_m", "default_keyframes", "context_lines"});
+                 "coverage_radius_m", "room_radius_m", "default_keyframes", "context_lines", "wait_for_writes_s"});
   RetrievalSettings r;
   r.lambda_per_m = c.get_double("lambda_per_m", 0.0, 10.0);
   r.min_distance_m = c.get_double("min_distance_m", 0.0, 50.0);
@@ -69,6 +69,7 @@ RetrievalSettings retrieval_settings(const Config& c) {
   r.room_radius_m = c.get_double("room_radius_m", 0.0, 50.0);
   r.default_keyframes = as_int(c, "default_keyframes", 1, 32);  // MemoryReply.keyframes holds 32
   r.context_lines = as_int(c, "context_lines", 1, 64);
+  r.wait_for_writes_s = c.get_double("wait_for_writes_s", 0.0, 10.0);
   return r;
 }
 

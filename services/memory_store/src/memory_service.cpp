@@ -115,6 +115,7 @@ std::optional<ResetEvent> MemoryService::on_episode(const fsnav_msg_EpisodeSpec&
   episode_id_ = spec.episode_id;
   run_id_ = spec.run_id;
   memory_.reset(spec.ablation.semantic_grid);
+  arrived_ = ArrivedWrites{};
   return event;
 }
 
@@ -133,12 +134,25 @@ WriteOutcome MemoryService::counted(WriteOutcome outcome) {
 
 WriteOutcome MemoryService::on_keyframe(const fsnav_msg_Keyframe& keyframe) {
   if (auto wrong = check_episode(keyframe.episode_id)) return counted(wrong);
+  arrived_.newest_keyframe_id = std::max<unsigned long>(arrived_.newest_keyframe_id, keyframe.keyframe_id);
   return counted(memory_.add_keyframe(record_of(keyframe)));
 }
 
 WriteOutcome MemoryService::on_observation(const fsnav_msg_SemanticObservation& observation) {
   if (auto wrong = check_episode(observation.episode_id)) return counted(wrong);
-  return counted(memory_.add_observation(record_of(observation)));
+  WriteOutcome outcome = memory_.add_observation(record_of(observation));
+  if (observation.step >= arrived_.newest_observation_step) {
+    arrived_.newest_observation_step = observation.step;
+    // A rejected observation's keyframe id may be the broken field: never wait for it.
+    arrived_.keyframe_of_newest_observation = outcome ? 0 : observation.keyframe_id;
+  }
+  return counted(std::move(outcome));
+}
+
+bool MemoryService::writes_arrived_for(const fsnav_msg_MemoryQuery& query) const {
+  if (query.step < 0) return true;
+  return episode_id_ == query.episode_id && arrived_.newest_observation_step >= query.step &&
+         arrived_.newest_keyframe_id >= arrived_.keyframe_of_newest_observation;
 }
 
 uint64_t MemoryService::rejected_total() const { return std::accumulate(rejected_.begin(), rejected_.end(), 0ull); }

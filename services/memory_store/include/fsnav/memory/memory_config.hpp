@@ -37,6 +37,7 @@ struct RetrievalSettings {
   double room_radius_m = 1.2;      // neighbourhood voting for the room estimate when the cell has none
   int default_keyframes = 4;       // when MemoryQuery.max_items is 0
   int context_lines = 8;           // keyframes listed in a step context
+  double wait_for_writes_s = 0.5;  // a query of step k waits at most this long for the writes of step k
 };
 
 struct MontageSettings {

@@ -28,6 +28,12 @@ class MemoryService {
   WriteOutcome on_keyframe(const fsnav_msg_Keyframe& keyframe);
   WriteOutcome on_observation(const fsnav_msg_SemanticObservation& observation);
 
+  // True once the writes a query of step k must see are in: the query's episode, an
+  // observation of a step >= k and the keyframe it names. The base writes them before it
+  // triggers the deliberator, but DDS orders samples per topic only, so a query can
+  // overtake them. A query of a negative step waits for nothing.
+  bool writes_arrived_for(const fsnav_msg_MemoryQuery& query) const;
+
   // Fills everything but request_id and requester (the Replier addresses the reply).
   void answer(const fsnav_msg_MemoryQuery& query, fsnav_msg_MemoryReply& reply) const;
 
@@ -40,7 +46,15 @@ class MemoryService {
   WriteOutcome check_episode(const char* episode_id);
   WriteOutcome counted(WriteOutcome outcome);
 
+  // What arrived of the current episode, rejected writes included (they will not improve).
+  struct ArrivedWrites {
+    long newest_observation_step = -1;
+    unsigned long keyframe_of_newest_observation = 0;  // of an applied observation; 0 = none
+    unsigned long newest_keyframe_id = 0;
+  };
+
   CoordinateMemory memory_;
+  ArrivedWrites arrived_;
   std::string episode_id_;  // empty until the first episode spec or write
   std::string run_id_;      // a later run may replay the same episode id: a new episode too
   std::array<uint64_t, kRejectReasonCount> rejected_{};
