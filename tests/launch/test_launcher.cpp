@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "../support/temp_dir.hpp"
 #include "fsnav/common/loopback_port.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/service.hpp"
@@ -34,12 +35,6 @@ bool pid_alive(pid_t pid) { return ::kill(pid, 0) == 0; }
 
 class LauncherTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    log_dir_ = std::filesystem::temp_directory_path() / ("fsnav_launch_test_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(log_dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(log_dir_); }
-
   fsnav::Process launch(int domain) {
     fsnav::ProcessSpec spec;
     spec.program = std::string(FSNAV_BIN_DIR) + "/fsnav-launch";
@@ -48,7 +43,7 @@ class LauncherTest : public ::testing::Test {
     spec.args = {"--domain", std::to_string(domain), "--config-dir", std::string(FSNAV_SOURCE_DIR) + "/config",
                  "--log-dir", log_dir_.string(), "--",
                  "--vlm-address", "127.0.0.1:" + std::to_string(fsnav::free_loopback_port())};
-    spec.stdout_file = spec.stderr_file = (log_dir_.string() + ".out");
+    spec.stdout_file = spec.stderr_file = out_file_;
     return fsnav::Process(spec);
   }
 
@@ -59,18 +54,20 @@ class LauncherTest : public ::testing::Test {
     return true;
   }
 
-  std::filesystem::path log_dir_;
+  fsnav::testing::TempDir tmp_{"launch-test"};
+  std::filesystem::path log_dir_ = tmp_.path() / "logs";  // the launcher creates it
+  std::string out_file_ = tmp_.file("launch.out");
 };
 
 TEST_F(LauncherTest, StartsSixServicesThatSeeEachOtherAndStopsCleanly) {
   fsnav::Process launcher = launch(31);
-  ASSERT_TRUE(eventually([&] { return all_see_each_other(); }, 20000ms)) << read_text(log_dir_.string() + ".out");
+  ASSERT_TRUE(eventually([&] { return all_see_each_other(); }, 20000ms)) << read_text(out_file_);
 
   launcher.signal(SIGINT);
   const auto status = launcher.wait(15000ms);
   ASSERT_TRUE(status.has_value()) << "launcher did not stop";
-  EXPECT_EQ(*status, 0) << read_text(log_dir_.string() + ".out");
-  const std::string out = read_text(log_dir_.string() + ".out");
+  EXPECT_EQ(*status, 0) << read_text(out_file_);
+  const std::string out = read_text(out_file_);
   for (const auto& service : fsnav::kServiceNames) {
     EXPECT_NE(out.find(service + " stopped (status 0)"), std::string::npos) << service;
     EXPECT_NE(read_text(log_dir_ / (service + ".log")).find(service + " stopping on signal"), std::string::npos);
@@ -81,19 +78,19 @@ TEST_F(LauncherTest, RestartsACrashedServiceAndLeavesNoOrphan) {
   fsnav::Process launcher = launch(32);
   ASSERT_TRUE(eventually([&] { return all_see_each_other(); }, 20000ms));
   // The launcher logs each child's pid; kill the deliberator with SIGKILL.
-  const std::string out = read_text(log_dir_.string() + ".out");
+  const std::string out = read_text(out_file_);
   const auto at = out.find("started deliberator (pid ");
   ASSERT_NE(at, std::string::npos);
   const pid_t first = std::stoi(out.substr(at + std::string("started deliberator (pid ").size()));
   ASSERT_EQ(::kill(first, SIGKILL), 0);
   ASSERT_TRUE(eventually([&] {
-    const std::string now = read_text(log_dir_.string() + ".out");
+    const std::string now = read_text(out_file_);
     return now.find("started deliberator (pid ", at + 1) != std::string::npos;
   }, 10000ms)) << "deliberator was not restarted";
 
   launcher.signal(SIGTERM);
   ASSERT_TRUE(launcher.wait(15000ms).has_value());
-  const std::string final_out = read_text(log_dir_.string() + ".out");
+  const std::string final_out = read_text(out_file_);
   const auto second_at = final_out.find("started deliberator (pid ", at + 1);
   const pid_t second = std::stoi(final_out.substr(second_at + std::string("started deliberator (pid ").size()));
   EXPECT_FALSE(pid_alive(second));

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "../support/temp_dir.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/vlm/client.hpp"
 
@@ -25,9 +26,6 @@ std::string slurp(const std::string& path) {
 
 struct ProxyProcess : ::testing::Test {
   void SetUp() override {
-    dir = (std::filesystem::temp_directory_path() / ("fsnav_vlm_process_" + std::to_string(::getpid()))).string();
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
     std::ofstream(dir + "/calls.jsonl")
         << R"({"run_id":"r","decision_id":"d","task":"verify","text":"{\"is_target\":true,\"confidence\":0.9}"})" << "\n";
     std::ofstream(dir + "/vlm_proxy.yaml") << R"(listen: 127.0.0.1:0
@@ -68,7 +66,8 @@ backends:
     return status.value_or(-1);
   }
 
-  std::string dir;
+  fsnav::testing::TempDir tmp{"vlm-process"};  // first: removed after the proxy has stopped
+  std::string dir = tmp.str();
   std::string address;
   std::optional<fsnav::Process> proxy;
 };
@@ -123,8 +122,8 @@ TEST_F(ProxyProcess, TokenFileIsCreatedOnFirstStart) {
 }
 
 TEST(ProxyProcessConfig, WrongConfigStopsTheProcessNamingTheKey) {
-  const auto dir = std::filesystem::temp_directory_path() / ("fsnav_vlm_badcfg_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const fsnav::testing::TempDir tmp("vlm-badcfg");
+  const std::filesystem::path dir = tmp.path();
   std::ofstream(dir / "vlm_proxy.yaml") << "listen: 127.0.0.1:0\nadmin_token_file: t\nbackend: gpt5\n";
   fsnav::Process p({fsnav::sibling_executable("vlm_proxy"),
                     {"--domain", "62", "--config-dir", dir.string()},

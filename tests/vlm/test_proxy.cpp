@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../support/temp_dir.hpp"
 #include "fake_backend.hpp"
 #include "fsnav/vlm/admin.hpp"
 #include "fsnav/vlm/proxy.hpp"
@@ -22,12 +23,6 @@ ProxyOptions options() {
   o.limits.floor_calls = 1;
   o.breaker = {3, 30.0};
   return o;
-}
-
-std::string temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("fsnav_vlm_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir.string();
 }
 
 }  // namespace
@@ -190,7 +185,8 @@ TEST(Proxy, SwapInstallsTheNewBackendAndKeepsBreakersPerBackend) {
 }
 
 TEST(Replay, RecordedCallsReplayInOrderPerKey) {
-  const std::string dir = temp_dir("replay");
+  const fsnav::testing::TempDir tmp("vlm-replay");
+  const std::string dir = tmp.str();
   const std::string log = dir + "/calls.jsonl";
   std::filesystem::remove(log);
   {
@@ -212,7 +208,8 @@ TEST(Replay, RecordedCallsReplayInOrderPerKey) {
 }
 
 TEST(Replay, MalformedLogNamesFileAndLine) {
-  const std::string log = temp_dir("replay_bad") + "/bad.jsonl";
+  const fsnav::testing::TempDir tmp("vlm-replay-bad");
+  const std::string log = tmp.file("bad.jsonl");
   std::ofstream(log) << R"({"run_id":"r","decision_id":"d","task":"verify","text":"{}"})" << "\n"
                      << R"({"run_id":"r","decision_id":"d","task":"verify"})" << "\n";
   try {
@@ -269,7 +266,8 @@ backends:
 }
 
 TEST(ProxySettings, TokenFileIsCreatedOnceAndRead) {
-  const std::string path = temp_dir("token") + "/sub/admin.token";
+  const fsnav::testing::TempDir tmp("vlm-token");
+  const std::string path = tmp.file("sub/admin.token");
   std::filesystem::remove(path);
   EXPECT_TRUE(ensure_token_file(path));
   const std::string token = read_token_file(path);
@@ -282,7 +280,8 @@ TEST(ProxySettings, TokenFileIsCreatedOnceAndRead) {
 }
 
 TEST(ProxyAdmin, FailedSwapKeepsTheRunningBackend) {
-  const std::string dir = temp_dir("admin");
+  const fsnav::testing::TempDir tmp("vlm-admin");
+  const std::string dir = tmp.str();
   std::ofstream(dir + "/token") << "s3cret\n";
   std::ofstream(dir + "/calls.jsonl") << "";
   std::ofstream(dir + "/vlm_proxy.yaml") << R"(listen: 127.0.0.1:0

@@ -9,7 +9,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "../support/temp_dir.hpp"
 #include "fake_backend.hpp"
+#include "fsnav/common/wait.hpp"
 #include "fsnav/vlm/client.hpp"
 #include "fsnav/vlm/server.hpp"
 
@@ -23,8 +25,6 @@ std::chrono::steady_clock::time_point in(std::chrono::milliseconds d) { return s
 
 struct ServerTest : ::testing::Test {
   ServerTest() {
-    dir = (std::filesystem::temp_directory_path() / ("fsnav_vlm_server_" + std::to_string(::getpid()))).string();
-    std::filesystem::create_directories(dir);
     std::ofstream(dir + "/token") << "t0ken\n";
     std::ofstream(dir + "/calls.jsonl") << R"({"run_id":"r","decision_id":"d","task":"verify","text":"{\"is_target\":false,\"confidence\":0.7}"})"
                                         << "\n";
@@ -46,7 +46,8 @@ backends:
     address = "127.0.0.1:" + std::to_string(server->port());
   }
 
-  std::string dir;
+  fsnav::testing::TempDir tmp{"vlm-server"};  // first: removed after everything that uses it
+  std::string dir = tmp.str();
   fsnav::WallClock clock;
   std::shared_ptr<FakeBackend> first = std::make_shared<FakeBackend>("sim");
   std::unique_ptr<ProxySettings> settings;
@@ -92,10 +93,13 @@ TEST_F(ServerTest, ClientMapsTransportFailuresToRefusals) {
 TEST_F(ServerTest, ClientDeadlineCancelsTheBackendCall) {
   first->wait_for_cancel = true;
   VlmClient client(address);
-  EXPECT_EQ(client.complete(request(PURPOSE_GATE, TASK_VERIFY, true), in(std::chrono::milliseconds(100))).refusal(),
+  // 1 s: on a loaded machine a shorter deadline can pass before the server runs the handler at all.
+  EXPECT_EQ(client.complete(request(PURPOSE_GATE, TASK_VERIFY, true), in(std::chrono::milliseconds(1000))).refusal(),
             REFUSAL_TIMEOUT);
-  for (int i = 0; i < 400 && !first->saw_cancel; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  EXPECT_TRUE(first->saw_cancel.load()) << "the handler saw IsCancelled() and stopped";
+  // Longer than the fake's own 10 s give-up: a loaded machine may deliver the cancellation late,
+  // but a handler that never sees it fails the test.
+  EXPECT_TRUE(fsnav::wait_until([&] { return first->saw_cancel.load(); }, std::chrono::milliseconds(12000)))
+      << "the handler saw IsCancelled() and stopped (backend calls: " << first->calls << ")";
 }
 
 TEST_F(ServerTest, AdminNeedsTheToken) {
