@@ -11,7 +11,8 @@ map:
 objects:
   cluster_tolerance_m: 0.4    # euclidean clustering of goal points into instances
   min_support: 2              # fused detections before an instance may authorize STOP
-  depth_band_m: 0.4           # box pixels within this of the median depth are the object
+  depth_band_m: 0.4           # box pixels within this of the median depth are the object ...
+  min_point_height_m: 0.1     # ... unless they are this close to the floor: floor beside a bed is not the bed
   min_score: 0.3              # detections below this score are not candidates
 frontiers:
   min_size_cells: 8           # 0.4 m of boundary

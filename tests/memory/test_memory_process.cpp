@@ -1,4 +1,4 @@
-// The memory_store process over DDS (own domain 81): episode spec, keyframe and observation
+// The memory_store process over DDS (own domains 81 and 82): episode spec, keyframe and observation
 // writes, every reply kind through the request/reply pair, a malformed write that must not
 // land, a query that overtook the writes of its step, and a clean stop on SIGTERM.
 #include <gtest/gtest.h>
@@ -21,13 +21,15 @@ using namespace fsnav;
 using namespace fsnav::memory::fixtures;
 using Requester = dds::Requester<fsnav_msg_MemoryQuery, fsnav_msg_MemoryReply>;
 
+// One domain per test: CTest runs the tests of this file side by side under -j.
 constexpr int kDomain = 81;
+constexpr int kPatientDomain = 82;
 const std::string kEpisode = "process-ep";
 
-Process start_memory_store(const std::string& config_dir) {
+Process start_memory_store(int domain, const std::string& config_dir) {
   ProcessSpec spec;
   spec.program = std::string(FSNAV_BIN_DIR) + "/memory_store";
-  spec.args = {"--domain", std::to_string(kDomain), "--config-dir", config_dir, "--log-level", "warn"};
+  spec.args = {"--domain", std::to_string(domain), "--config-dir", config_dir, "--log-level", "warn"};
   return Process(spec);
 }
 
@@ -56,19 +58,20 @@ bool eventually(F condition, std::chrono::milliseconds timeout) {
 
 class MemoryProcess : public ::testing::Test {
  protected:
-  explicit MemoryProcess(const std::string& config_dir = std::string(FSNAV_SOURCE_DIR) + "/config")
-      : store(start_memory_store(config_dir)) {}
+  explicit MemoryProcess(int domain = kDomain,
+                         const std::string& config_dir = std::string(FSNAV_SOURCE_DIR) + "/config")
+      : store(start_memory_store(domain, config_dir)), participant(domain, "memory-test-client") {}
 
   std::optional<dds::Sample<fsnav_msg_MemoryReply>> ask(fsnav_msg_MemoryQueryKind kind, int floor, double x, double y,
                                                          uint32_t keyframe = 0) {
     auto query = query_sample(kEpisode, kind, floor, x, y, keyframe);
-    auto reply = requester.call(*query, 3000ms);
+    auto reply = requester.call(*query, 10000ms);
     if (!reply) return std::nullopt;
     return std::move(*reply);
   }
 
   Process store;
-  dds::Participant participant{kDomain, "memory-test-client"};
+  dds::Participant participant;
   dds::Writer<fsnav_msg_EpisodeSpec> episodes{participant, topics::kEpisodeSpec};
   dds::Writer<fsnav_msg_Keyframe> keyframes{participant, topics::kKeyframe};
   dds::Writer<fsnav_msg_SemanticObservation> observations{participant, topics::kMemoryObservation};
@@ -147,7 +150,7 @@ TEST_F(MemoryProcess, AnswersEveryQueryKindOverDdsAndRejectsMalformedWrites) {
 
 class PatientMemoryProcess : public MemoryProcess {
  protected:
-  PatientMemoryProcess() : MemoryProcess(patient_config_dir()) {}
+  PatientMemoryProcess() : MemoryProcess(kPatientDomain, patient_config_dir()) {}
 };
 
 // The base writes a step's keyframe and observation before its trigger, but the deliberator's

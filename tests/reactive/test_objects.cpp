@@ -53,7 +53,7 @@ TEST(Detection, BoxPixelsBackProjectToTheObject) {
   const auto detection = world.detect_goal(cam, pose, depth);
   ASSERT_TRUE(detection);
   EXPECT_EQ(validate_detection(*detection, cam), "");
-  const auto points = detection_points(*detection, cam, pose, depth, 0.4);
+  const auto points = detection_points(*detection, cam, pose, depth, 0.4, 0.1);
   ASSERT_FALSE(points.empty());
   // Front face and top of the box, nothing of the floor or the wall behind.
   for (const auto& p : points) {
@@ -62,6 +62,30 @@ TEST(Detection, BoxPixelsBackProjectToTheObject) {
     EXPECT_NEAR(p.y(), 5.0, 0.25);
     EXPECT_GT(p.z(), 0.05);
     EXPECT_LT(p.z(), 0.85);
+  }
+}
+
+// A bed seen corner-on: its box's lower corners are floor beside the bed, at about the bed's
+// depth. Points of the floor would put the instance's nearest point up to the depth band in
+// front of the bed, and the robot would stop that much short of it.
+TEST(Detection, FloorInsideALowWideObjectsBoxIsNotTheObject) {
+  testing::SyntheticWorld world(10.0);
+  const testing::Box bed{5.0, 4.0, 7.0, 5.6, 0.5};
+  world.set_goal("bed", bed);
+  const CameraModel cam = testing::test_camera();
+  const Pose3 pose{3.2, 2.0, 0, M_PI / 4};
+  const auto depth = world.render_depth(cam, pose);
+  const auto detection = world.detect_goal(cam, pose, depth);
+  ASSERT_TRUE(detection);
+  ASSERT_EQ(validate_detection(*detection, cam), "");
+  const auto points = detection_points(*detection, cam, pose, depth, 0.4, 0.1);
+  ASSERT_FALSE(points.empty());
+  for (const auto& p : points) {
+    EXPECT_GT(p.z(), 0.05) << "a floor point at (" << p.x() << ", " << p.y() << ")";
+    EXPECT_GE(p.x(), bed.x0 - 0.1);
+    EXPECT_LE(p.x(), bed.x1 + 0.1);
+    EXPECT_GE(p.y(), bed.y0 - 0.1);
+    EXPECT_LE(p.y(), bed.y1 + 0.1);
   }
 }
 

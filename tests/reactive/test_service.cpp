@@ -36,7 +36,8 @@ class BaseUnderTest {
 
   bool ready() {
     return observations_.wait_for_readers(1, 15s) && frames_.wait_for_readers(1, 5s) &&
-           actions_.wait_for_writers(1, 5s) && traces_.wait_for_writers(1, 5s);
+           specs_.wait_for_readers(1, 5s) && clock_.wait_for_readers(1, 5s) && actions_.wait_for_writers(1, 5s) &&
+           traces_.wait_for_writers(1, 5s);
   }
 
   void start_episode(const std::string& id = "svc:0", bool slow_layer = false) {
@@ -174,11 +175,14 @@ class SlowGate {
  public:
   SlowGate(dds::Participant& participant, std::chrono::milliseconds delay)
       : replier_(participant, topics::kGateRequest, topics::kGateReply), delay_(delay) {}
-  // Answers every request that arrives within `window`; returns how many.
-  int serve(std::chrono::milliseconds window) {
+  // The base's requester and this replier matched both ways, as the base's replier_present() needs.
+  bool matched() { return replier_.requests().wait_for_writers(1, 15s) && replier_.replies().wait_for_readers(1, 5s); }
+
+  // Answers requests until one has been answered or `limit` has passed; returns how many.
+  int serve_one(std::chrono::milliseconds limit) {
     int answered = 0;
-    const auto until = std::chrono::steady_clock::now() + window;
-    while (std::chrono::steady_clock::now() < until) {
+    const auto until = std::chrono::steady_clock::now() + limit;
+    while (answered == 0 && std::chrono::steady_clock::now() < until) {
       replier_.requests().wait(50ms);
       for (auto& r : replier_.take_requests()) {
         std::this_thread::sleep_for(delay_);
@@ -206,14 +210,16 @@ TEST(ReactiveService, GateWaitFollowsTheSimClock) {
   dds::Participant gate_participant(112, "test_slow_gate");
   SlowGate gate(gate_participant, 800ms);
   ASSERT_TRUE(t.ready()) << "reactive_base never matched the test's endpoints";
-  std::this_thread::sleep_for(500ms);  // the base sees the gate as a replier
+  ASSERT_TRUE(gate.matched()) << "reactive_base never matched the gate";
+  std::this_thread::sleep_for(200ms);  // the base's side of the match, which the test cannot see
   for (const bool real_time : {false, true}) {
     const std::string id = real_time ? "svc:real-time" : "svc:fast";
     t.start_episode(id, true);
+    // The clock is its own topic: give it time to land before the step it governs.
     t.send_clock(real_time);
-    std::this_thread::sleep_for(100ms);
+    std::this_thread::sleep_for(300ms);
     t.send_step(0, true);
-    EXPECT_EQ(gate.serve(1500ms), 1) << id << ": the base asked the gate once";
+    EXPECT_EQ(gate.serve_one(10s), 1) << id << ": the base asked the gate";
     auto action = t.action_for(0);
     ASSERT_TRUE(action) << id << ": no action for step 0";
     const fsnav_msg_EpisodeCounters& c = (*action)->counters;

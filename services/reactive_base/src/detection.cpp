@@ -26,7 +26,7 @@ std::string validate_detection(const DetectionInput& detection, const CameraMode
 
 std::vector<Eigen::Vector3d> detection_points(const DetectionInput& detection, const CameraModel& camera,
                                               const Pose3& pose, std::span<const uint16_t> depth_mm,
-                                              double band_m) {
+                                              double band_m, double min_height_m) {
   const BoxPx& b = detection.box;
   const int step_u = std::max(1, (b.x1 - b.x0) / kSamplesPerSide);
   const int step_v = std::max(1, (b.y1 - b.y0) / kSamplesPerSide);
@@ -53,7 +53,9 @@ std::vector<Eigen::Vector3d> detection_points(const DetectionInput& detection, c
   }
   std::vector<Eigen::Vector3d> points;
   for (const Sample& s : samples) {
-    if (std::abs(s.depth - median) <= band_m) points.push_back(back_project(camera, pose, s.u, s.v, s.depth));
+    if (std::abs(s.depth - median) > band_m) continue;
+    const Eigen::Vector3d p = back_project(camera, pose, s.u, s.v, s.depth);
+    if (p.z() >= min_height_m) points.push_back(p);
   }
   return points;
 }

@@ -24,7 +24,8 @@ struct MapConfig {
 struct ObjectConfig {
   double cluster_tolerance_m = 0.4;
   int min_support = 2;             // fused detections before an instance is confirmed
-  double depth_band_m = 0.4;       // box pixels within this of the median depth belong to the object
+  double depth_band_m = 0.4;       // box pixels within this of the median depth belong to the object ...
+  double min_point_height_m = 0.1; // ... unless they are this close to the floor (floor inside the box)
   double min_score = 0.3;
 };
 
