@@ -2,9 +2,9 @@
 max_steps: 500               # the ObjectNav step cap (DESIGN.md §5)
 episode_timeout_s: 900       # wall seconds per episode before it is recorded as an error line
 stack_ready_timeout_s: 120   # wall seconds for the stack to appear on the domain
-domains:                     # fsnav-eval's own stacks pick a free domain here (shard k starts at first + k)
-  first: 160
-  last: 230
+domains:                     # fsnav-eval's own stacks pick a free domain here (shard k starts at first + k);
+  first: 200                 # no test uses 200-219, so tests and an evaluation can share the machine
+  last: 219
 bootstrap:
   resamples: 10000           # paired bootstrap of the SR differences
   seed: 20240601

@@ -10,5 +10,5 @@ camera:
   height_m: 0.88
 rgb_encoding: jpeg    # jpeg | raw
 jpeg_quality: 80
-cache_dir: cache/sim  # built-in sets are generated here; EpisodeSpec.building may name one of their buildings
+cache_dir: cache/sets  # where fsnav-eval generates the built-in sets: EpisodeSpec.building may name one of their buildings
 republish_s: 1.0      # re-send the current step when no action came for this long (late subscribers)

@@ -74,7 +74,7 @@ TEST(EvalArms, ShippedEvalConfigLoadsAndBadValuesStop) {
   const EvalConfig config = load_eval_config(Config::load(std::string(FSNAV_SOURCE_DIR) + "/config/eval.yaml"));
   EXPECT_EQ(config.max_steps, 500);
   EXPECT_EQ(config.bootstrap.resamples, 10000);
-  EXPECT_EQ(config.first_domain, 160);
+  EXPECT_EQ(config.first_domain, 200);
   EXPECT_EQ(expand_set_path(config.set_episodes, "/c", "hm3d-like"), "/c/hm3d-like/episodes.jsonl");
   EXPECT_THROW(load_eval_config(Config::parse("max_steps: 0\n", "eval.yaml")), ConfigError);
 }

@@ -40,8 +40,9 @@ EvalConfig load_eval_config(const Config& config) {
   c.stack_ready_timeout_s = config.get_double("stack_ready_timeout_s", 0.1, 3600);
   const Config domains = config.section("domains");
   domains.expect_only({"first", "last"});
-  c.first_domain = static_cast<int>(domains.get_int("first", 0, 232));
-  c.last_domain = static_cast<int>(domains.get_int("last", c.first_domain, 232));
+  // The services accept --domain 0-230 (common/src/service.cpp).
+  c.first_domain = static_cast<int>(domains.get_int("first", 0, 230));
+  c.last_domain = static_cast<int>(domains.get_int("last", c.first_domain, 230));
   const Config bootstrap = config.section("bootstrap");
   bootstrap.expect_only({"resamples", "seed"});
   c.bootstrap.resamples = static_cast<int>(bootstrap.get_int("resamples", 100, 10000000));
