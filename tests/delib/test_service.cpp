@@ -6,6 +6,7 @@
 #include <fstream>
 #include <thread>
 
+#include "../support/temp_dir.hpp"
 #include "fsnav/common/dds/request_reply.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
@@ -19,8 +20,8 @@ namespace {
 constexpr int kDomain = 122;
 
 TEST(DeliberatorService, AnswersWithTheFallbackCauseWhenMemoryAndProxyAreAbsent) {
-  const fs::path config = fs::temp_directory_path() / ("fsnav_delib_service_" + std::to_string(::getpid()));
-  fs::create_directories(config);
+  const fsnav::testing::TempDir dir("delib-service");
+  const fs::path config = dir.path();
   const std::string source = FSNAV_SOURCE_DIR;
   std::ofstream(config / "deliberator.yaml")
       << "proxy_address: 127.0.0.1:1\nskills_dir: " << source << "/skills\nknowledge_graph: " << source
@@ -70,7 +71,6 @@ TEST(DeliberatorService, AnswersWithTheFallbackCauseWhenMemoryAndProxyAreAbsent)
   EXPECT_EQ((*command)->calls, 0u);
 
   EXPECT_EQ(deliberator.stop(), 0);
-  fs::remove_all(config);
 }
 
 }  // namespace

@@ -142,7 +142,8 @@ TEST(EvalCli, ShardsMergeToTheUnshardedRun) {
 
 TEST(EvalCli, KilledRunResumesAndRecordsNothingTwice) {
   Workspace w(10);
-  auto slow_stack = fake_stack(145, {"--delay-ms", "40"});
+  // 20 records 150 ms apart: a starved test thread still catches the run between 5 and 20.
+  auto slow_stack = fake_stack(145, {"--delay-ms", "150"});
   auto reference_stack = fake_stack(146);
   const std::string arms = "full,no_rescan";
   const std::string results = w.dir.file("out/episodes.jsonl");
@@ -169,7 +170,8 @@ TEST(EvalCli, UnansweredEpisodeBecomesAnErrorLine) {
   Workspace w(3);
   auto stack = fake_stack(147, {"--ignore", "Beta:1"});
   const std::string out = w.dir.file("out");
-  ASSERT_EQ(run_eval(run_args(w, out, 147, "full", {"--timeout-s", "0.5"}), w.dir.file("run.txt")), 0)
+  // The limit applies to the answered episodes too: 5 s so a starved fake stack still makes it.
+  ASSERT_EQ(run_eval(run_args(w, out, 147, "full", {"--timeout-s", "5"}), w.dir.file("run.txt")), 0)
       << read_text(w.dir.file("run.txt.err"));
   const auto records = load_results(out + "/episodes.jsonl").records;
   ASSERT_EQ(records.size(), 3u);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <thread>
 
+#include "../support/temp_dir.hpp"
 #include "fsnav/common/dds/request_reply.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
@@ -18,8 +19,8 @@ namespace {
 constexpr int kDomain = 121;
 
 TEST(GateService, AnswersFailOpenWhenTheProxyIsAbsent) {
-  const fs::path config = fs::temp_directory_path() / ("fsnav_gate_service_" + std::to_string(::getpid()));
-  fs::create_directories(config);
+  const fsnav::testing::TempDir dir("gate-service");
+  const fs::path config = dir.path();
   // Port 1 on loopback: nothing listens, every call fails at once.
   std::ofstream(config / "verification_gate.yaml")
       << "proxy_address: 127.0.0.1:1\ncall_timeout_s: 2\ncap_per_episode: 5\nreject_min_confidence: 0.6\n"
@@ -51,7 +52,6 @@ TEST(GateService, AnswersFailOpenWhenTheProxyIsAbsent) {
   EXPECT_NE(std::string((*reply)->reason).find("outage"), std::string::npos) << (*reply)->reason;
 
   EXPECT_EQ(gate.stop(), 0);
-  fs::remove_all(config);
 }
 
 }  // namespace

@@ -170,7 +170,7 @@ latency: {text_call_s: 2.5, per_image_s: 0.6, jitter_s: 0.4, sleep: false}
 faults: {error_rate: 0, timeout_rate: 0, timeout_s: 60, malformed_rate: 0, fence_rate: 0.5}
 accuracy: {text: 1, image: 1, dilution_per_image: 0, min: 1, verify_text: 1, rescan_false_alarm: 0}
 view: {range_m: 5.0, hfov_deg: 79}
-oracle_timeout_s: 2.0
+oracle_timeout_s: 10.0
 affinity:
   bed: [bedroom]
   toilet: [bathroom, sink, shower, bathtub]
@@ -185,7 +185,7 @@ affinity:
     const std::string source = FSNAV_SOURCE_DIR;
     write_text(dir_.file("deliberator.yaml"),
                "proxy_address: " + proxy_address_ + "\nskills_dir: " + source + "/skills\nknowledge_graph: " + source +
-                   "/config/knowledge_graph.yaml\nreload_check_s: 5\ncall_timeout_s: 5\nmemory_timeout_s: 2\n"
+                   "/config/knowledge_graph.yaml\nreload_check_s: 5\ncall_timeout_s: 5\nmemory_timeout_s: 10\n"
                    "retrigger_min_steps: 15\n"
                    "recovery: {same_stall_steps: 60, same_stall_radius_m: 1.0, forward_steps: 4, turn_deg: 30, "
                    "disable_radius_m: 1.0}\n"

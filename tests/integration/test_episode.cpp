@@ -30,7 +30,7 @@ TEST(EpisodeWithSimProxy, ResultCountersAreTheProxysCountersOfTheRun) {
       << stack.logs();
 
   std::optional<dds::Sample<fsnav_msg_EpisodeResult>> result;
-  const auto until = std::chrono::steady_clock::now() + 90s;
+  const auto until = std::chrono::steady_clock::now() + 300s;  // ends with the result; generous for a loaded machine
   while (!result && std::chrono::steady_clock::now() < until) {
     results.wait(100ms);
     for (auto& r : results.take_all())

@@ -141,7 +141,7 @@ TEST_P(GeneratedBuilding, ReactiveOnlyFindsTheGoalInAnotherRoom) {
   specs.write(spec);
 
   std::optional<dds::Sample<fsnav_msg_EpisodeResult>> result;
-  const auto until = std::chrono::steady_clock::now() + 120s;
+  const auto until = std::chrono::steady_clock::now() + 300s;  // ends with the result; generous for a loaded machine
   while (!result && std::chrono::steady_clock::now() < until) {
     results.wait(50ms);
     for (auto& r : results.take_all())

@@ -147,7 +147,7 @@ TEST(SimFloorChange, ReactiveBaseClimbsToAGoalOnlyUpstairs) {
   std::optional<dds::Sample<fsnav_msg_EpisodeResult>> result;
   long highest_floor = 0, last_step = -1;
   fsnav_msg_Pose last_pose{};
-  const auto until = std::chrono::steady_clock::now() + 90s;
+  const auto until = std::chrono::steady_clock::now() + 300s;  // ends with the result; generous for a loaded machine
   while (!result && std::chrono::steady_clock::now() < until) {
     results.wait(20ms);
     for (auto& r : observations.take_all()) {

@@ -180,8 +180,13 @@ TEST_F(ServerTest, SwapUnderLoadFailsNoCall) {
       }
     });
   }
-  for (int swap = 0; swap < 40; ++swap) {
-    proxy->swap(swap % 2 == 0 ? std::static_pointer_cast<Backend>(second) : first);
+  // At least 40 swaps, and on until both backends have answered calls: on a loaded machine the
+  // callers' first calls may come after 40 quick swaps.
+  uint64_t swaps = 0;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (swaps < 40 || ((first->calls == 0 || second->calls == 0) && std::chrono::steady_clock::now() < give_up)) {
+    proxy->swap(swaps % 2 == 0 ? std::static_pointer_cast<Backend>(second) : first);
+    ++swaps;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   stop = true;
@@ -190,5 +195,5 @@ TEST_F(ServerTest, SwapUnderLoadFailsNoCall) {
   EXPECT_GT(answered.load(), 0);
   EXPECT_GT(first->calls.load(), 0);
   EXPECT_GT(second->calls.load(), 0);
-  EXPECT_EQ(proxy->stats().swaps(), 40u);
+  EXPECT_EQ(proxy->stats().swaps(), swaps);
 }
