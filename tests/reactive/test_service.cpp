@@ -163,7 +163,9 @@ TEST(ReactiveService, AStepSentAgainIsAnsweredAgainNotRunAgain) {
   t.apply(reactive::ActionKind::TurnLeft);
   t.send_step(1);
   ASSERT_TRUE(t.action_for(1)) << "no action for step 1";
-  std::this_thread::sleep_for(200ms);  // traces are best effort: let the last one arrive
+  // Traces are best effort: wait for step 1's; step 0's (a second one too, if it ran twice) came before it.
+  const auto until = std::chrono::steady_clock::now() + 10s;
+  while (t.traces_of(1) < 1 && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(20ms);
   EXPECT_EQ(t.traces_of(0), 1) << "step 0 was run more than once";
   EXPECT_EQ(t.traces_of(1), 1);
   EXPECT_EQ(t.stop(), 0);
