@@ -25,7 +25,6 @@ class QueryQueue {
   void answer_ready(Clock::time_point now, const Send& send);
 
   bool empty() const { return waiting_.empty(); }
-  size_t size() const { return waiting_.size(); }
 
  private:
   struct Waiting {
