@@ -44,17 +44,22 @@ TEST(ObjectMap, AnObjectSeenAtEveryStepStaysCheapToCluster) {
   EXPECT_FLOAT_EQ(map.instances()[0].best_score, 0.6009f);
 }
 
-TEST(Detection, BoxPixelsBackProjectToTheObject) {
+// The goal's points as the base takes them (depth band 0.4 m, 0.1 m above the floor), seen from
+// `pose` in a 10 m world holding only `goal`; empty when the goal is not detected.
+std::vector<Eigen::Vector3d> goal_points(const std::string& category, const testing::Box& goal, const Pose3& pose) {
   testing::SyntheticWorld world(10.0);
-  world.set_goal("chair", testing::Box{5.0, 4.8, 5.4, 5.2, 0.8});
+  world.set_goal(category, goal);
   const CameraModel cam = testing::test_camera();
-  const Pose3 pose{3.0, 5.0, 0, 0};
   const auto depth = world.render_depth(cam, pose);
   const auto detection = world.detect_goal(cam, pose, depth);
-  ASSERT_TRUE(detection);
+  if (!detection) return {};
   EXPECT_EQ(validate_detection(*detection, cam), "");
-  const auto points = detection_points(*detection, cam, pose, depth, 0.4, 0.1);
-  ASSERT_FALSE(points.empty());
+  return detection_points(*detection, cam, pose, depth, 0.4, 0.1);
+}
+
+TEST(Detection, BoxPixelsBackProjectToTheObject) {
+  const auto points = goal_points("chair", testing::Box{5.0, 4.8, 5.4, 5.2, 0.8}, Pose3{3.0, 5.0, 0, 0});
+  ASSERT_FALSE(points.empty()) << "the goal was not detected, or its box held no depth";
   // Front face and top of the box, nothing of the floor or the wall behind.
   for (const auto& p : points) {
     EXPECT_GE(p.x(), 4.95);
@@ -69,17 +74,9 @@ TEST(Detection, BoxPixelsBackProjectToTheObject) {
 // depth. Points of the floor would put the instance's nearest point up to the depth band in
 // front of the bed, and the robot would stop that much short of it.
 TEST(Detection, FloorInsideALowWideObjectsBoxIsNotTheObject) {
-  testing::SyntheticWorld world(10.0);
   const testing::Box bed{5.0, 4.0, 7.0, 5.6, 0.5};
-  world.set_goal("bed", bed);
-  const CameraModel cam = testing::test_camera();
-  const Pose3 pose{3.2, 2.0, 0, M_PI / 4};
-  const auto depth = world.render_depth(cam, pose);
-  const auto detection = world.detect_goal(cam, pose, depth);
-  ASSERT_TRUE(detection);
-  ASSERT_EQ(validate_detection(*detection, cam), "");
-  const auto points = detection_points(*detection, cam, pose, depth, 0.4, 0.1);
-  ASSERT_FALSE(points.empty());
+  const auto points = goal_points("bed", bed, Pose3{3.2, 2.0, 0, M_PI / 4});
+  ASSERT_FALSE(points.empty()) << "the goal was not detected, or its box held no depth";
   for (const auto& p : points) {
     EXPECT_GT(p.z(), 0.05) << "a floor point at (" << p.x() << ", " << p.y() << ")";
     EXPECT_GE(p.x(), bed.x0 - 0.1);
