@@ -28,21 +28,17 @@
 #include "fsnav/sim/episodes.hpp"
 #include "fsnav/sim/generator.hpp"
 #include "launcher.hpp"
-#include "../support/config_copy.hpp"
+#include "../support/shipped_config.hpp"
 
 namespace fsnav_chaos {
 
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
+using fsnav::testing::edit_config;
 using fsnav::testing::read_text;
 
 inline void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
-
-// Replaces the first match of `pattern` in a file of the config copy.
-inline void edit_config(const fs::path& file, const std::string& pattern, const std::string& replacement) {
-  ASSERT_TRUE(fsnav::testing::replace_first(file, pattern, replacement)) << file << ": pattern not found: " << pattern;
-}
 
 inline bool pid_alive(pid_t pid) { return pid > 0 && ::kill(pid, 0) == 0; }
 
@@ -56,8 +52,8 @@ class ChaosStack : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("fsnav_chaos_" + std::to_string(::getpid()) + "_" + std::to_string(domain));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "buildings");
-    fs::copy(fs::path(FSNAV_SOURCE_DIR) / "config", dir_ / "config", fs::copy_options::recursive);
     const fs::path config = dir_ / "config";
+    ASSERT_NO_FATAL_FAILURE(fsnav::testing::copy_shipped_config(config));
     edit_config(config / "sim_bridge.yaml", "width: *640", "width: 320");
     edit_config(config / "sim_bridge.yaml", "height: *480", "height: 240");
     edit_config(config / "sim_bridge.yaml", "cache_dir: *[^ #\n]+", "cache_dir: " + (dir_ / "cache").string());

@@ -39,6 +39,20 @@ class Chaos : public ChaosStack {
     return false;
   }
 
+  // Waits until the restarted `service` has seen the others again (the second "sees all"
+  // line of its log, which each start appends to): discovery is mutual, so they see it too.
+  bool rediscovered(const std::string& service) {
+    const fs::path log = dir_ / "logs" / (service + ".log");
+    return fsnav::wait_until(
+        [&] {
+          launcher_->supervise();
+          const std::string text = read_text(log);
+          const auto first = text.find("sees all ");
+          return first != std::string::npos && text.find("sees all ", first + 1) != std::string::npos;
+        },
+        20000ms, 50ms);
+  }
+
   // Kills `service` with SIGKILL as soon as the base asks for a deliberation.
   std::function<void()> kill_at_first_trigger(const std::string& service, bool& killed) {
     return [this, service, &killed] {
@@ -58,7 +72,7 @@ TEST_F(Chaos, DeliberatorKilledMidDeliberationFallsBackAndIsServedAgainAfterRest
   EXPECT_GE(cause_count(outcome, "deliberator_lost"), 1) << "the record must say the deliberator was lost";
 
   ASSERT_TRUE(restarted("deliberator", first));
-  std::this_thread::sleep_for(2000ms);  // rediscovery of the restarted process
+  ASSERT_TRUE(rediscovered("deliberator"));
   const auto later = run(1, "always_deliberate", 150);
   expect_finished(later);
   ASSERT_GT(later.counters.triggers, 0) << "the later episode never asked for a deliberation";
@@ -108,7 +122,7 @@ TEST_F(Chaos, ProxyKilledMakesGateAndDeliberatorFailOpenThenCallsResume) {
   EXPECT_GE(cause_count(outcome, "outage") + outcome.counters.gate_fail_open, 1);
 
   ASSERT_TRUE(restarted("vlm_proxy", first));
-  std::this_thread::sleep_for(2000ms);
+  ASSERT_TRUE(rediscovered("vlm_proxy"));
   const auto later = run(1, "always_deliberate", 150);
   expect_finished(later);
   EXPECT_GT(later.counters.calls + later.counters.gate_calls, 0) << "calls must resume after the restart";

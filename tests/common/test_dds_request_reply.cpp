@@ -39,7 +39,8 @@ TEST(RequestReply, ReplyReachesOnlyItsRequester) {
 }
 
 TEST(RequestReply, NoReplierIsReportedAtOnce) {
-  fsnav::dds::Participant participant(14, "test");
+  // A domain of its own: the silent replier of the next test would be a replier here.
+  fsnav::dds::Participant participant(30, "test");
   Requester requester(participant, fsnav_test::kTestRequest, fsnav_test::kTestReply, "lonely");
   fsnav::dds::Sample<fsnav_msg_MemoryQuery> request;
   auto reply = requester.call(*request, 5000ms);

@@ -3,19 +3,19 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/service.hpp"
+#include "../support/temp_dir.hpp"
 
 namespace {
 
 using namespace std::chrono_literals;
 
 YAML::Node resolved_compose() {
-  const std::string out = std::filesystem::temp_directory_path() / ("compose_" + std::to_string(::getpid()) + ".yml");
+  const fsnav::testing::TempDir tmp("compose");
+  const std::string out = tmp.file("resolved.yml");
   fsnav::ProcessSpec spec;
   spec.program = "/usr/bin/docker-compose";
   spec.args = {"-f", std::string(FSNAV_SOURCE_DIR) + "/deploy/docker-compose.yml", "config"};
@@ -24,9 +24,7 @@ YAML::Node resolved_compose() {
   fsnav::Process compose(spec);
   const auto status = compose.wait(60000ms);
   EXPECT_EQ(status.value_or(-1), 0) << "docker-compose config rejected the file";
-  YAML::Node node = YAML::LoadFile(out);
-  std::filesystem::remove(out);
-  return node;
+  return YAML::LoadFile(out);
 }
 
 // The argument that follows `flag` in a service's command list, or "" when absent.

@@ -24,7 +24,7 @@
 #include "fsnav/sim/episodes.hpp"
 #include "fsnav/sim/generator.hpp"
 #include "../sim/sim_fixtures.hpp"
-#include "../support/config_copy.hpp"
+#include "../support/shipped_config.hpp"
 
 namespace fsnav::integration {
 namespace {
@@ -39,28 +39,16 @@ constexpr double kMinGeodesicM = 3.0, kMaxGeodesicM = 8.0;  // short episodes ke
 constexpr int kMaxSteps = 200;                               // a failed episode ends at this cap
 constexpr auto kRunTimeout = 180s;                           // one fsnav-eval invocation, stack start included
 
+using fsnav::testing::edit_config;
 using fsnav::testing::read_text;
 
-// Replaces the first match of `pattern` in a config file of the test's copy.
-void edit_config(const fs::path& file, const std::string& pattern, const std::string& replacement) {
-  ASSERT_TRUE(fsnav::testing::replace_first(file, pattern, replacement)) << file << ": pattern not found: " << pattern;
-}
-
-// The production configs (not the proxy's admin token: the proxy makes a fresh one), with the
-// camera at 320×240, the sim cache and the skills outside the copy, DDS domains of this test
-// only, a lower step cap and no charts or maps in the report.
+// The shipped configs with the camera at 320×240, the sim cache outside the copy, DDS domains
+// of this test only, a lower step cap and no charts or maps in the report.
 void write_configs(const fs::path& config, const fs::path& work) {
-  fs::create_directories(config);
-  const fs::path source = fs::path(FSNAV_SOURCE_DIR) / "config";
-  for (const auto& entry : fs::directory_iterator(source)) {
-    const fs::path name = entry.path().filename();
-    if (name.extension() == ".yaml" || name == "cyclonedds.xml") fs::copy_file(entry.path(), config / name);
-  }
+  ASSERT_NO_FATAL_FAILURE(fsnav::testing::copy_shipped_config(config));
   edit_config(config / "sim_bridge.yaml", "width: *640", "width: 320");
   edit_config(config / "sim_bridge.yaml", "height: *480", "height: 240");
   edit_config(config / "sim_bridge.yaml", "cache_dir: *[^ #\n]+", "cache_dir: " + (work / "cache").string());
-  edit_config(config / "deliberator.yaml", "skills_dir: *[^ #\n]+",
-              "skills_dir: " + (fs::path(FSNAV_SOURCE_DIR) / "skills").string());
   edit_config(config / "eval.yaml", "max_steps: *[0-9]+", "max_steps: " + std::to_string(kMaxSteps));
   edit_config(config / "eval.yaml", "first: *[0-9]+", "first: 220");
   edit_config(config / "eval.yaml", "last: *[0-9]+", "last: 225");

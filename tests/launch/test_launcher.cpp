@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "../support/shipped_config.hpp"
 #include "../support/temp_dir.hpp"
 #include "fsnav/common/loopback_port.hpp"
 #include "fsnav/common/process.hpp"
@@ -36,11 +37,12 @@ bool pid_alive(pid_t pid) { return ::kill(pid, 0) == 0; }
 class LauncherTest : public ::testing::Test {
  protected:
   fsnav::Process launch(int domain) {
+    fsnav::testing::copy_shipped_config(config_dir_);
     fsnav::ProcessSpec spec;
     spec.program = std::string(FSNAV_BIN_DIR) + "/fsnav-launch";
     // The stack's own proxy port (`-- ARGS` go to every service): the default one may be taken
     // by a stack running beside the tests, or by the other launcher test under ctest -j.
-    spec.args = {"--domain", std::to_string(domain), "--config-dir", std::string(FSNAV_SOURCE_DIR) + "/config",
+    spec.args = {"--domain", std::to_string(domain), "--config-dir", config_dir_.string(),
                  "--log-dir", log_dir_.string(), "--",
                  "--vlm-address", "127.0.0.1:" + std::to_string(fsnav::free_loopback_port())};
     spec.stdout_file = spec.stderr_file = out_file_;
@@ -55,7 +57,8 @@ class LauncherTest : public ::testing::Test {
   }
 
   fsnav::testing::TempDir tmp_{"launch-test"};
-  std::filesystem::path log_dir_ = tmp_.path() / "logs";  // the launcher creates it
+  std::filesystem::path config_dir_ = tmp_.path() / "config";  // the proxy writes its admin token there
+  std::filesystem::path log_dir_ = tmp_.path() / "logs";        // the launcher creates it
   std::string out_file_ = tmp_.file("launch.out");
 };
 

@@ -8,7 +8,7 @@
 #include <limits>
 #include <thread>
 
-#include "../support/config_copy.hpp"
+#include "../support/shipped_config.hpp"
 #include "../support/temp_dir.hpp"
 #include "dds_builders.hpp"
 #include "fsnav/common/dds/request_reply.hpp"
@@ -37,8 +37,7 @@ Process start_memory_store(int domain, const std::string& config_dir) {
 // loaded machine cannot make the writes arrive after the wait is over.
 std::string patient_config_dir() {
   static const fsnav::testing::TempDir dir("memory-patient-config");
-  std::filesystem::copy(std::string(FSNAV_SOURCE_DIR) + "/config", dir.path(),
-                        std::filesystem::copy_options::recursive | std::filesystem::copy_options::overwrite_existing);
+  fsnav::testing::copy_shipped_config(dir.path());
   if (!fsnav::testing::replace_first(dir.file("memory_store.yaml"), "wait_for_writes_s: [0-9.]+",
                                      "wait_for_writes_s: 5.0")) {
     throw std::runtime_error("memory_store.yaml has no retrieval.wait_for_writes_s");

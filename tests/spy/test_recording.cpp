@@ -3,8 +3,6 @@
 // real binaries record samples on one domain and replay them, equal, on another.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +14,7 @@
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
 #include "fsnav/common/wait.hpp"
+#include "../support/temp_dir.hpp"
 #include "msg_visit.hpp"
 #include "recorder.hpp"
 #include "sample_json.hpp"
@@ -284,10 +283,6 @@ TEST(RecordingFile, InfoCountsSamplesDurationAndMalformedLines) {
 
 // ---------------------------------------------------------------- the binaries
 
-std::string temp_path(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("spy_rec_" + std::to_string(::getpid()) + "_" + name);
-}
-
 size_t line_count(const std::string& path) {
   std::ifstream in(path);
   size_t lines = 0;
@@ -356,8 +351,9 @@ TEST(RecordReplay, RecordedOnOneDomainReplayedEqualOnAnother) {
   for (auto& s : specs) specs_out.write(s);
   for (auto& c : commands) commands_out.write(c);
 
-  const std::string recording = temp_path("run.jsonl");
-  const std::string recorder_log = temp_path("record.log");
+  const fsnav::testing::TempDir tmp;
+  const std::string recording = tmp.file("run.jsonl");
+  const std::string recorder_log = tmp.file("record.log");
   fsnav::Process recorder = spy({"--domain", "37", "record", "--out", recording, "--topic", "fsnav/episode/spec",
                                  "--topic", "fsnav/delib/command", "--topic", "fsnav/gate/request"},
                                 recorder_log);
@@ -371,8 +367,9 @@ TEST(RecordReplay, RecordedOnOneDomainReplayedEqualOnAnother) {
   const std::string summary((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
   EXPECT_NE(summary.find("fsnav/gate/request 2"), std::string::npos) << summary;
 
-  const std::string replay_log = temp_path("replay.log");
-  fsnav::Process replayer = spy({"--domain", "38", "replay", recording, "--rate", "0"}, replay_log);
+  const std::string replay_log = tmp.file("replay.log");
+  // The sink's readers exist already: the replayer starts once it matched them, within --wait.
+  fsnav::Process replayer = spy({"--domain", "38", "replay", recording, "--rate", "0", "--wait", "15"}, replay_log);
   auto specs_back = receive(specs_in, 2);
   auto commands_back = receive(commands_in, 3);
   auto gate_back = receive(gate_in, 2);
@@ -380,17 +377,16 @@ TEST(RecordReplay, RecordedOnOneDomainReplayedEqualOnAnother) {
   expect_replayed(specs, specs_back);
   expect_replayed(commands, commands_back);
   expect_replayed(gate_requests, gate_back);
-  for (const auto& path : {recording, recorder_log, replay_log}) std::filesystem::remove(path);
 }
 
 TEST(RecordReplay, UnknownTopicIsRefused) {
-  const std::string log = temp_path("unknown.log");
-  fsnav::Process recorder = spy({"--domain", "39", "record", "--out", temp_path("unused.jsonl"), "--topic",
+  const fsnav::testing::TempDir tmp;
+  const std::string log = tmp.file("unknown.log");
+  fsnav::Process recorder = spy({"--domain", "39", "record", "--out", tmp.file("unused.jsonl"), "--topic",
                                  "fsnav/no/such", "--duration", "1"},
                                 log);
   EXPECT_EQ(recorder.wait(20000ms).value_or(-1), 1);
-  EXPECT_FALSE(std::filesystem::exists(temp_path("unused.jsonl")));
-  std::filesystem::remove(log);
+  EXPECT_FALSE(std::filesystem::exists(tmp.file("unused.jsonl")));
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
+#include "../support/temp_dir.hpp"
 #include "spy.hpp"
 
 namespace {
@@ -71,16 +72,17 @@ TEST(Spy, CommandLineListsARunningProcess) {
   spec.args = {"36", "heartbeat"};
   spec.stdout_file = spec.stderr_file = "/dev/null";
   fsnav::Process service(spec);
-  const std::string out_file = std::filesystem::temp_directory_path() / ("spy_" + std::to_string(::getpid()) + ".json");
+  const fsnav::testing::TempDir tmp;
+  const std::string out_file = tmp.file("list.json");
   fsnav::ProcessSpec spy_spec;
   spy_spec.program = std::string(FSNAV_BIN_DIR) + "/fsnav-spy";
-  spy_spec.args = {"--domain", "36", "list", "--json", "--wait", "2"};
+  // list reports what it discovered in --wait: 5 s leaves room for a loaded machine.
+  spy_spec.args = {"--domain", "36", "list", "--json", "--wait", "5"};
   spy_spec.stdout_file = out_file;
   fsnav::Process spy(spy_spec);
   ASSERT_EQ(spy.wait(20000ms).value_or(-1), 0);
   std::ifstream in(out_file);
   const auto listing = nlohmann::json::parse(in);
-  std::filesystem::remove(out_file);
   bool found = false;  // the heartbeat peer, and its topic with one writer
   for (const auto& p : listing["participants"]) found = found || p["service"] == "dds_peer";
   EXPECT_TRUE(found) << listing.dump();

@@ -7,10 +7,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <thread>
 
 #include "../support/temp_dir.hpp"
 #include "fsnav/common/process.hpp"
+#include "fsnav/common/wait.hpp"
 #include "fsnav/vlm/client.hpp"
 
 using namespace fsnav::vlm;
@@ -42,9 +42,9 @@ backends:
                                      {},
                                      dir + "/proxy.log",
                                      dir + "/proxy.log"});
-    for (int i = 0; i < 500 && slurp(dir + "/port").empty(); ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+    // Generous: a loaded machine may take seconds to start the process.
+    fsnav::wait_until([&] { return !slurp(dir + "/port").empty(); }, std::chrono::milliseconds(15000),
+                      std::chrono::milliseconds(10));
     ASSERT_FALSE(slurp(dir + "/port").empty()) << slurp(dir + "/proxy.log");
     address = "127.0.0.1:" + std::to_string(std::stoi(slurp(dir + "/port")));
   }
@@ -105,11 +105,9 @@ TEST_F(ProxyProcess, ServesAndIsOperatedThroughTheCli) {
   EXPECT_EQ(ctl({"--token-file", dir + "/calls.jsonl", "stats"}, out), 1) << "wrong token";
 
   proxy->signal(SIGHUP);
-  bool reloaded = false;
-  for (int i = 0; i < 300 && !reloaded; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    reloaded = slurp(dir + "/proxy.log").find("SIGHUP reload: ok") != std::string::npos;
-  }
+  const bool reloaded = fsnav::wait_until(
+      [&] { return slurp(dir + "/proxy.log").find("SIGHUP reload: ok") != std::string::npos; },
+      std::chrono::milliseconds(15000), std::chrono::milliseconds(10));
   EXPECT_TRUE(reloaded) << slurp(dir + "/proxy.log");
   ASSERT_EQ(ctl({"stats"}, out), 0);
   EXPECT_EQ(nlohmann::json::parse(out)["swaps"], "3");

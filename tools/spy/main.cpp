@@ -4,6 +4,7 @@
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,7 @@ struct Options {
   bool json = false;
   long count = -1;     // echo: stop after this many samples
   double seconds = 0;  // echo/hz: stop after this long (0 = until Ctrl-C)
-  double wait_s = 1.5; // list: discovery time
+  std::optional<double> wait_s;  // list: discovery time (1.5 s); replay: longest wait for readers (2 s)
   std::string out;                  // record: the recording to write
   std::vector<std::string> topics;  // record/replay: --topic, repeatable (none: all)
   double duration_s = 0;            // record: stop after this long (0 = until Ctrl-C)
@@ -35,7 +36,7 @@ int usage() {
                "       fsnav-spy [--domain N] echo TOPIC [--count N] [--seconds S]\n"
                "       fsnav-spy [--domain N] hz TOPIC [--seconds S]\n"
                "       fsnav-spy [--domain N] record --out FILE [--topic NAME]... [--duration S]\n"
-               "       fsnav-spy [--domain N] replay FILE [--rate X] [--topic NAME]...\n"
+               "       fsnav-spy [--domain N] replay FILE [--rate X] [--topic NAME]... [--wait S]\n"
                "       fsnav-spy info FILE\n"
                "(set CYCLONEDDS_URI to the stack's config, e.g. file://$PWD/config/cyclonedds.xml)\n";
   return 2;
@@ -124,7 +125,8 @@ int replay(const fsnav::dds::Participant& participant, const Options& o) {
     std::cerr << "fsnav-spy: cannot read '" << o.operand << "'\n";
     return 1;
   }
-  const auto summary = fsnav::spy::replay(participant, in, {o.rate, o.topics}, std::cerr);
+  const auto discovery = std::chrono::milliseconds(static_cast<long>(o.wait_s.value_or(2.0) * 1000));
+  const auto summary = fsnav::spy::replay(participant, in, {o.rate, o.topics, discovery}, std::cerr);
   std::cout << "fsnav-spy replay: " << fsnav::spy::counts_text(summary.published) << "; " << summary.malformed
             << " malformed lines skipped" << (summary.torn_tail ? ", torn last line ignored" : "") << "\n";
   return summary.malformed == 0 ? 0 : 1;
@@ -177,7 +179,8 @@ int main(int argc, char** argv) {
   }
   fsnav::dds::Participant participant(o.domain, "fsnav-spy");
   if (o.command == "list") {
-    const auto snapshot = fsnav::spy::discover(participant, std::chrono::milliseconds(long(o.wait_s * 1000)));
+    const auto discovery = std::chrono::milliseconds(static_cast<long>(o.wait_s.value_or(1.5) * 1000));
+    const auto snapshot = fsnav::spy::discover(participant, discovery);
     if (o.json)
       std::cout << fsnav::spy::snapshot_json(snapshot).dump(2) << "\n";
     else
