@@ -45,6 +45,13 @@ class BaseNode {
     observations_.wait(std::chrono::milliseconds(50));
     take_specs();
     for (auto& c : clock_.take_all()) fast_sim_ = !c.data->real_time;
+    if (!fast_sim_.has_value()) {
+      // The slow layer's time limits depend on the sim's mode, and the Clock is a topic of its
+      // own that may match after the observations do: no step runs before it is known. The
+      // sim publishes it with each step and each re-send, so the wait is one re-send at most.
+      if (!observations_.take_all().empty()) spdlog::debug("a step before the sim's clock: waiting for the clock");
+      return;
+    }
     for (auto& o : observations_.take_all()) {
       if (!episode_ || episode_id_ != o.data->episode_id) continue;
       if (answered(o.data->step)) {
@@ -163,7 +170,7 @@ class BaseNode {
 
   // One request at a time: the requester keeps only the reply it waits for.
   void ask_gate(ReactiveBase& base, long step, const std::vector<GateCandidate>& candidates) {
-    const auto deadline = Clock::now() + std::chrono::milliseconds(fast_sim_ ? config_.service.gate_timeout_fast_ms
+    const auto deadline = Clock::now() + std::chrono::milliseconds(*fast_sim_ ? config_.service.gate_timeout_fast_ms
                                                                                 : config_.service.gate_timeout_ms);
     for (const GateCandidate& c : candidates) {
       dds::Sample<fsnav_msg_GateRequest> request;
@@ -191,7 +198,7 @@ class BaseNode {
       return;
     }
     base.note_deliberating();
-    const auto deadline = Clock::now() + std::chrono::milliseconds(fast_sim_ ? config_.service.command_timeout_fast_ms
+    const auto deadline = Clock::now() + std::chrono::milliseconds(*fast_sim_ ? config_.service.command_timeout_fast_ms
                                                                                 : config_.service.command_timeout_ms);
     auto command = deliberator_.wait_reply(id, deadline);
     if (!command) {
@@ -228,7 +235,7 @@ class BaseNode {
   std::string episode_id_;
   std::string run_id_;
   bool slow_layer_ = false;
-  bool fast_sim_ = false;  // the sim's clock says fast mode; real time until it says so
+  std::optional<bool> fast_sim_;  // the sim's clock says fast mode (else real time); unknown before its first sample
   std::unique_ptr<ReactiveBase> episode_;
   std::optional<EpisodeRecorder> recorder_;  // while the running episode's log is unwritten
   std::map<long, dds::Sample<fsnav_msg_Observation>> observations_by_step_;

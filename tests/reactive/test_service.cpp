@@ -1,7 +1,7 @@
-// The reactive_base process on its own DDS domain (110-112): it answers each lock-step with the
+// The reactive_base process on its own DDS domain (110-113): it answers each lock-step with the
 // action of that step, without waiting, when no gate and no deliberator are present; a step the
-// sim sends again is answered again, not run again; how long it waits for a gate verdict follows
-// the sim's clock (real time or fast mode).
+// sim sends again is answered again, not run again; no step runs before the sim's clock is known,
+// and how long it waits for a gate verdict follows that clock (real time or fast mode).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -40,7 +40,9 @@ class BaseUnderTest {
            traces_.wait_for_writers(1, 5s);
   }
 
-  void start_episode(const std::string& id = "svc:0", bool slow_layer = false) {
+  // The spec, then the sim's clock (fast mode unless `real_time`; none for nullopt).
+  void start_episode(const std::string& id = "svc:0", bool slow_layer = false,
+                     std::optional<bool> real_time = false) {
     episode_id_ = id;
     dds::Sample<fsnav_msg_EpisodeSpec> episode;
     dds::assign(episode->episode_id, id);
@@ -48,7 +50,8 @@ class BaseUnderTest {
     episode->max_steps = 500;
     episode->ablation.slow_layer = slow_layer;
     specs_.write(episode);
-    std::this_thread::sleep_for(200ms);  // the spec is state: let it arrive before step 0
+    if (real_time) send_clock(*real_time);
+    std::this_thread::sleep_for(300ms);  // spec and clock are state: let them arrive before step 0
   }
 
   // What the sim publishes before each step.
@@ -86,8 +89,8 @@ class BaseUnderTest {
     frames_.write(frame);
   }
 
-  std::optional<dds::Sample<fsnav_msg_Action>> action_for(int step) {
-    const auto until = std::chrono::steady_clock::now() + 10s;
+  std::optional<dds::Sample<fsnav_msg_Action>> action_for(int step, std::chrono::milliseconds wait = 10s) {
+    const auto until = std::chrono::steady_clock::now() + wait;
     while (std::chrono::steady_clock::now() < until) {
       actions_.wait(100ms);
       for (auto& a : actions_.take_all()) {
@@ -171,6 +174,22 @@ TEST(ReactiveService, AStepSentAgainIsAnsweredAgainNotRunAgain) {
   EXPECT_EQ(t.stop(), 0);
 }
 
+// The Clock is a topic of its own and may match after the observations do. A step that comes
+// before the sim's clock waits for it (the sim sends the step again), or a fast run would use
+// the real-time limits for the slow layer.
+TEST(ReactiveService, NoStepRunsBeforeTheSimClockIsKnown) {
+  BaseUnderTest t(113);
+  ASSERT_TRUE(t.ready()) << "reactive_base never matched the test's endpoints";
+  t.start_episode("svc:0", false, std::nullopt);
+  t.send_step(0);
+  EXPECT_FALSE(t.action_for(0, 1s)) << "step 0 ran before the sim's mode was known";
+  t.send_clock(false);
+  std::this_thread::sleep_for(300ms);
+  t.send_step(0);  // the sim's re-send
+  EXPECT_TRUE(t.action_for(0)) << "no action for step 0 once the clock came";
+  EXPECT_EQ(t.stop(), 0);
+}
+
 // A gate whose verdict (REJECT) comes after `delay`, past the real-time limit (500 ms) and well
 // inside the fast-mode one (10 s).
 class SlowGate {
@@ -216,10 +235,7 @@ TEST(ReactiveService, GateWaitFollowsTheSimClock) {
   std::this_thread::sleep_for(200ms);  // the base's side of the match, which the test cannot see
   for (const bool real_time : {false, true}) {
     const std::string id = real_time ? "svc:real-time" : "svc:fast";
-    t.start_episode(id, true);
-    // The clock is its own topic: give it time to land before the step it governs.
-    t.send_clock(real_time);
-    std::this_thread::sleep_for(300ms);
+    t.start_episode(id, true, real_time);
     t.send_step(0, true);
     EXPECT_EQ(gate.serve_one(10s), 1) << id << ": the base asked the gate";
     auto action = t.action_for(0);
