@@ -6,6 +6,7 @@
 
 #include "fsnav/eval/arms.hpp"
 #include "fsnav/eval/eval_config.hpp"
+#include "temp_dir.hpp"
 
 namespace fsnav::eval {
 namespace {
@@ -92,6 +93,21 @@ TEST(EvalArms, FreeDomainSkipsADomainInUse) {
   EXPECT_EQ(pick_free_domain(150, 151, 1), 151);
   ::close(fd);
   EXPECT_EQ(pick_free_domain(150, 151, 0), 150);
+}
+
+// A copied config folder whose relative skills_dir finds nothing is named before a run starts:
+// the deliberator would quietly fall back to its built-in skills.
+TEST(EvalArms, SkillsDirWithoutSkillFilesIsNamed) {
+  EXPECT_EQ(skills_problem(std::string(FSNAV_SOURCE_DIR) + "/config"), std::nullopt);
+  const testing::TempDir copy;
+  testing::write_text(copy.file("config/deliberator.yaml"), "skills_dir: ../skills\n");
+  const auto problem = skills_problem(copy.file("config"));
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_NE(problem->find("skills_dir '../skills'"), std::string::npos) << *problem;
+  EXPECT_NE(problem->find("built-in skills"), std::string::npos) << *problem;
+  testing::write_text(copy.file("skills/recovery.md"), "---\nname: recovery\n---\n");
+  EXPECT_EQ(skills_problem(copy.file("config")), std::nullopt);
+  EXPECT_TRUE(skills_problem(copy.file("nowhere")).has_value()) << "no deliberator.yaml at all";
 }
 
 }  // namespace

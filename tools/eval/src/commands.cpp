@@ -170,6 +170,9 @@ void print_and_report(const Settings& settings, const std::vector<EpisodeRecord>
 
 int command_run(const RunArgs& args) {
   const Settings settings = load_settings(args.config_dir);
+  if (!args.attach) {
+    if (const auto problem = skills_problem(args.config_dir)) spdlog::warn("{}", *problem);
+  }
   const Shard shard = parse_shard(args.shard);
   Selection selection = select_episodes(args, settings.eval);
   fs::create_directories(args.out);

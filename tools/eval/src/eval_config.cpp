@@ -4,6 +4,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <filesystem>
+
 namespace fsnav::eval {
 
 namespace {
@@ -74,6 +76,21 @@ int pick_free_domain(int first, int last, int offset) {
     if (udp_port_free(discovery_port(domain))) return domain;
   }
   return -1;
+}
+
+std::optional<std::string> skills_problem(const std::string& config_dir) {
+  namespace fs = std::filesystem;
+  const fs::path file = fs::path(config_dir) / "deliberator.yaml";
+  if (!fs::exists(file)) return file.string() + " is missing: the stack has no deliberator settings";
+  const Config config = Config::load(file.string());
+  fs::path dir = config.get_string("skills_dir");
+  if (dir.is_relative()) dir = fs::path(config_dir) / dir;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(dir, error)) {
+    if (entry.path().extension() == ".md") return std::nullopt;
+  }
+  return file.string() + ": skills_dir '" + config.get_string("skills_dir") + "' (" + dir.lexically_normal().string() +
+         ") holds no skill files: the deliberator will run its built-in skills";
 }
 
 }  // namespace fsnav::eval

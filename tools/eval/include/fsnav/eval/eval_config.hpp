@@ -1,6 +1,7 @@
 #pragma once
 // config/eval.yaml, validated at start: a wrong value stops fsnav-eval naming key, value
 // and what is allowed.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,5 +35,11 @@ std::string expand_set_path(const std::string& pattern, const std::string& cache
 // parallel shards start apart), whose participant-index-0 discovery port is free.
 // Returns -1 when every domain in the range is taken.
 int pick_free_domain(int first, int last, int offset);
+
+// What is wrong with the skills the stack's deliberator would read (deliberator.yaml's
+// skills_dir, relative to `config_dir`): nothing, or a sentence for the user. The deliberator
+// falls back to its built-in skills for files it cannot read and says so only in its own log;
+// an evaluation from a copied config folder would then measure other prompts than intended.
+std::optional<std::string> skills_problem(const std::string& config_dir);
 
 }  // namespace fsnav::eval
