@@ -15,10 +15,13 @@ namespace {
 
 using namespace fsnav;
 
+// A late write of the episode that just ended is routine at a switch (debug); the rest is a fault.
 void log_rejection(const memory::MemoryService& service, const char* what, unsigned long id, long step,
                    const memory::Rejection& rejection) {
-  spdlog::warn("rejected {} {} (step {}): {}: {} ({} rejected writes so far)", what, id, step,
-               memory::to_string(rejection.reason), rejection.detail, service.rejected_total());
+  const auto level = rejection.reason == memory::RejectReason::PreviousEpisode ? spdlog::level::debug
+                                                                                : spdlog::level::warn;
+  spdlog::log(level, "rejected {} {} (step {}): {}: {} ({} rejected writes so far)", what, id, step,
+              memory::to_string(rejection.reason), rejection.detail, service.rejected_total());
 }
 
 // The newest episode spec by source time: a late joiner is replayed up to four, by instance.

@@ -115,6 +115,21 @@ TEST_F(MalformedWrites, WriteOfAnotherEpisode) {
   expect_rejected_keyframe(keyframe_sample("ep-0", 2, 0, 1.0, 1.0, 0.0), RejectReason::WrongEpisode);
 }
 
+// The last writes of an episode can arrive after the next episode's spec (other topics). They
+// are dropped as late, told apart from writes of an episode the memory never held.
+TEST(EpisodeSwitch, LateWritesOfTheEpisodeThatEndedAreDroppedAsLate) {
+  MemoryService service{small_config()};
+  service.on_episode(*episode_sample("ep-0"));
+  ASSERT_FALSE(service.on_keyframe(*keyframe_sample("ep-0", 1, 0, 1.0, 1.0, 0.0)));
+  service.on_episode(*episode_sample("ep-1"));
+  EXPECT_EQ(service.on_keyframe(*keyframe_sample("ep-0", 2, 0, 1.0, 1.0, 0.0))->reason, RejectReason::PreviousEpisode);
+  EXPECT_EQ(service.on_observation(*observation_sample("ep-0", 2, 0, 0.0, 0.0, 2.0, 2.0, "kitchen"))->reason,
+            RejectReason::PreviousEpisode);
+  EXPECT_EQ(service.memory().keyframes().total(), 0u) << "nothing of ep-0 lands in ep-1's memory";
+  EXPECT_EQ(service.rejected(RejectReason::PreviousEpisode), 2u);
+  EXPECT_EQ(service.on_keyframe(*keyframe_sample("ep-7", 3, 0, 1.0, 1.0, 0.0))->reason, RejectReason::WrongEpisode);
+}
+
 TEST_F(MalformedWrites, ObservationWithNaNPose) {
   auto o = observation_sample(kEpisode, 2, 0, 0.0, 0.0, 2.0, 2.0, "bedroom");
   o->pose.yaw = kNaN;

@@ -23,6 +23,7 @@ const char* to_string(RejectReason reason) {
     case RejectReason::OversizedImage: return "oversized_image";
     case RejectReason::UndecodableImage: return "undecodable_image";
     case RejectReason::BadFieldOfView: return "bad_field_of_view";
+    case RejectReason::PreviousEpisode: return "previous_episode";
     case RejectReason::WrongEpisode: return "wrong_episode";
   }
   return "unknown";

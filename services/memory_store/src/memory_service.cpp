@@ -112,6 +112,7 @@ std::optional<ResetEvent> MemoryService::on_episode(const fsnav_msg_EpisodeSpec&
   }
   ResetEvent event{episode_id_, memory_.keyframes().total(), memory_.grid().cell_count(),
                    memory_.approximate_bytes()};
+  previous_episode_id_ = episode_id_;
   episode_id_ = spec.episode_id;
   run_id_ = spec.run_id;
   memory_.reset(spec.ablation.semantic_grid);
@@ -123,6 +124,13 @@ WriteOutcome MemoryService::check_episode(const char* episode_id) {
   // Before any spec, the first write names the episode: its spec may arrive after it on another topic.
   if (episode_id_.empty()) episode_id_ = episode_id;
   if (episode_id_ == episode_id) return std::nullopt;
+  // The next episode's spec (another topic, another writer) can overtake the last writes of
+  // the one that ended: too late to matter, and no sign of a fault.
+  if (previous_episode_id_ == episode_id) {
+    return Rejection{RejectReason::PreviousEpisode,
+                     fmt::format("episode_id = '{}': that episode ended; the memory holds '{}'", episode_id,
+                                 episode_id_)};
+  }
   return Rejection{RejectReason::WrongEpisode,
                    fmt::format("episode_id = '{}': the memory holds episode '{}'", episode_id, episode_id_)};
 }

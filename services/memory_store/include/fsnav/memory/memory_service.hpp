@@ -57,6 +57,7 @@ class MemoryService {
   ArrivedWrites arrived_;
   std::string episode_id_;  // empty until the first episode spec or write
   std::string run_id_;      // a later run may replay the same episode id: a new episode too
+  std::string previous_episode_id_;  // the one before: its last writes may come after the switch
   std::array<uint64_t, kRejectReasonCount> rejected_{};
 };
 

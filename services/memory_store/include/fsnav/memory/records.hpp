@@ -64,6 +64,7 @@ enum class RejectReason {
   OversizedImage,
   UndecodableImage,
   BadFieldOfView,
+  PreviousEpisode,  // a late write of the episode that just ended: expected at a switch
   WrongEpisode,
 };
 inline constexpr size_t kRejectReasonCount = static_cast<size_t>(RejectReason::WrongEpisode) + 1;
