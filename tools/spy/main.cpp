@@ -24,7 +24,7 @@ struct Options {
   bool json = false;
   long count = -1;     // echo: stop after this many samples
   double seconds = 0;  // echo/hz: stop after this long (0 = until Ctrl-C)
-  std::optional<double> wait_s;  // list: discovery time (1.5 s); replay: longest wait for readers (2 s)
+  std::optional<double> wait_s;  // list: discovery time (1.5 s); replay: longest wait for readers
   std::string out;                  // record: the recording to write
   std::vector<std::string> topics;  // record/replay: --topic, repeatable (none: all)
   double duration_s = 0;            // record: stop after this long (0 = until Ctrl-C)
@@ -125,8 +125,9 @@ int replay(const fsnav::dds::Participant& participant, const Options& o) {
     std::cerr << "fsnav-spy: cannot read '" << o.operand << "'\n";
     return 1;
   }
-  const auto discovery = std::chrono::milliseconds(static_cast<long>(o.wait_s.value_or(2.0) * 1000));
-  const auto summary = fsnav::spy::replay(participant, in, {o.rate, o.topics, discovery}, std::cerr);
+  fsnav::spy::ReplayOptions options{o.rate, o.topics};
+  if (o.wait_s) options.discovery = std::chrono::milliseconds(static_cast<long>(*o.wait_s * 1000));
+  const auto summary = fsnav::spy::replay(participant, in, options, std::cerr);
   std::cout << "fsnav-spy replay: " << fsnav::spy::counts_text(summary.published) << "; " << summary.malformed
             << " malformed lines skipped" << (summary.torn_tail ? ", torn last line ignored" : "") << "\n";
   return summary.malformed == 0 ? 0 : 1;
