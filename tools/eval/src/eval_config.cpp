@@ -82,14 +82,13 @@ std::optional<std::string> skills_problem(const std::string& config_dir) {
   namespace fs = std::filesystem;
   const fs::path file = fs::path(config_dir) / "deliberator.yaml";
   if (!fs::exists(file)) return file.string() + " is missing: the stack has no deliberator settings";
-  const Config config = Config::load(file.string());
-  fs::path dir = config.get_string("skills_dir");
-  if (dir.is_relative()) dir = fs::path(config_dir) / dir;
-  std::error_code error;
+  const std::string skills_dir = Config::load(file.string()).get_string("skills_dir");
+  const fs::path dir = fs::path(skills_dir).is_relative() ? fs::path(config_dir) / skills_dir : fs::path(skills_dir);
+  std::error_code error;  // a missing folder reads as empty
   for (const auto& entry : fs::directory_iterator(dir, error)) {
     if (entry.path().extension() == ".md") return std::nullopt;
   }
-  return file.string() + ": skills_dir '" + config.get_string("skills_dir") + "' (" + dir.lexically_normal().string() +
+  return file.string() + ": skills_dir '" + skills_dir + "' (" + dir.lexically_normal().string() +
          ") holds no skill files: the deliberator will run its built-in skills";
 }
 
