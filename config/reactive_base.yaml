@@ -58,6 +58,13 @@ triggers:
   floor_stall_window: 80
   floor_stall_min_gain_m2: 0.5
   rescans_per_floor: 2
+floors:                       # floors from the pose's z, never from the sim's floor index (docs/reactive_base.md "Floors")
+  gap_m: 1.5                  # a level pose within 1.5 m of a known floor plane is on it; farther from all: a new floor.
+                              # Half a storey: the most margin both against odometry drift on one floor and against
+                              # a low storey (the sim's generator spaces floors 3.0 m; real storeys are 2.7-3.5 m)
+  storey_height_m: 3.0        # labels: lround(z / 3.0) above the odometry origin (in the sim: the building's floor numbers)
+  level_slope: 0.25           # a forward move rising or falling more than 0.25 m per m travelled is on a stair, not a
+                              # floor (stairs rise 0.6-0.9 per m, the sim's ramps 1.0; floors and accessible ramps <= 0.125)
 stairs:
   categories: [stairs]        # detection categories that mark a staircase
   approach_radius_m: 0.6

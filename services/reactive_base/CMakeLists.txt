@@ -12,6 +12,7 @@ add_library(fsnav_reactive STATIC
   src/config.cpp
   src/detection.cpp
   src/episode_recorder.cpp
+  src/floor_planes.cpp
   src/frontiers.cpp
   src/gate_ledger.cpp
   src/mask.cpp

@@ -53,7 +53,7 @@ StepInput to_input(const fsnav_msg_Observation& obs, const fsnav_msg_PerceptionF
   StepInput in;
   in.step = obs.step;
   in.pose = Pose3{obs.pose.x, obs.pose.y, obs.pose.z, obs.pose.yaw};
-  in.floor = obs.floor;
+  // obs.floor is not read: the simulator's index is for scoring and logs; the base infers floors from z.
   in.collisions = obs.collisions;
   const fsnav_msg_CameraInfo& c = obs.camera;
   in.camera = CameraModel{c.width, c.height, c.fx, c.fy, c.cx, c.cy, c.hfov_rad, c.min_depth_m, c.max_depth_m,

@@ -99,6 +99,17 @@ TriggerConfig load_triggers(const Config& c) {
   return t;
 }
 
+FloorConfig load_floors(const Config& c) {
+  c.expect_only({"gap_m", "storey_height_m", "level_slope"});
+  FloorConfig f;
+  f.storey_height_m = c.get_double("storey_height_m", 1.0, 20.0);
+  // Below half a storey a new plane could open before the robot is level on the next floor;
+  // at a storey or more two floors would merge.
+  f.gap_m = c.get_double("gap_m", 0.5 * f.storey_height_m, 0.99 * f.storey_height_m);
+  f.level_slope = c.get_double("level_slope", 0.01, 1.0);
+  return f;
+}
+
 StairConfig load_stairs(const Config& c) {
   c.expect_only({"categories", "approach_radius_m", "climb_max_steps", "approach_max_steps", "merge_radius_m"});
   StairConfig s;
@@ -155,8 +166,8 @@ EpisodeLogConfig load_episode_log(const Config& c) {
 }  // namespace
 
 ReactiveConfig load_reactive_config(const Config& config) {
-  config.expect_only({"map", "objects", "frontiers", "planner", "behaviour", "triggers", "stairs", "gate", "memory",
-                       "service", "episode_log"});
+  config.expect_only({"map", "objects", "frontiers", "planner", "behaviour", "triggers", "floors", "stairs", "gate",
+                       "memory", "service", "episode_log"});
   ReactiveConfig r;
   r.map = load_map(config.section("map"));
   r.objects = load_objects(config.section("objects"));
@@ -164,6 +175,7 @@ ReactiveConfig load_reactive_config(const Config& config) {
   r.planner = load_planner(config.section("planner"));
   r.behaviour = load_behaviour(config.section("behaviour"));
   r.triggers = load_triggers(config.section("triggers"));
+  r.floors = load_floors(config.section("floors"));
   r.stairs = load_stairs(config.section("stairs"));
   r.gate = load_gate(config.section("gate"));
   r.memory = load_memory(config.section("memory"));

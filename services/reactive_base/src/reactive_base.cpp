@@ -55,7 +55,8 @@ ReactiveBase::ReactiveBase(const ReactiveConfig& config, EpisodeContext episode)
       contact_(config.triggers),
       displacement_(config.triggers),
       retrigger_(config.triggers.min_retrigger_steps),
-      ledger_(config.gate) {}
+      ledger_(config.gate),
+      planes_(config.floors) {}
 
 const FloorState* ReactiveBase::floor(int index) const {
   auto it = floors_.find(index);
@@ -82,7 +83,7 @@ PerceptionOutput ReactiveBase::perceive(const StepInput& input) {
     out.input_errors.push_back("pose is not finite; keeping the last pose and skipping the map update");
   }
   if (!have_pose_) return out;
-  switch_floor_if_needed(input);
+  switch_floor_if_needed();
 
   std::vector<VisibleCell> visible;
   std::vector<ObjectSighting> context;
@@ -104,10 +105,12 @@ PerceptionOutput ReactiveBase::perceive(const StepInput& input) {
   return out;
 }
 
-void ReactiveBase::switch_floor_if_needed(const StepInput& input) {
-  if (!floors_.empty() && input.floor == floor_index_) return;
+void ReactiveBase::switch_floor_if_needed() {
+  // The floor is the plane of the pose's z (FloorPlanes), never the simulator's index.
+  const int plane = planes_.update(pose_, last_action_ == ActionKind::MoveForward);
+  if (!floors_.empty() && plane == floor_index_) return;
   const bool arrived_by_stairs = stairs_.phase != StairPhase::Idle;
-  floor_index_ = input.floor;
+  floor_index_ = plane;
   if (!floors_.count(floor_index_)) {
     floors_[floor_index_] = make_floor(floor_index_, pose_.x, pose_.y, config_);
     spdlog::info("floor {}: new maps at ({:.2f}, {:.2f}, z {:.2f})", floor_index_, pose_.x, pose_.y, pose_.z);

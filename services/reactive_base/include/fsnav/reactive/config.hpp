@@ -75,6 +75,13 @@ struct TriggerConfig {
   int rescans_per_floor = 2;
 };
 
+// Floors from the pose's z (floor_planes.hpp, docs/reactive_base.md "Floors").
+struct FloorConfig {
+  double gap_m = 1.5;            // z within this of a known floor plane: that floor; farther from all: a new one
+  double storey_height_m = 3.0;  // a plane's label: lround(z / storey_height_m)
+  double level_slope = 0.25;     // a forward move with |dz| <= this × its travel is on a floor, not a stair
+};
+
 struct StairConfig {
   std::vector<std::string> categories{"stairs"};
   double approach_radius_m = 0.6;
@@ -123,6 +130,7 @@ struct ReactiveConfig {
   PlannerConfig planner;
   BehaviourConfig behaviour;
   TriggerConfig triggers;
+  FloorConfig floors;
   StairConfig stairs;
   GateConfig gate;
   MemoryConfig memory;

@@ -14,6 +14,7 @@
 #include "fsnav/common/image.hpp"
 #include "fsnav/reactive/arbiter.hpp"
 #include "fsnav/reactive/config.hpp"
+#include "fsnav/reactive/floor_planes.hpp"
 #include "fsnav/reactive/floor_state.hpp"
 #include "fsnav/reactive/gate_ledger.hpp"
 #include "fsnav/reactive/planner.hpp"
@@ -82,7 +83,7 @@ class ReactiveBase {
   };
 
   // perceive() parts
-  void switch_floor_if_needed(const StepInput& input);
+  void switch_floor_if_needed();
   void map_view(const StepInput& input, PerceptionOutput& out, std::vector<VisibleCell>& visible);
   void map_collision(const StepInput& input, double attempted_yaw);
   void handle_detections(const StepInput& input, PerceptionOutput& out, std::vector<ObjectSighting>& context);
@@ -181,6 +182,7 @@ class ReactiveBase {
   bool gate_present_ = false;
   std::map<uint32_t, PendingCandidate> pending_;
   GateLedger ledger_;
+  FloorPlanes planes_;
   uint64_t verdicts_reused_ = 0;
   uint32_t next_candidate_ = 1;
   uint32_t keyframe_id_ = 0;  // latest keyframe, 0 = none yet

@@ -83,6 +83,8 @@ enum class RgbEncoding { Jpeg, Rgb8 };
 struct StepInput {
   long step = 0;
   Pose3 pose;
+  // The simulator's floor index (Observation.floor). The base never reads it: floors come from
+  // the pose's z (floor_planes.hpp); main.cpp leaves it 0, tests set it wrong to show that.
   int floor = 0;
   uint64_t collisions = 0;  // cumulative
   CameraModel camera;
