@@ -55,8 +55,9 @@ triggers:
   displacement_min_m: 0.3
   far_distance_m: 3.0         # d_far
   min_retrigger_steps: 15     # ≥ 15 steps between re-triggers of a loop
-  floor_stall_window: 80
-  floor_stall_min_gain_m2: 0.5
+  floor_stall_window: 80       # a floor stalls when its last 80 steps (20 m of travel at most: more than crossing a
+  floor_stall_min_gain_m2: 9.0 # house floor) uncovered less than 9 m², one small room (3 m x 3 m; the generator's
+                               # rooms are 2.8-5 m wide): staying yields less than the opening scan of a new floor
   rescans_per_floor: 2
 floors:                       # floors from the pose's z, never from the sim's floor index (docs/reactive_base.md "Floors")
   gap_m: 1.5                  # a level pose within 1.5 m of a known floor plane is on it; farther from all: a new floor.

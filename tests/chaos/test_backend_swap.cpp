@@ -23,7 +23,7 @@ std::string stub_answer(const std::string& task) {
   if (task == "verify") return R"({"is_target":true,"confidence":0.9})";
   if (task == "escape_heading") return R"({"heading_deg":90,"reason":"stub"})";
   if (task == "rescan") return R"({"found":false,"reason":"stub"})";
-  if (task == "floor_change") return R"({"change":false})";
+  if (task == "floor_change") return R"({"move":"stay"})";
   return "";
 }
 

@@ -358,22 +358,27 @@ TEST_F(Loops, RecoveryWithoutTheCurrentViewFallsBack) {
 // ------------------------------------------------------------------ floor change
 
 TEST_F(Loops, FloorChangeIsOneTextCallOnTheFloorPurpose) {
-  model_.replies.push_back(json_reply(R"({"change":true,"floor":1,"reason":"bedrooms upstairs"})"));
+  model_.replies.push_back(json_reply(R"({"move":"up","stair":"S1","reason":"bedrooms upstairs"})"));
   const Decision d = deliberator().handle(*trigger(fsnav_msg_TRIGGER_FLOOR_STALL, 200));
   EXPECT_EQ(d.kind, fsnav_msg_COMMAND_CHANGE_FLOOR);
   EXPECT_EQ(d.target_floor, 1);
   const auto& r = model_.requests[0];
   EXPECT_EQ(r.purpose(), vlm::PURPOSE_FLOOR);
   EXPECT_EQ(images(r), 0);
-  ASSERT_EQ(r.context().candidates_size(), 2);
-  EXPECT_NE(r.context().candidates(1).description().find("bedroom"), std::string::npos);
+  ASSERT_EQ(r.context().candidates_size(), 1) << "the stairs to the other floors";
+  EXPECT_EQ(r.context().candidates(0).label(), "S1");
+  EXPECT_NE(r.context().candidates(0).description().find("bedroom"), std::string::npos);
+  EXPECT_NE(r.context().candidates(0).description().find("go up"), std::string::npos);
 }
 
 TEST_F(Loops, FloorChangeToTheSameOrUnknownFloorIsRejected) {
-  model_.replies.push_back(json_reply(R"({"change":true,"floor":5})"));
+  model_.replies.push_back(json_reply(R"({"move":"up","stair":"S5"})"));
   EXPECT_EQ(deliberator().handle(*trigger(fsnav_msg_TRIGGER_FLOOR_STALL, 200)).fallback, fsnav_msg_FALLBACK_UNPARSABLE);
-  model_.replies.push_back(json_reply(R"({"change":false})"));
-  EXPECT_EQ(deliberator_->handle(*trigger(fsnav_msg_TRIGGER_FLOOR_STALL, 220)).fallback, fsnav_msg_FALLBACK_DECLINED);
+  model_.replies.push_back(json_reply(R"({"move":"down","stair":"S1"})"));
+  EXPECT_EQ(deliberator_->handle(*trigger(fsnav_msg_TRIGGER_FLOOR_STALL, 220)).fallback, fsnav_msg_FALLBACK_UNPARSABLE)
+      << "S1 leads up";
+  model_.replies.push_back(json_reply(R"({"move":"stay"})"));
+  EXPECT_EQ(deliberator_->handle(*trigger(fsnav_msg_TRIGGER_FLOOR_STALL, 240)).fallback, fsnav_msg_FALLBACK_DECLINED);
 }
 
 TEST_F(Loops, DecisionBecomesACommandSample) {

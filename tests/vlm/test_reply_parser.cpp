@@ -55,8 +55,8 @@ TEST(ReplySchemas, AcceptTheDocumentedExamples) {
   EXPECT_TRUE(ok(TASK_VERIFY, R"({"is_target": true, "confidence": 0.8})"));
   EXPECT_TRUE(ok(TASK_ESCAPE_HEADING, R"({"heading_deg": 90, "reason": "..."})"));
   EXPECT_TRUE(ok(TASK_RESCAN, R"({"found": true, "view": 3, "reason": "..."})"));
-  EXPECT_TRUE(ok(TASK_FLOOR_CHANGE, R"({"change": true, "floor": 1})"));
-  EXPECT_TRUE(ok(TASK_FLOOR_CHANGE, R"({"change": false})"));
+  EXPECT_TRUE(ok(TASK_FLOOR_CHANGE, R"({"move": "up", "stair": "S1"})"));
+  EXPECT_TRUE(ok(TASK_FLOOR_CHANGE, R"({"move": "stay"})"));
 }
 
 TEST(ReplySchemas, RejectWrongShapesNamingTheField) {
@@ -73,7 +73,8 @@ TEST(ReplySchemas, RejectWrongShapesNamingTheField) {
             "\"confidence\" must be a number in [0, 1]");
   EXPECT_EQ(error(TASK_ESCAPE_HEADING, R"({"heading_deg": 270})"), "\"heading_deg\" must be a number in [-180, 180]");
   EXPECT_EQ(error(TASK_RESCAN, R"({"found": true})"), "missing \"view\"");
-  EXPECT_EQ(error(TASK_FLOOR_CHANGE, R"({"change": true})"), "missing \"floor\"");
+  EXPECT_EQ(error(TASK_FLOOR_CHANGE, R"({"move": "down"})"), "missing \"stair\"");
+  EXPECT_EQ(error(TASK_FLOOR_CHANGE, R"({"move": "sideways"})"), "\"move\" must be \"stay\", \"up\" or \"down\"");
 }
 
 TEST(ReplySchemas, EverySchemaIsValidJson) {

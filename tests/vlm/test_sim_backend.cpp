@@ -190,12 +190,12 @@ TEST(SimBackend, VerifyEscapeRescanAndFloorAnswerFromTheOracle) {
   EXPECT_EQ(found["found"], true);
   EXPECT_EQ(found["view"], 2);
 
-  CompleteRequest floor = frontier_request({{"0", 0.0, "kitchen"}, {"1", 0.0, "two bedrooms"}});
+  CompleteRequest floor = frontier_request({{"S1", 0.0, "kitchen"}, {"S2", 0.0, "two bedrooms"}});
   floor.set_task(TASK_FLOOR_CHANGE);
   floor.mutable_context()->mutable_candidates(1)->set_floor(1);
   auto change = answer(sim, floor);
-  EXPECT_EQ(change["change"], true);
-  EXPECT_EQ(change["floor"], 1);
+  EXPECT_EQ(change["move"], "up");
+  EXPECT_EQ(change["stair"], "S2");
 }
 
 TEST(SimBackend, FaultsAndOracleFailures) {

@@ -70,15 +70,15 @@ name: floor_change
 triggers: [floor_stall]
 backend: vlm_proxy
 budget: {rounds: 1, images_per_call: 0, wall_clock_s: 30}
-reply_schema: '{"type":"object","required":["change"],"properties":{"change":{"type":"boolean"},"floor":{"type":"integer"},"reason":{"type":"string"}}}'
+reply_schema: '{"type":"object","required":["move"],"properties":{"move":{"type":"string","enum":["stay","up","down"]},"stair":{"type":"string"},"reason":{"type":"string"}}}'
 ---
 ## system
 An indoor robot searching a multi-storey house for a {{goal}} has stalled on floor {{current_floor}}. Answer only with one JSON object.
 ## summaries
 Rooms where a {{goal}} is usually found: {{affinities}}.
-Floors:
+Choices (a floor not visited yet is known only from a stair that leads there):
 {{floors}}
-Reply {"change": true, "floor": <number>} to take the stairs, or {"change": false}.
+Reply {"move": "stay"}, or {"move": "up" or "down", "stair": "<S1, S2, ...>"} to take that stair.
 )";
 
 }  // namespace

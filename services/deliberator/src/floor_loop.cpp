@@ -1,9 +1,13 @@
-// Floor change (paper §Event-Triggered Deliberation, "Floor changes"): one text call over
-// the per-floor summaries, on the proxy's floor cap. The memory's summaries (rooms seen,
-// confirmed objects) are joined with the base's view of each floor (explored area,
-// frontiers); without the memory the base's figures alone are sent.
+// Floor change (paper §Event-Triggered Deliberation, "Floors"; appendix: "floor stalled,
+// multiple floors known", a single text call), on the proxy's floor cap. The candidates are
+// the known floors other than the current one, visited or known only by a stair the robot saw
+// or took (the base's trigger lists both), each reached by going up or down: "stair S1", "S2",
+// ... in floor order. Each is described by what the memory holds of it (rooms seen, objects
+// seen) and by the base's view of it (explored area, frontiers left: the explored fraction).
+// The model chooses "stay", or "up"/"down" by a named stair.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 
 #include "loop_context.hpp"
@@ -17,23 +21,39 @@ struct FloorText {
   const fsnav_msg_FloorSummary* memory = nullptr;
 };
 
+// A floor the base lists with nothing explored and no frontier was never stood on: a stair
+// that leads there is all it knows of it.
+bool visited(const FloorText& f) {
+  return !f.base || f.base->explored_m2 > 0 || f.base->frontier_count > 0 || f.base->exhausted;
+}
+
+std::string explored_text(const FloorText& f) {
+  if (!visited(f)) return "not visited yet (known from a stair), explored fraction none;";
+  if (!f.base) return "visited;";
+  const char* fraction = f.base->exhausted ? "all" : f.base->frontier_count == 0 ? "most" : "part";
+  return fmt::format("{:.0f} m² explored, {} frontiers left, explored fraction {};", f.base->explored_m2,
+                     f.base->frontier_count, fraction);
+}
+
 std::string summary_text(int floor, const FloorText& f) {
-  std::string text = fmt::format("floor {}:", floor);
-  if (f.base) {
-    text += fmt::format(" {:.0f} m² explored, {} frontiers left{};", f.base->explored_m2, f.base->frontier_count,
-                        f.base->exhausted ? " (exhausted)" : "");
-  }
+  std::string text = fmt::format("floor {}: ", floor) + explored_text(f);
+  std::string rooms, objects;
   if (f.memory) {
-    std::string rooms, objects;
     for (const auto& r : dds::items(f.memory->rooms_seen)) rooms += (rooms.empty() ? "" : ", ") + std::string(r);
     for (const auto& o : dds::items(f.memory->confirmed_objects)) {
       objects += fmt::format("{}{} x{}", objects.empty() ? "" : ", ", o.category, o.count);
     }
-    text += " rooms seen: " + (rooms.empty() ? std::string("none identified") : rooms) + ";";
-    text += " objects confirmed: " + (objects.empty() ? std::string("none") : objects) + ";";
   }
+  text += " rooms seen: " + (rooms.empty() ? std::string("none identified") : rooms) + ";";
+  text += " objects seen: " + (objects.empty() ? std::string("none") : objects) + ";";
   return text;
 }
+
+struct StairOption {
+  std::string stair;  // "S1", ...
+  std::string move;   // "up" or "down"
+  int floor;
+};
 
 }  // namespace
 
@@ -46,36 +66,43 @@ Decision run_floor_change(const LoopContext& loop) {
   if (summaries && (*summaries)->status == fsnav_msg_STATUS_OK) {
     for (const auto& f : dds::items((*summaries)->floors)) floors[f.floor].memory = &f;
   }
-  if (floors.size() < 2) {
+  const int here = static_cast<int>(t.floor);
+  std::vector<StairOption> options;
+  for (const auto& [floor, f] : floors) {
+    if (floor != here) options.push_back({fmt::format("S{}", options.size() + 1), floor > here ? "up" : "down", floor});
+  }
+  if (options.empty()) {
     return fallback(decision, fsnav_msg_FALLBACK_EMPTY_MEMORY, fmt::format("{} floor(s) known: nothing to choose", floors.size()));
   }
   vlm::CompleteRequest request = loop.request();
-  std::string listing;
-  for (const auto& [floor, f] : floors) {
-    const std::string text = summary_text(floor, f);
-    listing += "- " + text + "\n";
+  std::string listing = "- stay on " + summary_text(here, floors[here]) + "\n";
+  for (const StairOption& o : options) {
+    const std::string text = summary_text(o.floor, floors[o.floor]);
+    listing += fmt::format("- go {} by stair {} to {}\n", o.move, o.stair, text);
     auto* c = request.mutable_context()->add_candidates();
-    c->set_label(fmt::format("floor {}", floor));
-    c->set_floor(floor);
-    c->set_description(text);
+    c->set_label(o.stair);
+    c->set_floor(o.floor);
+    c->set_description(fmt::format("go {} to {}", o.move, text));
   }
   auto values = loop.prompt_values();
-  values["current_floor"] = std::to_string(t.floor);
+  values["current_floor"] = std::to_string(here);
   values["floors"] = listing;
   add_text(request, fill_prompt(loop.skill.prompt("summaries"), values));
 
   const slow::CallOutcome outcome = loop.call(request, decision);
   if (!outcome.ok()) return fallback(decision, outcome.cause, outcome.detail);
-  if (!outcome.reply["change"].get<bool>()) {
+  const std::string move = outcome.reply["move"].get<std::string>();
+  if (move == "stay") {
     return fallback(decision, fsnav_msg_FALLBACK_DECLINED, "stay on this floor: " + outcome.reply.value("reason", ""));
   }
-  const int target = outcome.reply.value("floor", t.floor);
-  if (!floors.count(target) || target == t.floor) {
-    return fallback(decision, fsnav_msg_FALLBACK_UNPARSABLE, fmt::format("change to floor {}, not a known other floor", target));
+  const std::string stair = outcome.reply.value("stair", "");
+  const auto chosen = std::find_if(options.begin(), options.end(), [&](const StairOption& o) { return o.stair == stair; });
+  if (chosen == options.end() || chosen->move != move) {
+    return fallback(decision, fsnav_msg_FALLBACK_UNPARSABLE, fmt::format("go {} by stair '{}': not a known stair {}", move, stair, move));
   }
   decision.kind = fsnav_msg_COMMAND_CHANGE_FLOOR;
-  decision.target_floor = target;
-  decision.rationale = fmt::format("to floor {}: {}", target, outcome.reply.value("reason", ""));
+  decision.target_floor = chosen->floor;
+  decision.rationale = fmt::format("{} by stair {} to floor {}: {}", move, stair, chosen->floor, outcome.reply.value("reason", ""));
   return decision;
 }
 

@@ -12,14 +12,22 @@ constexpr double kMinLevelTravelM = 0.05;
 }  // namespace
 
 int FloorPlanes::update(const Pose3& pose, bool moved_forward) {
+  level_ = planes_.empty() || level_move(pose, moved_forward);
   if (planes_.empty()) {
     current_ = open_plane(pose.z);
-  } else if (level_move(pose, moved_forward)) {
+  } else if (level_) {
     const FloorPlane* known = known_plane_near(pose.z);
     current_ = known ? known->label : open_plane(pose.z);
   }
   last_pose_ = pose;
   return current_;
+}
+
+double FloorPlanes::height_above_plane(double z) const {
+  for (const FloorPlane& p : planes_) {
+    if (p.label == current_) return z - p.z;
+  }
+  return 0;
 }
 
 bool FloorPlanes::level_move(const Pose3& pose, bool moved_forward) const {

@@ -88,9 +88,12 @@ PerceptionOutput ReactiveBase::perceive(const StepInput& input) {
   std::vector<VisibleCell> visible;
   std::vector<ObjectSighting> context;
   const std::string view_error = validate_view(input.camera, input.depth_mm.size());
+  // On a stair, off its floor's plane by more than the obstacle band's lower edge, the view
+  // would map the floor itself as obstacle (or the floor it is heading for): not mapped.
+  const bool on_plane = std::abs(planes_.height_above_plane(pose_.z)) <= config_.map.obstacle_min_height_m;
   if (!view_error.empty()) {
     out.input_errors.push_back(view_error + "; map update skipped");
-  } else if (finite_pose(input.pose)) {
+  } else if (finite_pose(input.pose) && on_plane) {
     hfov_rad_ = input.camera.hfov_rad;
     max_depth_m_ = input.camera.max_depth_m;
     map_view(input, out, visible);
@@ -99,7 +102,7 @@ PerceptionOutput ReactiveBase::perceive(const StepInput& input) {
   if (floor_index_ == previous_floor) map_collision(input, previous_yaw);
   here().occupancy.mark_footprint(pose_.x, pose_.y, config_.map.agent_radius_m);
   update_frontiers();
-  if (view_error.empty()) write_memory(input, visible, context, out);
+  if (view_error.empty() && on_plane) write_memory(input, visible, context, out);
   detect_triggers(input, out);
   for (const std::string& e : out.input_errors) spdlog::warn("step {}: {}", step_, e);
   return out;
@@ -108,8 +111,13 @@ PerceptionOutput ReactiveBase::perceive(const StepInput& input) {
 void ReactiveBase::switch_floor_if_needed() {
   // The floor is the plane of the pose's z (FloorPlanes), never the simulator's index.
   const int plane = planes_.update(pose_, last_action_ == ActionKind::MoveForward);
-  if (!floors_.empty() && plane == floor_index_) return;
+  if (!floors_.empty() && plane == floor_index_) {
+    if (planes_.level()) last_level_position_ = position();
+    return;
+  }
   const bool arrived_by_stairs = stairs_.phase != StairPhase::Idle;
+  const int left = floor_index_;
+  const bool first = floors_.empty();
   floor_index_ = plane;
   if (!floors_.count(floor_index_)) {
     floors_[floor_index_] = make_floor(floor_index_, pose_.x, pose_.y, config_);
@@ -118,10 +126,28 @@ void ReactiveBase::switch_floor_if_needed() {
     here().scan_remaining = config_.behaviour.scan_turns;
     spdlog::info("floor {}: back on a known floor", floor_index_);
   }
+  if (!first) record_passages(left, floor_index_);
+  last_level_position_ = position();
   if (arrived_by_stairs) stairs_ = StairRun{};
   frontier_target_.reset();
   path_.reset();
   macro_.clear();
+}
+
+void ReactiveBase::record_passages(int from_floor, int to_floor) {
+  const Eigen::Vector2d d = position() - last_level_position_;
+  if (d.norm() < 1e-6) return;  // carried, not walked: no stair to name
+  const double heading = std::atan2(d.y(), d.x());
+  const auto add = [&](FloorState& f, const Eigen::Vector2d& at, int to, double onto) {
+    const bool known = std::any_of(f.passages.begin(), f.passages.end(), [&](const StairLandmark& p) {
+      return p.to_floor == to && (p.position - at).norm() <= config_.stairs.merge_radius_m;
+    });
+    if (!known) f.passages.push_back(StairLandmark{at, to > f.index, false, to, onto});
+  };
+  add(*floors_.at(from_floor), last_level_position_, to_floor, heading);
+  add(here(), position(), from_floor, wrap_angle(heading + M_PI));
+  spdlog::info("step {}: floor {} -> {} by the stair from ({:.2f}, {:.2f}) to ({:.2f}, {:.2f})", step_, from_floor,
+               to_floor, last_level_position_.x(), last_level_position_.y(), pose_.x, pose_.y);
 }
 
 void ReactiveBase::map_view(const StepInput& input, PerceptionOutput&, std::vector<VisibleCell>& visible) {
@@ -169,6 +195,9 @@ void ReactiveBase::handle_detections(const StepInput& input, PerceptionOutput& o
   bool rgb_tried = false;
   int requests = 0;
   const auto& stair_categories = config_.stairs.categories;
+  // A stair that leads down lies below the floor: its points are not dropped as floor.
+  ObjectConfig stair_objects = config_.objects;
+  stair_objects.min_point_height_m = -INFINITY;
   here().goals.count_views([&](const Eigen::Vector3d& p) {
     return in_clear_view(input.camera, pose_, input.depth_mm, p, config_.objects.evidence_range_m,
                          kOcclusionToleranceM);
@@ -180,13 +209,14 @@ void ReactiveBase::handle_detections(const StepInput& input, PerceptionOutput& o
       continue;
     }
     if (d.score < config_.objects.min_score) continue;
-    const auto points = detection_points(d, input.camera, pose_, input.depth_mm, config_.objects);
+    const bool stair = std::find(stair_categories.begin(), stair_categories.end(), d.category) != stair_categories.end();
+    const auto points = detection_points(d, input.camera, pose_, input.depth_mm, stair ? stair_objects : config_.objects);
     if (points.empty()) continue;  // no depth inside the mask (or box): nothing to place
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     for (const auto& p : points) centroid += p;
     centroid /= static_cast<double>(points.size());
     const ObjectSighting sighting{d.category, centroid.x(), centroid.y(), centroid.z(), d.score};
-    if (std::find(stair_categories.begin(), stair_categories.end(), d.category) != stair_categories.end()) {
+    if (stair) {
       here().stairs_seen.add_detection(points, d.score);
       continue;
     }
@@ -425,12 +455,9 @@ void ReactiveBase::detect_triggers(const StepInput& input, PerceptionOutput& out
     emit(TriggerKind::FrontierExhaustion, out);
   }
 
-  const bool window_full = static_cast<int>(f.explored_history.size()) >= config_.triggers.floor_stall_window;
-  const bool stalled = f.frontiers.empty() ||
-                       (window_full && f.explored_history.back() - f.explored_history.front() <
-                                           config_.triggers.floor_stall_min_gain_m2);
-  if (stalled && known_floor_count() >= 2 && retrigger_.allowed(TriggerKind::FloorStall, step_)) {
+  if (floor_stalled(f) && known_floor_count() >= 2 && retrigger_.allowed(TriggerKind::FloorStall, step_)) {
     ++firings_[static_cast<size_t>(TriggerKind::FloorStall)];
+    f.explored_history.clear();  // a floor the robot stays on is judged again over a fresh window
     emit(TriggerKind::FloorStall, out);
   }
 }
@@ -579,11 +606,29 @@ bool ReactiveBase::in_view(const ObjectInstance& instance) const {
 }
 
 std::vector<FloorSummary> ReactiveBase::floor_summaries() const {
-  std::vector<FloorSummary> out;
+  std::map<int, FloorSummary> known;
   for (const auto& [index, f] : floors_) {
-    out.push_back(FloorSummary{index, static_cast<float>(f->occupancy.explored_m2()),
-                               static_cast<uint32_t>(f->frontiers.size()), f->exhausted});
+    known[index] = FloorSummary{index, static_cast<float>(f->occupancy.explored_m2()),
+                                static_cast<uint32_t>(f->frontiers.size()), f->exhausted};
   }
+  for (const auto& [index, f] : floors_) {
+    for (const StairLandmark& s : f->stairs(kStairUpHeight)) {
+      if (!known.count(s.to_floor)) known[s.to_floor] = FloorSummary{s.to_floor, 0, 0, false, false};
+    }
+  }
+  // The entry to each other floor from here: the nearest known stair on this floor that leads there.
+  for (const StairLandmark& s : floors_.at(floor_index_)->stairs(kStairUpHeight)) {
+    FloorSummary& there = known[s.to_floor];
+    const double d = (s.position - position()).norm();
+    if (!there.has_entry || d < std::hypot(there.entry_x - pose_.x, there.entry_y - pose_.y)) {
+      there.has_entry = true;
+      there.entry_x = s.position.x();
+      there.entry_y = s.position.y();
+      there.entry_leads_up = s.to_floor > floor_index_;
+    }
+  }
+  std::vector<FloorSummary> out;
+  for (const auto& [index, summary] : known) out.push_back(summary);
   return out;
 }
 
@@ -596,11 +641,20 @@ std::vector<FrontierSummary> ReactiveBase::frontier_summaries() const {
   return out;
 }
 
+bool ReactiveBase::floor_stalled(const FloorState& f) const {
+  if (f.frontiers.empty()) return true;
+  // Frontiers left, but the last window of steps uncovered less than one small room: staying
+  // yields less than the opening scan of a floor not explored yet (docs/reactive_base.md).
+  const bool window_full = static_cast<int>(f.explored_history.size()) >= config_.triggers.floor_stall_window;
+  return window_full &&
+         f.explored_history.back() - f.explored_history.front() < config_.triggers.floor_stall_min_gain_m2;
+}
+
 int ReactiveBase::known_floor_count() const {
   std::set<int> known;
   for (const auto& [index, f] : floors_) {
     known.insert(index);
-    for (const StairLandmark& s : f->stairs(kStairUpHeight)) known.insert(s.leads_up ? index + 1 : index - 1);
+    for (const StairLandmark& s : f->stairs(kStairUpHeight)) known.insert(s.to_floor);
   }
   return static_cast<int>(known.size());
 }

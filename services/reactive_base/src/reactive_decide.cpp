@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <set>
 
 #include "fsnav/reactive/reactive_base.hpp"
 
@@ -213,27 +214,42 @@ bool ReactiveBase::start_stairs(std::optional<int> wanted_floor) {
   double best_distance = INFINITY;
   const auto landmarks = here().stairs(kStairUpHeight);
   for (const StairLandmark& s : landmarks) {
-    const int destination = s.leads_up ? floor_index_ + 1 : floor_index_ - 1;
-    if (wanted_floor && destination != *wanted_floor) continue;
-    if (!wanted_floor) {
-      const FloorState* there = floor(destination);
-      if (there && there->exhausted) continue;
-    }
+    const int destination = s.to_floor;
+    // A floor with no stair from here to it is reached by way of the floors between: a stair
+    // toward it is taken when none leads there, the nearest of those that do when some do.
+    const bool toward = wanted_floor && (destination - floor_index_) * (*wanted_floor - floor_index_) > 0;
+    if (wanted_floor && !toward) continue;
+    const double penalty = wanted_floor && destination != *wanted_floor ? 1e6 : 0.0;
+    std::set<int> seen{floor_index_};
+    if (!wanted_floor && !worth_visiting(destination, seen)) continue;
     const bool failed = std::any_of(failed_stairs_.begin(), failed_stairs_.end(), [&](const Eigen::Vector2d& p) {
       return (p - s.position).norm() <= config_.stairs.merge_radius_m;
     });
-    const double d = (s.position - position()).norm();
+    const double d = (s.position - position()).norm() + penalty;
     if (!failed && d < best_distance) {
       best_distance = d;
       best = &s;
     }
   }
   if (!best) return false;
-  stairs_ = StairRun{StairPhase::Approach, best->position, floor_index_, 0, step_};
+  // A passage is approached to its level point, close enough that its heading walks onto the stair.
+  const double radius = best->heading ? config_.behaviour.forward_m : config_.stairs.approach_radius_m;
+  stairs_ = StairRun{StairPhase::Approach, best->position, floor_index_, 0, step_, best->heading, radius};
   path_.reset();
-  spdlog::info("step {}: stairs at ({:.2f}, {:.2f}) toward floor {}", step_, best->position.x(), best->position.y(),
-               best->leads_up ? floor_index_ + 1 : floor_index_ - 1);
+  spdlog::info("step {}: stairs at ({:.2f}, {:.2f}) toward floor {}{}", step_, best->position.x(), best->position.y(),
+               best->to_floor, best->heading ? " (a passage taken before)" : "");
   return true;
+}
+
+bool ReactiveBase::worth_visiting(int index, std::set<int>& seen) const {
+  const FloorState* there = floor(index);
+  if (!there || !there->exhausted) return true;  // not visited, or something left there
+  seen.insert(index);
+  // An exhausted floor is worth passing through to one that is not.
+  for (const StairLandmark& s : there->stairs(kStairUpHeight)) {
+    if (!seen.count(s.to_floor) && worth_visiting(s.to_floor, seen)) return true;
+  }
+  return false;
 }
 
 void ReactiveBase::fail_stairs() {
@@ -250,9 +266,9 @@ std::optional<ActionKind> ReactiveBase::act_stairs(Eigen::Vector2d& target) {
   if (stairs_.phase == StairPhase::Approach) {
     if (elapsed > config_.stairs.approach_max_steps) return std::nullopt;
     const Eigen::Vector2d d = stairs_.stair - position();
-    if (d.norm() > config_.stairs.approach_radius_m) return go_to(stairs_.stair, config_.stairs.approach_radius_m);
+    if (d.norm() > stairs_.approach_radius_m) return go_to(stairs_.stair, stairs_.approach_radius_m);
     stairs_.phase = StairPhase::Climb;
-    stairs_.climb_heading = std::atan2(d.y(), d.x());
+    stairs_.climb_heading = stairs_.heading.value_or(std::atan2(d.y(), d.x()));
     stairs_.phase_start = step_;
   }
   if (step_ - stairs_.phase_start > config_.stairs.climb_max_steps) return std::nullopt;
@@ -296,7 +312,7 @@ double ReactiveBase::base_recovery_heading() const {
 std::optional<int> ReactiveBase::base_floor_choice() const {
   if (stairs_.phase != StairPhase::Idle) return std::nullopt;
   for (const StairLandmark& s : floors_.at(floor_index_)->stairs(kStairUpHeight)) {
-    const int destination = s.leads_up ? floor_index_ + 1 : floor_index_ - 1;
+    const int destination = s.to_floor;
     const bool failed = std::any_of(failed_stairs_.begin(), failed_stairs_.end(), [&](const Eigen::Vector2d& p) {
       return (p - s.position).norm() <= config_.stairs.merge_radius_m;
     });
@@ -339,7 +355,7 @@ void ReactiveBase::apply_unanswered_triggers() {
     // it cannot reach, holds it for the whole episode). Known floors are left to the slow layer.
     if (kind == TriggerKind::FloorStall && stairs_.phase == StairPhase::Idle) {
       for (const StairLandmark& s : here().stairs(kStairUpHeight)) {
-        const int destination = s.leads_up ? floor_index_ + 1 : floor_index_ - 1;
+        const int destination = s.to_floor;
         if (!floor(destination) && start_stairs(destination)) break;
       }
     }

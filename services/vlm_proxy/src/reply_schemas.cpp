@@ -49,10 +49,12 @@ std::optional<std::string> check_rescan(const nlohmann::json& r) {
 }
 
 std::optional<std::string> check_floor(const nlohmann::json& r) {
-  if (auto e = require(r, "change", r.contains("change") && r["change"].is_boolean(), "a boolean")) return e;
-  if (!r["change"].get<bool>()) return std::nullopt;
-  return require(r, "floor", r.contains("floor") && r["floor"].is_number_integer(),
-                 "an integer when change is true");
+  const bool known_move = r.contains("move") && r["move"].is_string() &&
+                          (r["move"] == "stay" || r["move"] == "up" || r["move"] == "down");
+  if (auto e = require(r, "move", known_move, "\"stay\", \"up\" or \"down\"")) return e;
+  if (r["move"] == "stay") return std::nullopt;
+  return require(r, "stair", r.contains("stair") && r["stair"].is_string() && !r["stair"].get<std::string>().empty(),
+                 "a stair label when move is up or down");
 }
 
 }  // namespace

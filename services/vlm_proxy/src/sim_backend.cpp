@@ -319,6 +319,7 @@ SimBackend::Answer SimBackend::floor_change(const CompleteRequest& request, std:
   const auto goal_floors = answer->value("goal_floors", std::vector<int>{});
   const bool here = std::find(goal_floors.begin(), goal_floors.end(), ctx.floor()) != goal_floors.end();
 
+  // The candidates are the stairs to the other floors ("S1", ...), each with its floor.
   std::vector<const Candidate*> others;
   const Candidate* target = nullptr;
   for (const auto& c : ctx.candidates()) {
@@ -326,15 +327,16 @@ SimBackend::Answer SimBackend::floor_change(const CompleteRequest& request, std:
     others.push_back(&c);
     if (!target && std::find(goal_floors.begin(), goal_floors.end(), c.floor()) != goal_floors.end()) target = &c;
   }
+  const auto take = [&](const Candidate& c) -> Answer {
+    return {{{"move", c.floor() > ctx.floor() ? "up" : "down"}, {"stair", c.label()}}, "", ""};
+  };
   // The summaries are the evidence: a goal floor whose summary names goal-relevant content is found reliably.
   const bool evident = target && goal_relevant(ctx.goal_category(), target->description());
   const bool correct = chance(rng, evident ? settings_.text_accuracy : settings_.min_accuracy);
   const bool should_change = !here && target;
-  if (correct == should_change && target) return {{{"change", true}, {"floor", target->floor()}}, "", ""};
-  if (!correct && !should_change && !others.empty()) {
-    return {{{"change", true}, {"floor", others[pick(rng, others.size())]->floor()}}, "", ""};
-  }
-  return {{{"change", false}}, "", ""};
+  if (correct == should_change && target) return take(*target);
+  if (!correct && !should_change && !others.empty()) return take(*others[pick(rng, others.size())]);
+  return {{{"move", "stay"}}, "", ""};
 }
 
 SimBackend::Answer SimBackend::answer(const CompleteRequest& request, std::mt19937_64& rng,

@@ -33,6 +33,10 @@ class FloorPlanes {
   int update(const Pose3& pose, bool moved_forward);
   const std::vector<FloorPlane>& planes() const { return planes_; }
   int current() const { return current_; }
+  // The last update was a level forward move (or the first pose): the robot stands on its floor.
+  bool level() const { return level_; }
+  // How far `z` is above the plane the robot is on (negative: below it).
+  double height_above_plane(double z) const;
 
  private:
   bool level_move(const Pose3& pose, bool moved_forward) const;
@@ -43,6 +47,7 @@ class FloorPlanes {
   std::vector<FloorPlane> planes_;
   std::optional<Pose3> last_pose_;
   int current_ = 0;
+  bool level_ = false;
 };
 
 }  // namespace fsnav::reactive

@@ -2,6 +2,7 @@
 // Everything the base keeps per floor: maps, frontiers and the floor's exploration record.
 #include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "fsnav/reactive/config.hpp"
@@ -16,6 +17,10 @@ struct StairLandmark {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   bool leads_up = true;
   bool failed = false;  // an attempt to use it did not change the floor
+  int to_floor = 0;     // the floor it leads to
+  // A passage the robot took: the heading that walks onto the stair from `position` (the
+  // level point next to it). A stair only seen has none: the FSM heads for its points.
+  std::optional<double> heading;
 };
 
 struct FloorState {
@@ -33,6 +38,7 @@ struct FloorState {
   ValueMap values;
   ObjectMap goals;        // goal-category instances (gate-accepted or fail-open)
   ObjectMap stairs_seen;  // stair detections, clustered like objects
+  std::vector<StairLandmark> passages;  // stairs the robot came by or left by, both ends known
   FrontierTracker tracker;
   std::vector<Frontier> frontiers;
   std::deque<double> explored_history;  // explored m² per step, for the floor-stall test
@@ -40,10 +46,13 @@ struct FloorState {
   int rescans = 0;
   bool exhausted = false;  // no frontier left and nothing recovered it
 
+  // Passages first, then the stairs seen: one whose points rise above `floor_z_threshold`
+  // leads to the floor above, any other to the floor below.
   std::vector<StairLandmark> stairs(double floor_z_threshold) const {
-    std::vector<StairLandmark> out;
+    std::vector<StairLandmark> out = passages;
     for (const ObjectInstance& s : stairs_seen.instances()) {
-      out.push_back(StairLandmark{s.centroid.head<2>(), s.centroid.z() > floor_z_threshold, false});
+      const bool up = s.centroid.z() > floor_z_threshold;
+      out.push_back(StairLandmark{s.centroid.head<2>(), up, false, up ? index + 1 : index - 1, std::nullopt});
     }
     return out;
   }

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -80,10 +81,15 @@ class ReactiveBase {
     int from_floor = 0;
     double climb_heading = 0;
     long phase_start = 0;
+    std::optional<double> heading;  // a passage's: the heading onto the stair
+    double approach_radius_m = 0;
   };
 
   // perceive() parts
   void switch_floor_if_needed();
+  // The stair just taken, as a passage on both floors: from the last level point on the floor
+  // left to the first level point on the floor reached.
+  void record_passages(int from_floor, int to_floor);
   void map_view(const StepInput& input, PerceptionOutput& out, std::vector<VisibleCell>& visible);
   void map_collision(const StepInput& input, double attempted_yaw);
   void handle_detections(const StepInput& input, PerceptionOutput& out, std::vector<ObjectSighting>& context);
@@ -107,7 +113,10 @@ class ReactiveBase {
   std::optional<ActionKind> act_goal(Eigen::Vector2d& target, StopReason& reason);
   std::optional<ActionKind> act_frontier(Eigen::Vector2d& target);
   std::optional<ActionKind> act_stairs(Eigen::Vector2d& target);
+  // Without a wanted floor: the nearest known stair to a floor worth visiting.
   bool start_stairs(std::optional<int> wanted_floor);
+  // A floor not visited, not exhausted, or with a known stair on to one that is (not via `seen`).
+  bool worth_visiting(int index, std::set<int>& seen) const;
   void fail_stairs();
   void queue_base_recovery();
   // The heading (world frame) the base's own recovery would take now: the longest clear run
@@ -131,9 +140,15 @@ class ReactiveBase {
   void suppress(const Eigen::Vector2d& p, double radius_m, long until_step);
   bool persistent_valid() const;
   bool in_view(const ObjectInstance& instance) const;
+public:
+  // Every known floor: visited ones with their exploration, and the ones known only by a stair.
   std::vector<FloorSummary> floor_summaries() const;
+
+ private:
   std::vector<FrontierSummary> frontier_summaries() const;
   int known_floor_count() const;
+  // The floor-stall test: no frontier left, or less than the configured gain over the window.
+  bool floor_stalled(const FloorState& f) const;
   FloorState& here() { return *floors_.at(floor_index_); }
   Eigen::Vector2d position() const { return {pose_.x, pose_.y}; }
 
@@ -163,6 +178,7 @@ class ReactiveBase {
   std::optional<uint64_t> last_collisions_;
   uint64_t mapped_collisions_ = 0;
   StairRun stairs_;
+  Eigen::Vector2d last_level_position_ = Eigen::Vector2d::Zero();  // where the robot last stood level on its floor
   std::vector<Eigen::Vector2d> failed_stairs_;
   std::vector<Suppression> suppressions_;
   std::optional<long> last_tier0_step_;

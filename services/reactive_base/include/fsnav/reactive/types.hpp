@@ -114,11 +114,19 @@ struct FrontierSummary {
   uint32_t discovery_keyframe_id = 0;
 };
 
+// A floor the base knows (issue 21): one it has been on, or one that a stair it saw or took
+// leads to. A floor not visited yet has nothing explored and no frontiers; its record is the
+// stair that leads there from the current floor (the entry point), when there is one here.
 struct FloorSummary {
   int floor = 0;
   float explored_m2 = 0;
   uint32_t frontier_count = 0;
   bool exhausted = false;
+  bool visited = true;
+  bool has_entry = false;  // a known stair on the current floor leads there
+  double entry_x = 0;      // that stair (the nearest), on the current floor
+  double entry_y = 0;
+  bool entry_leads_up = false;
 };
 
 struct TriggerEvent {

@@ -40,8 +40,8 @@ inline constexpr std::string_view kRescanSchema = R"({"type":"object","propertie
     R"("reason":{"type":"string"}},"required":["found"]})";
 
 inline constexpr std::string_view kFloorChangeSchema = R"({"type":"object","properties":{)"
-    R"("change":{"type":"boolean"},)"
-    R"("floor":{"type":"integer"}},"required":["change"]})";
+    R"("move":{"type":"string","enum":["stay","up","down"]},)"
+    R"("stair":{"type":"string"}},"required":["move"]})";
 
 // The schema of a task; empty for TASK_UNSPECIFIED.
 std::string_view reply_schema(Task task);
