@@ -12,11 +12,11 @@
 namespace fsnav::reactive {
 namespace {
 
-using testing::Box;
-using testing::SyntheticWorld;
-
-ReactiveConfig base_config() {
-  return load_reactive_config(Config::load(std::string(FSNAV_SOURCE_DIR) + "/config/reactive_base.yaml"));
+// The shipped configuration: the floor keys are tested with the values the base runs with.
+const ReactiveConfig& base_config() {
+  static const ReactiveConfig shipped =
+      load_reactive_config(Config::load(std::string(FSNAV_SOURCE_DIR) + "/config/reactive_base.yaml"));
+  return shipped;
 }
 
 TEST(FloorPlanes, AClimbLeavesTheFloorOnlyWhenTheRobotIsLevelOnTheNextOne) {
@@ -59,12 +59,12 @@ struct FloorRun {
 };
 
 FloorRun run_two_floors(const std::function<int(long step, int true_floor)>& sim_floor) {
-  SyntheticWorld lower(8.0), upper(8.0);
-  lower.add_box(Box{4.0, 0.0, 4.1, 3.2, 2.5});
-  lower.add_box(Box{4.0, 4.2, 4.1, 8.0, 2.5});
-  upper.add_box(Box{0.0, 4.0, 3.0, 4.1, 2.5});
-  upper.add_box(Box{4.0, 4.0, 8.0, 4.1, 2.5});
-  upper.add_box(Box{5.5, 1.0, 6.5, 2.0, 0.8});
+  testing::SyntheticWorld lower(8.0), upper(8.0);
+  lower.add_box(testing::Box{4.0, 0.0, 4.1, 3.2, 2.5});
+  lower.add_box(testing::Box{4.0, 4.2, 4.1, 8.0, 2.5});
+  upper.add_box(testing::Box{0.0, 4.0, 3.0, 4.1, 2.5});
+  upper.add_box(testing::Box{4.0, 4.0, 8.0, 4.1, 2.5});
+  upper.add_box(testing::Box{5.5, 1.0, 6.5, 2.0, 0.8});
   EpisodeContext context;
   context.episode_id = "floors:0";
   context.goal_category = "bed";  // in neither world: the run explores to the end
@@ -79,7 +79,7 @@ FloorRun run_two_floors(const std::function<int(long step, int true_floor)>& sim
     if (step == kCarriedUp) left_at = pose, pose = Pose3{6.0, 6.0, 3.0, M_PI};
     if (step == kCarriedDown) pose = left_at;
     const bool up = step >= kCarriedUp && step < kCarriedDown;
-    const SyntheticWorld& world = up ? upper : lower;
+    const testing::SyntheticWorld& world = up ? upper : lower;
     StepInput in = world.step_input(camera, pose, step, collisions, rgb, depth);
     in.floor = sim_floor(step, up ? 1 : 0);
     const Decision d = base.step(in);
