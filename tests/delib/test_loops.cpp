@@ -369,6 +369,8 @@ TEST_F(Loops, FloorChangeIsOneTextCallOnTheFloorPurpose) {
   EXPECT_EQ(r.context().candidates(0).label(), "S1");
   EXPECT_NE(r.context().candidates(0).description().find("bedroom"), std::string::npos);
   EXPECT_NE(r.context().candidates(0).description().find("go up"), std::string::npos);
+  EXPECT_EQ(r.context().floor_description().rfind("floor 0: ", 0), 0u) << "the current floor's summary, for stay";
+  EXPECT_NE(r.context().floor_description().find("rooms seen"), std::string::npos);
 }
 
 TEST_F(Loops, FloorChangeToTheSameOrUnknownFloorIsRejected) {

@@ -252,13 +252,11 @@ TEST(SimFloorChange, ReactiveBaseLeavesAFloorWithFrontiersLeftForAGoalUpstairs) 
   EXPECT_TRUE(e.result->success) << describe(e);
 }
 
-// Disabled: fails. Started upstairs, the robot never sees this stair down. The camera is level,
-// and its lowest ray (31° down at 320 × 240) drops slower than the 45° ramp, so it flies over
-// the opening to the wall that closes it: no stair pixels, no `stairs` detection, no landmark.
-// The robot exhausts the upper hall and STOPs (no frontier) at the opening's edge. A floor it
-// came up by is a passage and is taken back down (AFloorLeftIsReturnedTo...). Seeing a stair
-// down needs LOOK_DOWN at an opening, or a hole in the floor read from the depth.
-TEST(SimFloorChange, DISABLED_ReactiveBaseDescendsToAGoalOnlyDownstairs) {
+// Started upstairs, the robot finds the stair down by the stairwell it sees through the opening
+// (a level camera's rays pass over a 45° ramp's treads to the stairwell's walls below the floor,
+// which the detector sees as the stair), takes it and finds the TV on the ground floor. It fails
+// when the stairwell renders as wall: the robot exhausts the upper hall and STOPs at the edge.
+TEST(SimFloorChange, ReactiveBaseDescendsToAGoalOnlyDownstairs) {
   const FloorEpisode e = run_episode(186, stacked_halls(2, {kSouthRamp}, 0), 1, fsnav_msg_OdomPose{6.5, 2.2, 3.0, M_PI});
   ASSERT_TRUE(e.result) << "no result; " << describe(e);
   EXPECT_EQ(e.floors, (std::vector<long>{1, 0})) << describe(e);

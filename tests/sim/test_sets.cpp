@@ -31,6 +31,9 @@ void expect_all_reachable(const SetInfo& set) {
   for (const auto& e : *episodes) {
     const Building& b = buildings.at(e.building);
     ASSERT_TRUE(b.floor(e.floor)->navigable_at(e.start_x, e.start_y)) << e.episode_id;
+    for (const Stair& s : b.stairs)  // a start on a ramp stands part way up, on neither floor
+      EXPECT_FALSE((s.lower_floor == e.floor || s.upper_floor == e.floor) && s.contains(e.start_x, e.start_y))
+          << e.episode_id << " starts on stair " << s.id;
     auto key = std::make_pair(e.building, e.goal_category);
     if (!fields.count(key)) fields.emplace(key, goal_field(b, e.goal_category));
     const float d = fields.at(key).distance.at_world(e.floor, e.start_x, e.start_y);

@@ -198,6 +198,39 @@ TEST(SimBackend, VerifyEscapeRescanAndFloorAnswerFromTheOracle) {
   EXPECT_EQ(change["stair"], "S2");
 }
 
+// The floor choice weighs every option's summary, the current floor's included: on the goal's
+// floor a floor below searched without a sign of the goal keeps the robot here, and a floor
+// below whose summary names goal-relevant content misleads it.
+TEST(SimBackend, FloorChoiceReadsTheSummariesOfEveryOption) {
+  auto oracle = std::make_shared<FakeOracle>();
+  oracle->goal_floors = {1};
+  SimBackend sim(perfect(), oracle);
+  const auto on_floor_one = [](const std::string& here, const std::string& below) {
+    CompleteRequest floor = frontier_request({{"S1", 0.0, "go down to floor 0: " + below}});
+    floor.set_task(TASK_FLOOR_CHANGE);
+    floor.mutable_context()->set_floor(1);
+    floor.mutable_context()->mutable_candidates(0)->set_floor(0);
+    floor.mutable_context()->set_floor_description("floor 1: " + here);
+    return floor;
+  };
+  const std::string part = "40 m² explored, 6 frontiers left, explored fraction part; rooms seen: hallway;";
+  const std::string searched = "120 m² explored, 0 frontiers left, explored fraction most; rooms seen: kitchen;";
+  EXPECT_EQ(answer(sim, on_floor_one(part, searched))["move"], "stay");
+  const auto misled = answer(sim, on_floor_one(part, "explored fraction part; rooms seen: bedroom;"));
+  EXPECT_EQ(misled["move"], "down");
+  EXPECT_EQ(misled["stair"], "S1");
+
+  // Off the goal's floor, a searched floor here and an unvisited floor above: up.
+  CompleteRequest below = frontier_request({{"S1", 0.0, "go up to floor 1: not visited yet, explored fraction none;"}});
+  below.set_task(TASK_FLOOR_CHANGE);
+  below.mutable_context()->set_floor(0);
+  below.mutable_context()->mutable_candidates(0)->set_floor(1);
+  below.mutable_context()->set_floor_description("floor 0: " + searched);
+  const auto up = answer(sim, below);
+  EXPECT_EQ(up["move"], "up");
+  EXPECT_EQ(up["stair"], "S1");
+}
+
 TEST(SimBackend, FaultsAndOracleFailures) {
   auto oracle = std::make_shared<FakeOracle>();
   oracle->behind[{1.0, 0.0}] = within(false, false);

@@ -75,7 +75,9 @@ Decision run_floor_change(const LoopContext& loop) {
     return fallback(decision, fsnav_msg_FALLBACK_EMPTY_MEMORY, fmt::format("{} floor(s) known: nothing to choose", floors.size()));
   }
   vlm::CompleteRequest request = loop.request();
-  std::string listing = "- stay on " + summary_text(here, floors[here]) + "\n";
+  const std::string here_text = summary_text(here, floors[here]);
+  request.mutable_context()->set_floor_description(here_text);
+  std::string listing = "- stay on " + here_text + "\n";
   for (const StairOption& o : options) {
     const std::string text = summary_text(o.floor, floors[o.floor]);
     listing += fmt::format("- go {} by stair {} to {}\n", o.move, o.stair, text);

@@ -166,7 +166,16 @@ std::vector<SamplerGoal> sampler_goals(const Building& building, const std::vect
   return goals;
 }
 
-// Every navigable cell, grouped by floor in the building's floor order.
+// Whether a cell of `floor` lies on a stair that floor has (navigable on both its floors, and
+// neither's: a start there stands part way up, on no floor).
+bool on_a_stair(const Building& building, const Floor& floor, const Cell& cell) {
+  const auto centre = floor.grid.cell_center(cell);
+  return std::any_of(building.stairs.begin(), building.stairs.end(), [&](const Stair& s) {
+    return (s.lower_floor == floor.index || s.upper_floor == floor.index) && s.contains(centre.x(), centre.y());
+  });
+}
+
+// Every navigable cell off the stairs, grouped by floor in the building's floor order.
 class StartCells {
  public:
   explicit StartCells(const Building& building) {
@@ -174,7 +183,7 @@ class StartCells {
       const size_t first = cells_.size();
       for (int r = 0; r < f.rows(); ++r)
         for (int c = 0; c < f.cols(); ++c)
-          if (f.navigable.at(r, c)) cells_.push_back({f.index, {r, c}});
+          if (f.navigable.at(r, c) && !on_a_stair(building, f, {r, c})) cells_.push_back({f.index, {r, c}});
       ranges_.push_back({f.index, first, cells_.size()});
     }
   }
@@ -328,8 +337,10 @@ namespace {
 // Bump when the generator or sampler changes what a set contains. 2: every line declares
 // its success_rule (the episodes are otherwise those of version 1). 3: a configured share of
 // the episodes is cross-floor (`cross_floor_share`, config/sets.yaml) and every line says
-// whether it is (`cross_floor`); buildings are those of version 2.
-constexpr int kSetVersion = 3;
+// whether it is (`cross_floor`); buildings are those of version 2. 4: no start on a stair's
+// footprint (3.6 % of version 3's hm3d-like starts stood part way up a ramp, labelled with a
+// floor they were not on); buildings are those of version 2.
+constexpr int kSetVersion = 4;
 
 struct SetRecipe {
   std::string name;

@@ -116,10 +116,13 @@ float hit_ramp(const RampSpan& r, float eye, float m) {
   return -1;
 }
 
-// The floor plane is missing over a descending ramp (the opening it goes down through).
+// A descending ramp on the rendered floor: the opening it goes down through.
+bool is_opening(const RampSpan& r) { return r.a + r.b * r.s_in <= 1e-4f && r.a + r.b * r.s_out <= 1e-4f; }
+
+// The floor plane is missing over an opening.
 bool over_opening(const RayHits& ray, float s) {
   for (const RampSpan& r : ray.ramps)
-    if (r.a + r.b * r.s_in <= 1e-4f && r.a + r.b * r.s_out <= 1e-4f && s >= r.s_in && s <= r.s_out) return true;
+    if (is_opening(r) && s >= r.s_in && s <= r.s_out) return true;
   return false;
 }
 
@@ -402,6 +405,13 @@ inline PixelHit first_hit(const RayHits& ray, float eye, float m, float wall_h) 
   for (const RampSpan& r : ray.ramps) {
     const float s_hit = hit_ramp(r, eye, m);
     if (s_hit >= 0 && s_hit < hit.s) hit.s = s_hit, hit.what = r.what;
+  }
+  // A wall below the floor can only be seen down through an opening: it is the stairwell, and
+  // a detector sees the stairwell as the stair (a level camera's rays are shallower than a
+  // 45° ramp, so from above they pass over the treads to the stairwell's walls).
+  if (hit.what == kPixelWall && eye + m * hit.s < 0) {
+    for (const RampSpan& r : ray.ramps)
+      if (is_opening(r) && r.s_in <= hit.s) hit.what = r.what, hit.span = nullptr;
   }
   // Floor or ceiling before the first hit?
   if (m < 0) {

@@ -310,6 +310,21 @@ SimBackend::Answer SimBackend::rescan(const CompleteRequest& request, std::mt199
   return {{{"found", false}, {"reason", "no overlooked passage"}}, "", ""};
 }
 
+// How a floor's summary reads for the goal: it names goal-relevant content (+1), says nothing
+// either way (0: not visited, or only part explored), or says the floor was mostly or wholly
+// searched without a sign of the goal (-1).
+int SimBackend::floor_evidence(const std::string& goal, const std::string& summary) const {
+  if (goal_relevant(goal, summary)) return 1;
+  const bool searched = summary.find("explored fraction all") != std::string::npos ||
+                        summary.find("explored fraction most") != std::string::npos;
+  return searched ? -1 : 0;
+}
+
+// The floor choice reads the summaries of every option, the current floor ("stay") included.
+// The right option (the floor the oracle says holds the goal) is chosen with the text accuracy
+// when its summary reads better for the goal than every other option's, by chance when it
+// ties with the best, and with the complement when another reads better (the evidence
+// misleads). A wrong answer is the best-reading wrong option.
 SimBackend::Answer SimBackend::floor_change(const CompleteRequest& request, std::mt19937_64& rng,
                                             const CallContext& context) const {
   const auto& ctx = request.context();
@@ -317,26 +332,38 @@ SimBackend::Answer SimBackend::floor_change(const CompleteRequest& request, std:
   auto answer = ask(q, request, context);
   if (!answer) return {nullptr, "", answer.error()};
   const auto goal_floors = answer->value("goal_floors", std::vector<int>{});
-  const bool here = std::find(goal_floors.begin(), goal_floors.end(), ctx.floor()) != goal_floors.end();
+  const auto holds_goal = [&](int floor) {
+    return std::find(goal_floors.begin(), goal_floors.end(), floor) != goal_floors.end();
+  };
 
-  // The candidates are the stairs to the other floors ("S1", ...), each with its floor.
-  std::vector<const Candidate*> others;
-  const Candidate* target = nullptr;
+  // Option 0 stays; the others are the stairs to the other floors ("S1", ...), each with its floor.
+  struct Option {
+    const Candidate* stair;  // nullptr: stay
+    int evidence;
+  };
+  std::vector<Option> options{{nullptr, floor_evidence(ctx.goal_category(), ctx.floor_description())}};
+  int right = holds_goal(ctx.floor()) ? 0 : -1;
   for (const auto& c : ctx.candidates()) {
     if (c.floor() == ctx.floor()) continue;
-    others.push_back(&c);
-    if (!target && std::find(goal_floors.begin(), goal_floors.end(), c.floor()) != goal_floors.end()) target = &c;
+    if (right < 0 && holds_goal(c.floor())) right = static_cast<int>(options.size());
+    options.push_back({&c, floor_evidence(ctx.goal_category(), c.description())});
   }
-  const auto take = [&](const Candidate& c) -> Answer {
-    return {{{"move", c.floor() > ctx.floor() ? "up" : "down"}, {"stair", c.label()}}, "", ""};
+  const auto reply = [&](const Option& o) -> Answer {
+    if (!o.stair) return {{{"move", "stay"}}, "", ""};
+    return {{{"move", o.stair->floor() > ctx.floor() ? "up" : "down"}, {"stair", o.stair->label()}}, "", ""};
   };
-  // The summaries are the evidence: a goal floor whose summary names goal-relevant content is found reliably.
-  const bool evident = target && goal_relevant(ctx.goal_category(), target->description());
-  const bool correct = chance(rng, evident ? settings_.text_accuracy : settings_.min_accuracy);
-  const bool should_change = !here && target;
-  if (correct == should_change && target) return take(*target);
-  if (!correct && !should_change && !others.empty()) return take(*others[pick(rng, others.size())]);
-  return {{{"move", "stay"}}, "", ""};
+  if (right < 0) right = 0;  // the goal on no floor the robot knows of: staying is as right as it gets
+  int best_other = -2;
+  for (size_t k = 0; k < options.size(); ++k)
+    if (static_cast<int>(k) != right) best_other = std::max(best_other, options[k].evidence);
+  if (best_other == -2) return reply(options[0]);  // one floor known: nothing to choose
+  const int lead = options[static_cast<size_t>(right)].evidence - best_other;
+  const double p_right = lead > 0 ? settings_.text_accuracy : lead == 0 ? settings_.min_accuracy : 1.0 - settings_.text_accuracy;
+  if (chance(rng, p_right)) return reply(options[static_cast<size_t>(right)]);
+  std::vector<size_t> wrong;
+  for (size_t k = 0; k < options.size(); ++k)
+    if (static_cast<int>(k) != right && options[k].evidence == best_other) wrong.push_back(k);
+  return reply(options[wrong[pick(rng, wrong.size())]]);
 }
 
 SimBackend::Answer SimBackend::answer(const CompleteRequest& request, std::mt19937_64& rng,

@@ -62,6 +62,7 @@ class SimBackend final : public Backend {
   Answer rescan(const CompleteRequest& request, std::mt19937_64& rng, const CallContext& context) const;
   Answer floor_change(const CompleteRequest& request, std::mt19937_64& rng, const CallContext& context) const;
   bool goal_relevant(const std::string& goal, const std::string& description) const;
+  int floor_evidence(const std::string& goal, const std::string& summary) const;
   // Per candidate: whether some image of the request shows it (in field of view and range,
   // and in sight: the oracle casts the ray through the building).
   Expected<std::vector<bool>, std::string> candidates_shown(const CompleteRequest& request,
