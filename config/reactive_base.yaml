@@ -35,6 +35,7 @@ planner:
   unknown_cost: 3             # extra cost per unknown cell
   replan_interval: 4          # replan at least every 4 steps
   lookahead_m: 0.5
+  lookahead_max_m: 1.5        # aim at the farthest path point up to here that a straight line reaches as clear of walls
   turn_threshold_rad: 0.31    # turn when the heading error exceeds ~18° (0.6 × one 30° turn)
   search_margin_m: 2.0
 behaviour:

@@ -56,9 +56,37 @@ TEST(Follower, TurnsTowardThePathThenMovesForward) {
   const auto path = planner.plan(map, centre(map, 10, 10), centre(map, 40, 10), 0.0);  // due north (+y)
   ASSERT_TRUE(path);
   const Eigen::Vector2d s = centre(map, 10, 10);
-  EXPECT_EQ(follow_path(*path, s.x(), s.y(), 0.0, PlannerConfig{}), ActionKind::TurnLeft);
-  EXPECT_EQ(follow_path(*path, s.x(), s.y(), M_PI, PlannerConfig{}), ActionKind::TurnRight);
-  EXPECT_EQ(follow_path(*path, s.x(), s.y(), M_PI / 2 + 0.2, PlannerConfig{}), ActionKind::MoveForward);
+  EXPECT_EQ(follow_path(*path, map, s.x(), s.y(), 0.0, PlannerConfig{}), ActionKind::TurnLeft);
+  EXPECT_EQ(follow_path(*path, map, s.x(), s.y(), M_PI, PlannerConfig{}), ActionKind::TurnRight);
+  EXPECT_EQ(follow_path(*path, map, s.x(), s.y(), M_PI / 2 + 0.2, PlannerConfig{}), ActionKind::MoveForward);
+}
+
+// An 8-connected path to a goal 8° off an axis starts with diagonals. Facing a little right
+// of the goal, the robot moves on: it aims at the path pulled straight (within 10° of the
+// goal), not at the point half a metre along it (22° off, past the turn threshold).
+TEST(Follower, AimsAtThePathPulledStraight) {
+  const OccupancyMap map = free_map();
+  Planner planner(PlannerConfig{});
+  const Eigen::Vector2d s = centre(map, 10, 10), g = centre(map, 15, 45);
+  const auto path = planner.plan(map, s, g, 0.0);
+  ASSERT_TRUE(path);
+  const double yaw = std::atan2(g.y() - s.y(), g.x() - s.x()) - 0.15;
+  EXPECT_EQ(follow_path(*path, map, s.x(), s.y(), yaw, PlannerConfig{}), ActionKind::MoveForward);
+  PlannerConfig unpulled;
+  unpulled.lookahead_max_m = unpulled.lookahead_m;
+  EXPECT_EQ(follow_path(*path, map, s.x(), s.y(), yaw, unpulled), ActionKind::TurnLeft);
+}
+
+// The straight line never cuts a wall's corner the path goes round.
+TEST(Follower, NeverAimsThroughAWall) {
+  OccupancyMap map = free_map();
+  for (int r = 0; r <= 15; ++r) map.mark_obstacle(Cell{r, 20});
+  Planner planner(PlannerConfig{});
+  const Eigen::Vector2d s = centre(map, 10, 10), g = centre(map, 10, 30);
+  const auto path = planner.plan(map, s, g, 0.0);
+  ASSERT_TRUE(path);
+  EXPECT_EQ(follow_path(*path, map, s.x(), s.y(), 0.0, PlannerConfig{}), ActionKind::TurnLeft)
+      << "facing the goal through the wall, it turns toward the gap";
 }
 
 }  // namespace

@@ -53,13 +53,14 @@ FrontierConfig load_frontiers(const Config& c) {
 }
 
 PlannerConfig load_planner(const Config& c) {
-  c.expect_only({"inflated_cost", "unknown_cost", "replan_interval", "lookahead_m", "turn_threshold_rad",
-                 "search_margin_m"});
+  c.expect_only({"inflated_cost", "unknown_cost", "replan_interval", "lookahead_m", "lookahead_max_m",
+                 "turn_threshold_rad", "search_margin_m"});
   PlannerConfig p;
   p.inflated_cost = c.get_double("inflated_cost", 0.0, 1000.0);
   p.unknown_cost = c.get_double("unknown_cost", 0.0, 1000.0);
   p.replan_interval = as_int(c, "replan_interval", 1, 100);
   p.lookahead_m = c.get_double("lookahead_m", 0.05, 5.0);
+  p.lookahead_max_m = c.get_double("lookahead_max_m", p.lookahead_m, 10.0);
   p.turn_threshold_rad = c.get_double("turn_threshold_rad", 0.01, 3.14);
   p.search_margin_m = c.get_double("search_margin_m", 0.0, 50.0);
   return p;

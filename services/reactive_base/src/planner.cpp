@@ -94,17 +94,54 @@ ActionKind face(double yaw, double heading_rad, double threshold_rad) {
   return ActionKind::MoveForward;
 }
 
-ActionKind follow_path(const Path& path, double x, double y, double yaw, const PlannerConfig& config) {
+namespace {
+
+// Inflated cells on the straight line between two cells, or -1 when it crosses an obstacle
+// (cells sampled at half-cell spacing: the line cannot slip between two cells unseen).
+int inflated_on_line(const OccupancyMap& map, const Cell& from, const Cell& to) {
+  const int steps = 2 * std::max(std::abs(to.row - from.row), std::abs(to.col - from.col));
+  int inflated = 0;
+  Cell last{-1, -1};
+  for (int k = 0; k <= steps; ++k) {
+    const double u = steps == 0 ? 0.0 : static_cast<double>(k) / steps;
+    const Cell c{static_cast<int>(std::lround(from.row + u * (to.row - from.row))),
+                 static_cast<int>(std::lround(from.col + u * (to.col - from.col)))};
+    if (c.row == last.row && c.col == last.col) continue;
+    last = c;
+    if (!map.contains(c) || map.state(c) == CellState::Obstacle) return -1;
+    inflated += map.inflated(c) ? 1 : 0;
+  }
+  return inflated;
+}
+
+}  // namespace
+
+ActionKind follow_path(const Path& path, const OccupancyMap& map, double x, double y, double yaw,
+                       const PlannerConfig& config) {
   const Eigen::Vector2d here(x, y);
-  // The first path point at least the lookahead away (or the last point).
-  Eigen::Vector2d target = path.points.back();
-  for (const Eigen::Vector2d& p : path.points) {
-    if ((p - here).norm() >= config.lookahead_m) {
-      target = p;
+  // The first path point at least the lookahead away (or the last point) ...
+  size_t aim = path.points.size() - 1;
+  for (size_t k = 0; k < path.points.size(); ++k) {
+    if ((path.points[k] - here).norm() >= config.lookahead_m) {
+      aim = k;
       break;
     }
   }
-  const Eigen::Vector2d d = target - here;
+  // ... or a farther one the robot can head straight for. An 8-connected path turns in 45°
+  // steps, and aiming half a metre along it made the heading swing past the turn threshold
+  // and back: half the steps of a run were turns, one in sixteen undoing the one before.
+  if (!path.cells.empty() && path.cells.size() == path.points.size()) {
+    const Cell start = path.cells.front();
+    int inflated_on_path = map.inflated(start) ? 1 : 0;
+    for (size_t k = 1; k < path.points.size(); ++k) {
+      inflated_on_path += map.inflated(path.cells[k]) ? 1 : 0;
+      if ((path.points[k] - here).norm() > config.lookahead_max_m) break;
+      if (k <= aim) continue;
+      const int on_line = inflated_on_line(map, start, path.cells[k]);
+      if (on_line >= 0 && on_line <= inflated_on_path) aim = k;
+    }
+  }
+  const Eigen::Vector2d d = path.points[aim] - here;
   return face(yaw, std::atan2(d.y(), d.x()), config.turn_threshold_rad);
 }
 

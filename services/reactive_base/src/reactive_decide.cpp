@@ -155,7 +155,7 @@ std::optional<ActionKind> ReactiveBase::go_to(const Eigen::Vector2d& goal, doubl
     const Eigen::Vector2d d = goal - position();
     return face(pose_.yaw, std::atan2(d.y(), d.x()), config_.planner.turn_threshold_rad);
   }
-  return follow_path(*path_, pose_.x, pose_.y, pose_.yaw, config_.planner);
+  return follow_path(*path_, map, pose_.x, pose_.y, pose_.yaw, config_.planner);
 }
 
 std::optional<ActionKind> ReactiveBase::act_goal(Eigen::Vector2d& target, StopReason& reason) {

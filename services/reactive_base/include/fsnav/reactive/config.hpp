@@ -45,7 +45,8 @@ struct PlannerConfig {
   double inflated_cost = 8;        // extra cost per inflated cell (agent radius band)
   double unknown_cost = 3;         // extra cost per unknown cell
   int replan_interval = 4;         // steps between replans toward the same target
-  double lookahead_m = 0.5;
+  double lookahead_m = 0.5;         // the heading aims at least this far along the path
+  double lookahead_max_m = 1.5;     // and as far as this where a straight line keeps as clear
   double turn_threshold_rad = 0.31;
   double search_margin_m = 2.0;    // the search window extends this far beyond the explored area
 };

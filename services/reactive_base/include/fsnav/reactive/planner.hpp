@@ -35,8 +35,12 @@ class Planner {
 };
 
 // Turns a path into one discrete action: turn toward the lookahead point when the heading
-// error exceeds the threshold, otherwise move forward.
-ActionKind follow_path(const Path& path, double x, double y, double yaw, const PlannerConfig& config);
+// error exceeds the threshold, otherwise move forward. The lookahead point is the farthest
+// path point within `lookahead_max_m` that a straight line from the robot reaches through no
+// obstacle and no more inflated cells than the path itself crosses on the way (the path
+// pulled straight), and at least the first point `lookahead_m` away.
+ActionKind follow_path(const Path& path, const OccupancyMap& map, double x, double y, double yaw,
+                       const PlannerConfig& config);
 // The turn (or forward) that faces `heading_rad` from `yaw`.
 ActionKind face(double yaw, double heading_rad, double threshold_rad);
 
