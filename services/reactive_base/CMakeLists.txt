@@ -13,6 +13,7 @@ add_library(fsnav_reactive STATIC
   src/detection.cpp
   src/episode_recorder.cpp
   src/floor_planes.cpp
+  src/floor_stall.cpp
   src/frontiers.cpp
   src/gate_ledger.cpp
   src/mask.cpp

@@ -6,6 +6,7 @@
 
 #include "fsnav/reactive/config.hpp"
 #include "fsnav/reactive/floor_planes.hpp"
+#include "fsnav/reactive/floor_stall.hpp"
 #include "fsnav/reactive/reactive_base.hpp"
 #include "synthetic_world.hpp"
 
@@ -104,6 +105,33 @@ TEST(ReactiveBase, AWrongFloorIndexChangesNoDecision) {
   const FloorRun garbage = run_two_floors([](long step, int) { return static_cast<int>((step * 7919) % 5) - 2; });
   EXPECT_EQ(garbage.actions, right.actions) << "a garbage index changed the decisions";
   EXPECT_EQ(garbage.floors, right.floors);
+}
+
+// A floor with frontiers left and area still coming in stalls once a window of steps shows no
+// frontier with a cue of the goal; not before a full window on the floor, and not while one
+// frontier scores at the no-cue level's threshold.
+TEST(FloorStall, AFloorStallsByGainOrByValueAfterAFullWindow) {
+  const TriggerConfig& t = base_config().triggers;
+  auto floor = make_floor(0, 0, 0, base_config());
+  EXPECT_EQ(floor_stall_cause(*floor, t), FloorStallCause::NoFrontier);
+  Frontier dull;
+  dull.value = t.floor_stall_value_below - 0.01;
+  floor->frontiers = {dull, dull};
+  for (int k = 0; k + 1 < t.floor_stall_window; ++k) floor->explored_history.push_back(1.0 * k);
+  EXPECT_EQ(floor_stall_cause(*floor, t), FloorStallCause::None) << "one step short of the window";
+  floor->explored_history.push_back(1.0 * t.floor_stall_window);
+  EXPECT_EQ(floor_stall_cause(*floor, t), FloorStallCause::NoValue) << "80 m² more, but no cue anywhere";
+  Frontier cue;
+  cue.value = t.floor_stall_value_below;
+  floor->frontiers.push_back(cue);
+  EXPECT_EQ(floor_stall_cause(*floor, t), FloorStallCause::None);
+  for (double& m2 : floor->explored_history) m2 = 50.0;
+  EXPECT_EQ(floor_stall_cause(*floor, t), FloorStallCause::NoGain) << "a cue, but nothing gained in the window";
+  TriggerConfig off = t;
+  off.floor_stall_value_below = 0;
+  floor->frontiers = {dull};
+  floor->explored_history.back() = 100.0;
+  EXPECT_EQ(floor_stall_cause(*floor, off), FloorStallCause::None) << "the value rule turned off";
 }
 
 }  // namespace

@@ -85,7 +85,7 @@ BehaviourConfig load_behaviour(const Config& c) {
 TriggerConfig load_triggers(const Config& c) {
   c.expect_only({"contact_window", "contact_threshold", "contact_cooldown", "displacement_window",
                  "displacement_min_m", "far_distance_m", "min_retrigger_steps", "floor_stall_window",
-                 "floor_stall_min_gain_m2", "rescans_per_floor"});
+                 "floor_stall_min_gain_m2", "floor_stall_value_below", "rescans_per_floor"});
   TriggerConfig t;
   t.contact_window = as_int(c, "contact_window", 1, 1000);
   t.contact_threshold = as_int(c, "contact_threshold", 1, t.contact_window);
@@ -96,6 +96,7 @@ TriggerConfig load_triggers(const Config& c) {
   t.min_retrigger_steps = as_int(c, "min_retrigger_steps", 0, 10000);
   t.floor_stall_window = as_int(c, "floor_stall_window", 1, 10000);
   t.floor_stall_min_gain_m2 = c.get_double("floor_stall_min_gain_m2", 0.0, 10000.0);
+  t.floor_stall_value_below = c.get_double("floor_stall_value_below", 0.0, 10.0);
   t.rescans_per_floor = as_int(c, "rescans_per_floor", 0, 100);
   return t;
 }

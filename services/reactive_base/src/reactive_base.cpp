@@ -654,12 +654,7 @@ std::vector<FrontierSummary> ReactiveBase::frontier_summaries() const {
 }
 
 bool ReactiveBase::floor_stalled(const FloorState& f) const {
-  if (f.frontiers.empty()) return true;
-  // Frontiers left, but the last window of steps uncovered less than one small room: staying
-  // yields less than the opening scan of a floor not explored yet (docs/reactive_base.md).
-  const bool window_full = static_cast<int>(f.explored_history.size()) >= config_.triggers.floor_stall_window;
-  return window_full &&
-         f.explored_history.back() - f.explored_history.front() < config_.triggers.floor_stall_min_gain_m2;
+  return floor_stall_cause(f, config_.triggers) != FloorStallCause::None;
 }
 
 int ReactiveBase::known_floor_count() const {

@@ -16,6 +16,7 @@
 #include "fsnav/reactive/arbiter.hpp"
 #include "fsnav/reactive/config.hpp"
 #include "fsnav/reactive/floor_planes.hpp"
+#include "fsnav/reactive/floor_stall.hpp"
 #include "fsnav/reactive/floor_state.hpp"
 #include "fsnav/reactive/gate_ledger.hpp"
 #include "fsnav/reactive/planner.hpp"

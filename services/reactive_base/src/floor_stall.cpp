@@ -1,0 +1,31 @@
+#include "fsnav/reactive/floor_stall.hpp"
+
+#include <algorithm>
+
+namespace fsnav::reactive {
+
+FloorStallCause floor_stall_cause(const FloorState& f, const TriggerConfig& config) {
+  if (f.frontiers.empty()) return FloorStallCause::NoFrontier;
+  if (static_cast<int>(f.explored_history.size()) < config.floor_stall_window) return FloorStallCause::None;
+  // Frontiers left, but staying yields less than the opening scan of a floor not explored yet.
+  if (f.explored_history.back() - f.explored_history.front() < config.floor_stall_min_gain_m2) {
+    return FloorStallCause::NoGain;
+  }
+  // Frontiers left and area still coming, but none of them shows a cue of the goal: a large
+  // floor would otherwise hold the robot until the step limit.
+  const bool any_cue = std::any_of(f.frontiers.begin(), f.frontiers.end(),
+                                   [&](const Frontier& fr) { return fr.value >= config.floor_stall_value_below; });
+  return any_cue ? FloorStallCause::None : FloorStallCause::NoValue;
+}
+
+const char* to_string(FloorStallCause cause) {
+  switch (cause) {
+    case FloorStallCause::None: return "none";
+    case FloorStallCause::NoFrontier: return "no frontier";
+    case FloorStallCause::NoGain: return "no gain";
+    case FloorStallCause::NoValue: return "no value";
+  }
+  return "?";
+}
+
+}  // namespace fsnav::reactive
