@@ -111,7 +111,8 @@ TEST(ReactiveBase, AWrongFloorIndexChangesNoDecision) {
 // frontier with a cue of the goal; not before a full window on the floor, and not while one
 // frontier scores at the no-cue level's threshold.
 TEST(FloorStall, AFloorStallsByGainOrByValueAfterAFullWindow) {
-  const TriggerConfig& t = base_config().triggers;
+  TriggerConfig t = base_config().triggers;
+  t.floor_stall_value_below = 0.18;  // the rule's candidate value (off as shipped)
   auto floor = make_floor(0, 0, 0, base_config());
   EXPECT_EQ(floor_stall_cause(*floor, t), FloorStallCause::NoFrontier);
   Frontier dull;

@@ -72,7 +72,9 @@ bool Launcher::stop_all(std::chrono::milliseconds grace) {
   for (auto& child : children_) {
     if (!child.process) continue;
     const int status = child.process->stop(grace);
-    if (status != 0) clean = false;
+    // Killed by the SIGTERM just sent is a stop as asked: a service still starting up has not
+    // installed its handler yet (seen on a loaded machine: vlm_proxy, status 143).
+    if (status != 0 && status != 128 + SIGTERM) clean = false;
     spdlog::info("{} stopped (status {})", child.service, status);
     child.process.reset();
   }

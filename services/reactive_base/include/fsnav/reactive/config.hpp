@@ -73,7 +73,7 @@ struct TriggerConfig {
   int min_retrigger_steps = 15;
   int floor_stall_window = 80;
   double floor_stall_min_gain_m2 = 9.0;
-  double floor_stall_value_below = 0.18;  // a floor whose frontiers all score below this stalls too
+  double floor_stall_value_below = 0.0;  // > 0: a floor whose frontiers all score below this stalls too
   int rescans_per_floor = 2;
 };
 
