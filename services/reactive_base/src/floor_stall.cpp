@@ -11,6 +11,7 @@ FloorStallCause floor_stall_cause(const FloorState& f, const TriggerConfig& conf
   if (f.explored_history.back() - f.explored_history.front() < config.floor_stall_min_gain_m2) {
     return FloorStallCause::NoGain;
   }
+  if (config.floor_stall_value_below <= 0) return FloorStallCause::None;  // the value rule is off
   // Frontiers left and area still coming, but none of them shows a cue of the goal: a large
   // floor would otherwise hold the robot until the step limit.
   const bool any_cue = std::any_of(f.frontiers.begin(), f.frontiers.end(),
