@@ -42,6 +42,7 @@ enable_testing()
 
 add_subdirectory(idl)
 add_subdirectory(common)
+add_subdirectory(libs)
 add_subdirectory(services)
 add_subdirectory(tools)
 add_subdirectory(tests)

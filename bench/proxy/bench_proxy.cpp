@@ -14,11 +14,12 @@
 
 #include <spdlog/spdlog.h>
 
-#include "fsnav/vlm/client.hpp"
+#include "fsnav/vlm_client/client.hpp"
 #include "fsnav/vlm/server.hpp"
 #include "fsnav/vlm/sim_backend.hpp"
 
 using namespace fsnav::vlm;
+using fsnav::vlm_client::VlmClient;
 using Clock = std::chrono::steady_clock;
 
 namespace {

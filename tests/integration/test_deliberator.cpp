@@ -7,7 +7,7 @@
 
 #include "fsnav/sim/episodes.hpp"
 #include "fsnav/sim/navigation.hpp"
-#include "fsnav/vlm/client.hpp"
+#include "fsnav/vlm_client/client.hpp"
 #include "slow_stack.hpp"
 
 namespace fsnav::integration {
@@ -76,7 +76,7 @@ Eigen::Vector3d view_of(const Scene& s, const Eigen::Vector2d& p) {
 }
 
 vlm::Counters run_counters(const SlowStack& stack, const Driver& driver) {
-  vlm::VlmClient client(stack.proxy_address());
+  vlm_client::VlmClient client(stack.proxy_address());
   auto counters = client.run_counters(driver.run_key(), std::chrono::steady_clock::now() + 5s);
   if (!counters) throw std::runtime_error(counters.error());
   return *counters;

@@ -3,7 +3,7 @@
 // counters the base reports in the episode result must be the proxy's counters of the
 // same run key: every call the slow layer made was counted once, on the right budget.
 #include "fsnav/sim/episodes.hpp"
-#include "fsnav/vlm/client.hpp"
+#include "fsnav/vlm_client/client.hpp"
 #include "slow_stack.hpp"
 
 namespace fsnav::integration {
@@ -39,7 +39,7 @@ TEST(EpisodeWithSimProxy, ResultCountersAreTheProxysCountersOfTheRun) {
   ASSERT_TRUE(result) << "no result within 90 s\n" << stack.logs();
   const fsnav_msg_EpisodeCounters& c = (**result).counters;
 
-  vlm::VlmClient client(stack.proxy_address());
+  vlm_client::VlmClient client(stack.proxy_address());
   auto proxy = client.run_counters(driver.run_key(), std::chrono::steady_clock::now() + 5s);
   ASSERT_TRUE(proxy) << proxy.error();
   EXPECT_GT(proxy->calls() + proxy->gate_calls() + proxy->floor_calls(), 0u) << "the episode made no model call";

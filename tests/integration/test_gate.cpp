@@ -5,7 +5,7 @@
 #include <csignal>
 
 #include "fsnav/sim/episodes.hpp"
-#include "fsnav/vlm/client.hpp"
+#include "fsnav/vlm_client/client.hpp"
 #include "slow_stack.hpp"
 
 namespace fsnav::integration {
@@ -58,7 +58,7 @@ TEST(GateWithSimProxy, VerdictsFromTheOracleAndFailOpenWithoutTheProxy) {
   EXPECT_EQ((*wrong_class)->verdict, fsnav_msg_GATE_REJECT) << (*wrong_class)->reason;
 
   // The gate spends the budget of <run>/<arm>/<episode>, the deliberator's key.
-  vlm::VlmClient client(stack.proxy_address());
+  vlm_client::VlmClient client(stack.proxy_address());
   auto counters = client.run_counters(driver.run_key(), std::chrono::steady_clock::now() + 5s);
   ASSERT_TRUE(counters) << counters.error();
   EXPECT_EQ(counters->gate_calls(), 3u);

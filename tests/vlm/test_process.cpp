@@ -11,9 +11,10 @@
 #include "../support/temp_dir.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/wait.hpp"
-#include "fsnav/vlm/client.hpp"
+#include "fsnav/vlm_client/client.hpp"
 
 using namespace fsnav::vlm;
+using fsnav::vlm_client::VlmClient;
 
 namespace {
 

@@ -11,6 +11,7 @@
 #include "fsnav/vlm/replay_backend.hpp"
 
 using namespace fsnav::vlm;
+using fsnav::vlm_client::read_token_file;
 using fsnav::test::FakeBackend;
 using fsnav::test::request;
 using fsnav::test::seconds;

@@ -1,9 +1,10 @@
 #include <gtest/gtest.h>
 
-#include "fsnav/vlm/reply_parser.hpp"
-#include "fsnav/vlm/reply_schemas.hpp"
+#include "fsnav/vlm_reply/parser.hpp"
+#include "fsnav/vlm_reply/schemas.hpp"
 
 using namespace fsnav::vlm;
+using namespace fsnav::vlm_reply;
 
 namespace {
 std::string error_of(std::string_view text) {

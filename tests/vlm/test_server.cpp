@@ -12,10 +12,12 @@
 #include "../support/temp_dir.hpp"
 #include "fake_backend.hpp"
 #include "fsnav/common/wait.hpp"
-#include "fsnav/vlm/client.hpp"
+#include "fsnav/vlm_client/client.hpp"
 #include "fsnav/vlm/server.hpp"
 
 using namespace fsnav::vlm;
+using fsnav::vlm_client::VlmAdminClient;
+using fsnav::vlm_client::VlmClient;
 using fsnav::test::FakeBackend;
 using fsnav::test::request;
 

@@ -3,7 +3,7 @@
 #include <map>
 #include <set>
 
-#include "fsnav/vlm/reply_parser.hpp"
+#include "fsnav/vlm_reply/parser.hpp"
 #include "fsnav/vlm/sim_backend.hpp"
 
 using namespace fsnav::vlm;
@@ -91,7 +91,7 @@ nlohmann::json answer(SimBackend& sim, const CompleteRequest& r) {
   const CallContext ctx{std::chrono::steady_clock::now() + std::chrono::seconds(5), {}};
   const BackendResult result = sim.complete(r, ctx);
   EXPECT_EQ(result.status, BackendStatus::Ok) << result.message;
-  auto parsed = parse_reply(result.text);
+  auto parsed = fsnav::vlm_reply::parse_reply(result.text);
   EXPECT_TRUE(parsed) << result.text;
   return parsed ? *parsed : nlohmann::json();
 }
@@ -253,13 +253,13 @@ TEST(SimBackend, FaultsAndOracleFailures) {
   garbled.malformed_rate = 1.0;
   const auto bad = SimBackend(garbled, oracle).complete(request, ctx);
   EXPECT_EQ(bad.status, BackendStatus::Ok);
-  EXPECT_FALSE(parse_reply(bad.text));
+  EXPECT_FALSE(fsnav::vlm_reply::parse_reply(bad.text));
 
   SimSettings fenced = perfect();
   fenced.fence_rate = 1.0;
   const auto wrapped = SimBackend(fenced, oracle).complete(request, ctx);
   EXPECT_EQ(wrapped.text.rfind("```json", 0), 0u);
-  EXPECT_TRUE(parse_reply(wrapped.text));
+  EXPECT_TRUE(fsnav::vlm_reply::parse_reply(wrapped.text));
 
   oracle->fail = true;
   const auto lost = SimBackend(perfect(), oracle).complete(request, ctx);

@@ -1,2 +1,2 @@
 add_executable(fsnav-ctl main.cpp)
-target_link_libraries(fsnav-ctl PRIVATE fsnav_vlm_client fsnav_vlm fsnav_warnings)
+target_link_libraries(fsnav-ctl PRIVATE fsnav_vlm_client fsnav_warnings)

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "fsnav/vlm/client.hpp"
-#include "fsnav/vlm/proxy_settings.hpp"
+#include "fsnav/vlm_client/client.hpp"
+#include "fsnav/vlm_client/endpoint.hpp"
 
 namespace {
 
@@ -66,11 +66,11 @@ int print(const fsnav::Expected<Reply, std::string>& reply) {
 
 int run(Command c) {
   if (c.address.empty() || c.token_file.empty()) {
-    const auto settings = fsnav::vlm::ProxySettings::load(c.config_dir + "/vlm_proxy.yaml");
-    if (c.address.empty()) c.address = settings.listen;
-    if (c.token_file.empty()) c.token_file = settings.admin_token_file;
+    const auto endpoint = fsnav::vlm_client::ProxyEndpoint::load(c.config_dir + "/vlm_proxy.yaml");
+    if (c.address.empty()) c.address = endpoint.listen;
+    if (c.token_file.empty()) c.token_file = endpoint.admin_token_file;
   }
-  fsnav::vlm::VlmAdminClient client(c.address, fsnav::vlm::read_token_file(c.token_file));
+  fsnav::vlm_client::VlmAdminClient client(c.address, fsnav::vlm_client::read_token_file(c.token_file));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(c.timeout_s * 1000));
   const std::string& verb = c.words[0];
   if (verb == "stats") return print(client.stats(deadline));

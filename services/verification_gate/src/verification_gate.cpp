@@ -6,7 +6,7 @@
 #include <algorithm>
 
 #include "fsnav/slow/model_call.hpp"
-#include "fsnav/vlm/reply_schemas.hpp"
+#include "fsnav/vlm_reply/schemas.hpp"
 
 namespace fsnav::gate {
 
@@ -90,7 +90,7 @@ GateDecision VerificationGate::ask_model(const fsnav_msg_GateRequest& request) {
   call.set_purpose(vlm::PURPOSE_GATE);
   call.set_task(vlm::TASK_VERIFY);
   call.set_system_prompt("You verify object detections for an indoor robot. Answer only with one JSON object.");
-  const std::string schema(vlm::reply_schema(vlm::TASK_VERIFY));
+  const std::string schema(vlm_reply::reply_schema(vlm::TASK_VERIFY));
   call.set_reply_schema_json(schema);
   call.set_max_tokens(64);
   auto* image = call.add_parts()->mutable_image();

@@ -8,7 +8,7 @@ namespace fsnav::vlm {
 
 ProxyAdmin::ProxyAdmin(VlmProxy& proxy, ProxySettings settings, BackendDeps deps)
     : proxy_(proxy), settings_(std::move(settings)), deps_(std::move(deps)),
-      token_(read_token_file(settings_.admin_token_file)) {}
+      token_(vlm_client::read_token_file(settings_.admin_token_file)) {}
 
 AdminOutcome ProxyAdmin::set_backend(const std::string& name, const std::string& settings_file) {
   std::lock_guard lock(mutex_);
@@ -30,7 +30,7 @@ AdminOutcome ProxyAdmin::reload() {
   std::lock_guard lock(mutex_);
   try {
     ProxySettings fresh = ProxySettings::load(settings_.source);
-    std::string token = read_token_file(fresh.admin_token_file);
+    std::string token = vlm_client::read_token_file(fresh.admin_token_file);
     auto backend = make_backend(fresh.backend, fresh.backend_settings(fresh.backend), deps_);
     const std::string previous = proxy_.swap(std::move(backend));
     settings_ = std::move(fresh);

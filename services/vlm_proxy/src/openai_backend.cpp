@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "fsnav/common/base64.hpp"
-#include "fsnav/vlm/reply_schemas.hpp"
+#include "fsnav/vlm_reply/schemas.hpp"
 
 namespace fsnav::vlm {
 
@@ -182,11 +182,11 @@ std::string OpenAiBackend::request_body(const CompleteRequest& request) const {
                          {"temperature", settings_.temperature},
                          {"max_tokens", request.max_tokens() > 0 ? request.max_tokens() : settings_.default_max_tokens}};
   const std::string schema_text =
-      request.reply_schema_json().empty() ? std::string(reply_schema(request.task())) : request.reply_schema_json();
+      request.reply_schema_json().empty() ? std::string(vlm_reply::reply_schema(request.task())) : request.reply_schema_json();
   const auto schema = nlohmann::json::parse(schema_text, nullptr, false);
   if (settings_.json_schema && schema.is_object()) {
     body["response_format"] = {{"type", "json_schema"},
-                               {"json_schema", {{"name", std::string(task_name(request.task()))}, {"schema", schema}}}};
+                               {"json_schema", {{"name", std::string(vlm_reply::task_name(request.task()))}, {"schema", schema}}}};
   }
   return body.dump();
 }

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "fsnav/vlm/reply_parser.hpp"
-#include "fsnav/vlm/reply_schemas.hpp"
+#include "fsnav/vlm_reply/parser.hpp"
+#include "fsnav/vlm_reply/schemas.hpp"
 
 namespace fsnav::vlm {
 
@@ -151,13 +151,13 @@ void VlmProxy::finish(const CompleteRequest& request, const BackendResult& resul
     return;
   }
   reply.set_text(result.text);
-  auto parsed = parse_reply(result.text);
+  auto parsed = vlm_reply::parse_reply(result.text);
   if (!parsed) {
     reply.set_message("unparsable reply: " + parsed.error());
     return;
   }
-  if (auto wrong = check_task_reply(request.task(), *parsed)) {
-    reply.set_message("reply does not fit the " + std::string(task_name(request.task())) + " schema: " + *wrong);
+  if (auto wrong = vlm_reply::check_task_reply(request.task(), *parsed)) {
+    reply.set_message("reply does not fit the " + std::string(vlm_reply::task_name(request.task())) + " schema: " + *wrong);
     return;
   }
   reply.set_json(parsed->dump());

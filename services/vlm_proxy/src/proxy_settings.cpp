@@ -9,26 +9,14 @@ namespace fsnav::vlm {
 
 namespace {
 
-std::string trim(const std::string& text) {
-  const size_t begin = text.find_first_not_of(" \t\r\n");
-  if (begin == std::string::npos) return "";
-  return text.substr(begin, text.find_last_not_of(" \t\r\n") - begin + 1);
-}
-
-std::string directory_of(const std::string& path) {
-  const auto parent = std::filesystem::path(path).parent_path();
-  return parent.empty() ? "." : parent.string();
-}
+using vlm_client::directory_of;
+using vlm_client::read_token_file;
+using vlm_client::resolve_against;
 
 // "file: key 'a.b' = value: allowed", the shape of fsnav::Config's own errors.
 [[noreturn]] void fail(const Config& c, const std::string& key, const std::string& value, const std::string& allowed) {
   const std::string path = c.prefix().empty() ? key : c.prefix() + "." + key;
   throw ConfigError(c.source() + ": key '" + path + "' = '" + value + "': " + allowed);
-}
-
-std::string resolve_against(const std::string& base_dir, const std::string& path) {
-  if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
-  return (std::filesystem::path(base_dir) / path).string();
 }
 
 BudgetLimits read_limits(const Config& c) {
@@ -63,9 +51,9 @@ ProxySettings ProxySettings::parse(const std::string& text, const std::string& s
   s.source = source_name;
   s.base_dir = base_dir;
   s.config = config;
-  s.listen = c.get_string("listen", s.listen);
-  if (s.listen.find(':') == std::string::npos) fail(c, "listen", s.listen, "expected host:port, e.g. 127.0.0.1:50051");
-  s.admin_token_file = resolve_against(base_dir, c.get_string("admin_token_file"));
+  const auto endpoint = vlm_client::ProxyEndpoint::from_config(c, base_dir);
+  s.listen = endpoint.listen;
+  s.admin_token_file = endpoint.admin_token_file;
   s.backend = c.get_one_of("backend", kBackendNames);
   s.limits = read_limits(c.section("budgets"));
   const Config breaker = c.section("breaker");
@@ -93,16 +81,6 @@ Config ProxySettings::backend_settings(const std::string& name) const {
 }
 
 std::string ProxySettings::resolve(const std::string& path) const { return resolve_against(base_dir, path); }
-
-std::string read_token_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError("token file '" + path + "' cannot be read (expected a readable file holding a token)");
-  std::string line;
-  std::getline(in, line);
-  const std::string token = trim(line);
-  if (token.empty()) throw ConfigError("token file '" + path + "' is empty (expected a file holding a token)");
-  return token;
-}
 
 SimSettings SimSettings::from_config(const Config& c) {
   c.expect_only({"seed", "latency", "faults", "accuracy", "view", "oracle_timeout_s", "affinity"});

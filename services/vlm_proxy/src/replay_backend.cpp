@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "fsnav/vlm/reply_schemas.hpp"
+#include "fsnav/vlm_reply/schemas.hpp"
 
 namespace fsnav::vlm {
 
@@ -28,7 +28,7 @@ ReplayBackend::ReplayBackend(const std::string& log_path) {
 }
 
 BackendResult ReplayBackend::complete(const CompleteRequest& request, const CallContext&) {
-  const Key key{request.run_id(), request.decision_id(), std::string(task_name(request.task()))};
+  const Key key{request.run_id(), request.decision_id(), std::string(vlm_reply::task_name(request.task()))};
   std::lock_guard lock(mutex_);
   auto found = replies_.find(key);
   if (found == replies_.end() || found->second.empty()) {
@@ -52,7 +52,7 @@ void CallRecorder::record(const CompleteRequest& request, const BackendResult& r
   if (result.status != BackendStatus::Ok) return;  // replay reproduces answers, not outages
   const nlohmann::json line = {{"run_id", request.run_id()},
                                {"decision_id", request.decision_id()},
-                               {"task", std::string(task_name(request.task()))},
+                               {"task", std::string(vlm_reply::task_name(request.task()))},
                                {"text", result.text},
                                {"latency_s", result.latency_s}};
   std::lock_guard lock(mutex_);

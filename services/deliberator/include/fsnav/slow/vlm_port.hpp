@@ -3,7 +3,7 @@
 #include <string>
 
 #include "fsnav/slow/ports.hpp"
-#include "fsnav/vlm/client.hpp"
+#include "fsnav/vlm_client/client.hpp"
 
 namespace fsnav::slow {
 
@@ -15,7 +15,7 @@ class VlmProxyPort : public ModelPort {
   }
 
  private:
-  vlm::VlmClient client_;
+  vlm_client::VlmClient client_;
 };
 
 }  // namespace fsnav::slow

@@ -10,6 +10,7 @@
 #include "fsnav/vlm/circuit_breaker.hpp"
 #include "fsnav/vlm/openai_backend.hpp"
 #include "fsnav/vlm/sim_backend.hpp"
+#include "fsnav/vlm_client/endpoint.hpp"
 
 namespace fsnav::vlm {
 
@@ -18,7 +19,7 @@ inline const std::vector<std::string> kBackendNames{"sim", "openai", "replay"};
 struct ProxySettings {
   std::string source;    // the file it came from
   std::string base_dir;  // where relative paths start
-  std::string listen = "127.0.0.1:50051";
+  std::string listen = vlm_client::ProxyEndpoint().listen;  // the endpoint clients read (endpoint.hpp)
   std::string admin_token_file;
   std::string backend;
   BudgetLimits limits;
@@ -36,9 +37,6 @@ struct ProxySettings {
   Config backend_settings(const std::string& name) const;
   std::string resolve(const std::string& path) const;
 };
-
-// Reads the admin token (first line, trimmed); throws ConfigError when missing or empty.
-std::string read_token_file(const std::string& path);
 
 }  // namespace fsnav::vlm
 

@@ -8,7 +8,7 @@
 #include "fsnav/common/expected.hpp"
 #include "vlm.pb.h"
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_client {
 
 class VlmClient {
  public:
@@ -19,8 +19,8 @@ class VlmClient {
 
   // The proxy's reply; a transport failure becomes REFUSAL_TIMEOUT (deadline passed)
   // or REFUSAL_BACKEND_ERROR (anything else), with the gRPC message.
-  CompleteReply complete(const CompleteRequest& request, std::chrono::steady_clock::time_point deadline);
-  Expected<Counters, std::string> run_counters(const std::string& run_id,
+  vlm::CompleteReply complete(const vlm::CompleteRequest& request, std::chrono::steady_clock::time_point deadline);
+  Expected<vlm::Counters, std::string> run_counters(const std::string& run_id,
                                                std::chrono::steady_clock::time_point deadline);
 
  private:
@@ -35,14 +35,14 @@ class VlmAdminClient {
   VlmAdminClient(const VlmAdminClient&) = delete;
   VlmAdminClient& operator=(const VlmAdminClient&) = delete;
 
-  Expected<StatsReply, std::string> stats(std::chrono::steady_clock::time_point deadline);
-  Expected<AdminReply, std::string> set_backend(const std::string& backend, const std::string& config_path,
+  Expected<vlm::StatsReply, std::string> stats(std::chrono::steady_clock::time_point deadline);
+  Expected<vlm::AdminReply, std::string> set_backend(const std::string& backend, const std::string& config_path,
                                                 std::chrono::steady_clock::time_point deadline);
-  Expected<AdminReply, std::string> reload(std::chrono::steady_clock::time_point deadline);
+  Expected<vlm::AdminReply, std::string> reload(std::chrono::steady_clock::time_point deadline);
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_client

@@ -9,7 +9,7 @@
 
 #include "fsnav/common/expected.hpp"
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_reply {
 
 // Replies longer than this are rejected before parsing (no model reply is this long).
 inline constexpr size_t kMaxReplyBytes = 256 * 1024;
@@ -22,4 +22,4 @@ inline constexpr int kMaxReplyDepth = 32;
 // too deep, not an object).
 Expected<nlohmann::json, std::string> parse_reply(std::string_view text);
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_reply

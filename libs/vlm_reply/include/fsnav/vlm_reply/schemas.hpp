@@ -18,7 +18,7 @@
 
 #include "vlm.pb.h"
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_reply {
 
 inline constexpr std::string_view kFrontierChoiceSchema = R"({"type":"object","properties":{)"
     R"("decision":{"type":"string","enum":["commit","request_images"]},)"
@@ -44,12 +44,12 @@ inline constexpr std::string_view kFloorChangeSchema = R"({"type":"object","prop
     R"("stair":{"type":"string"}},"required":["move"]})";
 
 // The schema of a task; empty for TASK_UNSPECIFIED.
-std::string_view reply_schema(Task task);
+std::string_view reply_schema(vlm::Task task);
 
 // Lower-case task name as used in logs and replay files ("frontier_choice", ...).
-std::string_view task_name(Task task);
+std::string_view task_name(vlm::Task task);
 
 // nullopt when `reply` satisfies the task's schema, otherwise what is wrong with it.
-std::optional<std::string> check_task_reply(Task task, const nlohmann::json& reply);
+std::optional<std::string> check_task_reply(vlm::Task task, const nlohmann::json& reply);
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_reply

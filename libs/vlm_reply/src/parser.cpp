@@ -1,8 +1,8 @@
-#include "fsnav/vlm/reply_parser.hpp"
+#include "fsnav/vlm_reply/parser.hpp"
 
 #include <cctype>
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_reply {
 
 namespace {
 
@@ -110,4 +110,4 @@ Expected<nlohmann::json, std::string> parse_reply(std::string_view text) {
   return parsed;
 }
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_reply

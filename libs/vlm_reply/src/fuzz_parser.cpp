@@ -6,15 +6,15 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "fsnav/vlm/reply_parser.hpp"
+#include "fsnav/vlm_reply/parser.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  auto parsed = fsnav::vlm::parse_reply(text);
+  auto parsed = fsnav::vlm_reply::parse_reply(text);
   if (parsed) {
     // Invariants: the result is an object, and its serialisation parses back to itself.
     if (!parsed->is_object()) std::abort();
-    auto again = fsnav::vlm::parse_reply(parsed->dump());
+    auto again = fsnav::vlm_reply::parse_reply(parsed->dump());
     if (!again || *again != *parsed) std::abort();
   } else if (parsed.error().empty()) {
     std::abort();  // every rejection says why

@@ -1,6 +1,6 @@
-#include "fsnav/vlm/reply_schemas.hpp"
+#include "fsnav/vlm_reply/schemas.hpp"
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_reply {
 
 namespace {
 
@@ -59,38 +59,38 @@ std::optional<std::string> check_floor(const nlohmann::json& r) {
 
 }  // namespace
 
-std::string_view reply_schema(Task task) {
+std::string_view reply_schema(vlm::Task task) {
   switch (task) {
-    case TASK_FRONTIER_CHOICE: return kFrontierChoiceSchema;
-    case TASK_VERIFY: return kVerifySchema;
-    case TASK_ESCAPE_HEADING: return kEscapeHeadingSchema;
-    case TASK_RESCAN: return kRescanSchema;
-    case TASK_FLOOR_CHANGE: return kFloorChangeSchema;
+    case vlm::TASK_FRONTIER_CHOICE: return kFrontierChoiceSchema;
+    case vlm::TASK_VERIFY: return kVerifySchema;
+    case vlm::TASK_ESCAPE_HEADING: return kEscapeHeadingSchema;
+    case vlm::TASK_RESCAN: return kRescanSchema;
+    case vlm::TASK_FLOOR_CHANGE: return kFloorChangeSchema;
     default: return {};
   }
 }
 
-std::string_view task_name(Task task) {
+std::string_view task_name(vlm::Task task) {
   switch (task) {
-    case TASK_FRONTIER_CHOICE: return "frontier_choice";
-    case TASK_VERIFY: return "verify";
-    case TASK_ESCAPE_HEADING: return "escape_heading";
-    case TASK_RESCAN: return "rescan";
-    case TASK_FLOOR_CHANGE: return "floor_change";
+    case vlm::TASK_FRONTIER_CHOICE: return "frontier_choice";
+    case vlm::TASK_VERIFY: return "verify";
+    case vlm::TASK_ESCAPE_HEADING: return "escape_heading";
+    case vlm::TASK_RESCAN: return "rescan";
+    case vlm::TASK_FLOOR_CHANGE: return "floor_change";
     default: return "unspecified";
   }
 }
 
-std::optional<std::string> check_task_reply(Task task, const nlohmann::json& reply) {
+std::optional<std::string> check_task_reply(vlm::Task task, const nlohmann::json& reply) {
   if (!reply.is_object()) return std::string("reply is not a JSON object");
   switch (task) {
-    case TASK_FRONTIER_CHOICE: return check_frontier(reply);
-    case TASK_VERIFY: return check_verify(reply);
-    case TASK_ESCAPE_HEADING: return check_escape(reply);
-    case TASK_RESCAN: return check_rescan(reply);
-    case TASK_FLOOR_CHANGE: return check_floor(reply);
+    case vlm::TASK_FRONTIER_CHOICE: return check_frontier(reply);
+    case vlm::TASK_VERIFY: return check_verify(reply);
+    case vlm::TASK_ESCAPE_HEADING: return check_escape(reply);
+    case vlm::TASK_RESCAN: return check_rescan(reply);
+    case vlm::TASK_FLOOR_CHANGE: return check_floor(reply);
     default: return std::string("no schema for an unspecified task");
   }
 }
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_reply

@@ -1,4 +1,4 @@
-#include "fsnav/vlm/client.hpp"
+#include "fsnav/vlm_client/client.hpp"
 
 #include <grpcpp/grpcpp.h>
 
@@ -6,7 +6,7 @@
 
 #include "vlm.grpc.pb.h"
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_client {
 
 namespace {
 
@@ -39,14 +39,14 @@ struct VlmClient::Impl {
   std::string address;
   std::mutex mutex;
   std::shared_ptr<grpc::Channel> channel;
-  std::shared_ptr<Vlm::Stub> stub;  // shared: a replacement never pulls it from under a call
+  std::shared_ptr<vlm::Vlm::Stub> stub;  // shared: a replacement never pulls it from under a call
 
   explicit Impl(std::string to) : address(std::move(to)) { connect(); }
   void connect() {
     channel = grpc::CreateChannel(address, grpc::InsecureChannelCredentials());
-    stub = Vlm::NewStub(channel);
+    stub = vlm::Vlm::NewStub(channel);
   }
-  std::shared_ptr<Vlm::Stub> usable_stub() {
+  std::shared_ptr<vlm::Vlm::Stub> usable_stub() {
     std::lock_guard lock(mutex);
     if (channel->GetState(false) == GRPC_CHANNEL_TRANSIENT_FAILURE) connect();
     return stub;
@@ -57,65 +57,65 @@ VlmClient::VlmClient(const std::string& address) : impl_(std::make_unique<Impl>(
 
 VlmClient::~VlmClient() = default;
 
-CompleteReply VlmClient::complete(const CompleteRequest& request, std::chrono::steady_clock::time_point deadline) {
+vlm::CompleteReply VlmClient::complete(const vlm::CompleteRequest& request, std::chrono::steady_clock::time_point deadline) {
   grpc::ClientContext context;
   context.set_deadline(system_deadline(deadline));
-  CompleteReply reply;
+  vlm::CompleteReply reply;
   const grpc::Status status = impl_->usable_stub()->Complete(&context, request, &reply);
   if (status.ok()) return reply;
-  CompleteReply failed;
-  failed.set_refusal(status.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED ? REFUSAL_TIMEOUT
-                                                                                 : REFUSAL_BACKEND_ERROR);
+  vlm::CompleteReply failed;
+  failed.set_refusal(status.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED ? vlm::REFUSAL_TIMEOUT
+                                                                                 : vlm::REFUSAL_BACKEND_ERROR);
   failed.set_message("vlm_proxy unreachable or failed: " + describe(status));
   return failed;
 }
 
-Expected<Counters, std::string> VlmClient::run_counters(const std::string& run_id,
+Expected<vlm::Counters, std::string> VlmClient::run_counters(const std::string& run_id,
                                                         std::chrono::steady_clock::time_point deadline) {
-  RunRequest request;
+  vlm::RunRequest request;
   request.set_run_id(run_id);
-  return unary<Counters>(deadline, [&](grpc::ClientContext* c, Counters* r) {
+  return unary<vlm::Counters>(deadline, [&](grpc::ClientContext* c, vlm::Counters* r) {
     return impl_->usable_stub()->RunCounters(c, request, r);
   });
 }
 
 struct VlmAdminClient::Impl {
-  std::unique_ptr<VlmAdmin::Stub> stub;
+  std::unique_ptr<vlm::VlmAdmin::Stub> stub;
   std::string token;
 };
 
 VlmAdminClient::VlmAdminClient(const std::string& address, std::string token)
     : impl_(std::make_unique<Impl>(
-          Impl{VlmAdmin::NewStub(grpc::CreateChannel(address, grpc::InsecureChannelCredentials())), std::move(token)})) {}
+          Impl{vlm::VlmAdmin::NewStub(grpc::CreateChannel(address, grpc::InsecureChannelCredentials())), std::move(token)})) {}
 
 VlmAdminClient::~VlmAdminClient() = default;
 
-Expected<StatsReply, std::string> VlmAdminClient::stats(std::chrono::steady_clock::time_point deadline) {
-  StatsRequest request;
+Expected<vlm::StatsReply, std::string> VlmAdminClient::stats(std::chrono::steady_clock::time_point deadline) {
+  vlm::StatsRequest request;
   request.set_token(impl_->token);
-  return unary<StatsReply>(deadline, [&](grpc::ClientContext* c, StatsReply* r) {
+  return unary<vlm::StatsReply>(deadline, [&](grpc::ClientContext* c, vlm::StatsReply* r) {
     return impl_->stub->Stats(c, request, r);
   });
 }
 
-Expected<AdminReply, std::string> VlmAdminClient::set_backend(const std::string& backend,
+Expected<vlm::AdminReply, std::string> VlmAdminClient::set_backend(const std::string& backend,
                                                               const std::string& config_path,
                                                               std::chrono::steady_clock::time_point deadline) {
-  SetBackendRequest request;
+  vlm::SetBackendRequest request;
   request.set_token(impl_->token);
   request.set_backend(backend);
   request.set_config_path(config_path);
-  return unary<AdminReply>(deadline, [&](grpc::ClientContext* c, AdminReply* r) {
+  return unary<vlm::AdminReply>(deadline, [&](grpc::ClientContext* c, vlm::AdminReply* r) {
     return impl_->stub->SetBackend(c, request, r);
   });
 }
 
-Expected<AdminReply, std::string> VlmAdminClient::reload(std::chrono::steady_clock::time_point deadline) {
-  ReloadRequest request;
+Expected<vlm::AdminReply, std::string> VlmAdminClient::reload(std::chrono::steady_clock::time_point deadline) {
+  vlm::ReloadRequest request;
   request.set_token(impl_->token);
-  return unary<AdminReply>(deadline, [&](grpc::ClientContext* c, AdminReply* r) {
+  return unary<vlm::AdminReply>(deadline, [&](grpc::ClientContext* c, vlm::AdminReply* r) {
     return impl_->stub->Reload(c, request, r);
   });
 }
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_client
