@@ -3,3 +3,4 @@
 # private to it and its tests (docs/architecture.md "Layers").
 add_subdirectory(vlm_reply)
 add_subdirectory(vlm_client)
+add_subdirectory(slow)

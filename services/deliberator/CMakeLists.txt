@@ -1,9 +1,3 @@
-# The slow layer's ports (model, memory) and call helpers, shared with the verification gate.
-add_library(fsnav_slow STATIC src/ports.cpp src/model_call.cpp src/schema_check.cpp)
-target_include_directories(fsnav_slow PUBLIC include)
-target_link_libraries(fsnav_slow
-  PUBLIC fsnav_common fsnav_vlm_client fsnav_vlm_proto nlohmann_json::nlohmann_json PRIVATE fsnav_warnings)
-
 # The deliberator's logic: skills, registry, knowledge graph and the four loops.
 add_library(fsnav_delib STATIC
   src/skill.cpp
