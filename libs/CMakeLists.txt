@@ -4,3 +4,4 @@
 add_subdirectory(vlm_reply)
 add_subdirectory(vlm_client)
 add_subdirectory(slow)
+add_subdirectory(episode_log)

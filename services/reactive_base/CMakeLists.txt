@@ -1,12 +1,5 @@
 find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search segmentation)
 
-# The per-episode log format (fsnav-episode-log/1): written by the base, read by fsnav-map.
-add_library(fsnav_episode_log STATIC src/episode_log.cpp)
-target_include_directories(fsnav_episode_log PUBLIC include)
-target_link_libraries(fsnav_episode_log
-  PUBLIC fsnav_common
-  PRIVATE fsnav_warnings nlohmann_json::nlohmann_json OpenCV::core OpenCV::imgcodecs)
-
 add_library(fsnav_reactive STATIC
   src/arbiter.cpp
   src/config.cpp

@@ -145,7 +145,7 @@ class BaseNode {
   void write_episode_log(const std::string& end) {
     if (!recorder_ || !episode_) return;
     const auto start = Clock::now();
-    const auto written = fsnav::reactive::write_episode_log(recorder_->finish(*episode_, end), episode_log_dir_);
+    const auto written = fsnav::episode_log::write_episode_log(recorder_->finish(*episode_, end), episode_log_dir_);
     if (written) {
       const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start).count();
       spdlog::info("episode {}: log written to {} ({} ms)", episode_id_, *written, ms);

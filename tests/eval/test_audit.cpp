@@ -19,9 +19,9 @@ EpisodeRecord record(const std::string& arm, const std::string& id, bool success
   return r;
 }
 
-reactive::LoggedTrigger trigger(const std::string& kind, const std::string& resolution, const std::string& base,
+episode_log::LoggedTrigger trigger(const std::string& kind, const std::string& resolution, const std::string& base,
                                 const std::string& model, long calls = 0) {
-  reactive::LoggedTrigger t;
+  episode_log::LoggedTrigger t;
   t.kind = kind;
   t.resolution = resolution;
   t.base_choice = base;
@@ -82,7 +82,7 @@ TEST(Audit, CountsPerLoopAndSplitsEpisodesByWhetherTheModelDiffered) {
 
 TEST(Audit, ReadsTheEpisodeLogsTheBaseWritesAndNamesAnUnreadableOne) {
   testing::TempDir dir;
-  reactive::EpisodeLog log = map::testing::sample_log();
+  episode_log::EpisodeLog log = map::testing::sample_log();
   log.episode_id = "full/hm3d-like:7";
   log.arm = "full";
   log.triggers.clear();
@@ -90,7 +90,7 @@ TEST(Audit, ReadsTheEpisodeLogsTheBaseWritesAndNamesAnUnreadableOne) {
   t.base_value = 0.5;
   t.image_calls = 1;
   log.triggers.push_back(t);
-  ASSERT_TRUE(reactive::write_episode_log(log, dir.path().string()));
+  ASSERT_TRUE(episode_log::write_episode_log(log, dir.path().string()));
   std::filesystem::create_directories(dir.path() / "broken");
 
   std::vector<std::string> problems;

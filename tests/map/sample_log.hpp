@@ -5,12 +5,12 @@
 #include <string>
 #include <unistd.h>
 
-#include "fsnav/reactive/episode_log.hpp"
+#include "fsnav/episode_log/episode_log.hpp"
 #include "../support/temp_dir.hpp"
 
 namespace fsnav::map::testing {
 
-using namespace fsnav::reactive;
+using namespace fsnav::episode_log;
 
 inline EpisodeLog sample_log() {
   EpisodeLog log;

@@ -13,6 +13,7 @@
 namespace fsnav::reactive {
 namespace {
 
+using namespace fsnav::episode_log;
 using map::testing::sample_log;
 using map::testing::TempDir;
 namespace fs = std::filesystem;

@@ -26,7 +26,7 @@ struct LogFixture : ::testing::Test {
   std::string dir;
 
   void SetUp() override {
-    const auto written = reactive::write_episode_log(sample_log(), tmp.path().string());
+    const auto written = episode_log::write_episode_log(sample_log(), tmp.path().string());
     ASSERT_TRUE(written) << written.error();
     dir = *written;
   }
@@ -39,7 +39,7 @@ struct LogFixture : ::testing::Test {
   }
   // The read error, which must name the file and the field.
   std::string error() const {
-    const auto log = reactive::read_episode_log(dir);
+    const auto log = episode_log::read_episode_log(dir);
     return log ? std::string("no error") : log.error();
   }
 };
@@ -57,7 +57,7 @@ Image grey(int width, int height, uint8_t value) {
 TEST_F(LogFixture, SampleLogReads) { EXPECT_EQ(error(), "no error"); }
 
 TEST_F(LogFixture, MissingDirectory) {
-  const auto log = reactive::read_episode_log(dir + "-nowhere");
+  const auto log = episode_log::read_episode_log(dir + "-nowhere");
   ASSERT_FALSE(log);
   expect_has(log.error(), dir + "-nowhere");
   expect_has(log.error(), "not an episode log directory");

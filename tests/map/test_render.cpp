@@ -103,7 +103,7 @@ TEST(MapRender, DefaultFloorIsWhereTheEpisodeEnded) {
   auto upper = log.floors[0];
   upper.floor = 1;
   log.floors.push_back(upper);
-  log.trajectory.push_back(reactive::LoggedPose{13, 1, 1.0, 1.0, 0.0, "stairs", "MOVE_FORWARD"});
+  log.trajectory.push_back(episode_log::LoggedPose{13, 1, 1.0, 1.0, 0.0, "stairs", "MOVE_FORWARD"});
   const auto picture = render_map(log, nullptr, RenderOptions{});
   ASSERT_TRUE(picture) << picture.error();
   EXPECT_EQ(picture->floor, 1);

@@ -18,8 +18,8 @@ const char* stop_reason_name(StopReason reason) {
   return "none";
 }
 
-LoggedInstance logged(const ObjectInstance& instance) {
-  LoggedInstance out;
+episode_log::LoggedInstance logged(const ObjectInstance& instance) {
+  episode_log::LoggedInstance out;
   out.x = instance.centroid.x();
   out.y = instance.centroid.y();
   out.z = instance.centroid.z();
@@ -32,8 +32,8 @@ LoggedInstance logged(const ObjectInstance& instance) {
   return out;
 }
 
-LoggedTrigger logged(const TriggerOutcome& t) {
-  LoggedTrigger out;
+episode_log::LoggedTrigger logged(const TriggerOutcome& t) {
+  episode_log::LoggedTrigger out;
   out.step = t.step;
   out.kind = to_string(t.kind);
   out.floor = t.floor;
@@ -50,8 +50,8 @@ LoggedTrigger logged(const TriggerOutcome& t) {
   return out;
 }
 
-std::vector<LoggedInstance> logged(const std::vector<ObjectInstance>& instances) {
-  std::vector<LoggedInstance> out;
+std::vector<episode_log::LoggedInstance> logged(const std::vector<ObjectInstance>& instances) {
+  std::vector<episode_log::LoggedInstance> out;
   for (const ObjectInstance& i : instances) out.push_back(logged(i));
   return out;
 }
@@ -75,9 +75,9 @@ size_t EpisodeRecorder::room_index(const std::string& room_type) {
 
 void EpisodeRecorder::record(long step, const PerceptionOutput& out) {
   for (const KeyframeWrite& k : out.keyframes)
-    keyframes_.push_back(LoggedKeyframe{k.keyframe_id, k.step, k.floor, k.pose.x, k.pose.y, k.pose.yaw});
+    keyframes_.push_back(episode_log::LoggedKeyframe{k.keyframe_id, k.step, k.floor, k.pose.x, k.pose.y, k.pose.yaw});
   for (const GateCandidate& c : out.gate_requests)
-    candidates_.push_back(LoggedCandidate{step, c.floor, c.x, c.y, c.z, c.detection.score});
+    candidates_.push_back(episode_log::LoggedCandidate{step, c.floor, c.x, c.y, c.z, c.detection.score});
   for (const SemanticWrite& s : out.semantics) {
     if (s.room_probabilities.empty()) continue;
     std::vector<size_t> index;
@@ -94,17 +94,17 @@ void EpisodeRecorder::record(long step, const PerceptionOutput& out) {
 void EpisodeRecorder::record(const Decision& decision) {
   const StepTraceOut& t = decision.trace;
   trajectory_.push_back(
-      LoggedPose{t.step, t.floor, t.pose.x, t.pose.y, t.pose.yaw, to_string(t.mode), to_string(t.action)});
+      episode_log::LoggedPose{t.step, t.floor, t.pose.x, t.pose.y, t.pose.yaw, to_string(t.mode), to_string(t.action)});
   stop_reason_ = decision.stop_reason;
   counters_ = decision.counters;
 }
 
-Layer<uint8_t> EpisodeRecorder::room_layer(int floor, const CellBounds& cells, const GridTransform& grid) const {
+episode_log::Layer<uint8_t> EpisodeRecorder::room_layer(int floor, const CellBounds& cells, const GridTransform& grid) const {
   auto votes = room_votes_.find(floor);
   if (votes == room_votes_.end()) return {};
   const CellBounds blocks{cells.row_min / semantic_block_, cells.row_max / semantic_block_,
                           cells.col_min / semantic_block_, cells.col_max / semantic_block_};
-  Layer<uint8_t> layer;
+  episode_log::Layer<uint8_t> layer;
   layer.grid = GridTransform{grid.origin_x + blocks.col_min * semantic_block_ * grid.resolution,
                              grid.origin_y + blocks.row_min * semantic_block_ * grid.resolution,
                              grid.resolution * semantic_block_};
@@ -121,42 +121,42 @@ Layer<uint8_t> EpisodeRecorder::room_layer(int floor, const CellBounds& cells, c
   return layer;
 }
 
-FloorLog EpisodeRecorder::floor_log(const FloorState& floor) const {
+episode_log::FloorLog EpisodeRecorder::floor_log(const FloorState& floor) const {
   const OccupancyMap& map = floor.occupancy;
   CellBounds bounds = map.explored_bounds();
-  for (const LoggedPose& p : trajectory_) {
+  for (const episode_log::LoggedPose& p : trajectory_) {
     const Cell c = map.transform().world_to_cell(p.x, p.y);
     if (p.floor == floor.index && map.contains(c)) bounds.include(c);
   }
   if (bounds.empty()) bounds.include(Cell{map.rows() / 2, map.cols() / 2});
   bounds = bounds.grown(kCropMarginCells, map.rows(), map.cols());
 
-  FloorLog out;
+  episode_log::FloorLog out;
   out.floor = floor.index;
   const GridTransform grid = cropped(map.transform(), bounds);
   const int rows = bounds.row_max - bounds.row_min + 1, cols = bounds.col_max - bounds.col_min + 1;
-  out.occupancy = Layer<MapCell>{grid, rows, cols, {}};
-  out.value = Layer<float>{grid, rows, cols, {}};
+  out.occupancy = episode_log::Layer<episode_log::MapCell>{grid, rows, cols, {}};
+  out.value = episode_log::Layer<float>{grid, rows, cols, {}};
   out.occupancy.cells.reserve(static_cast<size_t>(rows) * cols);
   out.value.cells.reserve(static_cast<size_t>(rows) * cols);
   for (int r = bounds.row_min; r <= bounds.row_max; ++r) {
     for (int c = bounds.col_min; c <= bounds.col_max; ++c) {
       const Cell cell{r, c};
-      out.occupancy.cells.push_back(static_cast<MapCell>(map.state(cell)));
+      out.occupancy.cells.push_back(static_cast<episode_log::MapCell>(map.state(cell)));
       const FusedValue v = floor.values.at(cell);
-      out.value.cells.push_back(v.confidence > 0 ? v.value : kUnseenValue);
+      out.value.cells.push_back(v.confidence > 0 ? v.value : episode_log::kUnseenValue);
     }
   }
   out.rooms = room_layer(floor.index, bounds, map.transform());
   for (const Frontier& f : floor.frontiers)
-    out.frontiers.push_back(LoggedFrontier{f.id, f.waypoint.x(), f.waypoint.y(), f.value, f.size_cells});
+    out.frontiers.push_back(episode_log::LoggedFrontier{f.id, f.waypoint.x(), f.waypoint.y(), f.value, f.size_cells});
   out.goal_instances = logged(floor.goals.instances());
   out.stairs = logged(floor.stairs_seen.instances());
   return out;
 }
 
-EpisodeLog EpisodeRecorder::finish(const ReactiveBase& base, const std::string& end) const {
-  EpisodeLog log;
+episode_log::EpisodeLog EpisodeRecorder::finish(const ReactiveBase& base, const std::string& end) const {
+  episode_log::EpisodeLog log;
   log.episode_id = header_.episode_id;
   log.arm = header_.arm;
   log.building = header_.building;
@@ -173,7 +173,7 @@ EpisodeLog EpisodeRecorder::finish(const ReactiveBase& base, const std::string& 
   log.keyframes = keyframes_;
   log.candidates = candidates_;
   std::set<int> floors;
-  for (const LoggedPose& p : trajectory_) floors.insert(p.floor);
+  for (const episode_log::LoggedPose& p : trajectory_) floors.insert(p.floor);
   for (int index : floors) {
     if (const FloorState* f = base.floor(index)) log.floors.push_back(floor_log(*f));
   }

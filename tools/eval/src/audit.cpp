@@ -28,11 +28,11 @@ long LoopAudit::fallback_total() const {
 namespace {
 
 // One episode's triggers of one loop, folded into the loop's totals.
-void add_episode(LoopAudit& loop, const std::vector<const reactive::LoggedTrigger*>& triggers, bool success) {
+void add_episode(LoopAudit& loop, const std::vector<const episode_log::LoggedTrigger*>& triggers, bool success) {
   if (triggers.empty()) return;
   ++loop.episodes_triggered;
   bool differs = false;
-  for (const reactive::LoggedTrigger* t : triggers) {
+  for (const episode_log::LoggedTrigger* t : triggers) {
     ++loop.triggers;
     loop.calls += static_cast<long>(t->calls);
     loop.image_calls += static_cast<long>(t->image_calls);
@@ -110,7 +110,7 @@ std::vector<ArmAudit> audit_slow_layer(const std::vector<EpisodeRecord>& records
     ++arm.episodes;
     arm.successes += r.success;
     for (LoopAudit& loop : arm.loops) {
-      std::vector<const reactive::LoggedTrigger*> mine;
+      std::vector<const episode_log::LoggedTrigger*> mine;
       for (const auto& t : log->second->triggers)
         if (loop_of_trigger(t.kind) == loop.loop) mine.push_back(&t);
       add_episode(loop, mine, r.success);
@@ -155,7 +155,7 @@ std::vector<EpisodeTriggers> read_episode_triggers(const std::string& episodes_d
     if (entry.is_directory()) dirs.push_back(entry.path());
   std::sort(dirs.begin(), dirs.end());
   for (const fs::path& dir : dirs) {
-    auto log = reactive::read_episode_log(dir.string());
+    auto log = episode_log::read_episode_log(dir.string());
     if (!log) {
       problems.push_back(log.error());
       continue;

@@ -78,8 +78,8 @@ std::optional<std::string> building_path(const Args& a, const std::string& logge
 }
 
 int run(const Args& a, std::ostream& out, std::ostream& err) {
-  const std::string dir = a.episode ? (fs::path(a.log) / reactive::episode_log_dirname(*a.episode)).string() : a.log;
-  const auto log = reactive::read_episode_log(dir);
+  const std::string dir = a.episode ? (fs::path(a.log) / episode_log::episode_log_dirname(*a.episode)).string() : a.log;
+  const auto log = episode_log::read_episode_log(dir);
   if (!log) {
     err << "fsnav-map: " << log.error() << "\n";
     return 1;

@@ -11,10 +11,10 @@
 namespace fsnav::map {
 namespace {
 
-using reactive::EpisodeLog;
-using reactive::FloorLog;
-using reactive::LoggedInstance;
-using reactive::MapCell;
+using episode_log::EpisodeLog;
+using episode_log::FloorLog;
+using episode_log::LoggedInstance;
+using episode_log::MapCell;
 
 constexpr int kPanelGap = 12;
 constexpr int kTitleHeight = 44;
@@ -62,7 +62,7 @@ struct Box2 {
 };
 
 template <class T>
-std::optional<T> cell_of(const reactive::Layer<T>& layer, double x, double y) {
+std::optional<T> cell_of(const episode_log::Layer<T>& layer, double x, double y) {
   const Cell c = layer.grid.world_to_cell(x, y);
   if (c.row < 0 || c.col < 0 || c.row >= layer.rows || c.col >= layer.cols) return std::nullopt;
   return layer.at(c.row, c.col);
@@ -337,7 +337,7 @@ std::pair<int, int> MapPicture::pixel_of(double x, double y, int panel) const {
   return {panel * (panel_width + panel_gap) + col, title_height + row};
 }
 
-Expected<MapPicture, std::string> render_map(const reactive::EpisodeLog& log, const sim::Building* building,
+Expected<MapPicture, std::string> render_map(const episode_log::EpisodeLog& log, const sim::Building* building,
                                              const RenderOptions& options) {
   const int wanted = pick_floor(log, options);
   const auto floor = std::find_if(log.floors.begin(), log.floors.end(),

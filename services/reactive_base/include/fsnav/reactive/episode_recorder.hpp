@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "fsnav/reactive/episode_log.hpp"
+#include "fsnav/episode_log/episode_log.hpp"
 #include "fsnav/reactive/reactive_base.hpp"
 
 namespace fsnav::reactive {
@@ -27,7 +27,7 @@ class EpisodeRecorder {
   void record(const Decision& decision);
   // The log of the episode so far with the base's final maps, frontiers and objects;
   // `end` says what closed it ("stop", "new_episode", "shutdown").
-  EpisodeLog finish(const ReactiveBase& base, const std::string& end) const;
+  episode_log::EpisodeLog finish(const ReactiveBase& base, const std::string& end) const;
 
  private:
   // Summed room probabilities of one semantic block, indexed like room_types_.
@@ -35,14 +35,14 @@ class EpisodeRecorder {
   using BlockKey = std::pair<int, int>;  // (block row, block col) in the floor's full grid
 
   size_t room_index(const std::string& room_type);
-  FloorLog floor_log(const FloorState& floor) const;
-  Layer<uint8_t> room_layer(int floor, const CellBounds& cells, const GridTransform& grid) const;
+  episode_log::FloorLog floor_log(const FloorState& floor) const;
+  episode_log::Layer<uint8_t> room_layer(int floor, const CellBounds& cells, const GridTransform& grid) const;
 
   EpisodeLogHeader header_;
   int semantic_block_;
-  std::vector<LoggedPose> trajectory_;
-  std::vector<LoggedKeyframe> keyframes_;
-  std::vector<LoggedCandidate> candidates_;
+  std::vector<episode_log::LoggedPose> trajectory_;
+  std::vector<episode_log::LoggedKeyframe> keyframes_;
+  std::vector<episode_log::LoggedCandidate> candidates_;
   std::vector<std::string> room_types_;
   std::map<int, std::map<BlockKey, RoomVotes>> room_votes_;  // per floor
   StopReason stop_reason_ = StopReason::None;

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "fsnav/eval/record.hpp"
-#include "fsnav/reactive/episode_log.hpp"
+#include "fsnav/episode_log/episode_log.hpp"
 
 namespace fsnav::eval {
 
@@ -49,7 +49,7 @@ struct ArmAudit {
 struct EpisodeTriggers {
   std::string arm;
   std::string episode_id;  // without the "<arm>/" prefix the stack ran it under
-  std::vector<reactive::LoggedTrigger> triggers;
+  std::vector<episode_log::LoggedTrigger> triggers;
 };
 
 // Arms in the order their records first appear. Records that did not finish are left out;

@@ -15,7 +15,7 @@
 #include "fsnav/common/expected.hpp"
 #include "fsnav/common/geometry.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::episode_log {
 
 inline constexpr const char* kEpisodeLogFormat = "fsnav-episode-log/1";
 inline constexpr const char* kEpisodeLogFile = "episode.json";
@@ -141,4 +141,4 @@ Expected<std::string, std::string> write_episode_log(const EpisodeLog& log, cons
 // Reads and validates an episode directory; the error names the file and the field.
 Expected<EpisodeLog, std::string> read_episode_log(const std::string& episode_dir);
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::episode_log

@@ -1,5 +1,5 @@
 // Reading and writing the per-episode log (fsnav-episode-log/1). OpenCV stays in this file.
-#include "fsnav/reactive/episode_log.hpp"
+#include "fsnav/episode_log/episode_log.hpp"
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -12,7 +12,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace fsnav::reactive {
+namespace fsnav::episode_log {
 namespace {
 
 namespace fs = std::filesystem;
@@ -425,4 +425,4 @@ Expected<EpisodeLog, std::string> read_episode_log(const std::string& episode_di
   }
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::episode_log
