@@ -27,6 +27,7 @@
 #include <thread>
 #include <vector>
 
+#include "fsnav/building/building.hpp"
 #include "fsnav/common/config.hpp"
 #include "fsnav/common/dds/qos.hpp"
 #include "fsnav/common/dds/reader.hpp"
@@ -36,10 +37,9 @@
 #include "fsnav/common/topics.hpp"
 #include "fsnav/eval/arms.hpp"
 #include "fsnav/eval/stack_client.hpp"
-#include "../../tests/support/config_copy.hpp"
-#include "fsnav/sim/building.hpp"
 #include "fsnav/sim/episodes.hpp"
 #include "fsnav/sim/generator.hpp"
+#include "../../tests/support/config_copy.hpp"
 #include "launcher.hpp"
 
 namespace {
@@ -112,7 +112,7 @@ std::vector<fsnav::eval::EpisodeEntry> make_episodes(const fs::path& dir) {
   params.width_m = 14;
   params.depth_m = 10;
   const auto building = fsnav::sim::generate_building(params);
-  const auto written = fsnav::sim::write_building(building, (dir / "buildings").string());
+  const auto written = fsnav::building::write_building(building, (dir / "buildings").string());
   if (!written) throw std::runtime_error(written.error());
   auto sampled = fsnav::sim::sample_episodes(building, {"bed", "toilet", "sofa", "tv_monitor", "plant"}, 8, 3);
   std::sort(sampled.begin(), sampled.end(), [](const auto& a, const auto& b) { return a.geodesic_m > b.geodesic_m; });

@@ -14,9 +14,9 @@
 
 #include <spdlog/spdlog.h>
 
-#include "fsnav/vlm_client/client.hpp"
 #include "fsnav/vlm/server.hpp"
 #include "fsnav/vlm/sim_backend.hpp"
+#include "fsnav/vlm_client/client.hpp"
 
 using namespace fsnav::vlm;
 using fsnav::vlm_client::VlmClient;

@@ -18,11 +18,12 @@
 #include "fsnav/sim/service.hpp"
 
 using namespace fsnav::sim;
+namespace building = fsnav::building;
 
 namespace {
 
-const Building& bench_building() {
-  static const Building b = [] {
+const building::Building& bench_building() {
+  static const building::Building b = [] {
     GeneratorParams g;
     g.name = "bench";
     g.seed = 17;
@@ -48,7 +49,7 @@ CameraParams camera_of(const benchmark::State& state) {
 }
 
 void BM_RenderAndPerceive(benchmark::State& state) {
-  const Building& b = bench_building();
+  const building::Building& b = bench_building();
   Renderer renderer(b, camera_of(state));
   Perception perception(default_perception());
   const auto episodes = sample_episodes(b, {"chair", "bed", "sofa"}, 16, 1);
@@ -69,7 +70,7 @@ BENCHMARK(BM_RenderAndPerceive)->Args({640, 480})->Args({320, 240})->Unit(benchm
 // Episodes of 100 steps from sampled starts: mostly forward, some turns, the camera tilted
 // down and back up now and then (so tilted frames are part of the mix).
 void BM_EpisodeStep(benchmark::State& state) {
-  const Building& b = bench_building();
+  const building::Building& b = bench_building();
   Renderer renderer(b, camera_of(state));
   Perception perception(default_perception());
   const auto episodes = sample_episodes(b, {"chair", "bed", "sofa"}, 8, 4);
@@ -99,7 +100,7 @@ BENCHMARK(BM_EpisodeStep)->Args({640, 480})->Args({320, 240})->Unit(benchmark::k
 void BM_ScriptedEpisodeOverDds(benchmark::State& state) {
   using namespace std::chrono_literals;
   const std::string dir = "/tmp/fsnav-bench-sim";
-  auto path = write_building(bench_building(), dir);
+  auto path = building::write_building(bench_building(), dir);
   if (!path) {
     state.SkipWithError(path.error().c_str());
     return;

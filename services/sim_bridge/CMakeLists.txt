@@ -1,9 +1,7 @@
-# fsnav_sim: the simulated world (buildings, rendering, motion, scoring, perception,
-# generator, oracle, lock-step service). main.cpp only wires it to the command line.
+# fsnav_sim: the simulated world (rendering, motion, scoring, perception, generator, oracle,
+# lock-step service) over the buildings of fsnav_building (libs/building). main.cpp only
+# wires it to the command line.
 add_library(fsnav_sim STATIC
-  src/building.cpp
-  src/building_loader.cpp
-  src/categories.cpp
   src/cli.cpp
   src/episode.cpp
   src/episodes.cpp
@@ -16,7 +14,7 @@ add_library(fsnav_sim STATIC
   src/segmenter.cpp
   src/service.cpp)
 target_include_directories(fsnav_sim PUBLIC include PRIVATE src)
-target_link_libraries(fsnav_sim PUBLIC fsnav_common nlohmann_json::nlohmann_json PRIVATE fsnav_warnings)
+target_link_libraries(fsnav_sim PUBLIC fsnav_building fsnav_common nlohmann_json::nlohmann_json PRIVATE fsnav_warnings)
 
 add_executable(sim_bridge main.cpp)
 target_link_libraries(sim_bridge PRIVATE fsnav_sim fsnav_common fsnav_warnings)

@@ -16,6 +16,7 @@
 #include <string>
 #include <thread>
 
+#include "fsnav/building/building.hpp"
 #include "fsnav/common/config.hpp"
 #include "fsnav/common/dds/reader.hpp"
 #include "fsnav/common/topics.hpp"
@@ -23,7 +24,6 @@
 #include "fsnav/eval/results_file.hpp"
 #include "fsnav/eval/runner.hpp"
 #include "fsnav/eval/stack_client.hpp"
-#include "fsnav/sim/building.hpp"
 #include "fsnav/sim/episodes.hpp"
 #include "fsnav/sim/generator.hpp"
 #include "launcher.hpp"
@@ -111,7 +111,7 @@ class ChaosStack : public ::testing::Test {
     params.width_m = 14;
     params.depth_m = 10;
     const auto building = fsnav::sim::generate_building(params);
-    const auto written = fsnav::sim::write_building(building, (dir_ / "buildings").string());
+    const auto written = fsnav::building::write_building(building, (dir_ / "buildings").string());
     ASSERT_TRUE(written) << written.error();
     building_path_ = written.value();
     auto episodes = fsnav::sim::sample_episodes(building, {"bed", "toilet", "sofa", "tv_monitor", "plant"}, 6, 3);

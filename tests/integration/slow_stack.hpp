@@ -22,13 +22,13 @@
 #include <thread>
 #include <vector>
 
+#include "fsnav/building/building.hpp"
 #include "fsnav/common/dds/reader.hpp"
 #include "fsnav/common/dds/request_reply.hpp"
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/image.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/sim/building.hpp"
 #include "fsnav/sim/generator.hpp"
 #include "fsnav/sim/navigation.hpp"
 #include "fsnav/slow/ports.hpp"
@@ -58,7 +58,7 @@ using fsnav::testing::write_text;
 // A generated building on disk, and the ground truth the scenarios are placed with.
 struct World {
   std::string path;
-  sim::Building building;
+  building::Building building;
 };
 
 inline World make_world(const std::string& dir, int floors, uint64_t seed, double width_m = 14, double depth_m = 10) {
@@ -68,15 +68,15 @@ inline World make_world(const std::string& dir, int floors, uint64_t seed, doubl
   g.floors = floors;
   g.width_m = width_m;
   g.depth_m = depth_m;
-  auto path = sim::write_building(sim::generate_building(g), dir);
+  auto path = building::write_building(sim::generate_building(g), dir);
   if (!path) throw std::runtime_error(path.error());
-  auto building = sim::load_building(*path);
+  auto building = building::load_building(*path);
   if (!building) throw std::runtime_error(building.error());
   return {*path, std::move(*building)};
 }
 
 // Navigable points of a floor on a coarse lattice (every `stride` cells), cell centres.
-inline std::vector<Eigen::Vector2d> navigable_points(const sim::Floor& f, int stride = 4) {
+inline std::vector<Eigen::Vector2d> navigable_points(const building::Floor& f, int stride = 4) {
   std::vector<Eigen::Vector2d> out;
   for (int r = 0; r < f.rows(); r += stride)
     for (int c = 0; c < f.cols(); c += stride)
@@ -229,7 +229,7 @@ class Driver {
     episode_id_ = id;
     newest_keyframe_id_ = 0;
     floor_grids_.clear();
-    for (const sim::Floor& f : world.building.floors) floor_grids_.push_back(memory_grid(f));
+    for (const building::Floor& f : world.building.floors) floor_grids_.push_back(memory_grid(f));
     dds::Sample<fsnav_msg_EpisodeSpec> spec;
     dds::assign(spec->episode_id, id);
     dds::assign(spec->run_id, kRunId);
@@ -301,7 +301,7 @@ class Driver {
   }
 
   // Room votes over a disc of occupancy cells around (x, y), as a view's footprint.
-  void write_room(const sim::Floor& floor, long step, uint32_t keyframe_id, double x, double y, double radius_m,
+  void write_room(const building::Floor& floor, long step, uint32_t keyframe_id, double x, double y, double radius_m,
                   const std::string& room) {
     const GridTransform grid = memory_grid(floor);
     auto s = semantic_observation(step, floor.index, fsnav_msg_OdomPose{x, y, 0, 0}, keyframe_id);
@@ -396,7 +396,7 @@ class Driver {
 
  private:
   // The memory's view of a floor: a 5 cm grid with a margin around the building's own.
-  static GridTransform memory_grid(const sim::Floor& floor) {
+  static GridTransform memory_grid(const building::Floor& floor) {
     return GridTransform{floor.grid.origin_x - 5.0, floor.grid.origin_y - 5.0, 0.05};
   }
 

@@ -226,7 +226,7 @@ TEST(DeliberatorWithSimProxy, EscapeHeadingsAvoidTriedOnesThenTheProxyDies) {
 
 // A pose from which the oracle's view shows nothing at all: every ray of the fan leaves
 // the navigable mask within 0.15 m (facing into a corner).
-std::vector<std::pair<Eigen::Vector2d, double>> boxed_in_views(const sim::Floor& f) {
+std::vector<std::pair<Eigen::Vector2d, double>> boxed_in_views(const building::Floor& f) {
   std::vector<std::pair<Eigen::Vector2d, double>> out;
   for (const auto& p : navigable_points(f, 2)) {
     for (int k = 0; k < 24; ++k) {
@@ -246,7 +246,7 @@ TEST(DeliberatorWithSimProxy, RescanMontageChecksEveryTile) {
   TempDir dir("rescan");
   const Scene s(dir, 8);
   const auto& e = s.episode;
-  const sim::Floor& floor = s.world.building.floors[0];
+  const building::Floor& floor = s.world.building.floors[0];
   SlowStack stack(173, dir, {.memory = true, .deliberator = true});
   Driver driver(173);
   ASSERT_TRUE(driver.start_episode(s.world, "integ-rescan:0", e.goal_category, 0, e.start_x, e.start_y, e.start_yaw))
@@ -307,7 +307,7 @@ FloorScene make_floor_scene(const TempDir& dir) {
     g.floors = 2;
     g.width_m = 14;
     g.depth_m = 10;
-    const sim::Building b = sim::generate_building(g);
+    const building::Building b = sim::generate_building(g);
     for (const auto& goal : kGoals) {
       const sim::GoalField field = sim::goal_field(b, goal);
       if (field.instances_with_view_points.empty()) continue;

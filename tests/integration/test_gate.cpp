@@ -14,7 +14,7 @@ namespace {
 constexpr int kDomain = 170;
 
 // A navigable point at least `clear_m` from every instance of `category` on the floor.
-Eigen::Vector2d away_from(const sim::Building& b, const std::string& category, double clear_m) {
+Eigen::Vector2d away_from(const building::Building& b, const std::string& category, double clear_m) {
   for (const auto& p : navigable_points(b.floors[0])) {
     bool clear = true;
     for (size_t i : b.instances_of(category)) {
@@ -33,7 +33,7 @@ TEST(GateWithSimProxy, VerdictsFromTheOracleAndFailOpenWithoutTheProxy) {
   const sim::EpisodeRecord& e = episodes[0];
   const sim::GoalField field = sim::goal_field(world.building, e.goal_category);
   ASSERT_FALSE(field.instances_with_view_points.empty());
-  const sim::ObjectBox& goal = world.building.objects[field.instances_with_view_points[0]];
+  const building::ObjectBox& goal = world.building.objects[field.instances_with_view_points[0]];
   const Eigen::Vector2d elsewhere = away_from(world.building, e.goal_category, 2.0);
   const std::string other_category = e.goal_category == "toilet" ? "bed" : "toilet";
 

@@ -14,12 +14,12 @@
 #include <string>
 #include <thread>
 
+#include "fsnav/building/building.hpp"
+#include "fsnav/building/categories.hpp"
 #include "fsnav/common/dds/reader.hpp"
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/sim/building.hpp"
-#include "fsnav/sim/categories.hpp"
 #include "fsnav/sim/episodes.hpp"
 #include "fsnav/sim/generator.hpp"
 #include "../sim/sim_fixtures.hpp"
@@ -42,23 +42,23 @@ void PrintTo(const GeneratedCase& c, std::ostream* os) { *os << "building seed "
 // Geodesic start → goal view point: a few metres, past the start room's door.
 constexpr double kMinGeodesicM = 3.0, kMaxGeodesicM = 8.0;
 
-std::string room_of(const sim::Building& b, int floor, double x, double y) {
-  const sim::Floor& f = *b.floor(floor);
+std::string room_of(const building::Building& b, int floor, double x, double y) {
+  const building::Floor& f = *b.floor(floor);
   return f.room_at(f.grid.world_to_cell(x, y));
 }
 
 // True when no instance of the goal category stands in a room of the start's room type.
-bool goal_in_another_room(const sim::Building& b, const sim::EpisodeRecord& e) {
+bool goal_in_another_room(const building::Building& b, const sim::EpisodeRecord& e) {
   const std::string start_room = room_of(b, e.floor, e.start_x, e.start_y);
   for (size_t i : b.instances_of(e.goal_category)) {
-    const sim::ObjectBox& o = b.objects[i];
+    const building::ObjectBox& o = b.objects[i];
     if (o.floor == e.floor && room_of(b, o.floor, o.centre_x(), o.centre_y()) == start_room) return false;
   }
   return true;
 }
 
-std::optional<sim::EpisodeRecord> episode_needing_exploration(const sim::Building& b) {
-  for (const auto& e : sim::sample_episodes(b, sim::hm3d_categories(), 20, kEpisodeSeed))
+std::optional<sim::EpisodeRecord> episode_needing_exploration(const building::Building& b) {
+  for (const auto& e : sim::sample_episodes(b, building::hm3d_categories(), 20, kEpisodeSeed))
     if (e.geodesic_m >= kMinGeodesicM && e.geodesic_m <= kMaxGeodesicM && goal_in_another_room(b, e)) return e;
   return std::nullopt;
 }
@@ -103,10 +103,10 @@ class GeneratedBuilding : public ::testing::TestWithParam<GeneratedCase> {};
 TEST_P(GeneratedBuilding, ReactiveOnlyFindsTheGoalInAnotherRoom) {
   const int domain = GetParam().domain;
   TempDir dir("generated");
-  const sim::Building building = sim::testing::small_generated_building("e2e", GetParam().building_seed);
+  const building::Building building = sim::testing::small_generated_building("e2e", GetParam().building_seed);
   const auto episode = episode_needing_exploration(building);
   ASSERT_TRUE(episode) << "the sampler drew no episode with the goal in another room";
-  auto path = sim::write_building(building, dir.str());
+  auto path = building::write_building(building, dir.str());
   ASSERT_TRUE(path) << path.error();
   write_configs(dir);
 

@@ -20,11 +20,11 @@
 #include <string>
 #include <vector>
 
+#include "fsnav/building/building.hpp"
+#include "fsnav/building/categories.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/wait.hpp"
 #include "fsnav/eval/results_file.hpp"
-#include "fsnav/sim/building.hpp"
-#include "fsnav/sim/categories.hpp"
 #include "fsnav/sim/episodes.hpp"
 #include "../sim/sim_fixtures.hpp"
 #include "../support/shipped_config.hpp"
@@ -115,11 +115,11 @@ class FastddsReader : public ::testing::Test {
   // The first short episodes the sim's sampler draws in a small generated building.
   void write_episodes() {
     const auto building = fsnav::sim::testing::small_generated_building("interop", 4);
-    const auto written = fsnav::sim::write_building(building, (dir_ / "buildings").string());
+    const auto written = fsnav::building::write_building(building, (dir_ / "buildings").string());
     ASSERT_TRUE(written) << written.error();
     std::ofstream out(dir_ / "episodes.jsonl");
     size_t count = 0;
-    for (const auto& e : fsnav::sim::sample_episodes(building, fsnav::sim::hm3d_categories(), 40, 3)) {
+    for (const auto& e : fsnav::sim::sample_episodes(building, fsnav::building::hm3d_categories(), 40, 3)) {
       if (count == kEpisodes) break;
       if (e.geodesic_m < 3.0 || e.geodesic_m > 8.0) continue;
       out << fsnav::sim::to_json_line(e) << "\n";

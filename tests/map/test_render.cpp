@@ -22,18 +22,18 @@ Rgb pixel(const MapPicture& p, double x, double y, int panel) {
 
 // 8 m × 4 m: the logged 5 m × 4 m room plus an unexplored part to the east, walls around,
 // and the chair the robot never reached.
-sim::Building sample_building() {
-  sim::Building b;
+building::Building sample_building() {
+  building::Building b;
   b.name = "sample";
-  sim::Floor f;
+  building::Floor f;
   f.index = 0;
   f.grid = GridTransform{0.0, 0.0, 0.05};
-  f.navigable = sim::make_mask(80, 160, 0);
+  f.navigable = building::make_mask(80, 160, 0);
   for (int r = 4; r < 76; ++r)
     for (int c = 4; c < 156; ++c) f.navigable.at(r, c) = 1;
-  f.rooms = sim::make_mask(80, 160, 0);
+  f.rooms = building::make_mask(80, 160, 0);
   b.floors.push_back(f);
-  sim::ObjectBox chair;
+  building::ObjectBox chair;
   chair.id = 1;
   chair.category = "chair";
   chair.x_min = 6.5;
@@ -42,7 +42,7 @@ sim::Building sample_building() {
   chair.y_max = 1.5;
   chair.z_max = 0.8;
   b.objects.push_back(chair);
-  sim::derive_masks(b);
+  building::derive_masks(b);
   return b;
 }
 
@@ -80,7 +80,7 @@ TEST(MapRender, CellsShowOccupancyHeatAndRooms) {
 }
 
 TEST(MapRender, GoalBoxComesFromTheBuildingAndWidensTheWindow) {
-  const sim::Building building = sample_building();
+  const building::Building building = sample_building();
   const auto without = render_map(sample_log(), nullptr, RenderOptions{});
   const auto with = render_map(sample_log(), &building, RenderOptions{});
   ASSERT_TRUE(without && with);

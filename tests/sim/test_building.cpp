@@ -5,10 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fsnav/sim/building.hpp"
+#include "fsnav/building/building.hpp"
 #include "sim_fixtures.hpp"
 
 using namespace fsnav::sim;
+namespace building = fsnav::building;
 using namespace fsnav::sim::testing;
 using nlohmann::json;
 
@@ -32,7 +33,7 @@ class BuildingFile : public ::testing::Test {
   std::string load_error() {
     const std::string path = dir_.file("b.json");
     write_text(path, doc_.dump());
-    auto b = load_building(path);
+    auto b = building::load_building(path);
     return b ? std::string() : b.error();
   }
 
@@ -42,7 +43,7 @@ class BuildingFile : public ::testing::Test {
 
 TEST_F(BuildingFile, ValidFileLoads) {
   write_text(dir_.file("b.json"), doc_.dump());
-  auto b = load_building(dir_.file("b.json"));
+  auto b = building::load_building(dir_.file("b.json"));
   ASSERT_TRUE(b) << b.error();
   EXPECT_EQ(b->floors.size(), 2u);
   EXPECT_EQ(b->objects.size(), 1u);
@@ -90,18 +91,18 @@ TEST_F(BuildingFile, MissingPngAndBadJsonAreReported) {
   doc_["floors"][1]["navigable"] = "nope.png";
   EXPECT_NE(load_error().find("field 'floors[1].navigable': cannot read PNG"), std::string::npos);
   write_text(dir_.file("bad.json"), "{\"format\": ");
-  auto b = load_building(dir_.file("bad.json"));
+  auto b = building::load_building(dir_.file("bad.json"));
   ASSERT_FALSE(b);
   EXPECT_NE(b.error().find("not valid JSON"), std::string::npos);
 }
 
 TEST_F(BuildingFile, WrittenBuildingLoadsBackTheSame) {
-  Building room = box_room(3.0, 2.0, 2);
+  building::Building room = box_room(3.0, 2.0, 2);
   room.objects.push_back({1, "chair", 0, 1.0, 0.5, 1.5, 1.0, 0.0, 0.9});
-  derive_masks(room);
-  auto path = write_building(room, dir_.str());
+  building::derive_masks(room);
+  auto path = building::write_building(room, dir_.str());
   ASSERT_TRUE(path) << path.error();
-  auto back = load_building(*path);
+  auto back = building::load_building(*path);
   ASSERT_TRUE(back) << back.error();
   EXPECT_EQ(back->floors[0].navigable.cells, room.floors[0].navigable.cells);
   EXPECT_EQ(back->floors[0].solid.cells, room.floors[0].solid.cells);

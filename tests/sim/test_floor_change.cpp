@@ -17,11 +17,11 @@
 #include <optional>
 #include <thread>
 
+#include "fsnav/building/building.hpp"
 #include "fsnav/common/dds/reader.hpp"
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/sim/building.hpp"
 #include "sim_fixtures.hpp"
 
 using namespace std::chrono_literals;
@@ -39,7 +39,7 @@ struct Rect {
   double x0, y0, x1, y1;
 };
 
-void fill(sim::Mask& m, const Rect& r, uint8_t v) {
+void fill(building::Mask& m, const Rect& r, uint8_t v) {
   for (int row = 0; row < m.rows; ++row)
     for (int col = 0; col < m.cols; ++col) {
       const double x = (col + 0.5) * kRes, y = (row + 0.5) * kRes;
@@ -60,7 +60,7 @@ Rect ramp_footprint(const Ramp& r) {
 }
 
 // Walls on `floor` for the ramps it has: the railing, and the end the floor closes.
-void add_ramp_walls(sim::Floor& floor, const std::vector<Ramp>& ramps) {
+void add_ramp_walls(building::Floor& floor, const std::vector<Ramp>& ramps) {
   for (const Ramp& r : ramps) {
     const bool lower = floor.index == r.lower, upper = floor.index == r.lower + 1;
     if (!lower && !upper) continue;
@@ -79,8 +79,8 @@ void add_ramp_walls(sim::Floor& floor, const std::vector<Ramp>& ramps) {
 // north of the first, behind a pane of glass along the first hall's north wall: the camera
 // sees the second hall's floor, the robot cannot get there (it is not navigable, and no door
 // leads there), so its frontiers stay until the episode ends.
-sim::Building stacked_halls(int floors, const std::vector<Ramp>& ramps, int tv_floor, double glass_hall_m = 0) {
-  sim::Building b;
+building::Building stacked_halls(int floors, const std::vector<Ramp>& ramps, int tv_floor, double glass_hall_m = 0) {
+  building::Building b;
   b.name = "halls" + std::to_string(floors) + "f";
   b.source = "test_floor_change";
   b.license = "test data";
@@ -89,11 +89,11 @@ sim::Building stacked_halls(int floors, const std::vector<Ramp>& ramps, int tv_f
   const int rows = 64 + static_cast<int>(std::lround(glass_hall_m / kRes)), cols = 160;  // (3.2 m + glass hall) × 8 m
   const double depth_m = rows * kRes;
   for (int f = 0; f < floors; ++f) {
-    sim::Floor floor;
+    building::Floor floor;
     floor.index = f;
     floor.elevation_m = 3.0 * f;
     floor.grid = GridTransform{0.0, 0.0, kRes};
-    floor.solid = sim::make_mask(rows, cols, 0);
+    floor.solid = building::make_mask(rows, cols, 0);
     for (const Rect& wall : {Rect{0, 0, 8, 0.1}, Rect{0, depth_m - 0.1, 8, depth_m}, Rect{0, 0, 0.1, depth_m},
                              Rect{7.9, 0, 8, depth_m}})
       fill(floor.solid, wall, 1);
@@ -101,15 +101,15 @@ sim::Building stacked_halls(int floors, const std::vector<Ramp>& ramps, int tv_f
     if (f > 0 || glass_hall_m <= 0) fill(floor.solid, Rect{0, 3.1, 8, 3.2}, 1);
     if (f > 0 && glass_hall_m > 0) fill(floor.solid, Rect{0, 3.2, 8, depth_m}, 1);
     add_ramp_walls(floor, ramps);
-    floor.rooms = sim::make_mask(rows, cols, 0);
+    floor.rooms = building::make_mask(rows, cols, 0);
     floor.room_types = {"none"};
     b.floors.push_back(std::move(floor));
   }
   b.objects.push_back({1, "tv_monitor", tv_floor, 7.65, 1.6, 7.9, 2.6, 0.5, 1.2});
   int id = 1;
   for (const Ramp& r : ramps) b.stairs.push_back({id++, r.lower, r.lower + 1, r.bottom_x, r.y, r.top_x, r.y, 1.0});
-  for (sim::Floor& floor : b.floors) {
-    floor.navigable = sim::make_mask(rows, cols, 0);
+  for (building::Floor& floor : b.floors) {
+    floor.navigable = building::make_mask(rows, cols, 0);
     for (int row = 0; row < rows; ++row)
       for (int col = 0; col < cols; ++col) {
         bool clear = true;
@@ -127,7 +127,7 @@ sim::Building stacked_halls(int floors, const std::vector<Ramp>& ramps, int tv_f
         floor.navigable.at(row, col) = clear && !behind_glass ? 1 : 0;
       }
   }
-  sim::derive_masks(b);
+  building::derive_masks(b);
   return b;
 }
 
@@ -156,11 +156,11 @@ struct FloorEpisode {
 };
 
 // One reactive_only episode of sim_bridge and reactive_base as processes on `domain`.
-FloorEpisode run_episode(int domain, const sim::Building& building, long start_floor, const fsnav_msg_OdomPose& start,
+FloorEpisode run_episode(int domain, const building::Building& building, long start_floor, const fsnav_msg_OdomPose& start,
                          long max_steps = kMaxSteps) {
   FloorEpisode episode;
   TempDir dir("floors");
-  auto path = sim::write_building(building, dir.str());
+  auto path = building::write_building(building, dir.str());
   EXPECT_TRUE(path) << path.error();
   if (!path) return episode;
   sim::testing::write_text(dir.file("sim_bridge.yaml"), sim_config(dir.str()));

@@ -5,12 +5,13 @@
 #include <filesystem>
 #include <set>
 
-#include "fsnav/sim/categories.hpp"
+#include "fsnav/building/categories.hpp"
 #include "fsnav/sim/episodes.hpp"
 #include "fsnav/sim/navigation.hpp"
 
 namespace fs = std::filesystem;
 using namespace fsnav::sim;
+namespace building = fsnav::building;
 
 namespace {
 std::vector<std::string> gibson_files() {
@@ -30,10 +31,10 @@ TEST(SimGibson, AllLoadAndGoalBoxesSeenMatchTheDataReadme) {
   ASSERT_EQ(files.size(), 25u);
   int goal_boxes = 0, seen = 0;
   for (const auto& f : files) {
-    auto b = load_building(f);
+    auto b = building::load_building(f);
     ASSERT_TRUE(b) << b.error();
     for (size_t i = 0; i < b->objects.size(); ++i) {
-      const auto& goals = hm3d_categories();
+      const auto& goals = building::hm3d_categories();
       if (std::find(goals.begin(), goals.end(), b->objects[i].category) == goals.end()) continue;
       ++goal_boxes;
       if (!view_points(*b, i).empty()) ++seen;
@@ -48,9 +49,9 @@ TEST(SimGibson, AllLoadAndGoalBoxesSeenMatchTheDataReadme) {
 TEST(SimGibson, SamplerGivesReachableEpisodesOnRealBuildings) {
   const auto files = gibson_files();
   if (files.empty()) GTEST_SKIP() << "gibson-train data not present";
-  auto b = load_building(files.front());
+  auto b = building::load_building(files.front());
   ASSERT_TRUE(b) << b.error();
-  const auto episodes = sample_episodes(*b, hm3d_categories(), 20, 7);
+  const auto episodes = sample_episodes(*b, building::hm3d_categories(), 20, 7);
   ASSERT_EQ(episodes.size(), 20u);
   for (const auto& e : episodes) {
     EXPECT_TRUE(b->floor(e.floor)->navigable_at(e.start_x, e.start_y));
@@ -64,9 +65,9 @@ TEST(SimGibson, SamplerGivesReachableEpisodesOnRealBuildings) {
 TEST(SimGibson, SemexpSamplerStartsAtLeastHalfAMetreFromTheSuccessRegion) {
   const auto files = gibson_files();
   if (files.empty()) GTEST_SKIP() << "gibson-train data not present";
-  auto b = load_building(files.front());
+  auto b = building::load_building(files.front());
   ASSERT_TRUE(b) << b.error();
-  const auto episodes = sample_semexp_episodes(*b, hm3d_categories(), 40, 7);
+  const auto episodes = sample_semexp_episodes(*b, building::hm3d_categories(), 40, 7);
   ASSERT_EQ(episodes.size(), 40u);
   std::set<std::string> categories;
   for (const auto& e : episodes) {
@@ -81,18 +82,18 @@ TEST(SimGibson, SemexpSamplerStartsAtLeastHalfAMetreFromTheSuccessRegion) {
     EXPECT_TRUE(goal_field(*b, e.goal_category).reachable_from(e.floor, e.start_x, e.start_y));
   }
   EXPECT_GE(categories.size(), 3u);  // Allensville holds five of the six categories
-  const auto again = sample_semexp_episodes(*b, hm3d_categories(), 40, 7);
+  const auto again = sample_semexp_episodes(*b, building::hm3d_categories(), 40, 7);
   EXPECT_EQ(to_json_line(again[17]), to_json_line(episodes[17]));
 }
 
 TEST(SimGibson, FootprintRegionIsEveryNavigableCellWithinTheDistanceOfABox) {
   const auto files = gibson_files();
   if (files.empty()) GTEST_SKIP() << "gibson-train data not present";
-  auto b = load_building(files.front());
+  auto b = building::load_building(files.front());
   ASSERT_TRUE(b) << b.error();
   const auto region = footprint_region(*b, "bed", 1.0);
   ASSERT_FALSE(region.empty());
-  const Floor& f = *b->floor(0);
+  const building::Floor& f = *b->floor(0);
   size_t expected = 0;
   for (int r = 0; r < f.rows(); ++r)
     for (int c = 0; c < f.cols(); ++c) {

@@ -10,15 +10,16 @@
 #include "sim_fixtures.hpp"
 
 using namespace fsnav::sim;
+namespace building = fsnav::building;
 using namespace fsnav::sim::testing;
 
 namespace {
 
 // A 6 × 3 m room split at x = 3 by a wall with a gap at its top (y 2.5–2.85), a low bed at the
 // far end (the episode's goal) and, on the near side, a wardrobe and a low table.
-Building split_room() {
-  Building b = box_room(6.0, 3.0, 2);
-  Floor& f = b.floors[0];
+building::Building split_room() {
+  building::Building b = box_room(6.0, 3.0, 2);
+  building::Floor& f = b.floors[0];
   for (int r = 0; r < f.rows(); ++r) {
     if (r >= 50 && r <= 56) continue;  // the gap
     for (int c = 59; c <= 60; ++c) f.solid.at(r, c) = 1, f.navigable.at(r, c) = 0;
@@ -26,12 +27,12 @@ Building split_room() {
   b.objects.push_back({1, "bed", 0, 5.0, 0.1, 5.9, 1.0, 0.0, 0.6});
   b.objects.push_back({2, "wardrobe", 0, 1.8, 1.0, 2.0, 1.75, 0.0, 2.0});
   b.objects.push_back({3, "table", 0, 1.8, 0.6, 2.0, 0.9, 0.0, 0.5});
-  for (const ObjectBox& o : b.objects) {
+  for (const building::ObjectBox& o : b.objects) {
     const fsnav::Cell lo = f.grid.world_to_cell(o.x_min, o.y_min), hi = f.grid.world_to_cell(o.x_max, o.y_max);
     for (int r = lo.row; r <= hi.row; ++r)
       for (int c = lo.col; c <= hi.col; ++c) f.navigable.at(r, c) = 0;
   }
-  derive_masks(b);
+  building::derive_masks(b);
   return b;
 }
 
@@ -60,7 +61,7 @@ class OracleSight : public ::testing::Test {
     return nlohmann::json::parse(a.json).at("in_sight").get<std::vector<bool>>();
   }
 
-  Building building_ = split_room();
+  building::Building building_ = split_room();
   Renderer renderer_{building_, small_camera()};
   Perception perception_{PerceptionParams{}};
   std::unique_ptr<Episode> episode_;

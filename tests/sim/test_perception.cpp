@@ -11,6 +11,7 @@
 #include "sim_fixtures.hpp"
 
 using namespace fsnav::sim;
+namespace building = fsnav::building;
 
 namespace {
 
@@ -19,7 +20,7 @@ PerceptionParams shipped() {
 }
 
 struct Scene {
-  Building building;
+  building::Building building;
   Frame frame;
 };
 

@@ -9,6 +9,7 @@
 #include "sim_fixtures.hpp"
 
 using namespace fsnav::sim;
+namespace building = fsnav::building;
 using namespace fsnav::sim::testing;
 
 namespace {
@@ -16,10 +17,10 @@ namespace {
 // A 6 × 3 m room, a bed against its south wall (x 4.5–5.5, y 0.05–1.0) and a solid wall
 // x 3.9–4.0, y 0–1.5 west of the bed: from (3.6, 0.5), 0.9 m from the bed, the wall hides
 // every face of the bed; the robot walks round the wall's north end to see it.
-Building bed_behind_a_wall() {
-  Building b = box_room(6.0, 3.0);
+building::Building bed_behind_a_wall() {
+  building::Building b = box_room(6.0, 3.0);
   b.objects.push_back({1, "bed", 0, 4.5, 0.05, 5.5, 1.0, 0.0, 0.6});
-  Floor& f = b.floors[0];
+  building::Floor& f = b.floors[0];
   for (int r = 0; r < f.rows(); ++r)
     for (int c = 0; c < f.cols(); ++c) {
       const auto p = f.grid.cell_center({r, c});
@@ -29,12 +30,12 @@ Building bed_behind_a_wall() {
         f.solid.at(r, c) = 1;
       }
     }
-  derive_masks(b);
+  building::derive_masks(b);
   return b;
 }
 
 // Starts at (x, y) facing +x and stops at once, claiming the goal.
-EpisodeScore stop_at(const Building& b, double x, double y, SuccessRule rule) {
+EpisodeScore stop_at(const building::Building& b, double x, double y, SuccessRule rule) {
   CameraParams camera;
   camera.width = 64, camera.height = 48;
   Renderer renderer(b, camera);
@@ -50,7 +51,7 @@ EpisodeScore stop_at(const Building& b, double x, double y, SuccessRule rule) {
 }
 
 TEST(SimSuccessRule, StopNearTheBedBehindAWallSucceedsOnlyUnderTheFootprintRule) {
-  const Building b = bed_behind_a_wall();
+  const building::Building b = bed_behind_a_wall();
   const EpisodeScore semexp = stop_at(b, 3.625, 0.525, SuccessRule::SemexpFootprint);
   EXPECT_TRUE(semexp.success);
   EXPECT_EQ(semexp.failure, Failure::None);
@@ -69,7 +70,7 @@ TEST(SimSuccessRule, StopNearTheBedBehindAWallSucceedsOnlyUnderTheFootprintRule)
 }
 
 TEST(SimSuccessRule, ViewPointToleranceSucceedsJustOutsideTheFootprintDistance) {
-  const Building b = corridor_with_bed();
+  const building::Building b = corridor_with_bed();
   // The cell centred at x = 3.975 is 1.025 m from the bed: not in the footprint region, but
   // 0.05 m of geodesic from the view point centred at x = 4.025 (0.975 m from the bed).
   const EpisodeScore habitat = stop_at(b, 3.975, 0.625, SuccessRule::HabitatViewPoint);
@@ -82,7 +83,7 @@ TEST(SimSuccessRule, ViewPointToleranceSucceedsJustOutsideTheFootprintDistance) 
 }
 
 TEST(SimSuccessRule, GeodesicToSuccessFollowsTheRule) {
-  const Building b = corridor_with_bed();
+  const building::Building b = corridor_with_bed();
   CameraParams camera;
   camera.width = 64, camera.height = 48;
   Renderer renderer(b, camera);
@@ -95,7 +96,7 @@ TEST(SimSuccessRule, GeodesicToSuccessFollowsTheRule) {
     EXPECT_NEAR((*e)->geodesic_m(), 3.0, 1e-4) << to_string(rule);
   }
   // Behind the wall: the footprint region is right there, the view points are round the wall.
-  const Building walled = bed_behind_a_wall();
+  const building::Building walled = bed_behind_a_wall();
   Renderer walled_renderer(walled, camera);
   auto semexp = Episode::start(walled, walled_renderer, perception,
                                {"e", "bed", 0, 3.125, 0.525, 0.0, 500, 1, SuccessRule::SemexpFootprint});
@@ -107,7 +108,7 @@ TEST(SimSuccessRule, GeodesicToSuccessFollowsTheRule) {
 }
 
 TEST(SimNearMiss, BoundIsTwiceTheSuccessDistanceFromTheBox) {
-  const Building b = corridor_with_bed();
+  const building::Building b = corridor_with_bed();
   // 1.975 m from the bed: a near miss; 2.025 m: a false positive.
   const EpisodeScore near = stop_at(b, 3.025, 0.625, SuccessRule::HabitatViewPoint);
   EXPECT_EQ(near.failure, Failure::NearMiss);

@@ -9,6 +9,7 @@
 #include "fsnav/sim/segmenter.hpp"
 
 using namespace fsnav::sim;
+namespace building = fsnav::building;
 
 namespace {
 
@@ -163,7 +164,7 @@ TEST(SimSegmenter, EncodingStartsOutsideAndCoversTheBox) {
 
 TEST(SimSegmenter, EveryPublishedDetectionCarriesAValidMask) {
   ChairOverTable scene;
-  Building building;
+  building::Building building;
   building.objects.push_back({1, "chair", 0, 2.0, 2.0, 2.5, 2.5, 0.0, 0.8});
   building.objects.push_back({2, "table", 0, 1.5, 1.5, 2.0, 2.6, 0.0, 0.45});
   scene.frame.depth_m.assign(640 * 480, 2.0f);

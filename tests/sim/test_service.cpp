@@ -153,9 +153,9 @@ TEST(SimService, ScriptedEpisodeOverDdsReplaysBitIdentically) {
   g.seed = 5;
   g.width_m = 14;
   g.depth_m = 10;
-  auto path = sim::write_building(sim::generate_building(g), dir.str());
+  auto path = building::write_building(sim::generate_building(g), dir.str());
   ASSERT_TRUE(path) << path.error();
-  auto b = sim::load_building(*path);
+  auto b = building::load_building(*path);
   ASSERT_TRUE(b) << b.error();
   const auto episodes = sim::sample_episodes(*b, {"chair", "bed", "sofa", "plant", "toilet", "tv_monitor"}, 1, 3);
   ASSERT_EQ(episodes.size(), 1u);

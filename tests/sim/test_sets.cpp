@@ -7,13 +7,14 @@
 #include <filesystem>
 #include <fstream>
 
-#include "fsnav/sim/categories.hpp"
+#include "fsnav/building/categories.hpp"
 #include "fsnav/sim/episodes.hpp"
 #include "fsnav/sim/generator.hpp"
 #include "fsnav/sim/navigation.hpp"
 #include "sim_fixtures.hpp"
 
 using namespace fsnav::sim;
+namespace building = fsnav::building;
 
 namespace {
 
@@ -21,17 +22,17 @@ void expect_all_reachable(const SetInfo& set) {
   auto episodes = load_episodes(set.episodes_path);
   ASSERT_TRUE(episodes) << episodes.error();
   ASSERT_EQ(static_cast<int>(episodes->size()), set.episode_count);
-  std::map<std::string, Building> buildings;
+  std::map<std::string, building::Building> buildings;
   for (const auto& path : set.building_paths) {
-    auto b = load_building(path);
+    auto b = building::load_building(path);
     ASSERT_TRUE(b) << b.error();
     buildings.emplace(b->name, std::move(*b));
   }
   std::map<std::pair<std::string, std::string>, GoalField> fields;
   for (const auto& e : *episodes) {
-    const Building& b = buildings.at(e.building);
+    const building::Building& b = buildings.at(e.building);
     ASSERT_TRUE(b.floor(e.floor)->navigable_at(e.start_x, e.start_y)) << e.episode_id;
-    for (const Stair& s : b.stairs)  // a start on a ramp stands part way up, on neither floor
+    for (const building::Stair& s : b.stairs)  // a start on a ramp stands part way up, on neither floor
       EXPECT_FALSE((s.lower_floor == e.floor || s.upper_floor == e.floor) && s.contains(e.start_x, e.start_y))
           << e.episode_id << " starts on stair " << s.id;
     auto key = std::make_pair(e.building, e.goal_category);
@@ -50,7 +51,7 @@ TEST(SimSets, Hm3dLikeEpisodesAreAllReachable) {
   EXPECT_EQ(set->episode_count, 2000);
   EXPECT_FALSE(set->from_cache);
   for (const auto& [category, n] : set->difficulty.by_category)
-    EXPECT_NE(std::find(hm3d_categories().begin(), hm3d_categories().end(), category), hm3d_categories().end());
+    EXPECT_NE(std::find(building::hm3d_categories().begin(), building::hm3d_categories().end(), category), building::hm3d_categories().end());
   EXPECT_EQ(set->difficulty.by_bin.size(), 3u);  // easy, medium and hard episodes all present
   expect_all_reachable(*set);
   // The default cross-floor share (config/sets.yaml, docs/sim.md) holds on the whole set, and
@@ -58,9 +59,9 @@ TEST(SimSets, Hm3dLikeEpisodesAreAllReachable) {
   auto episodes = load_episodes(set->episodes_path);
   ASSERT_TRUE(episodes);
   int cross = 0;
-  std::map<std::string, Building> buildings;
+  std::map<std::string, building::Building> buildings;
   for (const auto& path : set->building_paths) {
-    auto b = load_building(path);
+    auto b = building::load_building(path);
     buildings.emplace(b->name, std::move(*b));
   }
   for (const auto& e : *episodes) {
@@ -86,7 +87,7 @@ GeneratorParams generator_params(const std::string& name, uint64_t seed, int flo
   return p;
 }
 
-Building two_floor_building() { return generate_building(generator_params("xf", 7, 2, 16, 11)); }
+building::Building two_floor_building() { return generate_building(generator_params("xf", 7, 2, 16, 11)); }
 
 int cross_floor_count(const std::vector<EpisodeRecord>& episodes) {
   int n = 0;
@@ -95,18 +96,18 @@ int cross_floor_count(const std::vector<EpisodeRecord>& episodes) {
 }
 
 TEST(SimSets, SamplerGivesTheAskedCrossFloorEpisodesDeterministically) {
-  const Building b = two_floor_building();
-  const auto asked = sample_episodes(b, hm3d_categories(), 60, 11, 24);
+  const building::Building b = two_floor_building();
+  const auto asked = sample_episodes(b, building::hm3d_categories(), 60, 11, 24);
   ASSERT_EQ(asked.size(), 60u);
   EXPECT_EQ(cross_floor_count(asked), 24);  // 40 % asked, 40 % given
   for (const auto& e : asked) {
     EXPECT_EQ(*e.cross_floor, goal_only_on_other_floors(b, e.goal_category, e.floor)) << e.episode_id;
     EXPECT_TRUE(std::isfinite(e.geodesic_m) && e.geodesic_m >= 1.0) << e.episode_id;
   }
-  const auto again = sample_episodes(b, hm3d_categories(), 60, 11, 24);
+  const auto again = sample_episodes(b, building::hm3d_categories(), 60, 11, 24);
   ASSERT_EQ(again.size(), asked.size());
   for (size_t i = 0; i < asked.size(); ++i) EXPECT_EQ(to_json_line(again[i]), to_json_line(asked[i]));
-  EXPECT_EQ(cross_floor_count(sample_episodes(b, hm3d_categories(), 60, 11, 0)), 0);
+  EXPECT_EQ(cross_floor_count(sample_episodes(b, building::hm3d_categories(), 60, 11, 0)), 0);
 }
 
 TEST(SimSets, EpisodeLinesCarryCrossFloorAndRefuseAMistypedOne) {
@@ -170,7 +171,7 @@ TEST(SimSets, UnknownSetIsRefused) {
 
 TEST(SimGenerator, SameSeedSameBuildingAndMultiFloorStairsConnect) {
   const GeneratorParams p = generator_params("g", 99, 3, 22, 14);
-  const Building a = generate_building(p), b = generate_building(p);
+  const building::Building a = generate_building(p), b = generate_building(p);
   ASSERT_EQ(a.objects.size(), b.objects.size());
   for (size_t f = 0; f < a.floors.size(); ++f) EXPECT_EQ(a.floors[f].navigable.cells, b.floors[f].navigable.cells);
   ASSERT_EQ(a.floors.size(), 3u);

@@ -9,6 +9,7 @@
 #include "sim_fixtures.hpp"
 
 using namespace fsnav::sim;
+namespace building = fsnav::building;
 using namespace fsnav::sim::testing;
 
 namespace {
@@ -33,7 +34,7 @@ PerceptionParams shipped() {
 }
 
 TEST(SimStairs, RampRisesOutOfItsLowerFloor) {
-  const Building b = two_floors();
+  const building::Building b = two_floors();
   const CameraParams camera = small_camera();
   Renderer renderer(b, camera);
   AgentState agent;
@@ -62,7 +63,7 @@ TEST(SimStairs, RampRisesOutOfItsLowerFloor) {
 }
 
 TEST(SimStairs, RampDescendsThroughAnOpeningOfItsUpperFloor) {
-  const Building b = two_floors();
+  const building::Building b = two_floors();
   const CameraParams camera = small_camera();
   Renderer renderer(b, camera);
   AgentState agent;
@@ -94,7 +95,7 @@ TEST(SimStairs, RampDescendsThroughAnOpeningOfItsUpperFloor) {
 }
 
 TEST(SimStairs, FromInsideTheOpeningTheRampAndItsEdgeAreSeen) {
-  const Building b = two_floors();
+  const building::Building b = two_floors();
   const CameraParams camera = small_camera();
   Renderer renderer(b, camera);
   AgentState agent;
@@ -113,7 +114,7 @@ TEST(SimStairs, FromInsideTheOpeningTheRampAndItsEdgeAreSeen) {
 }
 
 TEST(SimStairs, DetectorReportsStairsWithMedianDepthAtTheConfiguredMissRate) {
-  const Building b = two_floors();
+  const building::Building b = two_floors();
   const CameraParams camera = small_camera();
   Renderer renderer(b, camera);
   AgentState agent;

@@ -11,13 +11,14 @@
 #include "sim_fixtures.hpp"
 
 using namespace fsnav::sim;
+namespace building = fsnav::building;
 using namespace fsnav::sim::testing;
 
 namespace {
 
 TEST(SimRender, DepthMatchesAnAnalyticRoomWithinOneCentimetre) {
   // 6 × 4 m room: inner wall faces at x = 0.05, 5.95 and y = 0.05, 3.95.
-  const Building room = box_room(6.0, 4.0);
+  const building::Building room = box_room(6.0, 4.0);
   CameraParams camera;  // 640×480, HFOV 79°
   Renderer renderer(room, camera);
   AgentState agent;
@@ -42,9 +43,9 @@ TEST(SimRender, DepthMatchesAnAnalyticRoomWithinOneCentimetre) {
 }
 
 TEST(SimRender, ObjectBoxesAreSeenAtTheirFaceAndHeight) {
-  Building room = box_room(6.0, 4.0);
+  building::Building room = box_room(6.0, 4.0);
   room.objects.push_back({1, "tv_monitor", 0, 4.0, 1.5, 4.2, 2.5, 0.5, 1.2});
-  derive_masks(room);
+  building::derive_masks(room);
   CameraParams camera;
   camera.width = 320, camera.height = 240;
   Renderer renderer(room, camera);
@@ -60,7 +61,7 @@ TEST(SimRender, ObjectBoxesAreSeenAtTheirFaceAndHeight) {
 }
 
 TEST(SimMotion, ForwardTurnsAndTilt) {
-  const Building room = box_room(4.0, 4.0, 3);
+  const building::Building room = box_room(4.0, 4.0, 3);
   Motion motion(room);
   AgentState a;
   ASSERT_TRUE(motion.place(a, 0, 1.0, 2.0, 0.0));
@@ -82,7 +83,7 @@ TEST(SimMotion, ForwardTurnsAndTilt) {
 }
 
 TEST(SimMotion, HeadOnCollisionCountsAndStaysNavigable) {
-  const Building room = box_room(2.0, 2.0, 3);  // navigable x ∈ [0.2, 1.8)
+  const building::Building room = box_room(2.0, 2.0, 3);  // navigable x ∈ [0.2, 1.8)
   Motion motion(room);
   AgentState a;
   ASSERT_TRUE(motion.place(a, 0, 1.6, 1.0, 0.0));
@@ -97,7 +98,7 @@ TEST(SimMotion, HeadOnCollisionCountsAndStaysNavigable) {
 }
 
 TEST(SimMotion, SlidesAlongAWallWhenHittingItObliquely) {
-  const Building room = box_room(4.0, 2.0, 3);  // navigable y < 1.8
+  const building::Building room = box_room(4.0, 2.0, 3);  // navigable y < 1.8
   Motion motion(room);
   AgentState a;
   ASSERT_TRUE(motion.place(a, 0, 1.0, 1.75, M_PI / 3));  // 60° towards the +y wall
@@ -110,7 +111,7 @@ TEST(SimMotion, SlidesAlongAWallWhenHittingItObliquely) {
 }
 
 TEST(SimMotion, StairsChangeFloorAndHeight) {
-  const Building b = two_floors();
+  const building::Building b = two_floors();
   Motion motion(b);
   AgentState a;
   ASSERT_TRUE(motion.place(a, 0, 0.5, 1.0, 0.0));
@@ -133,7 +134,7 @@ TEST(SimMotion, StairsChangeFloorAndHeight) {
 }
 
 TEST(SimGeodesic, HandComputedDetourAroundAWall) {
-  Building b = box_room(2.0, 1.0);  // navigable rows 1..18, cols 1..38
+  building::Building b = box_room(2.0, 1.0);  // navigable rows 1..18, cols 1..38
   for (int r = 0; r <= 16; ++r) b.floors[0].navigable.at(r, 10) = 0;
   const DistanceField field = geodesic_field(b, {{0, {5, 5}}});
   // (5,5) → (17,9): 4 diagonals + 8 straight; (17,9) → (17,11): 2; (17,11) → (5,15) as the first.
@@ -144,14 +145,14 @@ TEST(SimGeodesic, HandComputedDetourAroundAWall) {
 }
 
 TEST(SimGeodesic, CrossesFloorsThroughStairs) {
-  const Building b = two_floors();
+  const building::Building b = two_floors();
   const fsnav::Cell goal = b.floors[1].grid.world_to_cell(5.025, 1.025);
   const DistanceField field = geodesic_field(b, {{1, goal}});
   EXPECT_NEAR(field.at_world(0, 0.525, 1.025), 4.5, 1e-3);
 }
 
 EpisodeScore run_straight(int forward_steps) {
-  const Building b = corridor_with_bed();
+  const building::Building b = corridor_with_bed();
   CameraParams camera;
   camera.width = 64, camera.height = 48;
   Renderer renderer(b, camera);
@@ -208,7 +209,7 @@ TEST(SimScoring, FailureClassFromTerminationState) {
 }
 
 TEST(SimScoring, StartOffTheMaskIsRejectedWithAMessage) {
-  const Building b = corridor_with_bed();
+  const building::Building b = corridor_with_bed();
   Renderer renderer(b, CameraParams{});
   Perception perception{PerceptionParams{}};
   auto episode = Episode::start(b, renderer, perception, {"e7", "bed", 0, 5.5, 0.6, 0.0, 500, 1});

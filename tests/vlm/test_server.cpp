@@ -12,8 +12,8 @@
 #include "../support/temp_dir.hpp"
 #include "fake_backend.hpp"
 #include "fsnav/common/wait.hpp"
-#include "fsnav/vlm_client/client.hpp"
 #include "fsnav/vlm/server.hpp"
+#include "fsnav/vlm_client/client.hpp"
 
 using namespace fsnav::vlm;
 using fsnav::vlm_client::VlmAdminClient;

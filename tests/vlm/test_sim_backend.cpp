@@ -3,8 +3,8 @@
 #include <map>
 #include <set>
 
-#include "fsnav/vlm_reply/parser.hpp"
 #include "fsnav/vlm/sim_backend.hpp"
+#include "fsnav/vlm_reply/parser.hpp"
 
 using namespace fsnav::vlm;
 

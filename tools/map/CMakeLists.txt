@@ -3,7 +3,7 @@
 add_library(fsnav_map STATIC src/cli.cpp src/render.cpp)
 target_include_directories(fsnav_map PUBLIC include)
 target_link_libraries(fsnav_map
-  PUBLIC fsnav_common fsnav_episode_log fsnav_sim
+  PUBLIC fsnav_common fsnav_episode_log fsnav_building
   PRIVATE fsnav_warnings OpenCV::core OpenCV::imgproc)
 
 add_executable(fsnav-map main.cpp)

@@ -4,8 +4,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "fsnav/building/building.hpp"
 #include "fsnav/common/image.hpp"
-#include "fsnav/sim/building.hpp"
 #include "fsnav/sim/episodes.hpp"
 #include "fsnav/sim/motion.hpp"
 #include "fsnav/sim/navigation.hpp"
@@ -28,7 +28,7 @@ bool has_flag(const std::vector<std::string>& args, const std::string& flag) {
 }
 
 int check(const std::string& path) {
-  auto b = load_building(path);
+  auto b = building::load_building(path);
   if (!b) {
     std::cerr << b.error() << "\n";
     return 1;
@@ -54,7 +54,7 @@ int render(const std::vector<std::string>& args) {
     std::cerr << "usage: sim_bridge --render FILE.json --floor F --pose x,y,yaw --out frame.png [--size WxH] [--tilt RAD]\n";
     return 2;
   }
-  auto b = load_building(*path);
+  auto b = building::load_building(*path);
   if (!b) {
     std::cerr << b.error() << "\n";
     return 1;
@@ -131,7 +131,7 @@ int make_set(const std::vector<std::string>& args) {
 
 int sample(const std::vector<std::string>& args) {
   const auto path = value_after(args, "--sample-episodes");
-  auto b = load_building(*path);
+  auto b = building::load_building(*path);
   if (!b) {
     std::cerr << b.error() << "\n";
     return 1;

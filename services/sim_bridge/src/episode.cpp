@@ -45,7 +45,7 @@ double spl(bool success, double geodesic_m, double path_length_m) {
   return geodesic_m / std::max({geodesic_m, path_length_m, 1e-9});
 }
 
-Episode::Episode(const Building& building, const Renderer& renderer, const Perception& perception, EpisodeSetup setup,
+Episode::Episode(const building::Building& building, const Renderer& renderer, const Perception& perception, EpisodeSetup setup,
                  ScoringParams scoring)
     : building_(building),
       renderer_(renderer),
@@ -58,7 +58,7 @@ Episode::Episode(const Building& building, const Renderer& renderer, const Perce
   for (const auto& f : building.floors) explored_.emplace_back(f.navigable.cells.size(), 0);
 }
 
-Expected<std::unique_ptr<Episode>, std::string> Episode::start(const Building& building, const Renderer& renderer,
+Expected<std::unique_ptr<Episode>, std::string> Episode::start(const building::Building& building, const Renderer& renderer,
                                                                const Perception& perception, EpisodeSetup setup,
                                                                ScoringParams scoring) {
   const std::string id = setup.episode_id;
@@ -83,7 +83,7 @@ Expected<std::unique_ptr<Episode>, std::string> Episode::start(const Building& b
 
 void Episode::mark_explored(int floor, const Cell& cell) {
   for (size_t p = 0; p < building_.floors.size(); ++p) {
-    const Floor& f = building_.floors[p];
+    const building::Floor& f = building_.floors[p];
     if (f.index == floor && f.navigable.inside(cell.row, cell.col))
       explored_[p][static_cast<size_t>(cell.row) * f.cols() + cell.col] = 1;
   }
@@ -137,7 +137,7 @@ bool Episode::in_success_region() const {
 double Episode::goal_box_distance_m() const {
   double nearest = std::numeric_limits<double>::infinity();
   for (size_t i : building_.instances_of(setup_.goal_category)) {
-    const ObjectBox& o = building_.objects[i];
+    const building::ObjectBox& o = building_.objects[i];
     if (o.floor == agent_.floor) nearest = std::min(nearest, o.distance_to(agent_.x, agent_.y));
   }
   return nearest;

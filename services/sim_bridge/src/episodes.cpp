@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "fsnav/sim/categories.hpp"
+#include "fsnav/building/categories.hpp"
 #include "fsnav/sim/generator.hpp"
 #include "fsnav/sim/navigation.hpp"
 #include "fsnav/sim/rng.hpp"
@@ -24,9 +24,9 @@ std::string to_json_line(const EpisodeRecord& e) {
   return j.dump();
 }
 
-bool goal_only_on_other_floors(const Building& building, const std::string& category, int floor) {
+bool goal_only_on_other_floors(const building::Building& building, const std::string& category, int floor) {
   bool anywhere = false;
-  for (const ObjectBox& o : building.objects) {
+  for (const building::ObjectBox& o : building.objects) {
     if (o.category != category) continue;
     if (o.floor == floor) return false;
     anywhere = true;
@@ -62,7 +62,7 @@ Expected<EpisodeRecord, std::string> parse_episode_line(const std::string& line,
   e.episode_id = j["episode_id"];
   e.building = j["building"];
   e.goal_category = j["goal_category"];
-  if (!is_known_category(e.goal_category)) return unexpected(where + ": field 'goal_category': unknown category '" + e.goal_category + "'");
+  if (!building::is_known_category(e.goal_category)) return unexpected(where + ": field 'goal_category': unknown category '" + e.goal_category + "'");
   e.floor = j["floor"];
   e.start_x = start[0], e.start_y = start[1];
   e.start_yaw = j["start_yaw_rad"];
@@ -152,14 +152,14 @@ struct SamplerGoal {
   std::vector<int> floors_with, floors_without;
 };
 
-std::vector<SamplerGoal> sampler_goals(const Building& building, const std::vector<std::string>& categories) {
+std::vector<SamplerGoal> sampler_goals(const building::Building& building, const std::vector<std::string>& categories) {
   std::vector<SamplerGoal> goals;
   for (const auto& c : categories) {
     if (building.instances_of(c).empty()) continue;
     GoalField f = goal_field(building, c);
     if (f.view_points.empty()) continue;
     SamplerGoal goal{c, std::move(f), {}, {}};
-    for (const Floor& floor : building.floors)
+    for (const building::Floor& floor : building.floors)
       (goal_only_on_other_floors(building, c, floor.index) ? goal.floors_without : goal.floors_with).push_back(floor.index);
     goals.push_back(std::move(goal));
   }
@@ -168,9 +168,9 @@ std::vector<SamplerGoal> sampler_goals(const Building& building, const std::vect
 
 // Whether a cell of `floor` lies on a stair that floor has (navigable on both its floors, and
 // neither's: a start there stands part way up, on no floor).
-bool on_a_stair(const Building& building, const Floor& floor, const Cell& cell) {
+bool on_a_stair(const building::Building& building, const building::Floor& floor, const Cell& cell) {
   const auto centre = floor.grid.cell_center(cell);
-  return std::any_of(building.stairs.begin(), building.stairs.end(), [&](const Stair& s) {
+  return std::any_of(building.stairs.begin(), building.stairs.end(), [&](const building::Stair& s) {
     return (s.lower_floor == floor.index || s.upper_floor == floor.index) && s.contains(centre.x(), centre.y());
   });
 }
@@ -178,7 +178,7 @@ bool on_a_stair(const Building& building, const Floor& floor, const Cell& cell) 
 // Every navigable cell off the stairs, grouped by floor in the building's floor order.
 class StartCells {
  public:
-  explicit StartCells(const Building& building) {
+  explicit StartCells(const building::Building& building) {
     for (const auto& f : building.floors) {
       const size_t first = cells_.size();
       for (int r = 0; r < f.rows(); ++r)
@@ -221,7 +221,7 @@ int difficulty_bin(double geodesic_m) { return geodesic_m < 4.0 ? 0 : geodesic_m
 
 // Rejection-samples a start on `floors` in the wanted bin; after enough tries any valid start
 // (small buildings have no hard episodes).
-std::optional<EpisodeRecord> sample_start(const Building& building, const SamplerGoal& goal, const StartCells& starts,
+std::optional<EpisodeRecord> sample_start(const building::Building& building, const SamplerGoal& goal, const StartCells& starts,
                                           const std::vector<int>& floors, int bin, int n, Rng& rng) {
   std::optional<EpisodeRecord> any_valid;
   for (int attempt = 0; attempt < 400; ++attempt) {
@@ -263,7 +263,7 @@ std::vector<const SamplerGoal*> goals_for(const std::vector<SamplerGoal>& goals,
 
 }  // namespace
 
-std::vector<EpisodeRecord> sample_episodes(const Building& building, const std::vector<std::string>& categories, int count,
+std::vector<EpisodeRecord> sample_episodes(const building::Building& building, const std::vector<std::string>& categories, int count,
                                            uint64_t seed, int cross_floor_count) {
   Rng rng(seed);
   const std::vector<SamplerGoal> goals = sampler_goals(building, categories);
@@ -291,7 +291,7 @@ std::vector<EpisodeRecord> sample_episodes(const Building& building, const std::
   return out;
 }
 
-std::vector<EpisodeRecord> sample_semexp_episodes(const Building& building, const std::vector<std::string>& categories,
+std::vector<EpisodeRecord> sample_semexp_episodes(const building::Building& building, const std::vector<std::string>& categories,
                                                   int count, uint64_t seed, double min_distance_m,
                                                   double success_distance_m) {
   Rng rng(seed);
@@ -308,7 +308,7 @@ std::vector<EpisodeRecord> sample_semexp_episodes(const Building& building, cons
     const GoalField seen = goal_field(building, category, success_distance_m);
     if (seen.instances_with_view_points.empty()) continue;
     Goal goal{category, {}, geodesic_field(building, footprint_region(building, category, success_distance_m))};
-    for (const Floor& f : building.floors)
+    for (const building::Floor& f : building.floors)
       for (int r = 0; r < f.rows(); ++r)
         for (int c = 0; c < f.cols(); ++c) {
           if (!f.navigable.at(r, c)) continue;
@@ -361,8 +361,8 @@ struct SetRecipe {
 
 const SetRecipe* recipe(const std::string& name) {
   static const std::vector<SetRecipe> recipes{
-      {"hm3d-like", 20, 2000, &hm3d_categories(), 14, 20, 10, 14, {0.6, 0.3, 0.1}, 0x484d3344ull, 0.2},
-      {"mp3d-like", 11, 2195, &mp3d_categories(), 20, 28, 13, 18, {0.3, 0.4, 0.3}, 0x4d503344ull, 0.3},
+      {"hm3d-like", 20, 2000, &building::hm3d_categories(), 14, 20, 10, 14, {0.6, 0.3, 0.1}, 0x484d3344ull, 0.2},
+      {"mp3d-like", 11, 2195, &building::mp3d_categories(), 20, 28, 13, 18, {0.3, 0.4, 0.3}, 0x4d503344ull, 0.3},
   };
   for (const auto& r : recipes)
     if (r.name == name) return &r;
@@ -496,8 +496,8 @@ Expected<SetInfo, std::string> make_builtin_set(const std::string& name, const s
   int quota_left = static_cast<int>(std::lround(options.cross_floor_share * total));
   int multi_left = multi_floor_episodes(plans);
   for (const BuildingPlan& plan : plans) {
-    const Building b = generate_building(plan.params);
-    auto path = write_building(b, info.directory);
+    const building::Building b = generate_building(plan.params);
+    auto path = building::write_building(b, info.directory);
     if (!path) return unexpected(path.error());
     info.building_paths.push_back(*path);
     floors_of[b.name] = plan.params.floors;

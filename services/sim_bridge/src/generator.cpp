@@ -5,7 +5,7 @@
 #include <queue>
 #include <stdexcept>
 
-#include "fsnav/sim/categories.hpp"
+#include "fsnav/building/categories.hpp"
 #include "fsnav/sim/rng.hpp"
 
 namespace fsnav::sim {
@@ -104,8 +104,8 @@ class BuildingMaker {
     corridor_.y1 = corridor_.y0 + kCorridor;
   }
 
-  Building make() {
-    Building b;
+  building::Building make() {
+    building::Building b;
     b.name = p_.name;
     b.source = "fsnav procedural generator, seed " + std::to_string(p_.seed);
     b.license = "generated; no restrictions";
@@ -118,19 +118,19 @@ class BuildingMaker {
   }
 
  private:
-  Stair make_stair(int lower) const {
+  building::Stair make_stair(int lower) const {
     const bool low_end = lower % 2 == 0;
     const double y = corridor_.y0 + kRampWidth / 2;
     const double top_x = low_end ? corridor_.x0 + kLanding : corridor_.x1 - kLanding;
     const double bottom_x = low_end ? top_x + kRampLength : top_x - kRampLength;
-    return Stair{lower + 1, lower, lower + 1, bottom_x, y, top_x, y, kRampWidth};
+    return building::Stair{lower + 1, lower, lower + 1, bottom_x, y, top_x, y, kRampWidth};
   }
 
-  Rect ramp_rect(const Stair& s) const {
+  Rect ramp_rect(const building::Stair& s) const {
     return Rect{std::min(s.bottom_x, s.top_x), corridor_.y0, std::max(s.bottom_x, s.top_x), corridor_.y0 + kRampWidth};
   }
 
-  void make_floor(Building& b, int f) {
+  void make_floor(building::Building& b, int f) {
     FloorPlan plan;
     const double W = p_.width_m, D = p_.depth_m;
     // Outer walls.
@@ -170,7 +170,7 @@ class BuildingMaker {
       plan.keep_free.push_back({wall_x - 0.8, y - 0.1, wall_x + 0.8, y + kDoor + 0.1});
     }
     for (auto& r : rooms) plan.rooms.push_back(r);
-    Floor floor;
+    building::Floor floor;
     floor.index = f;
     floor.elevation_m = f * p_.floor_height_m;
     floor.grid = GridTransform{0.0, 0.0, kRes};
@@ -178,8 +178,8 @@ class BuildingMaker {
     b.floors.push_back(std::move(floor));
   }
 
-  void stairs_on_floor(const Building& b, int f, FloorPlan& plan) {
-    for (const Stair& s : b.stairs) {
+  void stairs_on_floor(const building::Building& b, int f, FloorPlan& plan) {
+    for (const building::Stair& s : b.stairs) {
       if (s.lower_floor != f && s.upper_floor != f) continue;
       const Rect ramp = ramp_rect(s);
       const bool up_here = s.lower_floor == f;  // this floor holds the ramp's bottom
@@ -214,12 +214,12 @@ class BuildingMaker {
     plan.keep_free.push_back({x - 0.3, wall_y0 - 1.0, x + kDoor + 0.3, wall_y0 + kWall + 1.0});
   }
 
-  void rasterise(Building& b, int f, FloorPlan& plan, Floor& floor) {
+  void rasterise(building::Building& b, int f, FloorPlan& plan, building::Floor& floor) {
     FloorGrid solid(rows_, cols_), rooms(rows_, cols_);
     for (const Rect& r : plan.solids) solid.fill(r, 1);
     for (const Rect& r : plan.openings) solid.fill(r, 0);
     // Ramps stay free on both floors (their railings and end walls are drawn above).
-    for (const Stair& s : b.stairs)
+    for (const building::Stair& s : b.stairs)
       if (s.lower_floor == f || s.upper_floor == f) {
         const Rect ramp = ramp_rect(s);
         const double lo = std::min(s.top_x, s.bottom_x), hi = std::max(s.top_x, s.bottom_x);
@@ -233,15 +233,15 @@ class BuildingMaker {
     }
     for (const Room& room : plan.rooms)
       if (room.type != "hallway") furnish(b, f, room, plan);
-    floor.solid = make_mask(rows_, cols_);
+    floor.solid = building::make_mask(rows_, cols_);
     floor.solid.cells = std::move(solid.cells());
-    floor.rooms = make_mask(rows_, cols_);
+    floor.rooms = building::make_mask(rows_, cols_);
     floor.rooms.cells = std::move(rooms.cells());
     floor.navigable = navigable_from(b, f, floor.solid);
   }
 
   // Places furniture by the co-occurrence table, small objects on tables, and clutter.
-  void furnish(Building& b, int f, const Room& room, const FloorPlan& plan) {
+  void furnish(building::Building& b, int f, const Room& room, const FloorPlan& plan) {
     std::vector<Rect> placed;
     auto fits = [&](const Rect& r) {
       if (r.x0 < room.area.x0 || r.y0 < room.area.y0 || r.x1 > room.area.x1 || r.y1 > room.area.y1) return false;
@@ -255,10 +255,10 @@ class BuildingMaker {
       b.objects.push_back({static_cast<int>(b.objects.size()) + 1, category, f, r.x0, r.y0, r.x1, r.y1, z0, z1});
     };
     std::vector<Rect> surfaces;  // tables and counters, for small objects
-    for (const auto& category : known_categories()) {
-      const double p = room_affinity(room.type, category);
+    for (const auto& category : building::known_categories()) {
+      const double p = building::room_affinity(room.type, category);
       if (p <= 0 || !rng_.chance(p)) continue;
-      const CategoryShape shape = category_shape(category);
+      const building::CategoryShape shape = building::category_shape(category);
       const int copies = category == "chair" && room.type == "dining_room" ? 4 : 1;
       for (int copy = 0; copy < copies; ++copy)
         for (int attempt = 0; attempt < 25; ++attempt) {
@@ -282,7 +282,7 @@ class BuildingMaker {
       const int n = static_cast<int>(rng_.below(3));
       for (int i = 0; i < n; ++i) {
         const std::string& category = kSmall[rng_.below(kSmall.size())];
-        const CategoryShape shape = category_shape(category);
+        const building::CategoryShape shape = building::category_shape(category);
         const double x = rng_.uniform(s.x0, s.x1 - shape.width_m), y = rng_.uniform(s.y0, s.y1 - shape.depth_m);
         const double top = category == "counter" ? 0.9 : 0.75;
         add(category, {x, y, x + shape.width_m, y + shape.depth_m}, top, top + (shape.z_max_m - shape.z_min_m));
@@ -291,7 +291,7 @@ class BuildingMaker {
     const int clutter = static_cast<int>(rng_.below(static_cast<uint64_t>(p_.clutter_per_room_max + 1)));
     for (int i = 0; i < clutter; ++i)
       for (int attempt = 0; attempt < 10; ++attempt) {
-        const Rect r = free_standing(room, category_shape("clutter"));
+        const Rect r = free_standing(room, building::category_shape("clutter"));
         if (!fits(r)) continue;
         placed.push_back(r);
         add("clutter", r, 0.0, rng_.uniform(0.2, 0.45));
@@ -299,7 +299,7 @@ class BuildingMaker {
       }
   }
 
-  Rect free_standing(const Room& room, const CategoryShape& s) {
+  Rect free_standing(const Room& room, const building::CategoryShape& s) {
     const bool turn = rng_.chance(0.5);
     const double w = turn ? s.depth_m : s.width_m, d = turn ? s.width_m : s.depth_m;
     const double x = rng_.uniform(room.area.x0 + 0.5, std::max(room.area.x0 + 0.5, room.area.x1 - w - 0.5));
@@ -307,7 +307,7 @@ class BuildingMaker {
     return snap({x, y, x + w, y + d});
   }
 
-  Rect against_wall(const Room& room, const CategoryShape& s) {
+  Rect against_wall(const Room& room, const building::CategoryShape& s) {
     const int side = static_cast<int>(rng_.below(4));
     const Rect& a = room.area;
     const double w = s.width_m, d = s.depth_m;
@@ -326,16 +326,16 @@ class BuildingMaker {
 
   // Free floor (no wall, no furniture standing on the floor) eroded by the agent radius,
   // then only the largest connected region over all floors is kept.
-  Mask navigable_from(const Building& b, int f, const Mask& solid) const {
-    Mask blocked = solid;
-    for (const ObjectBox& o : b.objects) {
+  building::Mask navigable_from(const building::Building& b, int f, const building::Mask& solid) const {
+    building::Mask blocked = solid;
+    for (const building::ObjectBox& o : b.objects) {
       if (o.floor != f || std::min(o.x_max - o.x_min, o.y_max - o.y_min) <= 0.1 + 1e-9) continue;  // wall-mounted
       const int c0 = static_cast<int>(std::floor(o.x_min / kRes + 1e-9)), c1 = static_cast<int>(std::ceil(o.x_max / kRes - 1e-9));
       const int r0 = static_cast<int>(std::floor(o.y_min / kRes + 1e-9)), r1 = static_cast<int>(std::ceil(o.y_max / kRes - 1e-9));
       for (int r = std::max(0, r0); r < std::min(rows_, r1); ++r)
         for (int c = std::max(0, c0); c < std::min(cols_, c1); ++c) blocked.at(r, c) = 1;
     }
-    Mask nav = make_mask(rows_, cols_, 1);
+    building::Mask nav = building::make_mask(rows_, cols_, 1);
     const double radius_cells = p_.agent_radius_m / kRes;
     const int reach = static_cast<int>(std::ceil(radius_cells));
     for (int r = 0; r < rows_; ++r)
@@ -356,7 +356,7 @@ class BuildingMaker {
 
 // Keeps only the navigable cells connected (8-neighbours, through stair ramps) to the
 // largest region, so every start the sampler picks can reach every reachable goal.
-void keep_largest_region(Building& b) {
+void keep_largest_region(building::Building& b) {
   std::vector<std::vector<int>> label;
   for (const auto& f : b.floors) label.emplace_back(f.navigable.cells.size(), -1);
   std::vector<size_t> sizes;
@@ -372,10 +372,10 @@ void keep_largest_region(Building& b) {
         const auto [fp, kk] = open.front();
         open.pop();
         ++count;
-        const Floor& fl = b.floors[fp];
+        const building::Floor& fl = b.floors[fp];
         const int r = static_cast<int>(kk / fl.cols()), c = static_cast<int>(kk % fl.cols());
         auto visit = [&](size_t q, int rr, int cc) {
-          const Floor& fq = b.floors[q];
+          const building::Floor& fq = b.floors[q];
           if (!fq.navigable.get(rr, cc)) return;
           const size_t kq = static_cast<size_t>(rr) * fq.cols() + cc;
           if (label[q][kq] >= 0) return;
@@ -386,7 +386,7 @@ void keep_largest_region(Building& b) {
           for (int dc = -1; dc <= 1; ++dc)
             if (dr || dc) visit(fp, r + dr, c + dc);
         const auto centre = fl.grid.cell_center({r, c});
-        for (const Stair& s : b.stairs) {
+        for (const building::Stair& s : b.stairs) {
           if (!s.contains(centre.x(), centre.y())) continue;
           for (size_t q = 0; q < b.floors.size(); ++q)
             if (q != fp && (b.floors[q].index == s.lower_floor || b.floors[q].index == s.upper_floor) &&
@@ -405,16 +405,16 @@ void keep_largest_region(Building& b) {
 
 }  // namespace
 
-Building generate_building(const GeneratorParams& params) {
+building::Building generate_building(const GeneratorParams& params) {
   if (params.floors < 1 || params.floors > 3)
     throw std::invalid_argument("generator: floors = " + std::to_string(params.floors) + ": allowed 1..3");
   if (params.width_m < 2 * (kLanding + kRampLength) + 3 || params.width_m > 80)
     throw std::invalid_argument("generator: width_m = " + std::to_string(params.width_m) + ": allowed 12..80");
   if (params.depth_m < 8 || params.depth_m > 60)
     throw std::invalid_argument("generator: depth_m = " + std::to_string(params.depth_m) + ": allowed 8..60");
-  Building b = BuildingMaker(params).make();
+  building::Building b = BuildingMaker(params).make();
   keep_largest_region(b);
-  derive_masks(b);
+  building::derive_masks(b);
   return b;
 }
 

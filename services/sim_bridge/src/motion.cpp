@@ -19,10 +19,10 @@ const char* to_string(Action action) {
   return "UNKNOWN";
 }
 
-Motion::Motion(const Building& building, MotionParams params) : building_(building), params_(params) {}
+Motion::Motion(const building::Building& building, MotionParams params) : building_(building), params_(params) {}
 
 bool Motion::walkable(int floor, double x, double y) const {
-  const Floor* f = building_.floor(floor);
+  const building::Floor* f = building_.floor(floor);
   return f && f->navigable_at(x, y);
 }
 
@@ -37,7 +37,7 @@ bool Motion::place(AgentState& state, int floor, double x, double y, double yaw)
 
 void Motion::settle(AgentState& state) const {
   state.z = building_.floor(state.floor)->elevation_m;
-  for (const Stair& s : building_.stairs) {
+  for (const building::Stair& s : building_.stairs) {
     if (state.floor != s.lower_floor && state.floor != s.upper_floor) continue;
     if (!s.contains(state.x, state.y)) continue;
     const double t = std::clamp(s.along(state.x, state.y), 0.0, 1.0);

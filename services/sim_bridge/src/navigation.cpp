@@ -7,14 +7,14 @@
 namespace fsnav::sim {
 
 namespace {
-size_t position_of(const Building& b, int floor_index) {
+size_t position_of(const building::Building& b, int floor_index) {
   for (size_t i = 0; i < b.floors.size(); ++i)
     if (b.floors[i].index == floor_index) return i;
   return b.floors.size();
 }
 }  // namespace
 
-DistanceField::DistanceField(const Building& building) : building_(&building) {
+DistanceField::DistanceField(const building::Building& building) : building_(&building) {
   for (const auto& f : building.floors) distances_.emplace_back(f.navigable.cells.size(), kUnreachable);
 }
 
@@ -22,25 +22,25 @@ float DistanceField::at(int floor, const Cell& cell) const {
   if (!building_) return kUnreachable;
   const size_t p = position_of(*building_, floor);
   if (p >= distances_.size()) return kUnreachable;
-  const Floor& f = building_->floors[p];
+  const building::Floor& f = building_->floors[p];
   if (!f.navigable.inside(cell.row, cell.col)) return kUnreachable;
   return distances_[p][static_cast<size_t>(cell.row) * f.cols() + cell.col];
 }
 
 float DistanceField::at_world(int floor, double x, double y) const {
   if (!building_) return kUnreachable;
-  const Floor* f = building_->floor(floor);
+  const building::Floor* f = building_->floor(floor);
   return f ? at(floor, f->grid.world_to_cell(x, y)) : kUnreachable;
 }
 
-DistanceField geodesic_field(const Building& building, const std::vector<FloorCell>& sources) {
+DistanceField geodesic_field(const building::Building& building, const std::vector<FloorCell>& sources) {
   DistanceField field(building);
   using Node = std::pair<float, std::pair<uint32_t, uint32_t>>;  // distance, (floor position, cell)
   std::priority_queue<Node, std::vector<Node>, std::greater<>> open;
   for (const auto& s : sources) {
     const size_t p = position_of(building, s.floor);
     if (p >= building.floors.size()) continue;
-    const Floor& f = building.floors[p];
+    const building::Floor& f = building.floors[p];
     if (!f.navigable.get(s.cell.row, s.cell.col)) continue;
     const size_t k = static_cast<size_t>(s.cell.row) * f.cols() + s.cell.col;
     field.ref(p, k) = 0.0f;
@@ -50,8 +50,8 @@ DistanceField geodesic_field(const Building& building, const std::vector<FloorCe
   std::vector<std::vector<std::pair<size_t, size_t>>> links_from(building.floors.size());
   for (const auto& s : building.stairs) {
     const size_t lo = position_of(building, s.lower_floor), hi = position_of(building, s.upper_floor);
-    const Floor& fl = building.floors[lo];
-    const Floor& fu = building.floors[hi];
+    const building::Floor& fl = building.floors[lo];
+    const building::Floor& fu = building.floors[hi];
     for (int r = 0; r < fl.rows(); ++r)
       for (int c = 0; c < fl.cols(); ++c) {
         const auto centre = fl.grid.cell_center({r, c});
@@ -71,7 +71,7 @@ DistanceField geodesic_field(const Building& building, const std::vector<FloorCe
     open.pop();
     const auto [p, k] = node;
     if (d > field.ref(p, k)) continue;
-    const Floor& f = building.floors[p];
+    const building::Floor& f = building.floors[p];
     const int r = static_cast<int>(k / f.cols()), c = static_cast<int>(k % f.cols());
     auto relax = [&](size_t fp, size_t kk, float nd) {
       if (nd < field.ref(fp, kk)) {
@@ -131,13 +131,13 @@ bool for_each_cell_on_segment(const GridTransform& grid, double ax, double ay, d
   return true;
 }
 
-std::vector<int> object_group(const Building& building, size_t object_index) {
+std::vector<int> object_group(const building::Building& building, size_t object_index) {
   std::vector<int> group{static_cast<int>(object_index)};
   const double touch = 1e-6 + 0.5 * building.resolution_m;
   for (size_t g = 0; g < group.size(); ++g) {
-    const ObjectBox& a = building.objects[static_cast<size_t>(group[g])];
+    const building::ObjectBox& a = building.objects[static_cast<size_t>(group[g])];
     for (size_t j = 0; j < building.objects.size(); ++j) {
-      const ObjectBox& b = building.objects[j];
+      const building::ObjectBox& b = building.objects[j];
       if (b.category != a.category || b.floor != a.floor) continue;
       if (std::find(group.begin(), group.end(), static_cast<int>(j)) != group.end()) continue;
       const bool touches = b.x_min <= a.x_max + touch && a.x_min <= b.x_max + touch && b.y_min <= a.y_max + touch &&
@@ -148,18 +148,18 @@ std::vector<int> object_group(const Building& building, size_t object_index) {
   return group;
 }
 
-bool blocks_sight(const Building& b, const Floor& f, int r, int c, const std::vector<int>& group) {
+bool blocks_sight(const building::Building& b, const building::Floor& f, int r, int c, const std::vector<int>& group) {
   if (!f.navigable.inside(r, c)) return true;
   if (f.solid.at(r, c)) return true;
   for (int j : f.objects_at(r, c)) {
     if (std::find(group.begin(), group.end(), j) != group.end()) continue;
-    const ObjectBox& o = b.objects[static_cast<size_t>(j)];
+    const building::ObjectBox& o = b.objects[static_cast<size_t>(j)];
     if (o.z_min <= kCameraHeightM && kCameraHeightM <= o.z_max) return true;
   }
   return false;
 }
 
-bool line_of_sight(const Building& b, const Floor& f, double ax, double ay, double bx, double by,
+bool line_of_sight(const building::Building& b, const building::Floor& f, double ax, double ay, double bx, double by,
                    double target_slack_m) {
   return for_each_cell_on_segment(f.grid, ax, ay, bx, by, [&](int r, int c) {
     const auto centre = f.grid.cell_center({r, c});
@@ -169,16 +169,16 @@ bool line_of_sight(const Building& b, const Floor& f, double ax, double ay, doub
 }
 
 namespace {
-bool in_group(const Floor& f, int r, int c, const std::vector<int>& group) {
+bool in_group(const building::Floor& f, int r, int c, const std::vector<int>& group) {
   for (int j : f.objects_at(r, c))
     if (std::find(group.begin(), group.end(), j) != group.end()) return true;
   return false;
 }
 }  // namespace
 
-std::vector<Cell> view_points(const Building& b, size_t object_index, double max_distance_m) {
-  const ObjectBox& o = b.objects[object_index];
-  const Floor& f = *b.floor(o.floor);
+std::vector<Cell> view_points(const building::Building& b, size_t object_index, double max_distance_m) {
+  const building::ObjectBox& o = b.objects[object_index];
+  const building::Floor& f = *b.floor(o.floor);
   const std::vector<int> group = object_group(b, object_index);
   const int self = static_cast<int>(object_index);
   // Exposed cells: cells of this box with a 4-neighbour outside the box that blocks nothing.
@@ -228,7 +228,7 @@ std::vector<Cell> view_points(const Building& b, size_t object_index, double max
   return out;
 }
 
-GoalField goal_field(const Building& building, const std::string& category, double success_distance_m) {
+GoalField goal_field(const building::Building& building, const std::string& category, double success_distance_m) {
   GoalField goal;
   for (size_t i : building.instances_of(category)) {
     const auto cells = view_points(building, i, success_distance_m);
@@ -240,12 +240,12 @@ GoalField goal_field(const Building& building, const std::string& category, doub
   return goal;
 }
 
-std::vector<FloorCell> footprint_region(const Building& building, const std::string& category, double success_distance_m) {
+std::vector<FloorCell> footprint_region(const building::Building& building, const std::string& category, double success_distance_m) {
   std::vector<FloorCell> region;
-  for (const Floor& f : building.floors) {
+  for (const building::Floor& f : building.floors) {
     std::vector<uint8_t> taken(f.navigable.cells.size(), 0);
     for (size_t i : building.instances_of(category)) {
-      const ObjectBox& o = building.objects[i];
+      const building::ObjectBox& o = building.objects[i];
       if (o.floor != f.index) continue;
       const Cell lo = f.grid.world_to_cell(o.x_min - success_distance_m, o.y_min - success_distance_m);
       const Cell hi = f.grid.world_to_cell(o.x_max + success_distance_m, o.y_max + success_distance_m);

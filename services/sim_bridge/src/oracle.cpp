@@ -14,7 +14,7 @@ using nlohmann::json;
 
 OracleAnswer error(const std::string& what) { return {false, json{{"error", what}}.dump()}; }
 
-size_t floor_position(const Building& b, int index) {
+size_t floor_position(const building::Building& b, int index) {
   for (size_t p = 0; p < b.floors.size(); ++p)
     if (b.floors[p].index == index) return p;
   return b.floors.size();
@@ -23,7 +23,7 @@ size_t floor_position(const Building& b, int index) {
 // Geodesic to the goal from a point that may sit just off the navigable mask (frontiers
 // lie on the explored boundary): the best value within 0.5 m.
 float goal_distance_near(const Episode& e, int floor, double x, double y) {
-  const Floor& f = *e.building().floor(floor);
+  const building::Floor& f = *e.building().floor(floor);
   const Cell c = f.grid.world_to_cell(x, y);
   const int reach = static_cast<int>(std::ceil(0.5 / f.grid.resolution));
   float best = kUnreachable;
@@ -37,8 +37,8 @@ float goal_distance_near(const Episode& e, int floor, double x, double y) {
 }
 
 OracleAnswer behind_frontier(const Episode& e, const OracleQuestion& q) {
-  const Building& b = e.building();
-  const Floor& f = *b.floor(q.floor);
+  const building::Building& b = e.building();
+  const building::Floor& f = *b.floor(q.floor);
   const double fx = q.x - q.from_x, fy = q.y - q.from_y;  // robot -> frontier
   auto beyond = [&](double x, double y) { return (x - q.x) * fx + (y - q.y) * fy >= 0; };
   constexpr double kRadius = 4.0;
@@ -78,7 +78,7 @@ OracleAnswer behind_frontier(const Episode& e, const OracleQuestion& q) {
   const float geodesic = goal_distance_near(e, q.floor, q.x, q.y);
   double straight = 1e9;
   for (size_t i : e.goal().instances_with_view_points) {
-    const ObjectBox& o = b.objects[i];
+    const building::ObjectBox& o = b.objects[i];
     const double dz = b.floor(o.floor)->elevation_m - f.elevation_m;
     straight = std::min(straight, std::hypot(o.distance_to(q.x, q.y), dz));
   }
@@ -92,7 +92,7 @@ OracleAnswer behind_frontier(const Episode& e, const OracleQuestion& q) {
 }
 
 OracleAnswer is_goal_instance(const Episode& e, const OracleQuestion& q) {
-  const Building& b = e.building();
+  const building::Building& b = e.building();
   bool is_goal = false;
   double nearest = 1e9;
   std::string nearest_category;
@@ -107,7 +107,7 @@ OracleAnswer is_goal_instance(const Episode& e, const OracleQuestion& q) {
                     .dump()};
 }
 
-double clearance(const Floor& f, double x, double y, double heading, double cap) {
+double clearance(const building::Floor& f, double x, double y, double heading, double cap) {
   constexpr double kStep = 0.05;
   double travelled = 0;
   while (travelled + kStep <= cap + 1e-9) {
@@ -118,7 +118,7 @@ double clearance(const Floor& f, double x, double y, double heading, double cap)
 }
 
 OracleAnswer free_headings(const Episode& e, const OracleQuestion& q) {
-  const Floor& f = *e.building().floor(q.floor);
+  const building::Floor& f = *e.building().floor(q.floor);
   json headings = json::array(), clear = json::array();
   for (int k = 0; k < 12; ++k) {
     const double h = wrap_angle(q.yaw + k * M_PI / 6.0);
@@ -129,8 +129,8 @@ OracleAnswer free_headings(const Episode& e, const OracleQuestion& q) {
 }
 
 OracleAnswer keyframe_passage(const Episode& e, const OracleQuestion& q) {
-  const Building& b = e.building();
-  const Floor& f = *b.floor(q.floor);
+  const building::Building& b = e.building();
+  const building::Floor& f = *b.floor(q.floor);
   const auto& explored = e.explored()[floor_position(b, q.floor)];
   constexpr double kHfov = 79.0 * M_PI / 180.0, kRange = 5.0;
   // Visible navigable cells of the view (2-D rays against solid cells) that touch navigable
@@ -157,7 +157,7 @@ OracleAnswer keyframe_passage(const Episode& e, const OracleQuestion& q) {
   if (count < kMinEdgeCells) return {true, json{{"shows_passage", false}, {"passage_x", nullptr}, {"passage_y", nullptr}, {"kind", nullptr}}.dump()};
   const double px = sx / count, py = sy / count;
   std::string kind = "opening";
-  for (const Stair& s : b.stairs)
+  for (const building::Stair& s : b.stairs)
     if ((s.lower_floor == q.floor || s.upper_floor == q.floor) && std::hypot(px - s.bottom_x, py - s.bottom_y) < 2.0) kind = "stairs";
   if (kind == "opening") {
     // A door: solid within 0.7 m on both sides across some direction.
@@ -180,8 +180,8 @@ OracleAnswer keyframe_passage(const Episode& e, const OracleQuestion& q) {
 constexpr double kSightTargetSlackM = 0.15;
 
 OracleAnswer line_of_sight_answer(const Episode& e, const OracleQuestion& q) {
-  const Building& b = e.building();
-  const Floor& f = *b.floor(q.floor);
+  const building::Building& b = e.building();
+  const building::Floor& f = *b.floor(q.floor);
   json in_sight = json::array();
   for (const auto& [x, y] : q.targets) in_sight.push_back(line_of_sight(b, f, q.x, q.y, x, y, kSightTargetSlackM));
   return {true, json{{"in_sight", in_sight}}.dump()};

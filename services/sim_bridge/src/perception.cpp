@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "fsnav/sim/categories.hpp"
+#include "fsnav/building/categories.hpp"
 
 namespace fsnav::sim {
 
@@ -65,7 +65,7 @@ PerceptionParams load_perception_params(const Config& config) {
   for (const std::string& pair : d.get_string_list("confusion_pairs")) {
     const auto slash = pair.find('/');
     const std::string a = pair.substr(0, slash), b = slash == std::string::npos ? "" : pair.substr(slash + 1);
-    if (!is_known_category(a) || !is_known_category(b) || a == b)
+    if (!building::is_known_category(a) || !building::is_known_category(b) || a == b)
       throw ConfigError(config.source() + ": key 'detector.confusion_pairs': value '" + pair +
                         "': allowed are 'a/b' with two different known categories");
     det.confusion_partner[a] = b;
@@ -161,7 +161,7 @@ std::vector<VisibleInstance> visible_instances(const Frame& frame) { return visi
 std::vector<VisibleInstance> visible_stairs(const Frame& frame) { return visible_in(frame).stairs; }
 
 Perception::Perception(PerceptionParams params)
-    : params_(std::move(params)), segmenter_(params_.segmenter), vocabulary_(known_categories()) {}
+    : params_(std::move(params)), segmenter_(params_.segmenter), vocabulary_(building::known_categories()) {}
 
 double Perception::miss_probability(double distance_m, double area_fraction) const {
   return params_.detector.miss_probability(distance_m, area_fraction);
@@ -183,7 +183,7 @@ float median_depth_in(const Frame& frame, int x0, int y0, int x1, int y1) {
 }
 }  // namespace
 
-std::vector<SimDetection> Perception::detect(const std::vector<VisibleInstance>& visible, const Building& building,
+std::vector<SimDetection> Perception::detect(const std::vector<VisibleInstance>& visible, const building::Building& building,
                                              const Frame& frame, const std::string& goal, Rng& rng,
                                              const std::vector<VisibleInstance>& stairs) const {
   const auto& d = params_.detector;
@@ -221,7 +221,7 @@ std::vector<SimDetection> Perception::detect(const std::vector<VisibleInstance>&
   return out;
 }
 
-float Perception::image_text_score(const std::vector<VisibleInstance>& visible, const Building& building, const Frame& frame,
+float Perception::image_text_score(const std::vector<VisibleInstance>& visible, const building::Building& building, const Frame& frame,
                                    const std::string& room, const std::string& goal, Rng& rng) const {
   const auto& p = params_.image_text;
   const double image_pixels = static_cast<double>(frame.width()) * frame.height();
@@ -232,17 +232,17 @@ float Perception::image_text_score(const std::vector<VisibleInstance>& visible, 
     if (category == goal)
       goal_fraction += fraction;
     else
-      context = std::max(context, object_cooccurrence(category, goal) * std::min(1.0, fraction / p.goal_saturation_fraction));
+      context = std::max(context, building::object_cooccurrence(category, goal) * std::min(1.0, fraction / p.goal_saturation_fraction));
   }
   const double score = p.base + p.goal_weight * std::min(1.0, goal_fraction / p.goal_saturation_fraction) +
-                       p.cooccurrence_weight * context + p.room_weight * room_affinity(room, goal) +
+                       p.cooccurrence_weight * context + p.room_weight * building::room_affinity(room, goal) +
                        rng.normal(0.0, p.noise_sd);
   return clamp01(score);
 }
 
 std::vector<std::pair<std::string, float>> Perception::classify_room(const std::string& true_room, Rng& rng) const {
   const auto& p = params_.rooms;
-  const auto& types = known_room_types();  // [0] is "none"
+  const auto& types = building::known_room_types();  // [0] is "none"
   const double u_correct = rng.uniform(), top = rng.uniform(p.top_probability_min, p.top_probability_max);
   const size_t other_pick = 1 + rng.below(types.size() - 2);
   std::vector<double> weights;
@@ -263,7 +263,7 @@ std::vector<std::pair<std::string, float>> Perception::classify_room(const std::
   return out;
 }
 
-std::string Perception::room_in_view(const Frame& frame, const Floor& floor, const AgentState& agent) {
+std::string Perception::room_in_view(const Frame& frame, const building::Floor& floor, const AgentState& agent) {
   std::map<std::string, int> votes;
   for (const Cell& c : frame.seen_cells) {
     const std::string room = floor.room_at(c);
@@ -273,7 +273,7 @@ std::string Perception::room_in_view(const Frame& frame, const Floor& floor, con
   return std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
 }
 
-PerceptionOutput Perception::run(const Frame& frame, const Building& building, const AgentState& agent, const std::string& goal,
+PerceptionOutput Perception::run(const Frame& frame, const building::Building& building, const AgentState& agent, const std::string& goal,
                                  Rng& rng, Rng& mask_rng) const {
   PerceptionOutput out;
   VisibleSet seen = visible_in(frame);

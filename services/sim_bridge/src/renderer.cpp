@@ -4,7 +4,7 @@
 #include <cmath>
 #include <span>
 
-#include "fsnav/sim/categories.hpp"
+#include "fsnav/building/categories.hpp"
 
 namespace fsnav::sim {
 
@@ -46,32 +46,32 @@ struct RayHits {
   std::vector<RampSpan> ramps;
   Cell last_free{-1, -1};
   double dx = 1, dy = 0;  // horizontal direction
-  Rgb wall{0, 0, 0};      // colour of the wall the ray ends at
+  building::Rgb wall{0, 0, 0};      // colour of the wall the ray ends at
 };
 
 // Horizontal reach that can still give depth ≤ max at the image corners.
 constexpr double kReachFactor = 1.6;
-constexpr Rgb kWallColour{205, 200, 190}, kCeilingColour{232, 232, 228}, kVoidColour{20, 20, 24};
+constexpr building::Rgb kWallColour{205, 200, 190}, kCeilingColour{232, 232, 228}, kVoidColour{20, 20, 24};
 
 // Walls reach this far below the floor, so that the opening of a descending ramp is closed.
 constexpr float kWallBelowFloor = 100.0f;
 
 // A ramp on the rendered floor: its footprint frame and its height relative to that floor.
 struct FloorRamp {
-  const Stair* stair;
+  const building::Stair* stair;
   int32_t what;
   double axis_x, axis_y;  // unit vector bottom → top
   double length;
   double h_bottom, rise;  // height at the bottom relative to the floor, and bottom → top rise
 };
 
-std::vector<FloorRamp> ramps_on(const Building& building, const Floor& floor) {
+std::vector<FloorRamp> ramps_on(const building::Building& building, const building::Floor& floor) {
   std::vector<FloorRamp> out;
   for (size_t k = 0; k < building.stairs.size(); ++k) {
-    const Stair& s = building.stairs[k];
+    const building::Stair& s = building.stairs[k];
     if (s.lower_floor != floor.index && s.upper_floor != floor.index) continue;
-    const Floor* lower = building.floor(s.lower_floor);
-    const Floor* upper = building.floor(s.upper_floor);
+    const building::Floor* lower = building.floor(s.lower_floor);
+    const building::Floor* upper = building.floor(s.upper_floor);
     const double length = s.length();
     if (!lower || !upper || length <= 0) continue;
     const double rise = upper->elevation_m - lower->elevation_m;
@@ -127,7 +127,7 @@ bool over_opening(const RayHits& ray, float s) {
 }
 
 // 2-D slab test of a ray (origin o, direction d) against a box; false when missed.
-bool slab(double ox, double oy, double dx, double dy, const ObjectBox& b, double& s_in, double& s_out, Face& face) {
+bool slab(double ox, double oy, double dx, double dy, const building::ObjectBox& b, double& s_in, double& s_out, Face& face) {
   double t0 = -1e30, t1 = 1e30;
   Face entry = Face::X;
   auto axis = [&](double o, double d, double lo, double hi, Face f) {
@@ -163,7 +163,7 @@ inline float brightness(uint32_t h) { return 0.88f + 0.24f * static_cast<float>(
 inline float texture(double u, double v) { return brightness(hash2(texture_cell(u), texture_cell(v))); }
 
 // Stairs are carpeted rust red (a fixed colour, outside the hashed category/room palettes).
-constexpr Rgb kStairColour{168, 64, 40};
+constexpr building::Rgb kStairColour{168, 64, 40};
 
 // Colour channel × shade to a byte. Every shade is a product of positive factors (the fog is
 // at least 0.52), so only the upper clamp can apply; written as a select it is one min
@@ -171,7 +171,7 @@ constexpr Rgb kStairColour{168, 64, 40};
 inline uint8_t to_byte(float v) { return static_cast<uint8_t>(static_cast<int>(v < 255.0f ? v : 255.0f)); }
 
 // Treads 0.25 m deep with a dark nosing on the sloped surface; the side faces darker.
-float stair_shade(const Building& building, const Floor& floor, const Stair& stair, double x, double y, double z) {
+float stair_shade(const building::Building& building, const building::Floor& floor, const building::Stair& stair, double x, double y, double z) {
   const double z0 = building.floor(stair.lower_floor)->elevation_m, z1 = building.floor(stair.upper_floor)->elevation_m;
   const double along_m = std::clamp(stair.along(x, y), 0.0, 1.0) * stair.length();
   const double surface_z = z0 + along_m * (z1 - z0) / stair.length();
@@ -191,17 +191,17 @@ constexpr int kShadeBlock = 16;
 struct RowSurfaces {
   std::vector<double> u, v;
   std::vector<float> shade, fog;
-  std::vector<Rgb> base;
+  std::vector<building::Rgb> base;
   std::vector<int32_t> textured;  // 1 or 0
 
   void resize(int width) {
     const size_t n = static_cast<size_t>((width + kShadeBlock - 1) / kShadeBlock * kShadeBlock);
     for (auto* f : {&u, &v}) f->assign(n, 0.0);
     for (auto* f : {&shade, &fog}) f->assign(n, 1.0f);
-    base.assign(n, Rgb{0, 0, 0});
+    base.assign(n, building::Rgb{0, 0, 0});
     textured.assign(n, 0);
   }
-  void set(int i, double tu, double tv, float s, float f, Rgb colour, bool with_texture) {
+  void set(int i, double tu, double tv, float s, float f, building::Rgb colour, bool with_texture) {
     const size_t k = static_cast<size_t>(i);
     u[k] = tu, v[k] = tv, shade[k] = s, fog[k] = f, base[k] = colour;
     textured[k] = with_texture ? 1 : 0;
@@ -227,7 +227,7 @@ void shade_block(const RowSurfaces& row, size_t start, int count, uint8_t* out) 
   const float* fog = row.fog.data() + start;
   for (int i = 0; i < n; ++i) light[i] = textured[i] ? light[i] : 1.0f;  // a select, apart from the products
   for (int i = 0; i < n; ++i) factor[i] = shade[i] * light[i] * fog[i];
-  const Rgb* base = row.base.data() + start;
+  const building::Rgb* base = row.base.data() + start;
   for (int i = 0; i < count; ++i, out += 3) {  // interleaved bytes: scalar is cheaper here
     out[0] = to_byte(base[i].r * factor[i]);
     out[1] = to_byte(base[i].g * factor[i]);
@@ -237,9 +237,9 @@ void shade_block(const RowSurfaces& row, size_t start, int count, uint8_t* out) 
 
 }  // namespace
 
-Renderer::Renderer(const Building& building, CameraParams camera)
+Renderer::Renderer(const building::Building& building, CameraParams camera)
     : building_(building), camera_(camera), scratch_(std::make_unique<Scratch>()) {
-  for (const ObjectBox& o : building_.objects) object_colours_.push_back(category_colour(o.category));
+  for (const building::ObjectBox& o : building_.objects) object_colours_.push_back(building::category_colour(o.category));
 }
 Renderer::~Renderer() = default;
 
@@ -280,7 +280,7 @@ struct Renderer::Scratch {
   std::vector<RayHits> hits;
   std::vector<uint8_t> seen;  // floor cells already in Frame::seen_cells
   std::vector<int> met;       // objects already tested by the current ray
-  std::vector<Rgb> room_colours;  // by room index of the rendered floor; the last entry is "none"
+  std::vector<building::Rgb> room_colours;  // by room index of the rendered floor; the last entry is "none"
   RowSurfaces row;                // the shading of one image row, between the two passes
 };
 
@@ -290,7 +290,7 @@ Frame Renderer::render(const AgentState& agent) const {
   return frame;
 }
 
-void Renderer::march_rays(const AgentState& agent, const Floor& floor, const PixelRays& rays, Frame& frame) const {
+void Renderer::march_rays(const AgentState& agent, const building::Floor& floor, const PixelRays& rays, Frame& frame) const {
   Scratch& scratch = *scratch_;
   const double res = floor.grid.resolution;
   const float wall_h = static_cast<float>(building_.wall_height_m);
@@ -299,7 +299,7 @@ void Renderer::march_rays(const AgentState& agent, const Floor& floor, const Pix
   scratch.hits.resize(static_cast<size_t>(rays.ray_count));
   scratch.seen.assign(floor.navigable.cells.size(), 0);
   frame.seen_cells.clear();
-  const Rgb wall_base = kWallColour;
+  const building::Rgb wall_base = kWallColour;
   for (int n = 0; n < rays.ray_count; ++n) {
     const double phi = -rays.max_angle + 2 * rays.max_angle * n / std::max(1, rays.ray_count - 1);
     const double heading = agent.yaw - phi;
@@ -340,7 +340,7 @@ void Renderer::march_rays(const AgentState& agent, const Floor& floor, const Pix
       for (int j : objects) {
         if (std::find(scratch.met.begin(), scratch.met.end(), j) != scratch.met.end()) continue;
         scratch.met.push_back(j);
-        const ObjectBox& b = building_.objects[static_cast<size_t>(j)];
+        const building::ObjectBox& b = building_.objects[static_cast<size_t>(j)];
         double s_in, s_out;
         Face f;
         if (!slab(agent.x, agent.y, dx, dy, b, s_in, s_out, f)) continue;
@@ -363,8 +363,8 @@ void Renderer::march_rays(const AgentState& agent, const Floor& floor, const Pix
     // Walls take half the tint of the room the ray last crossed.
     out.wall = wall_base;
     if (out.last_free.row >= 0) {
-      const Rgb tint = room_colour(floor.room_at(out.last_free));
-      out.wall = Rgb{static_cast<uint8_t>((wall_base.r + tint.r) / 2), static_cast<uint8_t>((wall_base.g + tint.g) / 2),
+      const building::Rgb tint = building::room_colour(floor.room_at(out.last_free));
+      out.wall = building::Rgb{static_cast<uint8_t>((wall_base.r + tint.r) / 2), static_cast<uint8_t>((wall_base.g + tint.g) / 2),
                      static_cast<uint8_t>((wall_base.b + tint.b) / 2)};
     }
   }
@@ -439,7 +439,7 @@ inline bool remainder_below(double x, double period, double threshold) {
 }  // namespace
 
 void Renderer::render(const AgentState& agent, Frame& frame) const {
-  const Floor& floor = *building_.floor(agent.floor);
+  const building::Floor& floor = *building_.floor(agent.floor);
   const PixelRays& rays = rays_for_tilt(agent.tilt);
   const int w = camera_.width, h = camera_.height;
   const float wall_h = static_cast<float>(building_.wall_height_m);
@@ -447,10 +447,10 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   const double reach = camera_.max_depth_m * kReachFactor;
   march_rays(agent, floor, rays, frame);
   const std::vector<RayHits>& hits = scratch_->hits;
-  std::vector<Rgb>& room_colours = scratch_->room_colours;
+  std::vector<building::Rgb>& room_colours = scratch_->room_colours;
   room_colours.clear();
-  for (const std::string& room : floor.room_types) room_colours.push_back(room_colour(room));
-  room_colours.push_back(room_colour("none"));  // indices beyond room_types
+  for (const std::string& room : floor.room_types) room_colours.push_back(building::room_colour(room));
+  room_colours.push_back(building::room_colour("none"));  // indices beyond room_types
 
   if (frame.rgb.width != w || frame.rgb.height != h || frame.rgb.channels != 3) frame.rgb = make_image(w, h, 3);
   // Every pixel of every output is written below (no clearing pass).
@@ -499,7 +499,7 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
         const float shade = (hit.face == Face::X ? 0.95f : 0.8f) * (pz < 0.08f ? 0.55f : 1.0f);  // skirting
         row.set(i, hit.span->u, pz, shade, fog, ray.wall, true);
       } else if (const int stair = stair_at_pixel(what); stair >= 0) {
-        const Stair& s = building_.stairs[static_cast<size_t>(stair)];
+        const building::Stair& s = building_.stairs[static_cast<size_t>(stair)];
         row.set(i, 0, 0, stair_shade(building_, floor, s, px, py, pz), fog, kStairColour, false);
       } else {
         const Face face = hit.face;

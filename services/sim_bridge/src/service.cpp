@@ -93,7 +93,7 @@ void SimService::poll(std::chrono::milliseconds timeout) {
   }
 }
 
-const Building* SimService::building_for(const std::string& name_or_path, std::string& error) {
+const building::Building* SimService::building_for(const std::string& name_or_path, std::string& error) {
   std::string path = name_or_path;
   if (!std::filesystem::exists(path)) {
     // A built-in set's building name: <cache_dir>/<set>/<name>.json.
@@ -105,13 +105,13 @@ const Building* SimService::building_for(const std::string& name_or_path, std::s
   }
   auto it = buildings_.find(path);
   if (it != buildings_.end()) return it->second.get();
-  auto loaded = load_building(path);
+  auto loaded = building::load_building(path);
   if (!loaded) {
     error = loaded.error();
     return nullptr;
   }
   auto& slot = buildings_[path];
-  slot = std::make_unique<Building>(std::move(*loaded));
+  slot = std::make_unique<building::Building>(std::move(*loaded));
   renderers_[path] = std::make_unique<Renderer>(*slot, settings_.camera);
   return slot.get();
 }
@@ -125,7 +125,7 @@ void SimService::on_spec() {
     if (episode_) spdlog::warn("episode {} abandoned at step {}: spec for {} arrived", episode_->setup().episode_id, episode_->step(), id);
     episode_.reset();
     std::string error;
-    const Building* building = building_for(spec.building, error);
+    const building::Building* building = building_for(spec.building, error);
     EpisodeSetup setup{id, spec.goal_category, spec.floor, spec.start.x, spec.start.y, spec.start.yaw,
                        spec.max_steps > 0 ? spec.max_steps : 500, spec.seed, SuccessRule::HabitatViewPoint};
     done_.insert(run_and_id);

@@ -84,9 +84,9 @@ int run(const Args& a, std::ostream& out, std::ostream& err) {
     err << "fsnav-map: " << log.error() << "\n";
     return 1;
   }
-  std::optional<sim::Building> building;
+  std::optional<building::Building> building;
   if (const auto path = building_path(a, log->building)) {
-    auto loaded = sim::load_building(*path);
+    auto loaded = building::load_building(*path);
     if (!loaded) {
       err << "fsnav-map: " << loaded.error() << "\n";
       return 1;

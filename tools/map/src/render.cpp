@@ -68,8 +68,8 @@ std::optional<T> cell_of(const episode_log::Layer<T>& layer, double x, double y)
   return layer.at(c.row, c.col);
 }
 
-std::vector<const sim::ObjectBox*> goal_boxes(const EpisodeLog& log, const sim::Building* building, int floor) {
-  std::vector<const sim::ObjectBox*> out;
+std::vector<const building::ObjectBox*> goal_boxes(const EpisodeLog& log, const building::Building* building, int floor) {
+  std::vector<const building::ObjectBox*> out;
   if (!building) return out;
   for (size_t i : building->instances_of(log.goal_category))
     if (building->objects[i].floor == floor) out.push_back(&building->objects[i]);
@@ -84,7 +84,7 @@ int pick_floor(const EpisodeLog& log, const RenderOptions& options) {
 
 class Painter {
  public:
-  Painter(const EpisodeLog& log, const FloorLog& floor, const sim::Building* building, const RenderOptions& options)
+  Painter(const EpisodeLog& log, const FloorLog& floor, const building::Building* building, const RenderOptions& options)
       : log_(log), floor_(floor), building_(building), building_floor_(building ? building->floor(floor.floor) : nullptr),
         goals_(goal_boxes(log, building, floor.floor)) {
     layout(options);
@@ -119,7 +119,7 @@ class Painter {
     w.include(occ.grid.origin_x + occ.cols * occ.grid.resolution, occ.grid.origin_y + occ.rows * occ.grid.resolution);
     for (const auto& pose : log_.trajectory)
       if (pose.floor == floor_.floor) w.include(pose.x, pose.y);
-    for (const sim::ObjectBox* b : goals_) {
+    for (const building::ObjectBox* b : goals_) {
       w.include(b->x_min - kMarginM, b->y_min - kMarginM);
       w.include(b->x_max + kMarginM, b->y_max + kMarginM);
     }
@@ -186,7 +186,7 @@ class Painter {
   }
 
   void draw_goal_boxes(int panel) {
-    for (const sim::ObjectBox* b : goals_)
+    for (const building::ObjectBox* b : goals_)
       cv::rectangle(canvas_, at(b->x_min, b->y_max, panel), at(b->x_max, b->y_min, panel), bgr(kGoalBoxColour), 2);
   }
 
@@ -322,9 +322,9 @@ class Painter {
 
   const EpisodeLog& log_;
   const FloorLog& floor_;
-  const sim::Building* building_;
-  const sim::Floor* building_floor_;
-  std::vector<const sim::ObjectBox*> goals_;
+  const building::Building* building_;
+  const building::Floor* building_floor_;
+  std::vector<const building::ObjectBox*> goals_;
   MapPicture p_;
   cv::Mat canvas_;
 };
@@ -337,7 +337,7 @@ std::pair<int, int> MapPicture::pixel_of(double x, double y, int panel) const {
   return {panel * (panel_width + panel_gap) + col, title_height + row};
 }
 
-Expected<MapPicture, std::string> render_map(const episode_log::EpisodeLog& log, const sim::Building* building,
+Expected<MapPicture, std::string> render_map(const episode_log::EpisodeLog& log, const building::Building* building,
                                              const RenderOptions& options) {
   const int wanted = pick_floor(log, options);
   const auto floor = std::find_if(log.floors.begin(), log.floors.end(),

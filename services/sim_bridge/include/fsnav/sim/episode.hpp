@@ -84,7 +84,7 @@ struct StepView {
 class Episode {
  public:
   // Fails with a message when the start is not navigable or no goal instance can be reached.
-  static Expected<std::unique_ptr<Episode>, std::string> start(const Building& building, const Renderer& renderer,
+  static Expected<std::unique_ptr<Episode>, std::string> start(const building::Building& building, const Renderer& renderer,
                                                                const Perception& perception, EpisodeSetup setup,
                                                                ScoringParams scoring = {});
 
@@ -97,7 +97,7 @@ class Episode {
   const AgentState& agent() const { return agent_; }
   const EpisodeSetup& setup() const { return setup_; }
   const GoalField& goal() const { return goal_; }
-  const Building& building() const { return building_; }
+  const building::Building& building() const { return building_; }
   double geodesic_m() const { return geodesic_m_; }
   bool goal_seen_in_range() const { return goal_seen_; }
   EpisodeScore score() const;
@@ -112,11 +112,11 @@ class Episode {
   double goal_box_distance_m() const;
 
  private:
-  Episode(const Building& building, const Renderer& renderer, const Perception& perception, EpisodeSetup setup,
+  Episode(const building::Building& building, const Renderer& renderer, const Perception& perception, EpisodeSetup setup,
           ScoringParams scoring);
   void mark_explored(int floor, const Cell& cell);
 
-  const Building& building_;
+  const building::Building& building_;
   const Renderer& renderer_;
   const Perception& perception_;
   EpisodeSetup setup_;

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "fsnav/building/building.hpp"
 #include "fsnav/common/config.hpp"
 #include "fsnav/common/expected.hpp"
-#include "fsnav/sim/building.hpp"
 
 namespace fsnav::sim {
 
@@ -37,7 +37,7 @@ struct EpisodeRecord {
 
 // True when the building holds the category, but no box of it stands on `floor`: the
 // episode cannot end without a floor change.
-bool goal_only_on_other_floors(const Building& building, const std::string& category, int floor);
+bool goal_only_on_other_floors(const building::Building& building, const std::string& category, int floor);
 
 std::string to_json_line(const EpisodeRecord& e);
 // Parses one line; the error names the line number and the field.
@@ -61,7 +61,7 @@ Difficulty difficulty_of(const std::vector<EpisodeRecord>& episodes, const std::
 // another floor is left to chance (and recorded). Otherwise that many episodes (chosen by
 // their own seeded draw) start on a floor without the goal category and the others on a
 // floor with it; an episode whose kind the building cannot give is not sampled.
-std::vector<EpisodeRecord> sample_episodes(const Building& building, const std::vector<std::string>& categories, int count,
+std::vector<EpisodeRecord> sample_episodes(const building::Building& building, const std::vector<std::string>& categories, int count,
                                            uint64_t seed, int cross_floor_count = -1);
 
 // Samples `count` episodes the way SemExp samples Gibson ObjectNav episodes
@@ -71,7 +71,7 @@ std::vector<EpisodeRecord> sample_episodes(const Building& building, const std::
 // category's footprint region (footprint_region, `success_distance_m`), a uniform heading.
 // The episodes declare the semexp_footprint rule; geodesic_m is the start's distance to
 // success.
-std::vector<EpisodeRecord> sample_semexp_episodes(const Building& building, const std::vector<std::string>& categories,
+std::vector<EpisodeRecord> sample_semexp_episodes(const building::Building& building, const std::vector<std::string>& categories,
                                                   int count, uint64_t seed, double min_distance_m = 0.5,
                                                   double success_distance_m = 1.0);
 

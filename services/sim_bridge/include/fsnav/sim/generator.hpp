@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "fsnav/sim/building.hpp"
+#include "fsnav/building/building.hpp"
 
 namespace fsnav::sim {
 
@@ -21,6 +21,6 @@ struct GeneratorParams {
 };
 
 // Throws std::invalid_argument naming the parameter when it is out of range.
-Building generate_building(const GeneratorParams& params);
+building::Building generate_building(const GeneratorParams& params);
 
 }  // namespace fsnav::sim

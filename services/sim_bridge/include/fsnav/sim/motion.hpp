@@ -2,7 +2,7 @@
 // The robot's discrete motion (DESIGN.md §3): 0.25 m forward, 30° turns, ±30° camera tilt.
 // The centre stays on navigable cells; a blocked step slides along the boundary and counts
 // one collision; stair ramps change floor and z.
-#include "fsnav/sim/building.hpp"
+#include "fsnav/building/building.hpp"
 
 namespace fsnav::sim {
 
@@ -36,7 +36,7 @@ struct StepOutcome {
 
 class Motion {
  public:
-  Motion(const Building& building, MotionParams params = {});
+  Motion(const building::Building& building, MotionParams params = {});
 
   // The robot's centre may stand here (navigable on that floor).
   bool walkable(int floor, double x, double y) const;
@@ -51,7 +51,7 @@ class Motion {
   // Floor and z from the stair ramp under (x, y), if any.
   void settle(AgentState& state) const;
 
-  const Building& building_;
+  const building::Building& building_;
   MotionParams params_;
 };
 

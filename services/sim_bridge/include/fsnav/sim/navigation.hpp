@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-#include "fsnav/sim/building.hpp"
+#include "fsnav/building/building.hpp"
 
 namespace fsnav::sim {
 
@@ -23,22 +23,22 @@ struct FloorCell {
 class DistanceField {
  public:
   DistanceField() = default;
-  explicit DistanceField(const Building& building);
+  explicit DistanceField(const building::Building& building);
 
   float at(int floor, const Cell& cell) const;
   float at_world(int floor, double x, double y) const;
   float& ref(size_t floor_position, size_t cell_index) { return distances_[floor_position][cell_index]; }
-  const Building* building() const { return building_; }
+  const building::Building* building() const { return building_; }
 
  private:
-  const Building* building_ = nullptr;
+  const building::Building* building_ = nullptr;
   std::vector<std::vector<float>> distances_;  // per floor position, row-major
 };
 
 // Dijkstra from `sources` (distance 0) over navigable cells: 8 neighbours without cutting
 // corners, plus zero-length links between the two floors of a stair at every footprint cell
 // navigable on both (the ramp itself is navigable on both floors).
-DistanceField geodesic_field(const Building& building, const std::vector<FloorCell>& sources);
+DistanceField geodesic_field(const building::Building& building, const std::vector<FloorCell>& sources);
 
 // Calls `visit(row, col)` for every cell the segment a→b enters; through a grid corner
 // all four cells count. Stops early when `visit` returns false; returns false then.
@@ -47,23 +47,23 @@ bool for_each_cell_on_segment(const GridTransform& grid, double ax, double ay, d
 
 // Whether a cell stops a line of sight at camera height: off the map, solid, or inside a box
 // whose z span holds the camera height (a box of `see_through`, the object looked at, does not).
-bool blocks_sight(const Building& building, const Floor& floor, int row, int col,
+bool blocks_sight(const building::Building& building, const building::Floor& floor, int row, int col,
                   const std::vector<int>& see_through = {});
 
 // Whether a camera at (ax, ay) on `floor` sees the point (bx, by) at camera height: no cell
 // the segment enters stops sight, except those whose centre lies within `target_slack_m` of
 // the point (the point may sit on the edge of what it names: a frontier, an object's face).
-bool line_of_sight(const Building& building, const Floor& floor, double ax, double ay, double bx, double by,
+bool line_of_sight(const building::Building& building, const building::Floor& floor, double ax, double ay, double bx, double by,
                    double target_slack_m);
 
 // Objects that are one object with `object_index`: boxes of its category that touch it,
 // transitively (the pieces of one split blob).
-std::vector<int> object_group(const Building& building, size_t object_index);
+std::vector<int> object_group(const building::Building& building, size_t object_index);
 
 // Navigable cells within `max_distance_m` of the box from whose centre a segment reaches
 // the centre of an exposed cell of the box, entering no solid cell and no box of another
 // object whose z span holds the camera height.
-std::vector<Cell> view_points(const Building& building, size_t object_index, double max_distance_m = 1.0);
+std::vector<Cell> view_points(const building::Building& building, size_t object_index, double max_distance_m = 1.0);
 
 // View points of every instance of `category`, and the geodesic field from them.
 struct GoalField {
@@ -72,14 +72,14 @@ struct GoalField {
   DistanceField distance;
   bool reachable_from(int floor, double x, double y) const;
 };
-GoalField goal_field(const Building& building, const std::string& category, double success_distance_m = 1.0);
+GoalField goal_field(const building::Building& building, const std::string& category, double success_distance_m = 1.0);
 
 // The success region of SemExp's Gibson ObjectNav rule (Object-Goal-Navigation,
 // envs/habitat/objectgoal_env.py: the category's footprint dilated by a disk of
 // `success_distance` and reached through traversable space): every navigable cell whose
 // centre lies within `success_distance_m` of a box of `category`, on the box's floor. No
 // line-of-sight condition.
-std::vector<FloorCell> footprint_region(const Building& building, const std::string& category,
+std::vector<FloorCell> footprint_region(const building::Building& building, const std::string& category,
                                         double success_distance_m = 1.0);
 
 }  // namespace fsnav::sim

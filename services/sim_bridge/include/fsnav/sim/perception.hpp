@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "fsnav/building/building.hpp"
 #include "fsnav/common/config.hpp"
-#include "fsnav/sim/building.hpp"
 #include "fsnav/sim/renderer.hpp"
 #include "fsnav/sim/rng.hpp"
 #include "fsnav/sim/segmenter.hpp"
@@ -127,18 +127,18 @@ class Perception {
 
   double miss_probability(double distance_m, double area_fraction) const;
   // Objects, then stairs (`stairs` boxes from the stairs miss model), then false positives.
-  std::vector<SimDetection> detect(const std::vector<VisibleInstance>& visible, const Building& building,
+  std::vector<SimDetection> detect(const std::vector<VisibleInstance>& visible, const building::Building& building,
                                    const Frame& frame, const std::string& goal, Rng& rng,
                                    const std::vector<VisibleInstance>& stairs = {}) const;
-  float image_text_score(const std::vector<VisibleInstance>& visible, const Building& building, const Frame& frame,
+  float image_text_score(const std::vector<VisibleInstance>& visible, const building::Building& building, const Frame& frame,
                          const std::string& room, const std::string& goal, Rng& rng) const;
   std::vector<std::pair<std::string, float>> classify_room(const std::string& true_room, Rng& rng) const;
   // The room most floor pixels of the view lie in ("none" when unlabelled).
-  static std::string room_in_view(const Frame& frame, const Floor& floor, const AgentState& agent);
+  static std::string room_in_view(const Frame& frame, const building::Floor& floor, const AgentState& agent);
 
   // All models on one frame. The segmenter draws from `mask_rng`, its own stream, so that
   // the detector, image-text and room draws are those of a stack without a segmenter.
-  PerceptionOutput run(const Frame& frame, const Building& building, const AgentState& agent, const std::string& goal,
+  PerceptionOutput run(const Frame& frame, const building::Building& building, const AgentState& agent, const std::string& goal,
                        Rng& rng, Rng& mask_rng) const;
   const PerceptionParams& params() const { return params_; }
 

@@ -9,9 +9,9 @@
 #include <memory>
 #include <vector>
 
+#include "fsnav/building/building.hpp"
+#include "fsnav/building/categories.hpp"
 #include "fsnav/common/image.hpp"
-#include "fsnav/sim/categories.hpp"
-#include "fsnav/sim/building.hpp"
 #include "fsnav/sim/motion.hpp"
 
 namespace fsnav::sim {
@@ -50,7 +50,7 @@ struct Frame {
 
 class Renderer {
  public:
-  Renderer(const Building& building, CameraParams camera);
+  Renderer(const building::Building& building, CameraParams camera);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -65,11 +65,11 @@ class Renderer {
   struct Scratch;
   const PixelRays& rays_for_tilt(double tilt) const;
   // One 2-D march per horizontal ray: the walls, boxes and ramps it meets, the cells it sees.
-  void march_rays(const AgentState& agent, const Floor& floor, const PixelRays& rays, Frame& frame) const;
+  void march_rays(const AgentState& agent, const building::Floor& floor, const PixelRays& rays, Frame& frame) const;
 
-  const Building& building_;
+  const building::Building& building_;
   CameraParams camera_;
-  std::vector<Rgb> object_colours_;  // by object index
+  std::vector<building::Rgb> object_colours_;  // by object index
   mutable std::map<long, std::unique_ptr<PixelRays>> rays_by_tilt_;  // cache, keyed by tilt in µrad
   mutable std::unique_ptr<Scratch> scratch_;
 };

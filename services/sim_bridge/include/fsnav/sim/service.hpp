@@ -51,12 +51,12 @@ class SimService {
   void republish_step();
   void publish_clock();
   void finish();
-  const Building* building_for(const std::string& name_or_path, std::string& error);
+  const building::Building* building_for(const std::string& name_or_path, std::string& error);
 
   SimSettings settings_;
   Perception perception_;
   std::unique_ptr<Io> io_;
-  std::map<std::string, std::unique_ptr<Building>> buildings_;  // loaded once, by path
+  std::map<std::string, std::unique_ptr<building::Building>> buildings_;  // loaded once, by path
   std::map<std::string, std::unique_ptr<Renderer>> renderers_;
   std::unique_ptr<Episode> episode_;
   std::string run_id_, arm_;

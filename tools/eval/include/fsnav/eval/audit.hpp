@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "fsnav/eval/record.hpp"
 #include "fsnav/episode_log/episode_log.hpp"
+#include "fsnav/eval/record.hpp"
 
 namespace fsnav::eval {
 

@@ -11,10 +11,10 @@
 #include <optional>
 #include <string>
 
+#include "fsnav/building/building.hpp"
 #include "fsnav/common/expected.hpp"
 #include "fsnav/common/image.hpp"
 #include "fsnav/episode_log/episode_log.hpp"
-#include "fsnav/sim/building.hpp"
 
 namespace fsnav::map {
 
@@ -47,7 +47,7 @@ struct MapPicture {
 };
 
 // Renders a floor of the log; the error names what is missing (e.g. a floor not in the log).
-Expected<MapPicture, std::string> render_map(const episode_log::EpisodeLog& log, const sim::Building* building,
+Expected<MapPicture, std::string> render_map(const episode_log::EpisodeLog& log, const building::Building* building,
                                              const RenderOptions& options);
 
 }  // namespace fsnav::map

@@ -1,9 +1,9 @@
-#include "fsnav/sim/categories.hpp"
+#include "fsnav/building/categories.hpp"
 
 #include <algorithm>
 #include <map>
 
-namespace fsnav::sim {
+namespace fsnav::building {
 
 namespace {
 
@@ -152,4 +152,4 @@ Rgb category_colour(const std::string& category) { return colour_from_hash(hash_
 
 Rgb room_colour(const std::string& room_type) { return colour_from_hash(hash_name(room_type) * 2654435761u, 150, 90); }
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::building

@@ -8,7 +8,7 @@
 #include "fsnav/common/expected.hpp"
 #include "fsnav/common/geometry.hpp"
 
-namespace fsnav::sim {
+namespace fsnav::building {
 
 inline constexpr const char* kBuildingFormat = "fsnav-building/1";
 
@@ -109,4 +109,4 @@ Expected<std::string, std::string> write_building(const Building& building, cons
 // nor inside an object box. The loader and the generator both call it.
 void derive_masks(Building& building);
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::building

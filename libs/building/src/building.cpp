@@ -1,4 +1,4 @@
-#include "fsnav/sim/building.hpp"
+#include "fsnav/building/building.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "fsnav/common/image.hpp"
 
-namespace fsnav::sim {
+namespace fsnav::building {
 
 Mask make_mask(int rows, int cols, uint8_t value) {
   Mask m;
@@ -163,4 +163,4 @@ Expected<std::string, std::string> write_building(const Building& b, const std::
   return path;
 }
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::building

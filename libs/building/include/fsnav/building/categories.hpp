@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace fsnav::sim {
+namespace fsnav::building {
 
 // HM3D ObjectNav's six goal categories.
 const std::vector<std::string>& hm3d_categories();
@@ -42,4 +42,4 @@ struct Rgb {
 Rgb category_colour(const std::string& category);
 Rgb room_colour(const std::string& room_type);
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::building

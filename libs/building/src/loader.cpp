@@ -5,11 +5,11 @@
 #include <set>
 #include <sstream>
 
+#include "fsnav/building/building.hpp"
+#include "fsnav/building/categories.hpp"
 #include "fsnav/common/image.hpp"
-#include "fsnav/sim/building.hpp"
-#include "fsnav/sim/categories.hpp"
 
-namespace fsnav::sim {
+namespace fsnav::building {
 
 namespace {
 
@@ -243,4 +243,4 @@ Expected<Building, std::string> load_building(const std::string& json_path) {
   }
 }
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::building
