@@ -1,5 +1,5 @@
 #pragma once
-// The JSON each typed task must return (docs/vlm_proxy.md). The deliberator and the gate
+// The JSON each typed task must return (docs/vlm_proxy.md). The proxy and the gate
 // include this header: the schemas go to the model as response_format, and
 // check_task_reply() is the one place that decides whether a parsed reply is usable.
 //
