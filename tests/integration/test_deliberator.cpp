@@ -7,7 +7,7 @@
 
 #include "fsnav/sim/episodes.hpp"
 #include "fsnav/sim/navigation.hpp"
-#include "fsnav/vlm/client.hpp"
+#include "fsnav/vlm_client/client.hpp"
 #include "slow_stack.hpp"
 
 namespace fsnav::integration {
@@ -76,7 +76,7 @@ Eigen::Vector3d view_of(const Scene& s, const Eigen::Vector2d& p) {
 }
 
 vlm::Counters run_counters(const SlowStack& stack, const Driver& driver) {
-  vlm::VlmClient client(stack.proxy_address());
+  vlm_client::VlmClient client(stack.proxy_address());
   auto counters = client.run_counters(driver.run_key(), std::chrono::steady_clock::now() + 5s);
   if (!counters) throw std::runtime_error(counters.error());
   return *counters;
@@ -226,7 +226,7 @@ TEST(DeliberatorWithSimProxy, EscapeHeadingsAvoidTriedOnesThenTheProxyDies) {
 
 // A pose from which the oracle's view shows nothing at all: every ray of the fan leaves
 // the navigable mask within 0.15 m (facing into a corner).
-std::vector<std::pair<Eigen::Vector2d, double>> boxed_in_views(const sim::Floor& f) {
+std::vector<std::pair<Eigen::Vector2d, double>> boxed_in_views(const building::Floor& f) {
   std::vector<std::pair<Eigen::Vector2d, double>> out;
   for (const auto& p : navigable_points(f, 2)) {
     for (int k = 0; k < 24; ++k) {
@@ -246,7 +246,7 @@ TEST(DeliberatorWithSimProxy, RescanMontageChecksEveryTile) {
   TempDir dir("rescan");
   const Scene s(dir, 8);
   const auto& e = s.episode;
-  const sim::Floor& floor = s.world.building.floors[0];
+  const building::Floor& floor = s.world.building.floors[0];
   SlowStack stack(173, dir, {.memory = true, .deliberator = true});
   Driver driver(173);
   ASSERT_TRUE(driver.start_episode(s.world, "integ-rescan:0", e.goal_category, 0, e.start_x, e.start_y, e.start_yaw))
@@ -307,7 +307,7 @@ FloorScene make_floor_scene(const TempDir& dir) {
     g.floors = 2;
     g.width_m = 14;
     g.depth_m = 10;
-    const sim::Building b = sim::generate_building(g);
+    const building::Building b = sim::generate_building(g);
     for (const auto& goal : kGoals) {
       const sim::GoalField field = sim::goal_field(b, goal);
       if (field.instances_with_view_points.empty()) continue;
