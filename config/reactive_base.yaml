@@ -28,6 +28,8 @@ frontiers:
   min_size_cells: 8           # 0.4 m of boundary
   value_radius_m: 0.5         # a frontier's value: mean of the value map within this radius
   switch_margin: 0.05         # hysteresis against flip-flopping between frontiers
+  distance_weight_per_m: 0.01 # utility = value - 0.01 per metre: a value gap within the no-cue noise (1 SD, 0.03) is
+                              # worth 3 m of travel, a real cue (0.1 over the no-cue level) 10 m (docs/reactive_base.md)
   match_radius_m: 1.0         # frontiers this close across steps are the same frontier
   reached_radius_m: 0.5
 planner:
@@ -60,11 +62,11 @@ triggers:
   floor_stall_min_gain_m2: 9.0 # house floor) uncovered less than 9 m², one small room (3 m x 3 m; the generator's
                                # rooms are 2.8-5 m wide): staying yields less than the opening scan of a new floor
   floor_stall_value_below: 0.0  # the value rule, OFF: > 0 also stalls a floor when, after that window on it, no
-                               # frontier's value reaches this. The candidate is 0.18: the image-text score of a view
-                               # with neither the goal, nor objects that co-occur with it, nor a room it belongs in is
-                               # 0.12 +- 0.03 (config/perception.yaml image_text base, noise_sd), 0.18 two SDs above.
-                               # Off because with it a robot is stranded on an upper floor it went to for nothing
-                               # (docs/reactive_base.md "When each floor rule fires").
+                               # frontier's value reaches this while a known floor has not been visited. The candidate
+                               # is 0.18: the image-text score of a view with neither the goal, nor objects that co-occur
+                               # with it, nor a room it belongs in is 0.12 +- 0.03 (config/perception.yaml image_text
+                               # base, noise_sd), 0.18 two SDs above. Off because it sends the robot to a stair seen from
+                               # afar, whose estimate is off (docs/reactive_base.md "When each floor rule fires").
   rescans_per_floor: 2
 floors:                       # floors from the pose's z, never from the sim's floor index (docs/reactive_base.md "Floors")
   gap_m: 1.5                  # a level pose within 1.5 m of a known floor plane is on it; farther from all: a new floor.

@@ -108,31 +108,32 @@ TEST(ReactiveBase, AWrongFloorIndexChangesNoDecision) {
 }
 
 // A floor with frontiers left and area still coming in stalls once a window of steps shows no
-// frontier with a cue of the goal; not before a full window on the floor, and not while one
-// frontier scores at the no-cue level's threshold.
+// frontier with a cue of the goal; not before a full window on the floor, not while one
+// frontier scores at the no-cue level's threshold, and not once every known floor is visited.
 TEST(FloorStall, AFloorStallsByGainOrByValueAfterAFullWindow) {
   TriggerConfig t = base_config().triggers;
   t.floor_stall_value_below = 0.18;  // the rule's candidate value (off as shipped)
   auto floor = make_floor(0, 0, 0, base_config());
-  EXPECT_EQ(floor_stall_cause(*floor, t), FloorStallCause::NoFrontier);
+  EXPECT_EQ(floor_stall_cause(*floor, t, true), FloorStallCause::NoFrontier);
   Frontier dull;
   dull.value = t.floor_stall_value_below - 0.01;
   floor->frontiers = {dull, dull};
   for (int k = 0; k + 1 < t.floor_stall_window; ++k) floor->explored_history.push_back(1.0 * k);
-  EXPECT_EQ(floor_stall_cause(*floor, t), FloorStallCause::None) << "one step short of the window";
+  EXPECT_EQ(floor_stall_cause(*floor, t, true), FloorStallCause::None) << "one step short of the window";
   floor->explored_history.push_back(1.0 * t.floor_stall_window);
-  EXPECT_EQ(floor_stall_cause(*floor, t), FloorStallCause::NoValue) << "80 m² more, but no cue anywhere";
+  EXPECT_EQ(floor_stall_cause(*floor, t, true), FloorStallCause::NoValue) << "80 m² more, but no cue anywhere";
+  EXPECT_EQ(floor_stall_cause(*floor, t, false), FloorStallCause::None) << "no floor left to try: the value rule is moot";
   Frontier cue;
   cue.value = t.floor_stall_value_below;
   floor->frontiers.push_back(cue);
-  EXPECT_EQ(floor_stall_cause(*floor, t), FloorStallCause::None);
+  EXPECT_EQ(floor_stall_cause(*floor, t, true), FloorStallCause::None);
   for (double& m2 : floor->explored_history) m2 = 50.0;
-  EXPECT_EQ(floor_stall_cause(*floor, t), FloorStallCause::NoGain) << "a cue, but nothing gained in the window";
+  EXPECT_EQ(floor_stall_cause(*floor, t, true), FloorStallCause::NoGain) << "a cue, but nothing gained in the window";
   TriggerConfig off = t;
   off.floor_stall_value_below = 0;
   floor->frontiers = {dull};
   floor->explored_history.back() = 100.0;
-  EXPECT_EQ(floor_stall_cause(*floor, off), FloorStallCause::None) << "the value rule turned off";
+  EXPECT_EQ(floor_stall_cause(*floor, off, true), FloorStallCause::None) << "the value rule turned off";
 }
 
 }  // namespace

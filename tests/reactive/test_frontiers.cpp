@@ -83,5 +83,28 @@ TEST(Frontiers, TrackerKeepsIdsAndDiscoveryKeyframes) {
   EXPECT_EQ(second[0].discovery_keyframe_id, 7u);
 }
 
+Frontier frontier_at(uint32_t id, double value, double distance_m) {
+  Frontier f;
+  f.id = id;
+  f.value = value;
+  f.distance_m = distance_m;
+  return f;
+}
+
+// With no weight the choice is VLFM's argmax of value; a weight trades value for distance, so
+// a value gap within the no-cue noise no longer sends the robot across the building.
+TEST(Frontiers, TheBestFrontierTradesValueForDistanceByTheWeight) {
+  const std::vector<Frontier> frontiers = {frontier_at(1, 0.15, 2.0), frontier_at(2, 0.17, 12.0)};
+  EXPECT_EQ(best_frontier(frontiers, 0.0)->id, 2u) << "argmax of value";
+  EXPECT_EQ(best_frontier(frontiers, 0.01)->id, 1u) << "0.02 of value is worth less than 10 m at 0.01/m";
+  EXPECT_DOUBLE_EQ(frontier_utility(frontiers[1], 0.01), 0.17 - 0.12);
+  const std::vector<Frontier> cue = {frontier_at(1, 0.12, 2.0), frontier_at(2, 0.25, 12.0)};
+  EXPECT_EQ(best_frontier(cue, 0.01)->id, 2u) << "a real cue is still worth the walk";
+  const std::vector<Frontier> tie = {frontier_at(1, 0.2, 5.0), frontier_at(2, 0.2, 3.0)};
+  EXPECT_EQ(best_frontier(tie, 0.0)->id, 2u) << "equal utility: the nearer one";
+  const std::vector<Frontier> none;
+  EXPECT_TRUE(best_frontier(none, 0.01) == none.end());
+}
+
 }  // namespace
 }  // namespace fsnav::reactive

@@ -4,7 +4,7 @@
 
 namespace fsnav::reactive {
 
-FloorStallCause floor_stall_cause(const FloorState& f, const TriggerConfig& config) {
+FloorStallCause floor_stall_cause(const FloorState& f, const TriggerConfig& config, bool unvisited_floor_known) {
   if (f.frontiers.empty()) return FloorStallCause::NoFrontier;
   if (static_cast<int>(f.explored_history.size()) < config.floor_stall_window) return FloorStallCause::None;
   // Frontiers left, but staying yields less than the opening scan of a floor not explored yet.
@@ -12,11 +12,16 @@ FloorStallCause floor_stall_cause(const FloorState& f, const TriggerConfig& conf
     return FloorStallCause::NoGain;
   }
   if (config.floor_stall_value_below <= 0) return FloorStallCause::None;  // the value rule is off
+  if (!unvisited_floor_known) return FloorStallCause::None;
   // Frontiers left and area still coming, but none of them shows a cue of the goal: a large
   // floor would otherwise hold the robot until the step limit.
   const bool any_cue = std::any_of(f.frontiers.begin(), f.frontiers.end(),
                                    [&](const Frontier& fr) { return fr.value >= config.floor_stall_value_below; });
   return any_cue ? FloorStallCause::None : FloorStallCause::NoValue;
+}
+
+bool gave_up(FloorStallCause cause) {
+  return cause == FloorStallCause::NoFrontier || cause == FloorStallCause::NoGain;
 }
 
 const char* to_string(FloorStallCause cause) {

@@ -132,9 +132,15 @@ void FrontierTracker::track(std::vector<Frontier>& frontiers, uint32_t keyframe_
   previous_ = frontiers;
 }
 
-std::vector<Frontier>::const_iterator argmax_frontier(const std::vector<Frontier>& frontiers) {
-  return std::max_element(frontiers.begin(), frontiers.end(), [](const Frontier& a, const Frontier& b) {
-    if (std::abs(a.value - b.value) > 1e-6) return a.value < b.value;
+double frontier_utility(const Frontier& frontier, double distance_weight_per_m) {
+  return frontier.value - distance_weight_per_m * frontier.distance_m;
+}
+
+std::vector<Frontier>::const_iterator best_frontier(const std::vector<Frontier>& frontiers,
+                                                    double distance_weight_per_m) {
+  return std::max_element(frontiers.begin(), frontiers.end(), [&](const Frontier& a, const Frontier& b) {
+    const double ua = frontier_utility(a, distance_weight_per_m), ub = frontier_utility(b, distance_weight_per_m);
+    if (std::abs(ua - ub) > 1e-6) return ua < ub;
     return a.distance_m > b.distance_m;
   });
 }

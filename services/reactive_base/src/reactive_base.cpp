@@ -467,9 +467,12 @@ void ReactiveBase::detect_triggers(const StepInput& input, PerceptionOutput& out
     emit(TriggerKind::FrontierExhaustion, out);
   }
 
-  if (floor_stalled(f) && known_floor_count() >= 2 && retrigger_.allowed(TriggerKind::FloorStall, step_)) {
+  const FloorStallCause stall = floor_stall_cause(f, config_.triggers, unvisited_floor_known());
+  if (stall != FloorStallCause::None && known_floor_count() >= 2 && retrigger_.allowed(TriggerKind::FloorStall, step_)) {
     ++firings_[static_cast<size_t>(TriggerKind::FloorStall)];
+    f.last_stall = stall;
     f.explored_history.clear();  // a floor the robot stays on is judged again over a fresh window
+    spdlog::info("step {}: floor {} stalls ({})", step_, floor_index_, to_string(stall));
     emit(TriggerKind::FloorStall, out);
   }
 }
@@ -547,7 +550,7 @@ void ReactiveBase::describe_base_choice(TriggerOutcome& outcome) const {
   switch (outcome.kind) {
     case TriggerKind::DistantFrontier: {
       const auto& frontiers = floors_.at(floor_index_)->frontiers;
-      const auto best = argmax_frontier(frontiers);
+      const auto best = best_frontier(frontiers, config_.frontiers.distance_weight_per_m);
       outcome.base_choice = best == frontiers.end() ? "no target" : fmt::format("frontier {}", best->id);
       if (best != frontiers.end()) outcome.base_value = best->value;
       return;
@@ -653,17 +656,20 @@ std::vector<FrontierSummary> ReactiveBase::frontier_summaries() const {
   return out;
 }
 
-bool ReactiveBase::floor_stalled(const FloorState& f) const {
-  return floor_stall_cause(f, config_.triggers) != FloorStallCause::None;
-}
-
-int ReactiveBase::known_floor_count() const {
+std::set<int> ReactiveBase::known_floors() const {
   std::set<int> known;
   for (const auto& [index, f] : floors_) {
     known.insert(index);
     for (const StairLandmark& s : f->stairs(kStairUpHeight)) known.insert(s.to_floor);
   }
-  return static_cast<int>(known.size());
+  return known;
+}
+
+int ReactiveBase::known_floor_count() const { return static_cast<int>(known_floors().size()); }
+
+bool ReactiveBase::unvisited_floor_known() const {
+  const std::set<int> known = known_floors();
+  return std::any_of(known.begin(), known.end(), [&](int index) { return !floor(index); });
 }
 
 }  // namespace fsnav::reactive

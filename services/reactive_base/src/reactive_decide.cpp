@@ -196,9 +196,12 @@ std::optional<ActionKind> ReactiveBase::act_frontier(Eigen::Vector2d& target) {
   // Keep following the current frontier if it still exists and is not reached.
   const Frontier* current = followed_frontier();
   for (size_t attempt = 0; attempt < 3 && !candidates.empty(); ++attempt) {
-    auto best = argmax_frontier(candidates);
+    const double weight = config_.frontiers.distance_weight_per_m;
+    auto best = best_frontier(candidates, weight);
     const Frontier* chosen = &*best;
-    if (current && best->value <= current->value + config_.frontiers.switch_margin) chosen = current;
+    if (current && frontier_utility(*best, weight) <= frontier_utility(*current, weight) + config_.frontiers.switch_margin) {
+      chosen = current;
+    }
     if (auto a = go_to(chosen->waypoint, config_.frontiers.reached_radius_m / 2)) {
       frontier_target_ = *chosen;
       target = chosen->waypoint;
@@ -227,11 +230,8 @@ bool ReactiveBase::start_stairs(std::optional<int> wanted_floor) {
     const double penalty = wanted_floor && destination != *wanted_floor ? 1e6 : 0.0;
     std::set<int> seen{floor_index_};
     if (!wanted_floor && !worth_visiting(destination, seen)) continue;
-    const bool failed = std::any_of(failed_stairs_.begin(), failed_stairs_.end(), [&](const Eigen::Vector2d& p) {
-      return (p - s.position).norm() <= config_.stairs.merge_radius_m;
-    });
     const double d = (s.position - position()).norm() + penalty;
-    if (!failed && d < best_distance) {
+    if (!stair_failed(s.position) && d < best_distance) {
       best_distance = d;
       best = &s;
     }
@@ -314,16 +314,48 @@ double ReactiveBase::base_recovery_heading() const {
   return best_heading;
 }
 
+bool ReactiveBase::stair_failed(const Eigen::Vector2d& position) const {
+  return std::any_of(failed_stairs_.begin(), failed_stairs_.end(), [&](const Eigen::Vector2d& p) {
+    return (p - position).norm() <= config_.stairs.merge_radius_m;
+  });
+}
+
+std::optional<int> ReactiveBase::floor_rank(int index, std::set<int>& seen) const {
+  const FloorState* there = floor(index);
+  if (!there) return 0;                                                // not visited yet
+  if (!there->exhausted && !gave_up(there->last_stall)) return 1;      // left while area still came
+  seen.insert(index);
+  std::optional<int> best;
+  for (const StairLandmark& s : there->stairs(kStairUpHeight)) {
+    if (seen.count(s.to_floor)) continue;
+    const auto rank = floor_rank(s.to_floor, seen);
+    if (rank && (!best || *rank < *best)) best = rank;
+  }
+  return best;
+}
+
 std::optional<int> ReactiveBase::base_floor_choice() const {
   if (stairs_.phase != StairPhase::Idle) return std::nullopt;
-  for (const StairLandmark& s : floors_.at(floor_index_)->stairs(kStairUpHeight)) {
-    const int destination = s.to_floor;
-    const bool failed = std::any_of(failed_stairs_.begin(), failed_stairs_.end(), [&](const Eigen::Vector2d& p) {
-      return (p - s.position).norm() <= config_.stairs.merge_radius_m;
-    });
-    if (!floor(destination) && !failed) return destination;
+  const FloorState& f = *floors_.at(floor_index_);
+  // Going back is worth its stairs only when this floor gave up; a floor left for lack of a
+  // cue while this one also lacks one would only trade places.
+  const bool may_return = gave_up(f.last_stall);
+  std::optional<int> choice;
+  int best_rank = 0;
+  double best_distance = INFINITY;
+  for (const StairLandmark& s : f.stairs(kStairUpHeight)) {
+    if (stair_failed(s.position)) continue;
+    std::set<int> seen{floor_index_};
+    const auto rank = floor_rank(s.to_floor, seen);
+    if (!rank || (*rank > 0 && !may_return)) continue;
+    const double d = (s.position - position()).norm();
+    if (!choice || *rank < best_rank || (*rank == best_rank && d < best_distance)) {
+      choice = s.to_floor;
+      best_rank = *rank;
+      best_distance = d;
+    }
   }
-  return std::nullopt;
+  return choice;
 }
 
 void ReactiveBase::note_fallback(FallbackCause cause) {
@@ -356,13 +388,10 @@ void ReactiveBase::apply_unanswered_triggers() {
     if (std::find(answered_.begin(), answered_.end(), kind) != answered_.end()) continue;
     if (kind == TriggerKind::ContactStall || kind == TriggerKind::NoDisplacement) queue_base_recovery();
     // Nobody decided the floor question: the base's own answer is to take known stairs to a
-    // floor it has not been on (otherwise a floor whose frontiers never run out, e.g. ones
-    // it cannot reach, holds it for the whole episode). Known floors are left to the slow layer.
-    if (kind == TriggerKind::FloorStall && stairs_.phase == StairPhase::Idle) {
-      for (const StairLandmark& s : here().stairs(kStairUpHeight)) {
-        const int destination = s.to_floor;
-        if (!floor(destination) && start_stairs(destination)) break;
-      }
+    // floor it has not been on, or back to one left for lack of a cue (otherwise a floor whose
+    // frontiers never run out, e.g. ones it cannot reach, holds it for the whole episode).
+    if (kind == TriggerKind::FloorStall) {
+      if (const auto destination = base_floor_choice()) start_stairs(*destination);
     }
   }
   answered_ = raised_;  // handled once

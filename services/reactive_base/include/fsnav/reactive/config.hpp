@@ -36,7 +36,8 @@ struct ObjectConfig {
 struct FrontierConfig {
   int min_size_cells = 8;
   double value_radius_m = 0.5;
-  double switch_margin = 0.05;     // a new frontier must beat the current one by this value
+  double switch_margin = 0.05;     // a new frontier must beat the current one by this utility
+  double distance_weight_per_m = 0.0;  // utility = value - this x metres to the frontier
   double match_radius_m = 1.0;     // frontiers this close across steps keep their id
   double reached_radius_m = 0.5;
 };

@@ -6,16 +6,15 @@
 
 namespace fsnav::reactive {
 
-enum class FloorStallCause {
-  None,
-  NoFrontier,  // nothing left to explore
-  NoGain,      // the last window of steps uncovered less than one small room
-  NoValue,     // a window of steps on the floor, and no frontier's value above the no-cue level
-};
-
 // Why the floor `f` stalls, or None. The gain and value tests need a full window of steps on
-// the floor, so a floor just arrived on is given its opening scan and first rooms.
-FloorStallCause floor_stall_cause(const FloorState& f, const TriggerConfig& config);
+// the floor, so a floor just arrived on is given its opening scan and first rooms. The value
+// test applies only while a known floor has not been visited (`unvisited_floor_known`): a
+// floor without a cue is left for one that may have it, and once every known floor has been
+// seen, none is known to be better, so only the gain and the frontiers decide.
+FloorStallCause floor_stall_cause(const FloorState& f, const TriggerConfig& config, bool unvisited_floor_known);
+
+// A stall by gain or frontiers: the floor gave up, and nothing draws the robot back to it.
+bool gave_up(FloorStallCause cause);
 
 const char* to_string(FloorStallCause cause);
 

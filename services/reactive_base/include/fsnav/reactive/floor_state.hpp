@@ -23,6 +23,14 @@ struct StairLandmark {
   std::optional<double> heading;
 };
 
+// Why a floor stalled (docs/reactive_base.md, "Floors").
+enum class FloorStallCause {
+  None,
+  NoFrontier,  // nothing left to explore
+  NoGain,      // the last window of steps uncovered less than one small room
+  NoValue,     // a window of steps on the floor, and no frontier's value above the no-cue level
+};
+
 struct FloorState {
   FloorState(int index, const GridTransform& transform, int cells, const ReactiveConfig& config)
       : index(index),
@@ -45,6 +53,9 @@ struct FloorState {
   int scan_remaining;
   int rescans = 0;
   bool exhausted = false;  // no frontier left and nothing recovered it
+  // The cause of the floor's last stall. A floor left for lack of a cue still had area coming
+  // and is worth coming back to; one that stalled by its gain or its frontiers gave up.
+  FloorStallCause last_stall = FloorStallCause::None;
 
   // Passages first, then the stairs seen: one whose points rise above `floor_z_threshold`
   // leads to the floor above, any other to the floor below.

@@ -32,9 +32,14 @@ enum class FrontierCells { OutsideInflation, IncludingInflation };
 std::vector<Frontier> extract_frontiers(const OccupancyMap& map, int min_size_cells,
                                         FrontierCells cells = FrontierCells::OutsideInflation);
 
-// The reactive base's own choice (argmax): the highest value; among equal values, the nearer
+// What a frontier is worth to the reactive base: its value less `distance_weight_per_m` for
+// each metre to it. With weight 0 it is VLFM's argmax of value.
+double frontier_utility(const Frontier& frontier, double distance_weight_per_m);
+
+// The reactive base's own choice: the highest utility; among equal utilities, the nearer
 // one. end() when there is none.
-std::vector<Frontier>::const_iterator argmax_frontier(const std::vector<Frontier>& frontiers);
+std::vector<Frontier>::const_iterator best_frontier(const std::vector<Frontier>& frontiers,
+                                                    double distance_weight_per_m);
 
 class FrontierTracker {
  public:

@@ -119,12 +119,19 @@ class ReactiveBase {
   // A floor not visited, not exhausted, or with a known stair on to one that is (not via `seen`).
   bool worth_visiting(int index, std::set<int>& seen) const;
   void fail_stairs();
+  // An attempt at a stair near `position` did not change the floor.
+  bool stair_failed(const Eigen::Vector2d& position) const;
   void queue_base_recovery();
   // The heading (world frame) the base's own recovery would take now: the longest clear run
   // in its map among the directions not tried in this stall.
   double base_recovery_heading() const;
-  // The floor the base would take known stairs to on a floor stall: one it has not been on.
+  // The floor the base would take known stairs to on a floor stall: the nearest one it has not
+  // been on; failing that, after a stall by gain or frontiers, the nearest visited floor left
+  // for lack of a cue (floors on the way count by the one they lead to).
   std::optional<int> base_floor_choice() const;
+  // How a floor ranks as a destination of the base's floor choice (lower is better), through
+  // the floors it leads to and not via `seen`; none when it is no destination.
+  std::optional<int> floor_rank(int index, std::set<int>& seen) const;
   // The audit's words for the base's answer to a trigger and for a command's answer.
   void describe_base_choice(TriggerOutcome& outcome) const;
   void describe_command(TriggerOutcome& outcome, const DeliberatorCommand& command) const;
@@ -147,9 +154,10 @@ public:
 
  private:
   std::vector<FrontierSummary> frontier_summaries() const;
+  // The floors visited and the ones known only by a stair seen or taken.
+  std::set<int> known_floors() const;
   int known_floor_count() const;
-  // The floor-stall test: no frontier left, or less than the configured gain over the window.
-  bool floor_stalled(const FloorState& f) const;
+  bool unvisited_floor_known() const;
   FloorState& here() { return *floors_.at(floor_index_); }
   Eigen::Vector2d position() const { return {pose_.x, pose_.y}; }
 
