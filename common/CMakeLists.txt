@@ -1,5 +1,6 @@
 add_library(fsnav_common STATIC
   src/base64.cpp
+  src/command_line.cpp
   src/config.cpp
   src/domain_claim.cpp
   src/image.cpp

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <stdexcept>
 #include <thread>
 
@@ -13,12 +14,6 @@
 namespace fsnav {
 
 namespace {
-std::string value_of(int& i, int argc, char** argv) {
-  const std::string flag = argv[i];
-  if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
-  return argv[++i];
-}
-
 int parse_domain(const std::string& text) {
   size_t used = 0;
   int domain = -1;
@@ -29,7 +24,7 @@ int parse_domain(const std::string& text) {
   }
   // Cyclone maps domain d to port 7400 + 250·d; 0..230 keeps ports below 65536.
   if (used != text.size() || domain < 0 || domain > 230) {
-    throw std::invalid_argument("--domain '" + text + "': allowed values are integers in [0, 230]");
+    throw CommandLineError("--domain '" + text + "': allowed values are integers in [0, 230]");
   }
   return domain;
 }
@@ -39,30 +34,39 @@ std::string parse_host_port(const std::string& text) {
   const std::string port = colon == std::string::npos ? "" : text.substr(colon + 1);
   const bool digits = !port.empty() && port.size() <= 5 && std::all_of(port.begin(), port.end(), ::isdigit);
   if (colon == 0 || !digits || std::stoi(port) > 65535) {
-    throw std::invalid_argument("--vlm-address '" + text + "': allowed values are HOST:PORT, e.g. 127.0.0.1:50051");
+    throw CommandLineError("--vlm-address '" + text + "': allowed values are HOST:PORT, e.g. 127.0.0.1:50051");
   }
   return text;
 }
+
+std::vector<Flag> service_flags(const std::vector<Flag>& own_flags) {
+  std::vector<Flag> flags = standard_service_flags();
+  flags.insert(flags.end(), own_flags.begin(), own_flags.end());
+  return flags;
+}
 }  // namespace
 
-ServiceOptions parse_service_args(const std::string& name, int argc, char** argv) {
+const std::vector<Flag>& standard_service_flags() {
+  static const std::vector<Flag> flags{
+      {"--domain", "N", "DDS domain, 0-230 (default 0); parallel stacks take different domains"},
+      {"--config-dir", "DIR", "the configuration folder (default config)"},
+      {"--log-level", "LEVEL", "trace, debug, info (default), warn, error or off"},
+      {"--log-dir", "DIR", "also log to DIR/<service>.log (default: stderr only)"},
+      {"--vlm-address", "HOST:PORT", "the stack's vlm_proxy, over the config files' address"},
+  };
+  return flags;
+}
+
+ServiceOptions parse_service_args(const std::string& name, int argc, char** argv, const std::vector<Flag>& own_flags) {
   ServiceOptions options;
   options.name = name;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--domain")
-      options.domain = parse_domain(value_of(i, argc, argv));
-    else if (arg == "--config-dir")
-      options.config_dir = value_of(i, argc, argv);
-    else if (arg == "--log-level")
-      options.log_level = value_of(i, argc, argv);
-    else if (arg == "--log-dir")
-      options.log_dir = value_of(i, argc, argv);
-    else if (arg == "--vlm-address")
-      options.vlm_address = parse_host_port(value_of(i, argc, argv));
-    else
-      options.extra.push_back(arg);
-  }
+  options.command_line = CommandLine::parse(service_flags(own_flags), argc, argv);
+  const CommandLine& line = options.command_line;
+  if (auto domain = line.value("--domain")) options.domain = parse_domain(*domain);
+  options.config_dir = line.value_or("--config-dir", options.config_dir);
+  options.log_level = line.value_or("--log-level", options.log_level);
+  options.log_dir = line.value_or("--log-dir", options.log_dir);
+  if (auto address = line.value("--vlm-address")) options.vlm_address = parse_host_port(*address);
   return options;
 }
 
@@ -96,10 +100,24 @@ void ServiceNode::run(const std::function<void()>& tick) {
   spdlog::info("{} stopping on signal", options_.name);
 }
 
-int run_service(const std::string& name, int argc, char** argv, const std::function<void(ServiceNode&)>& body) {
+int run_service(const std::string& name, const ServiceUsage& usage, int argc, char** argv,
+                const std::function<void(ServiceNode&)>& body) {
+  ServiceOptions options;
+  try {
+    options = parse_service_args(name, argc, argv, usage.flags);
+  } catch (const CommandLineError& e) {
+    std::cerr << name << ": " << e.what() << "\n(" << name << " --help prints the usage)\n";
+    return 2;
+  }
+  if (options.command_line.help()) {
+    std::cout << usage_text(name, service_flags(usage.flags), usage.notes);
+    return 0;
+  }
+  if (usage.tool_mode) {
+    if (auto code = usage.tool_mode(options.command_line)) return *code;
+  }
   ShutdownSignal::install();
   try {
-    ServiceOptions options = parse_service_args(name, argc, argv);
     std::string log_file;
     if (!options.log_dir.empty()) {
       std::filesystem::create_directories(options.log_dir);
@@ -113,6 +131,10 @@ int run_service(const std::string& name, int argc, char** argv, const std::funct
     spdlog::error("{}: {}", name, e.what());
     return 1;
   }
+}
+
+int run_service(const std::string& name, int argc, char** argv, const std::function<void(ServiceNode&)>& body) {
+  return run_service(name, ServiceUsage{}, argc, argv, body);
 }
 
 }  // namespace fsnav

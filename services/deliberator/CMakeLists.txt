@@ -10,7 +10,8 @@ add_library(fsnav_delib STATIC
   src/recovery_loop.cpp
   src/frontier_loop.cpp
   src/rescan_loop.cpp
-  src/floor_loop.cpp)
+  src/floor_loop.cpp
+  src/deliberator_node.cpp)
 target_include_directories(fsnav_delib PUBLIC include PRIVATE src)
 target_link_libraries(fsnav_delib PUBLIC fsnav_slow PRIVATE fsnav_warnings)
 

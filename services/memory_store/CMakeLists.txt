@@ -2,6 +2,7 @@ add_library(fsnav_memory STATIC
   src/coordinate_memory.cpp
   src/keyframe_store.cpp
   src/memory_config.cpp
+  src/memory_node.cpp
   src/memory_reads.cpp
   src/memory_service.cpp
   src/montage.cpp

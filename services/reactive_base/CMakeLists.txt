@@ -2,6 +2,7 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search segmentation)
 
 add_library(fsnav_reactive STATIC
   src/arbiter.cpp
+  src/base_node.cpp
   src/config.cpp
   src/detection.cpp
   src/episode_recorder.cpp
@@ -10,12 +11,15 @@ add_library(fsnav_reactive STATIC
   src/frontiers.cpp
   src/gate_ledger.cpp
   src/mask.cpp
+  src/messages.cpp
   src/names.cpp
   src/object_map.cpp
   src/occupancy_map.cpp
   src/planner.cpp
   src/reactive_base.cpp
   src/reactive_decide.cpp
+  src/slow_layer_waits.cpp
+  src/step_pairing.cpp
   src/triggers.cpp
   src/value_map.cpp
   src/view_scan.cpp)
@@ -30,5 +34,5 @@ list(REMOVE_ITEM pcl_include_dirs /usr/include)
 target_include_directories(fsnav_reactive SYSTEM PRIVATE ${pcl_include_dirs})
 target_link_libraries(fsnav_reactive PRIVATE ${PCL_LIBRARIES})
 
-add_executable(reactive_base main.cpp messages.cpp)
+add_executable(reactive_base main.cpp)
 target_link_libraries(reactive_base PRIVATE fsnav_reactive fsnav_common fsnav_warnings)

@@ -1,38 +1,20 @@
 // vlm_proxy: the gRPC service in front of the VLM backends (DESIGN.md §1). Wires the
-// configuration, the sim's oracle over DDS and SIGHUP to the logic in fsnav_vlm.
-//   vlm_proxy [--domain N] [--config-dir DIR] [--listen HOST:PORT] [--port-file FILE] [--backend NAME]
-#include <algorithm>
+// command line, the configuration, the sim's oracle over DDS and SIGHUP to the logic in fsnav_vlm.
+#include <spdlog/spdlog.h>
+
+#include <chrono>
 #include <csignal>
 #include <ctime>
 #include <fstream>
-#include <spdlog/spdlog.h>
 
 #include "fsnav/common/clock.hpp"
 #include "fsnav/common/service.hpp"
 #include "fsnav/vlm/admin.hpp"
 #include "fsnav/vlm/oracle.hpp"
+#include "fsnav/vlm/proxy_settings.hpp"
 #include "fsnav/vlm/server.hpp"
 
 namespace {
-
-struct ProxyFlags {
-  std::string listen;     // overrides the config's listen address
-  std::string port_file;  // the bound port is written here (for port 0)
-  std::string backend;    // overrides the config's backend (deployments choose it by environment)
-};
-
-ProxyFlags parse_flags(const std::vector<std::string>& extra) {
-  ProxyFlags flags;
-  for (size_t i = 0; i < extra.size(); ++i) {
-    const bool has_value = i + 1 < extra.size();
-    if (extra[i] == "--listen" && has_value) flags.listen = extra[++i];
-    else if (extra[i] == "--port-file" && has_value) flags.port_file = extra[++i];
-    else if (extra[i] == "--backend" && has_value) flags.backend = extra[++i];
-    else throw std::invalid_argument("unknown argument '" + extra[i] +
-                                     "' (allowed: --listen HOST:PORT, --port-file FILE, --backend NAME)");
-  }
-  return flags;
-}
 
 // True when SIGHUP arrived within `timeout` (SIGHUP is blocked in every thread).
 bool sighup_within(std::chrono::milliseconds timeout) {
@@ -45,19 +27,15 @@ bool sighup_within(std::chrono::milliseconds timeout) {
 
 void serve(fsnav::ServiceNode& node) {
   using namespace fsnav::vlm;
-  const ProxyFlags flags = parse_flags(node.options().extra);
+  const fsnav::CommandLine& flags = node.options().command_line;
   ProxySettings settings = ProxySettings::load(node.config_path("vlm_proxy.yaml"));
   if (!node.options().vlm_address.empty()) settings.listen = node.options().vlm_address;
-  if (!flags.listen.empty()) settings.listen = flags.listen;
-  if (!flags.backend.empty()) {
-    if (std::find(kBackendNames.begin(), kBackendNames.end(), flags.backend) == kBackendNames.end()) {
-      std::string allowed;
-      for (const auto& name : kBackendNames) allowed += (allowed.empty() ? "" : ", ") + name;
-      throw std::invalid_argument("--backend '" + flags.backend + "': allowed values are " + allowed);
-    }
-    settings.backend = flags.backend;
+  // An empty --listen leaves the address as it was; the parser allows only named backends.
+  if (auto listen = flags.value("--listen"); listen && !listen->empty()) settings.listen = *listen;
+  if (auto backend = flags.value("--backend")) settings.backend = *backend;
+  if (ensure_token_file(settings.admin_token_file)) {
+    spdlog::info("created admin token file {}", settings.admin_token_file);
   }
-  if (ensure_token_file(settings.admin_token_file)) spdlog::info("created admin token file {}", settings.admin_token_file);
 
   const BackendDeps deps{std::make_shared<DdsOracle>(node.participant(), "vlm_proxy"), settings.base_dir};
   fsnav::WallClock clock;
@@ -65,7 +43,9 @@ void serve(fsnav::ServiceNode& node) {
                  make_backend(settings.backend, settings.backend_settings(settings.backend), deps), clock);
   ProxyAdmin admin(proxy, settings, deps);
   VlmServer server(proxy, admin, settings.listen, settings.default_deadline_s);
-  if (!flags.port_file.empty()) std::ofstream(flags.port_file) << server.port() << '\n';
+  if (auto port_file = flags.value("--port-file"); port_file && !port_file->empty()) {
+    std::ofstream(*port_file) << server.port() << '\n';
+  }
   spdlog::info("backend {}; budgets {} calls / {} image calls per run, gate {}, floor {}", proxy.backend_name(),
                settings.limits.deliberation_calls, settings.limits.deliberation_image_calls,
                settings.limits.gate_calls, settings.limits.floor_calls);
@@ -87,5 +67,10 @@ int main(int argc, char** argv) {
   sigemptyset(&hup);
   sigaddset(&hup, SIGHUP);
   pthread_sigmask(SIG_BLOCK, &hup, nullptr);
-  return fsnav::run_service("vlm_proxy", argc, argv, serve);
+  const fsnav::ServiceUsage usage{
+      {{"--listen", "HOST:PORT", "listen here, over the config and --vlm-address; port 0 picks one"},
+       {"--port-file", "FILE", "write the bound port to FILE (for port 0)"},
+       {"--backend", "NAME", "the backend, over the config's", fsnav::vlm::kBackendNames}},
+      "Reads vlm_proxy.yaml of the --config-dir; SIGHUP reloads it."};
+  return fsnav::run_service("vlm_proxy", usage, argc, argv, serve);
 }

@@ -3,6 +3,7 @@ target_link_libraries(fsnav_test_dds_peer PRIVATE fsnav_common fsnav_warnings)
 
 fsnav_test(common config)
 fsnav_test(common service_args)
+fsnav_test(common command_line)
 fsnav_test(common base64)
 fsnav_test(common domain_claim LABELS dds)
 foreach(unit dds_roundtrip dds_liveliness dds_request_reply dds_durability dds_domains)

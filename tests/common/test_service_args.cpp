@@ -1,5 +1,5 @@
-// The standard service flags: each parsed, unknown ones left to the service, bad values
-// named with what is allowed.
+// The standard service flags: each parsed, a service's own flags kept for it, unknown ones
+// refused, bad values named with what is allowed.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -10,11 +10,13 @@
 
 namespace {
 
+const std::vector<fsnav::Flag> kOwnFlags{{"--episode-log-dir", "DIR", "episode logs"}};
+
 fsnav::ServiceOptions parse(std::vector<std::string> args) {
   args.insert(args.begin(), "svc");
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
-  return fsnav::parse_service_args("svc", static_cast<int>(argv.size()), argv.data());
+  return fsnav::parse_service_args("svc", static_cast<int>(argv.size()), argv.data(), kOwnFlags);
 }
 
 std::string error_of(std::vector<std::string> args) {
@@ -26,7 +28,7 @@ std::string error_of(std::vector<std::string> args) {
   return "";
 }
 
-TEST(ServiceArgs, StandardFlagsAreParsedAndTheRestIsTheServices) {
+TEST(ServiceArgs, StandardFlagsAreParsedAndTheOwnFlagsKeptForTheService) {
   const auto o = parse({"--domain", "42", "--config-dir", "/etc/fsnav", "--log-level", "debug", "--log-dir", "/tmp/l",
                         "--vlm-address", "127.0.0.1:50123", "--episode-log-dir", "/tmp/e"});
   EXPECT_EQ(o.name, "svc");
@@ -35,7 +37,13 @@ TEST(ServiceArgs, StandardFlagsAreParsedAndTheRestIsTheServices) {
   EXPECT_EQ(o.log_level, "debug");
   EXPECT_EQ(o.log_dir, "/tmp/l");
   EXPECT_EQ(o.vlm_address, "127.0.0.1:50123");
-  EXPECT_EQ(o.extra, (std::vector<std::string>{"--episode-log-dir", "/tmp/e"}));
+  EXPECT_EQ(o.command_line.value("--episode-log-dir"), "/tmp/e");
+}
+
+TEST(ServiceArgs, AFlagOfNoOneIsRefusedWithTheFlagsAllowed) {
+  const std::string message = error_of({"--domain", "3", "--bogus-flag"});
+  EXPECT_NE(message.find("'--bogus-flag'"), std::string::npos) << message;
+  EXPECT_NE(message.find("--vlm-address HOST:PORT, --episode-log-dir DIR, --help"), std::string::npos) << message;
 }
 
 TEST(ServiceArgs, WithoutVlmAddressTheConfigsAddressStands) { EXPECT_EQ(parse({}).vlm_address, ""); }

@@ -15,16 +15,21 @@ namespace fsnav::sim {
 
 namespace {
 
-std::optional<std::string> value_after(const std::vector<std::string>& args, const std::string& flag) {
-  for (size_t i = 0; i + 1 < args.size(); ++i)
-    if (args[i] == flag) return args[i + 1];
-  return std::nullopt;
-}
+// Each tool mode with the flags that only it reads: one of them without its mode is an error,
+// not a flag the service would silently ignore.
+struct ToolMode {
+  std::string flag;
+  std::vector<std::string> own_flags;
+};
 
-bool has_flag(const std::vector<std::string>& args, const std::string& flag) {
-  for (const auto& a : args)
-    if (a == flag) return true;
-  return false;
+const std::vector<ToolMode>& tool_modes() {
+  static const std::vector<ToolMode> modes{
+      {"--check", {}},
+      {"--render", {"--floor", "--pose", "--out", "--size", "--tilt"}},
+      {"--make-set", {"--cache", "--config"}},
+      {"--sample-episodes", {"--count", "--seed", "--protocol"}},
+  };
+  return modes;
 }
 
 int check(const std::string& path) {
@@ -48,8 +53,8 @@ bool parse_pose(const std::string& text, double& x, double& y, double& yaw) {
   return (in >> x >> c1 >> y >> c2 >> yaw) && c1 == ',' && c2 == ',' && in.peek() == EOF;
 }
 
-int render(const std::vector<std::string>& args) {
-  const auto path = value_after(args, "--render"), out = value_after(args, "--out"), pose = value_after(args, "--pose");
+int render(const CommandLine& args) {
+  const auto path = args.value("--render"), out = args.value("--out"), pose = args.value("--pose");
   if (!path || !out || !pose) {
     std::cerr << "usage: sim_bridge --render FILE.json --floor F --pose x,y,yaw --out frame.png [--size WxH] [--tilt RAD]\n";
     return 2;
@@ -67,7 +72,7 @@ int render(const std::vector<std::string>& args) {
   }
   int floor = 0;
   try {
-    floor = std::stoi(value_after(args, "--floor").value_or("0"));
+    floor = std::stoi(args.value_or("--floor", "0"));
   } catch (const std::exception&) {
     std::cerr << "--floor: expected an integer floor index\n";
     return 2;
@@ -77,7 +82,7 @@ int render(const std::vector<std::string>& args) {
     return 2;
   }
   CameraParams camera;
-  if (auto size = value_after(args, "--size")) {
+  if (auto size = args.value("--size")) {
     if (std::sscanf(size->c_str(), "%dx%d", &camera.width, &camera.height) != 2 || camera.width < 8 || camera.height < 8) {
       std::cerr << "--size '" << *size << "': expected WxH, at least 8x8\n";
       return 2;
@@ -88,7 +93,7 @@ int render(const std::vector<std::string>& args) {
     // Rendering from a pose off the navigable mask is allowed (inspection), at floor height.
     agent.floor = floor, agent.x = x, agent.y = y, agent.yaw = yaw, agent.z = b->floor(floor)->elevation_m;
   }
-  if (auto tilt = value_after(args, "--tilt")) agent.tilt = std::stod(*tilt);
+  if (auto tilt = args.value("--tilt")) agent.tilt = std::stod(*tilt);
   Renderer renderer(*b, camera);
   const Frame frame = renderer.render(agent);
   std::string depth_path = *out;
@@ -102,8 +107,8 @@ int render(const std::vector<std::string>& args) {
   return 0;
 }
 
-int make_set(const std::vector<std::string>& args) {
-  const auto name = value_after(args, "--make-set"), cache = value_after(args, "--cache");
+int make_set(const CommandLine& args) {
+  const auto name = args.value("--make-set"), cache = args.value("--cache");
   if (!name || !cache) {
     std::cerr << "usage: sim_bridge --make-set hm3d-like|mp3d-like --cache DIR [--config SETS.yaml]\n";
     return 2;
@@ -114,7 +119,7 @@ int make_set(const std::vector<std::string>& args) {
     return 1;
   }
   // The set's section of the sets config (config/sets.yaml); without one, the documented defaults.
-  const auto config = value_after(args, "--config");
+  const auto config = args.value("--config");
   const SetOptions options = config ? load_set_options(Config::load(*config), *name) : *defaults;
   auto set = make_builtin_set(*name, *cache, options);
   if (!set) {
@@ -129,17 +134,17 @@ int make_set(const std::vector<std::string>& args) {
   return 0;
 }
 
-int sample(const std::vector<std::string>& args) {
-  const auto path = value_after(args, "--sample-episodes");
+int sample(const CommandLine& args) {
+  const auto path = args.value("--sample-episodes");
   auto b = building::load_building(*path);
   if (!b) {
     std::cerr << b.error() << "\n";
     return 1;
   }
   int count = 50;
-  if (auto n = value_after(args, "--count")) count = std::stoi(*n);
-  const uint64_t seed = std::stoull(value_after(args, "--seed").value_or("1"));
-  const std::string protocol = value_after(args, "--protocol").value_or("stratified");
+  if (auto n = args.value("--count")) count = std::stoi(*n);
+  const uint64_t seed = std::stoull(args.value_or("--seed", "1"));
+  const std::string protocol = args.value_or("--protocol", "stratified");
   // The six Gibson ObjectNav goal categories (SemExp), which HM3D's six also are.
   const std::vector<std::string> categories{"chair", "bed", "plant", "toilet", "tv_monitor", "sofa"};
   std::vector<EpisodeRecord> episodes;
@@ -157,21 +162,52 @@ int sample(const std::vector<std::string>& args) {
 
 }  // namespace
 
-std::optional<int> run_tool(const std::vector<std::string>& args) {
-  try {
-    if (auto path = value_after(args, "--check")) return check(*path);
-    if (has_flag(args, "--check")) {
-      std::cerr << "usage: sim_bridge --check FILE.json\n";
-      return 2;
+const std::vector<Flag>& tool_flags() {
+  static const std::vector<Flag> flags{
+      {"--check", "FILE", "tool: load and validate a fsnav-building/1 file, then exit"},
+      {"--render", "FILE", "tool: render a frame of FILE (with --floor, --pose, --out, --size, --tilt)"},
+      {"--floor", "F", "--render: the floor index (default 0)"},
+      {"--pose", "X,Y,YAW", "--render: the camera pose, metres and radians"},
+      {"--out", "PNG", "--render: the RGB frame; the depth goes beside it as .depth.png"},
+      {"--size", "WxH", "--render: the image size, at least 8x8"},
+      {"--tilt", "RAD", "--render: the camera tilt"},
+      {"--make-set", "NAME",
+       "tool: generate or reuse a built-in set, hm3d-like or mp3d-like (with --cache, --config)"},
+      {"--cache", "DIR", "--make-set: the sets cache"},
+      {"--config", "SETS.yaml", "--make-set: the sets config (default: the documented defaults)"},
+      {"--sample-episodes", "FILE",
+       "tool: print sampled episodes of FILE as JSON Lines (with --count, --seed, --protocol)"},
+      {"--count", "N", "--sample-episodes: how many (default 50)"},
+      {"--seed", "S", "--sample-episodes: the seed (default 1)"},
+      {"--protocol", "NAME", "--sample-episodes: the sampling protocol, default stratified", {"stratified", "semexp"}},
+  };
+  return flags;
+}
+
+std::optional<int> run_tool(const CommandLine& args) {
+  const ToolMode* mode = nullptr;
+  for (const ToolMode& m : tool_modes()) {
+    if (args.has(m.flag) && !mode) mode = &m;
+  }
+  for (const ToolMode& m : tool_modes()) {
+    for (const std::string& flag : m.own_flags) {
+      if (args.has(flag) && &m != mode) {
+        std::cerr << "sim_bridge: " << flag << " is a flag of " << m.flag << " only\n"
+                  << "(sim_bridge --help prints the usage)\n";
+        return 2;
+      }
     }
-    if (has_flag(args, "--render")) return render(args);
-    if (has_flag(args, "--make-set")) return make_set(args);
-    if (value_after(args, "--sample-episodes")) return sample(args);
+  }
+  if (!mode) return std::nullopt;
+  try {
+    if (mode->flag == "--check") return check(*args.value("--check"));
+    if (mode->flag == "--render") return render(args);
+    if (mode->flag == "--make-set") return make_set(args);
+    return sample(args);
   } catch (const std::exception& e) {
     std::cerr << "sim_bridge: " << e.what() << "\n";
     return 1;
   }
-  return std::nullopt;
 }
 
 }  // namespace fsnav::sim

@@ -110,7 +110,7 @@ struct MemoryConfig {
   int semantic_block = 8;          // Π = ⌊Π_px / 8⌋
 };
 
-// How long main.cpp waits for the slow layer within one step (wall-clock).
+// How long BaseNode waits for the slow layer within one step (wall-clock; slow_layer_waits.hpp).
 struct ServiceConfig {
   int gate_timeout_ms = 500;
   int command_timeout_ms = 5000;
