@@ -1,4 +1,4 @@
-// The base's DDS adapter in the test's own process (domain 114), driven tick by tick: it
+// The base's DDS adapter in the test's own process (domains 114-116), driven tick by tick: it
 // answers a step with its action once both halves are in, answers a re-sent step again
 // without running it again, runs no step before the sim's clock, and writes the episode's log
 // when it finishes. tests/reactive/test_service.cpp runs the same through the process.
@@ -23,7 +23,10 @@ namespace {
 
 using namespace std::chrono_literals;
 
-constexpr int kDomain = 114;
+// One domain per test: CTest runs the tests of this file side by side under -j.
+constexpr int kStepsDomain = 114;
+constexpr int kClockDomain = 115;
+constexpr int kLogDomain = 116;
 
 ReactiveConfig shipped_config() {
   return load_reactive_config(Config::load(std::string(FSNAV_SOURCE_DIR) + "/config/reactive_base.yaml"));
@@ -32,10 +35,10 @@ ReactiveConfig shipped_config() {
 // A BaseNode and the sim's side of the lock-step, in a synthetic 8 m room.
 class BaseNodeUnderTest {
  public:
-  explicit BaseNodeUnderTest(const std::string& episode_log_dir = "")
-      : base_participant_(kDomain, "reactive_base"),
+  explicit BaseNodeUnderTest(int domain, const std::string& episode_log_dir = "")
+      : base_participant_(domain, "reactive_base"),
         base_(base_participant_, shipped_config(), episode_log_dir),
-        participant_(kDomain, "test_base_node"),
+        participant_(domain, "test_base_node"),
         specs_(participant_, topics::kEpisodeSpec),
         observations_(participant_, topics::kObservation),
         frames_(participant_, topics::kPerception),
@@ -130,7 +133,7 @@ class BaseNodeUnderTest {
 };
 
 TEST(BaseNode, AnswersEachStepAndAStepSentAgainIsAnsweredAgainNotRunAgain) {
-  BaseNodeUnderTest t;
+  BaseNodeUnderTest t(kStepsDomain);
   ASSERT_TRUE(t.ready()) << "the test's endpoints never matched the base's";
   t.start_episode("node:0");
   t.send_clock();
@@ -151,7 +154,7 @@ TEST(BaseNode, AnswersEachStepAndAStepSentAgainIsAnsweredAgainNotRunAgain) {
 }
 
 TEST(BaseNode, NoStepRunsBeforeTheSimClockIsKnown) {
-  BaseNodeUnderTest t;
+  BaseNodeUnderTest t(kClockDomain);
   ASSERT_TRUE(t.ready()) << "the test's endpoints never matched the base's";
   t.start_episode("node:clock");
   t.send_step(0);
@@ -163,7 +166,7 @@ TEST(BaseNode, NoStepRunsBeforeTheSimClockIsKnown) {
 
 TEST(BaseNode, FinishingWritesTheRunningEpisodesLog) {
   const fsnav::testing::TempDir logs("base-node-episode-logs");
-  BaseNodeUnderTest t(logs.str());
+  BaseNodeUnderTest t(kLogDomain, logs.str());
   ASSERT_TRUE(t.ready()) << "the test's endpoints never matched the base's";
   t.start_episode("node:log");
   t.send_clock();
