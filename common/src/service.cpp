@@ -107,7 +107,7 @@ int run_service(const std::string& name, const ServiceUsage& usage, int argc, ch
     options = parse_service_args(name, argc, argv, usage.flags);
   } catch (const CommandLineError& e) {
     std::cerr << name << ": " << e.what() << "\n(" << name << " --help prints the usage)\n";
-    return 2;
+    return kUsageExitStatus;
   }
   if (options.command_line.help()) {
     std::cout << usage_text(name, service_flags(usage.flags), usage.notes);

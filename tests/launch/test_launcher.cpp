@@ -99,4 +99,22 @@ TEST_F(LauncherTest, RestartsACrashedServiceAndLeavesNoOrphan) {
   EXPECT_FALSE(pid_alive(second));
 }
 
+// Arguments after `--` that the services refuse (exit status 2) are not retried: the same
+// command line fails the same way. The launcher stops the others and exits with status 2.
+TEST_F(LauncherTest, AServiceThatRefusesItsCommandLineIsNotRestarted) {
+  fsnav::ProcessSpec spec;
+  spec.program = std::string(FSNAV_BIN_DIR) + "/fsnav-launch";
+  fsnav::testing::copy_shipped_config(config_dir_);
+  spec.args = {"--domain", "41", "--config-dir", config_dir_.string(), "--log-dir", log_dir_.string(), "--",
+               "--bogus-flag"};
+  spec.stdout_file = spec.stderr_file = out_file_;
+  fsnav::Process launcher(spec);
+  const auto status = launcher.wait(20000ms);
+  ASSERT_TRUE(status.has_value()) << "the launcher kept running: " << read_text(out_file_);
+  EXPECT_EQ(*status, fsnav::kUsageExitStatus) << read_text(out_file_);
+  const std::string out = read_text(out_file_);
+  EXPECT_NE(out.find("refused its command line"), std::string::npos) << out;
+  EXPECT_EQ(out.find("restarting in"), std::string::npos) << out;
+}
+
 }  // namespace

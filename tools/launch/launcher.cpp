@@ -54,6 +54,13 @@ void Launcher::supervise() {
         child.process.reset();
         continue;
       }
+      if (status == kUsageExitStatus) {
+        spdlog::error("{} refused its command line (status {}, its log says why); not restarted", child.service,
+                      status);
+        ++refused_;
+        child.process.reset();
+        continue;
+      }
       const auto backoff = std::min(options_.max_backoff, std::chrono::milliseconds(500) * (1 << std::min(child.restarts, 6)));
       child.restart_at = now + backoff;
       spdlog::warn("{} exited with status {}; restarting in {} ms", child.service, status, backoff.count());

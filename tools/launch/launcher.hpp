@@ -31,6 +31,9 @@ class Launcher {
   void supervise();
   // SIGTERM to all, SIGKILL after `grace`; true when every service exited 0.
   bool stop_all(std::chrono::milliseconds grace = std::chrono::milliseconds(5000));
+  // A service exited with kUsageExitStatus: it will not run with these arguments, and the
+  // stack is incomplete until they are fixed.
+  bool any_refused() const { return refused_ > 0; }
 
   pid_t pid_of(const std::string& service) const;
   const LaunchOptions& options() const { return options_; }
@@ -48,6 +51,7 @@ class Launcher {
 
   LaunchOptions options_;
   std::vector<Child> children_;
+  int refused_ = 0;  // services that refused their command line
 };
 
 }  // namespace fsnav::launch

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <thread>
 
+#include "fsnav/common/command_line.hpp"
 #include "fsnav/common/domain_claim.hpp"
 #include "fsnav/common/log.hpp"
 #include "fsnav/common/shutdown.hpp"
@@ -63,6 +64,10 @@ int main(int argc, char** argv) {
   launcher.start_all();
   while (!fsnav::ShutdownSignal::requested()) {
     launcher.supervise();
+    if (launcher.any_refused()) {
+      launcher.stop_all();
+      return fsnav::kUsageExitStatus;  // the arguments after `--` are the stack's; fix them and launch again
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   spdlog::info("stopping all services");

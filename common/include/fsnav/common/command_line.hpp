@@ -17,7 +17,11 @@ struct Flag {
   std::vector<std::string> allowed;  // the values allowed; empty: any
 };
 
-// A command line that cannot be run: main prints it and exits 2 (usage).
+// The exit status of a process whose command line cannot be run. A supervisor does not restart
+// it: the same command line fails the same way.
+constexpr int kUsageExitStatus = 2;
+
+// A command line that cannot be run: main prints it and exits kUsageExitStatus.
 class CommandLineError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
