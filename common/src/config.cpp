@@ -125,6 +125,10 @@ bool Config::get_bool(const std::string& key) const {
 
 bool Config::get_bool(const std::string& key, bool fallback) const { return has(key) ? get_bool(key) : fallback; }
 
+int Config::get_int32(const std::string& key, int min, int max) const {
+  return static_cast<int>(get_int(key, min, max));
+}
+
 long long Config::get_int(const std::string& key, long long min, long long max) const {
   const std::string range = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
   YAML::Node value = require(key, "an integer in " + range);

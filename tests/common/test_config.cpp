@@ -46,6 +46,9 @@ TEST(Config, OutOfRangeNamesTheAllowedRange) {
             "config/test.yaml: key 'budget.calls' = '20': allowed range is [0, 10]");
   EXPECT_EQ(error_of([] { sample().section("budget").get_double("ratio", 0, 1); }),
             "config/test.yaml: key 'budget.ratio' = '1.5': allowed range is [0, 1]");
+  EXPECT_EQ(error_of([] { sample().get_int32("budget.calls", 0, 10); }),
+            "config/test.yaml: key 'budget.calls' = '20': allowed range is [0, 10]");
+  EXPECT_EQ(sample().get_int32("budget.calls", 0, 100), 20);
 }
 
 TEST(Config, EnumListsAllowedValues) {

@@ -6,10 +6,6 @@ namespace fsnav::memory {
 
 namespace {
 
-int as_int(const Config& c, const std::string& key, long long min, long long max) {
-  return static_cast<int>(c.get_int(key, min, max));
-}
-
 // Category names are lower_snake_case, unique and fit the IDL's string<31>.
 std::vector<std::string> category_list(const Config& c, const std::string& key) {
   auto names = c.get_string_list(key);
@@ -30,13 +26,13 @@ GridSettings grid_settings(const Config& c) {
   c.expect_only({"coarsening", "max_occupancy_cells", "max_footprint_cells", "keyframe_ring", "instances_per_cell",
                  "supports_per_instance", "confirm_sightings", "instance_merge_radius_m"});
   GridSettings g;
-  g.coarsening = as_int(c, "coarsening", 1, 8);  // a cell's observed mask has 64 bits
-  g.max_occupancy_cells = as_int(c, "max_occupancy_cells", 8, 1 << 16);
-  g.max_footprint_cells = as_int(c, "max_footprint_cells", 1, 1 << 20);
-  g.keyframe_ring = as_int(c, "keyframe_ring", 1, 64);
-  g.instances_per_cell = as_int(c, "instances_per_cell", 1, 64);
-  g.supports_per_instance = as_int(c, "supports_per_instance", 1, 32);
-  g.confirm_sightings = as_int(c, "confirm_sightings", 1, 100);
+  g.coarsening = c.get_int32("coarsening", 1, 8);  // a cell's observed mask has 64 bits
+  g.max_occupancy_cells = c.get_int32("max_occupancy_cells", 8, 1 << 16);
+  g.max_footprint_cells = c.get_int32("max_footprint_cells", 1, 1 << 20);
+  g.keyframe_ring = c.get_int32("keyframe_ring", 1, 64);
+  g.instances_per_cell = c.get_int32("instances_per_cell", 1, 64);
+  g.supports_per_instance = c.get_int32("supports_per_instance", 1, 32);
+  g.confirm_sightings = c.get_int32("confirm_sightings", 1, 100);
   g.instance_merge_radius_m = c.get_double("instance_merge_radius_m", 0.01, 5.0);
   return g;
 }
@@ -44,11 +40,11 @@ GridSettings grid_settings(const Config& c) {
 KeyframeSettings keyframe_settings(const Config& c) {
   c.expect_only({"max_floors", "per_floor_capacity", "max_jpeg_bytes", "max_width", "max_height"});
   KeyframeSettings k;
-  k.max_floors = as_int(c, "max_floors", 1, 8);  // MemoryReply.floors holds 8
-  k.per_floor_capacity = as_int(c, "per_floor_capacity", 1, 100000);
-  k.max_jpeg_bytes = as_int(c, "max_jpeg_bytes", 256, 1 << 22);
-  k.max_width = as_int(c, "max_width", 8, 4096);
-  k.max_height = as_int(c, "max_height", 8, 4096);
+  k.max_floors = c.get_int32("max_floors", 1, 8);  // MemoryReply.floors holds 8
+  k.per_floor_capacity = c.get_int32("per_floor_capacity", 1, 100000);
+  k.max_jpeg_bytes = c.get_int32("max_jpeg_bytes", 256, 1 << 22);
+  k.max_width = c.get_int32("max_width", 8, 4096);
+  k.max_height = c.get_int32("max_height", 8, 4096);
   return k;
 }
 
@@ -63,12 +59,12 @@ RetrievalSettings retrieval_settings(const Config& c) {
     throw ConfigError(c.source() + ": key '" + c.prefix() + ".max_distance_m' = " + std::to_string(r.max_distance_m) +
                       ": must be greater than min_distance_m");
   }
-  r.relaxed_radius_cells = as_int(c, "relaxed_radius_cells", 1, 16);
+  r.relaxed_radius_cells = c.get_int32("relaxed_radius_cells", 1, 16);
   r.instance_radius_m = c.get_double("instance_radius_m", 0.1, 50.0);
   r.coverage_radius_m = c.get_double("coverage_radius_m", 0.1, 50.0);
   r.room_radius_m = c.get_double("room_radius_m", 0.0, 50.0);
-  r.default_keyframes = as_int(c, "default_keyframes", 1, 32);  // MemoryReply.keyframes holds 32
-  r.context_lines = as_int(c, "context_lines", 1, 64);
+  r.default_keyframes = c.get_int32("default_keyframes", 1, 32);  // MemoryReply.keyframes holds 32
+  r.context_lines = c.get_int32("context_lines", 1, 64);
   r.wait_for_writes_s = c.get_double("wait_for_writes_s", 0.0, 10.0);
   return r;
 }
@@ -76,10 +72,10 @@ RetrievalSettings retrieval_settings(const Config& c) {
 MontageSettings montage_settings(const Config& c) {
   c.expect_only({"max_tiles", "tile_width", "tile_height", "jpeg_quality"});
   MontageSettings m;
-  m.max_tiles = as_int(c, "max_tiles", 1, 32);
-  m.tile_width = as_int(c, "tile_width", 16, 1024);
-  m.tile_height = as_int(c, "tile_height", 16, 1024);
-  m.jpeg_quality = as_int(c, "jpeg_quality", 10, 100);
+  m.max_tiles = c.get_int32("max_tiles", 1, 32);
+  m.tile_width = c.get_int32("tile_width", 16, 1024);
+  m.tile_height = c.get_int32("tile_height", 16, 1024);
+  m.jpeg_quality = c.get_int32("jpeg_quality", 10, 100);
   return m;
 }
 

@@ -6,17 +6,13 @@
 namespace fsnav::reactive {
 namespace {
 
-int as_int(const Config& c, const std::string& key, long long min, long long max) {
-  return static_cast<int>(c.get_int(key, min, max));
-}
-
 MapConfig load_map(const Config& c) {
   c.expect_only({"resolution_m", "size_m", "depth_stride", "obstacle_min_height_m", "obstacle_max_height_m",
                  "agent_radius_m", "mark_collisions", "collision_mark_half_width_m"});
   MapConfig m;
   m.resolution_m = c.get_double("resolution_m", 0.01, 0.5);
   m.size_m = c.get_double("size_m", 5, 400);
-  m.depth_stride = as_int(c, "depth_stride", 1, 32);
+  m.depth_stride = c.get_int32("depth_stride", 1, 32);
   m.obstacle_min_height_m = c.get_double("obstacle_min_height_m", 0.01, 1.0);
   m.obstacle_max_height_m = c.get_double("obstacle_max_height_m", m.obstacle_min_height_m + 0.01, 5.0);
   m.agent_radius_m = c.get_double("agent_radius_m", 0.0, 1.0);
@@ -30,12 +26,12 @@ ObjectConfig load_objects(const Config& c) {
                  "mask_cluster_m", "min_score"});
   ObjectConfig o;
   o.cluster_tolerance_m = c.get_double("cluster_tolerance_m", 0.05, 5.0);
-  o.min_support = as_int(c, "min_support", 1, 100);
+  o.min_support = c.get_int32("min_support", 1, 100);
   o.min_detection_ratio = c.get_double("min_detection_ratio", 0.0, 1.0);
   o.evidence_range_m = c.get_double("evidence_range_m", 0.1, 20.0);
   o.depth_band_m = c.get_double("depth_band_m", 0.05, 5.0);
   o.min_point_height_m = c.get_double("min_point_height_m", 0.0, 1.0);
-  o.mask_erosion_px = as_int(c, "mask_erosion_px", 0, 50);
+  o.mask_erosion_px = c.get_int32("mask_erosion_px", 0, 50);
   o.mask_cluster_m = c.get_double("mask_cluster_m", 0.01, 2.0);
   o.min_score = c.get_double("min_score", 0.0, 1.0);
   return o;
@@ -45,7 +41,7 @@ FrontierConfig load_frontiers(const Config& c) {
   c.expect_only({"min_size_cells", "value_radius_m", "switch_margin", "distance_weight_per_m", "match_radius_m",
                  "reached_radius_m"});
   FrontierConfig f;
-  f.min_size_cells = as_int(c, "min_size_cells", 1, 10000);
+  f.min_size_cells = c.get_int32("min_size_cells", 1, 10000);
   f.value_radius_m = c.get_double("value_radius_m", 0.0, 5.0);
   f.switch_margin = c.get_double("switch_margin", 0.0, 1.0);
   f.distance_weight_per_m = c.get_double("distance_weight_per_m", 0.0, 1.0);
@@ -60,7 +56,7 @@ PlannerConfig load_planner(const Config& c) {
   PlannerConfig p;
   p.inflated_cost = c.get_double("inflated_cost", 0.0, 1000.0);
   p.unknown_cost = c.get_double("unknown_cost", 0.0, 1000.0);
-  p.replan_interval = as_int(c, "replan_interval", 1, 100);
+  p.replan_interval = c.get_int32("replan_interval", 1, 100);
   p.lookahead_m = c.get_double("lookahead_m", 0.05, 5.0);
   p.lookahead_max_m = c.get_double("lookahead_max_m", p.lookahead_m, 10.0);
   p.turn_threshold_rad = c.get_double("turn_threshold_rad", 0.01, 3.14);
@@ -72,15 +68,15 @@ BehaviourConfig load_behaviour(const Config& c) {
   c.expect_only({"scan_turns", "success_distance_m", "stop_distance_m", "turn_rad", "forward_m",
                  "recovery_forward_steps", "suppress_steps", "suppress_radius_m", "escalation_window"});
   BehaviourConfig b;
-  b.scan_turns = as_int(c, "scan_turns", 0, 64);
+  b.scan_turns = c.get_int32("scan_turns", 0, 64);
   b.success_distance_m = c.get_double("success_distance_m", 0.1, 10.0);
   b.stop_distance_m = c.get_double("stop_distance_m", 0.1, b.success_distance_m);
   b.turn_rad = c.get_double("turn_rad", 0.01, 3.14);
   b.forward_m = c.get_double("forward_m", 0.01, 2.0);
-  b.recovery_forward_steps = as_int(c, "recovery_forward_steps", 0, 20);
-  b.suppress_steps = as_int(c, "suppress_steps", 0, 10000);
+  b.recovery_forward_steps = c.get_int32("recovery_forward_steps", 0, 20);
+  b.suppress_steps = c.get_int32("suppress_steps", 0, 10000);
   b.suppress_radius_m = c.get_double("suppress_radius_m", 0.0, 20.0);
-  b.escalation_window = as_int(c, "escalation_window", 1, 10000);
+  b.escalation_window = c.get_int32("escalation_window", 1, 10000);
   return b;
 }
 
@@ -89,17 +85,17 @@ TriggerConfig load_triggers(const Config& c) {
                  "displacement_min_m", "far_distance_m", "min_retrigger_steps", "floor_stall_window",
                  "floor_stall_min_gain_m2", "floor_stall_value_below", "rescans_per_floor"});
   TriggerConfig t;
-  t.contact_window = as_int(c, "contact_window", 1, 1000);
-  t.contact_threshold = as_int(c, "contact_threshold", 1, t.contact_window);
-  t.contact_cooldown = as_int(c, "contact_cooldown", 0, 10000);
-  t.displacement_window = as_int(c, "displacement_window", 2, 10000);
+  t.contact_window = c.get_int32("contact_window", 1, 1000);
+  t.contact_threshold = c.get_int32("contact_threshold", 1, t.contact_window);
+  t.contact_cooldown = c.get_int32("contact_cooldown", 0, 10000);
+  t.displacement_window = c.get_int32("displacement_window", 2, 10000);
   t.displacement_min_m = c.get_double("displacement_min_m", 0.0, 100.0);
   t.far_distance_m = c.get_double("far_distance_m", 0.0, 1000.0);
-  t.min_retrigger_steps = as_int(c, "min_retrigger_steps", 0, 10000);
-  t.floor_stall_window = as_int(c, "floor_stall_window", 1, 10000);
+  t.min_retrigger_steps = c.get_int32("min_retrigger_steps", 0, 10000);
+  t.floor_stall_window = c.get_int32("floor_stall_window", 1, 10000);
   t.floor_stall_min_gain_m2 = c.get_double("floor_stall_min_gain_m2", 0.0, 10000.0);
   t.floor_stall_value_below = c.get_double("floor_stall_value_below", 0.0, 10.0);
-  t.rescans_per_floor = as_int(c, "rescans_per_floor", 0, 100);
+  t.rescans_per_floor = c.get_int32("rescans_per_floor", 0, 100);
   return t;
 }
 
@@ -119,8 +115,8 @@ StairConfig load_stairs(const Config& c) {
   StairConfig s;
   s.categories = c.get_string_list("categories");
   s.approach_radius_m = c.get_double("approach_radius_m", 0.1, 5.0);
-  s.climb_max_steps = as_int(c, "climb_max_steps", 1, 1000);
-  s.approach_max_steps = as_int(c, "approach_max_steps", 1, 10000);
+  s.climb_max_steps = c.get_int32("climb_max_steps", 1, 1000);
+  s.approach_max_steps = c.get_int32("approach_max_steps", 1, 10000);
   s.merge_radius_m = c.get_double("merge_radius_m", 0.05, 10.0);
   return s;
 }
@@ -129,8 +125,8 @@ GateConfig load_gate(const Config& c) {
   c.expect_only({"max_requests_per_step", "crop_margin_px", "same_instance_radius_m", "reask_closer_m",
                  "reask_bearing_rad", "reask_extent_ratio"});
   GateConfig g;
-  g.max_requests_per_step = as_int(c, "max_requests_per_step", 0, 64);
-  g.crop_margin_px = as_int(c, "crop_margin_px", 0, 200);
+  g.max_requests_per_step = c.get_int32("max_requests_per_step", 0, 64);
+  g.crop_margin_px = c.get_int32("crop_margin_px", 0, 200);
   g.same_instance_radius_m = c.get_double("same_instance_radius_m", 0.05, 5.0);
   g.reask_closer_m = c.get_double("reask_closer_m", 0.1, 20.0);
   g.reask_bearing_rad = c.get_double("reask_bearing_rad", 0.05, 3.1416);
@@ -144,19 +140,19 @@ MemoryConfig load_memory(const Config& c) {
   MemoryConfig m;
   m.keyframe_translation_m = c.get_double("keyframe_translation_m", 0.01, 100.0);
   m.keyframe_rotation_rad = c.get_double("keyframe_rotation_rad", 0.01, 6.3);
-  m.thumbnail_width = as_int(c, "thumbnail_width", 8, 1024);
-  m.thumbnail_height = as_int(c, "thumbnail_height", 8, 1024);
-  m.semantic_block = as_int(c, "semantic_block", 1, 64);
+  m.thumbnail_width = c.get_int32("thumbnail_width", 8, 1024);
+  m.thumbnail_height = c.get_int32("thumbnail_height", 8, 1024);
+  m.semantic_block = c.get_int32("semantic_block", 1, 64);
   return m;
 }
 
 ServiceConfig load_service(const Config& c) {
   c.expect_only({"gate_timeout_ms", "command_timeout_ms", "gate_timeout_fast_ms", "command_timeout_fast_ms"});
   ServiceConfig s;
-  s.gate_timeout_ms = as_int(c, "gate_timeout_ms", 1, 600000);
-  s.command_timeout_ms = as_int(c, "command_timeout_ms", 1, 600000);
-  s.gate_timeout_fast_ms = as_int(c, "gate_timeout_fast_ms", s.gate_timeout_ms, 600000);
-  s.command_timeout_fast_ms = as_int(c, "command_timeout_fast_ms", s.command_timeout_ms, 600000);
+  s.gate_timeout_ms = c.get_int32("gate_timeout_ms", 1, 600000);
+  s.command_timeout_ms = c.get_int32("command_timeout_ms", 1, 600000);
+  s.gate_timeout_fast_ms = c.get_int32("gate_timeout_fast_ms", s.gate_timeout_ms, 600000);
+  s.command_timeout_fast_ms = c.get_int32("command_timeout_fast_ms", s.command_timeout_ms, 600000);
   return s;
 }
 

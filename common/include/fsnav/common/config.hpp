@@ -33,6 +33,8 @@ class Config {
   bool get_bool(const std::string& key, bool fallback) const;
   long long get_int(const std::string& key, long long min, long long max) const;
   long long get_int(const std::string& key, long long min, long long max, long long fallback) const;
+  // get_int for an `int` field; the range keeps the value within int.
+  int get_int32(const std::string& key, int min, int max) const;
   double get_double(const std::string& key, double min, double max) const;
   double get_double(const std::string& key, double min, double max, double fallback) const;
   std::vector<std::string> get_string_list(const std::string& key) const;
