@@ -23,20 +23,25 @@ double ObjectInstance::distance_to(double x, double y) const {
   return best;
 }
 
-void ObjectMap::add_detection(const std::vector<Eigen::Vector3d>& points, float score) {
+void ObjectMap::add_detection(const std::vector<Eigen::Vector3d>& points, float score,
+                              std::optional<Eigen::Vector2d> seen_from) {
   if (points.empty()) return;
   const uint32_t id = detections_++;
   const size_t step = std::max<size_t>(1, points.size() / kPointsPerDetection);
-  for (size_t i = 0; i < points.size(); i += step) add_point(points[i], id, score);
+  for (size_t i = 0; i < points.size(); i += step) add_point(points[i], id, score, seen_from);
   recluster();
 }
 
-void ObjectMap::add_point(const Eigen::Vector3d& p, uint32_t detection, float score) {
+void ObjectMap::add_point(const Eigen::Vector3d& p, uint32_t detection, float score,
+                          const std::optional<Eigen::Vector2d>& seen_from) {
   const double size = config_.cluster_tolerance_m / 2;
   const auto cell = [&](double v) { return static_cast<int64_t>(std::floor(v / size)) & 0x1fffff; };
   const int64_t key = (cell(p.x()) << 42) | (cell(p.y()) << 21) | cell(p.z());
   auto [it, added] = voxel_of_key_.try_emplace(key, voxels_.size());
-  if (added) voxels_.push_back(Voxel{p});
+  if (added) {
+    voxels_.push_back(Voxel{p});
+    voxels_.back().seen_from = seen_from;
+  }
   Voxel& v = voxels_[it->second];
   v.sum += p;
   ++v.points;
@@ -96,11 +101,22 @@ void ObjectMap::recluster() {
       supporting.insert(v.detections.begin(), v.detections.end());
     }
     instance.centroid /= static_cast<double>(points);
+    instance.seen_from = nearest_viewpoint(members, instance.centroid.head<2>());
     instance.support = static_cast<int>(supporting.size());
     instance.confirmed = confirms(instance.support, instance.views);
     instances_.push_back(std::move(instance));
     voxels_of_instance_.push_back(std::move(members));
   }
+}
+
+std::optional<Eigen::Vector2d> ObjectMap::nearest_viewpoint(const std::vector<size_t>& members,
+                                                            const Eigen::Vector2d& to) const {
+  std::optional<Eigen::Vector2d> best;
+  for (size_t index : members) {
+    const auto& from = voxels_[index].seen_from;
+    if (from && (!best || (*from - to).norm() < (*best - to).norm())) best = from;
+  }
+  return best;
 }
 
 const ObjectInstance* ObjectMap::nearest_confirmed(double x, double y) const {

@@ -145,7 +145,7 @@ void ReactiveBase::record_passages(int from_floor, int to_floor) {
     const bool known = std::any_of(f.passages.begin(), f.passages.end(), [&](const StairLandmark& p) {
       return p.to_floor == to && (p.position - at).norm() <= config_.stairs.merge_radius_m;
     });
-    if (!known) f.passages.push_back(StairLandmark{at, to > f.index, false, to, onto});
+    if (!known) f.passages.push_back(StairLandmark{at, to > f.index, false, to, onto, std::nullopt});
   };
   add(*floors_.at(from_floor), last_level_position_, to_floor, heading);
   add(here(), position(), from_floor, wrap_angle(heading + M_PI));
@@ -229,7 +229,7 @@ void ReactiveBase::handle_detections(const StepInput& input, PerceptionOutput& o
     centroid /= static_cast<double>(points.size());
     const ObjectSighting sighting{d.category, centroid.x(), centroid.y(), centroid.z(), d.score};
     if (stair) {
-      here().stairs_seen.add_detection(points, d.score);
+      here().stairs_seen.add_detection(points, d.score, position());
       continue;
     }
     context.push_back(sighting);

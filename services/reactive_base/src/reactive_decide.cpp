@@ -239,7 +239,7 @@ bool ReactiveBase::start_stairs(std::optional<int> wanted_floor) {
   if (!best) return false;
   // A passage is approached to its level point, close enough that its heading walks onto the stair.
   const double radius = best->heading ? config_.behaviour.forward_m : config_.stairs.approach_radius_m;
-  stairs_ = StairRun{StairPhase::Approach, best->position, floor_index_, 0, step_, best->heading, radius};
+  stairs_ = StairRun{StairPhase::Approach, best->position, floor_index_, 0, step_, best->heading, radius, best->seen_from};
   path_.reset();
   spdlog::info("step {}: stairs at ({:.2f}, {:.2f}) toward floor {}{}", step_, best->position.x(), best->position.y(),
                best->to_floor, best->heading ? " (a passage taken before)" : "");
@@ -270,6 +270,19 @@ std::optional<ActionKind> ReactiveBase::act_stairs(Eigen::Vector2d& target) {
   const long elapsed = step_ - stairs_.phase_start;
   if (stairs_.phase == StairPhase::Approach) {
     if (elapsed > config_.stairs.approach_max_steps) return std::nullopt;
+    // A stair down is seen as the stairwell's walls below the floor, beyond the opening: its
+    // points lie at the stair's far end, and the nearest way to them may end at the
+    // stairwell's closed side. From where the robot saw them, the opening lies between, and
+    // it was mapped free by the rays that passed over it: the path from there goes in by the
+    // stair's open end.
+    if (stairs_.via) {
+      const double reached_m = config_.frontiers.reached_radius_m;
+      if ((*stairs_.via - position()).norm() > reached_m) {
+        if (auto a = go_to(*stairs_.via, reached_m)) return a;
+      }
+      stairs_.via.reset();  // there, or no way there: on to the stair's points
+      path_.reset();
+    }
     const Eigen::Vector2d d = stairs_.stair - position();
     if (d.norm() > stairs_.approach_radius_m) return go_to(stairs_.stair, stairs_.approach_radius_m);
     stairs_.phase = StairPhase::Climb;

@@ -21,6 +21,8 @@ struct StairLandmark {
   // A passage the robot took: the heading that walks onto the stair from `position` (the
   // level point next to it). A stair only seen has none: the FSM heads for its points.
   std::optional<double> heading;
+  // A stair down only seen: where the robot stood when it saw it (ObjectInstance::seen_from).
+  std::optional<Eigen::Vector2d> seen_from;
 };
 
 // Why a floor stalled (docs/reactive_base.md, "Floors").
@@ -63,7 +65,8 @@ struct FloorState {
     std::vector<StairLandmark> out = passages;
     for (const ObjectInstance& s : stairs_seen.instances()) {
       const bool up = s.centroid.z() > floor_z_threshold;
-      out.push_back(StairLandmark{s.centroid.head<2>(), up, false, up ? index + 1 : index - 1, std::nullopt});
+      out.push_back(StairLandmark{s.centroid.head<2>(), up, false, up ? index + 1 : index - 1, std::nullopt,
+                                  up ? std::nullopt : s.seen_from});
     }
     return out;
   }

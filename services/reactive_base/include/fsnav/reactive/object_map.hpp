@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct ObjectInstance {
   int views = 0;                           // frames that showed it clearly (most of any of its voxels)
   bool confirmed = false;
   float best_score = 0;
+  // Where the robot stood when it saw the instance: of the places its points were first seen
+  // from, the nearest to the instance. None when the detections came without one.
+  std::optional<Eigen::Vector2d> seen_from;
   // Horizontal distance from (x, y) to the nearest point of the instance.
   double distance_to(double x, double y) const;
 };
@@ -29,8 +33,10 @@ class ObjectMap {
  public:
   explicit ObjectMap(const ObjectConfig& config) : config_(config) {}
 
-  // Fuses one detection's points (world frame, z above the floor) and re-clusters.
-  void add_detection(const std::vector<Eigen::Vector3d>& points, float score);
+  // Fuses one detection's points (world frame, z above the floor), seen by a robot standing at
+  // `seen_from` (when given), and re-clusters.
+  void add_detection(const std::vector<Eigen::Vector3d>& points, float score,
+                     std::optional<Eigen::Vector2d> seen_from = std::nullopt);
   // Counts a view for every voxel that `in_clear_view` says this frame shows, before the
   // frame's detections are fused. A real object within the detector's range is detected in
   // most such views; one detected in fewer than `min_detection_ratio` of them (a look-alike,
@@ -55,9 +61,11 @@ class ObjectMap {
     std::vector<uint32_t> detections;  // ascending, distinct
     float best_score = 0;
     int views = 1;                     // the frame that made it showed it
+    std::optional<Eigen::Vector2d> seen_from;  // the robot's position at the voxel's first point
   };
-  void add_point(const Eigen::Vector3d& p, uint32_t detection, float score);
+  void add_point(const Eigen::Vector3d& p, uint32_t detection, float score, const std::optional<Eigen::Vector2d>& seen_from);
   void recluster();
+  std::optional<Eigen::Vector2d> nearest_viewpoint(const std::vector<size_t>& members, const Eigen::Vector2d& to) const;
   bool confirms(int support, int views) const;
 
   ObjectConfig config_;

@@ -84,6 +84,8 @@ class ReactiveBase {
     long phase_start = 0;
     std::optional<double> heading;  // a passage's: the heading onto the stair
     double approach_radius_m = 0;
+    // A stair down only seen is approached by way of where it was seen from (StairLandmark::seen_from).
+    std::optional<Eigen::Vector2d> via;
   };
 
   // perceive() parts
