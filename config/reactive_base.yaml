@@ -61,12 +61,11 @@ triggers:
   floor_stall_window: 80       # a floor stalls when its last 80 steps (20 m of travel at most: more than crossing a
   floor_stall_min_gain_m2: 9.0 # house floor) uncovered less than 9 m², one small room (3 m x 3 m; the generator's
                                # rooms are 2.8-5 m wide): staying yields less than the opening scan of a new floor
-  floor_stall_value_below: 0.0  # the value rule, OFF: > 0 also stalls a floor when, after that window on it, no
-                               # frontier's value reaches this while a known floor has not been visited. The candidate
-                               # is 0.18: the image-text score of a view with neither the goal, nor objects that co-occur
-                               # with it, nor a room it belongs in is 0.12 +- 0.03 (config/perception.yaml image_text
-                               # base, noise_sd), 0.18 two SDs above. Off because it sends the robot to a stair seen from
-                               # afar, whose estimate is off (docs/reactive_base.md "When each floor rule fires").
+  floor_stall_value_below: 0.18 # the value rule: a floor also stalls when, after that window on it, no frontier's value
+                               # reaches this while a known floor has not been visited. The image-text score of a view
+                               # with neither the goal, nor objects that co-occur with it, nor a room it belongs in is
+                               # 0.12 +- 0.03 (config/perception.yaml image_text base, noise_sd): 0.18 is two SDs above.
+                               # 0 turns it off (docs/reactive_base.md "When each floor rule fires").
   rescans_per_floor: 2
 floors:                       # floors from the pose's z, never from the sim's floor index (docs/reactive_base.md "Floors")
   gap_m: 1.5                  # a level pose within 1.5 m of a known floor plane is on it; farther from all: a new floor.

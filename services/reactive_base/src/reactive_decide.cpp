@@ -260,7 +260,10 @@ bool ReactiveBase::worth_visiting(int index, std::set<int>& seen) const {
 void ReactiveBase::fail_stairs() {
   spdlog::info("step {}: stairs at ({:.2f}, {:.2f}) did not change the floor", step_, stairs_.stair.x(),
                stairs_.stair.y());
-  failed_stairs_.push_back(stairs_.stair);
+  failed_stairs_.push_back(FailedStair{stairs_.from_floor, stairs_.stair});
+  // The steps of the run tell nothing of what staying on the floor yields: judged again over
+  // a fresh window (else the failed run itself reads as a floor that gave up).
+  here().explored_history.clear();
   stairs_ = StairRun{};
   path_.reset();
 }
@@ -328,8 +331,8 @@ double ReactiveBase::base_recovery_heading() const {
 }
 
 bool ReactiveBase::stair_failed(const Eigen::Vector2d& position) const {
-  return std::any_of(failed_stairs_.begin(), failed_stairs_.end(), [&](const Eigen::Vector2d& p) {
-    return (p - position).norm() <= config_.stairs.merge_radius_m;
+  return std::any_of(failed_stairs_.begin(), failed_stairs_.end(), [&](const FailedStair& failed) {
+    return failed.floor == floor_index_ && (failed.position - position).norm() <= config_.stairs.merge_radius_m;
   });
 }
 

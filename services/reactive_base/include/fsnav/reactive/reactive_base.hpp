@@ -121,7 +121,7 @@ class ReactiveBase {
   // A floor not visited, not exhausted, or with a known stair on to one that is (not via `seen`).
   bool worth_visiting(int index, std::set<int>& seen) const;
   void fail_stairs();
-  // An attempt at a stair near `position` did not change the floor.
+  // An attempt at a stair near `position`, on this floor, did not change the floor.
   bool stair_failed(const Eigen::Vector2d& position) const;
   void queue_base_recovery();
   // The heading (world frame) the base's own recovery would take now: the longest clear run
@@ -192,7 +192,13 @@ public:
   bool last_forward_blocked_ = false;  // the last step's forward move hit something
   StairRun stairs_;
   Eigen::Vector2d last_level_position_ = Eigen::Vector2d::Zero();  // where the robot last stood level on its floor
-  std::vector<Eigen::Vector2d> failed_stairs_;
+  // Stairs an attempt did not change the floor by, on the floor they were tried from (floors
+  // share x and y: a stair below one tried upstairs is another stair).
+  struct FailedStair {
+    int floor;
+    Eigen::Vector2d position;
+  };
+  std::vector<FailedStair> failed_stairs_;
   std::vector<Suppression> suppressions_;
   std::optional<long> last_tier0_step_;
   Eigen::Vector2d tier0_position_ = Eigen::Vector2d::Zero();
