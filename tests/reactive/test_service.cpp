@@ -13,6 +13,7 @@
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
+#include "step_samples.hpp"
 #include "synthetic_world.hpp"
 
 namespace fsnav {
@@ -63,20 +64,8 @@ class BaseUnderTest {
 
   // `detection`: a chair box in the frame (the base asks the gate about it when one is there).
   void send_step(int step, bool detection = false) {
-    const auto depth = world_.render_depth(cam_, pose_);
-    dds::Sample<fsnav_msg_Observation> obs;
-    dds::assign(obs->episode_id, episode_id_);
-    obs->step = step;
-    obs->pose = fsnav_msg_OdomPose{pose_.x, pose_.y, 0, pose_.yaw};
-    obs->camera = fsnav_msg_CameraInfo{static_cast<uint16_t>(cam_.width), static_cast<uint16_t>(cam_.height),
-                                       static_cast<float>(cam_.fx), static_cast<float>(cam_.fy),
-                                       static_cast<float>(cam_.cx), static_cast<float>(cam_.cy),
-                                       static_cast<float>(cam_.hfov_rad), 0.5f, 5.0f, 0.88f, 0.0f};
-    dds::assign_sequence(obs->depth_mm, depth);
-    dds::Sample<fsnav_msg_PerceptionFrame> frame;
-    dds::assign(frame->episode_id, episode_id_);
-    frame->step = step;
-    frame->image_text_score = 0.3f;
+    auto obs = reactive::testing::observation_of(episode_id_, step, pose_, cam_, world_);
+    auto frame = reactive::testing::frame_of(episode_id_, step);
     if (detection) {
       dds::resize_sequence(frame->detections, 1);
       auto& d = frame->detections._buffer[0];
