@@ -467,8 +467,10 @@ void ReactiveBase::detect_triggers(const StepInput& input, PerceptionOutput& out
     emit(TriggerKind::FrontierExhaustion, out);
   }
 
-  const FloorStallCause stall = floor_stall_cause(f, config_.triggers, unvisited_floor_known());
-  if (stall != FloorStallCause::None && known_floor_count() >= 2 && retrigger_.allowed(TriggerKind::FloorStall, step_)) {
+  const std::set<int> known = known_floors();
+  const bool unvisited_known = std::any_of(known.begin(), known.end(), [&](int index) { return !floor(index); });
+  const FloorStallCause stall = floor_stall_cause(f, config_.triggers, unvisited_known);
+  if (stall != FloorStallCause::None && known.size() >= 2 && retrigger_.allowed(TriggerKind::FloorStall, step_)) {
     ++firings_[static_cast<size_t>(TriggerKind::FloorStall)];
     f.last_stall = stall;
     f.explored_history.clear();  // a floor the robot stays on is judged again over a fresh window
@@ -663,13 +665,6 @@ std::set<int> ReactiveBase::known_floors() const {
     for (const StairLandmark& s : f->stairs(kStairUpHeight)) known.insert(s.to_floor);
   }
   return known;
-}
-
-int ReactiveBase::known_floor_count() const { return static_cast<int>(known_floors().size()); }
-
-bool ReactiveBase::unvisited_floor_known() const {
-  const std::set<int> known = known_floors();
-  return std::any_of(known.begin(), known.end(), [&](int index) { return !floor(index); });
 }
 
 }  // namespace fsnav::reactive

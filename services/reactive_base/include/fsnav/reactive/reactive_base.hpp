@@ -158,8 +158,6 @@ public:
   std::vector<FrontierSummary> frontier_summaries() const;
   // The floors visited and the ones known only by a stair seen or taken.
   std::set<int> known_floors() const;
-  int known_floor_count() const;
-  bool unvisited_floor_known() const;
   FloorState& here() { return *floors_.at(floor_index_); }
   Eigen::Vector2d position() const { return {pose_.x, pose_.y}; }
 
