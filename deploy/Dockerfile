@@ -7,14 +7,8 @@ COPY scripts/setup scripts/setup
 RUN scripts/setup && rm -rf /var/lib/apt/lists/*
 COPY . .
 RUN rm -rf build && scripts/build
-# Collect the shared libraries the binaries need, except the C runtime the base image has.
-RUN mkdir -p /opt/fsnav/lib /opt/fsnav/bin \
- && cp build/bin/sim_bridge build/bin/reactive_base build/bin/memory_store build/bin/verification_gate \
-       build/bin/deliberator build/bin/vlm_proxy build/bin/fsnav-* /opt/fsnav/bin/ \
- && for b in /opt/fsnav/bin/*; do ldd "$b" | awk '/=> \// {print $3}'; done | sort -u \
-    | grep -v -E '/(libc|libm|libpthread|libdl|librt|ld-linux[^/]*)\.so' \
-    | xargs -I{} cp -L {} /opt/fsnav/lib/ \
- && cp -r config skills /opt/fsnav/
+# The runtime tree: binaries, the shared libraries they link, config/ and skills/.
+RUN deploy/stage-runtime /opt/fsnav build/bin
 
 FROM debian:bookworm-slim AS runtime
 # Owned by the runtime user: the proxy creates its admin token file under config/ on first start.

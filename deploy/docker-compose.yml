@@ -12,6 +12,7 @@ x-fsnav: &fsnav
   network_mode: host
   ipc: host
   restart: unless-stopped
+  init: true            # an init reaps children and passes signals on: `down` is quick
   environment:
     CYCLONEDDS_URI: file:///opt/fsnav/config/cyclonedds.xml
   volumes:

@@ -16,7 +16,6 @@
 #include <string>
 #include <thread>
 
-#include "fsnav/building/building.hpp"
 #include "fsnav/common/config.hpp"
 #include "fsnav/common/dds/reader.hpp"
 #include "fsnav/common/topics.hpp"
@@ -24,10 +23,9 @@
 #include "fsnav/eval/results_file.hpp"
 #include "fsnav/eval/runner.hpp"
 #include "fsnav/eval/stack_client.hpp"
-#include "fsnav/sim/episodes.hpp"
-#include "fsnav/sim/generator.hpp"
 #include "launcher.hpp"
 #include "../support/shipped_config.hpp"
+#include "../support/small_building.hpp"
 
 namespace fsnav_chaos {
 
@@ -61,7 +59,7 @@ class ChaosStack : public ::testing::Test {
     edit_config(config / "vlm_sim.yaml", "timeout_rate: *[0-9.]+", "timeout_rate: 0.0");
     edit_config(config / "vlm_sim.yaml", "malformed_rate: *[0-9.]+", "malformed_rate: 0.0");
     if (tune) tune(config);
-    make_episodes();
+    ASSERT_NO_FATAL_FAILURE(make_episodes());
 
     // Our participant exists before the services start, as fsnav-eval's does: each new
     // service then announces itself to it, instead of it having to catch their periodic
@@ -105,30 +103,10 @@ class ChaosStack : public ::testing::Test {
 
   // Episodes on one small one-floor building, the farthest first (they need deliberation).
   void make_episodes() {
-    fsnav::sim::GeneratorParams params;
-    params.name = "chaos";
-    params.seed = 11;
-    params.width_m = 14;
-    params.depth_m = 10;
-    const auto building = fsnav::sim::generate_building(params);
-    const auto written = fsnav::building::write_building(building, (dir_ / "buildings").string());
-    ASSERT_TRUE(written) << written.error();
-    building_path_ = written.value();
-    auto episodes = fsnav::sim::sample_episodes(building, {"bed", "toilet", "sofa", "tv_monitor", "plant"}, 6, 3);
-    ASSERT_FALSE(episodes.empty());
-    std::sort(episodes.begin(), episodes.end(), [](const auto& a, const auto& b) { return a.geodesic_m > b.geodesic_m; });
-    for (const auto& e : episodes) {
-      fsnav::eval::EpisodeEntry entry;
-      entry.episode_id = e.episode_id;
-      entry.building = e.building;
-      entry.building_path = building_path_;
-      entry.goal_category = e.goal_category;
-      entry.floor = e.floor;
-      entry.x = e.start_x;
-      entry.y = e.start_y;
-      entry.yaw = e.start_yaw;
-      episodes_.push_back(entry);
-    }
+    fsnav::testing::SmallBuilding small;
+    ASSERT_NO_FATAL_FAILURE(fsnav::testing::make_small_building(dir_ / "buildings", small));
+    building_path_ = small.building_path;
+    episodes_ = std::move(small.episodes);
   }
 
   const fsnav::eval::Arm& arm(const std::string& name) const {

@@ -8,24 +8,13 @@
 
 #include "chaos_stack.hpp"
 #include "fsnav/common/process.hpp"
-#include "http_stub.hpp"
+#include "../support/openai_task_stub.hpp"
 
 namespace fsnav_chaos {
 namespace {
 
 constexpr int kDomain = 27;
 constexpr size_t kEpisodes = 3;
-
-// A schema-valid answer per task (the task is the response_format schema's name); empty
-// for a task it does not know.
-std::string stub_answer(const std::string& task) {
-  if (task == "frontier_choice") return R"({"decision":"commit","choice":"A","reason":"stub"})";
-  if (task == "verify") return R"({"is_target":true,"confidence":0.9})";
-  if (task == "escape_heading") return R"({"heading_deg":90,"reason":"stub"})";
-  if (task == "rescan") return R"({"found":false,"reason":"stub"})";
-  if (task == "floor_change") return R"({"move":"stay"})";
-  return "";
-}
 
 class BackendSwap : public ChaosStack {
  protected:
@@ -41,17 +30,10 @@ class BackendSwap : public ChaosStack {
     write_episode_file();
   }
 
-  // The nearest episodes (the fixture sorts them farthest first) as an fsnav-episodes/1 file.
+  // The nearest episodes (the fixture sorts them farthest first).
   void write_episode_file() {
-    std::ofstream out(dir_ / "episodes.jsonl");
-    for (size_t i = episodes_.size() - kEpisodes; i < episodes_.size(); ++i) {
-      const auto& e = episodes_[i];
-      out << nlohmann::json{{"format", "fsnav-episodes/1"}, {"episode_id", e.episode_id}, {"building", e.building},
-                            {"goal_category", e.goal_category}, {"floor", e.floor}, {"start_m", {e.x, e.y}},
-                            {"start_yaw_rad", e.yaw}}
-                 .dump()
-          << "\n";
-    }
+    fsnav::testing::write_episodes_file(dir_ / "episodes.jsonl",
+                                        {episodes_.end() - kEpisodes, episodes_.end()});
   }
 
   fsnav::Process start_eval() {
@@ -83,35 +65,9 @@ class BackendSwap : public ChaosStack {
     return lines;
   }
 
-  // The second backend: an OpenAI-compatible server; requests it cannot answer get a 400.
-  fsnav::test::StubReply openai_stub(const std::string& body) {
-    const auto request = nlohmann::json::parse(body, nullptr, false);
-    const std::string task =
-        request.is_discarded() ? "" : request.value("/response_format/json_schema/name"_json_pointer, "");
-    const std::string answer = stub_answer(task);
-    if (answer.empty()) {
-      ++unanswerable_;
-      return fsnav::test::HttpStub::json(400, R"({"error":{"message":"the stub knows no task ')" + task + "'\"}}");
-    }
-    const nlohmann::json reply = {
-        {"choices", {{{"index", 0}, {"message", {{"role", "assistant"}, {"content", answer}}}}}}};
-    return fsnav::test::HttpStub::json(200, reply.dump());
-  }
-
-  std::atomic<int> unanswerable_{0};
-  fsnav::test::HttpStub stub_{[this](const std::string& body) { return openai_stub(body); }};
+  // The second backend: an OpenAI-compatible server answering every task.
+  fsnav::test::OpenAiTaskStub stub_;
 };
-
-// Calls the proxy recorded on `backend`: the sum of its latency histograms.
-uint64_t calls_on(const nlohmann::json& stats, const std::string& backend) {
-  uint64_t calls = 0;
-  for (const auto& histogram : stats.value("latency", nlohmann::json::array())) {
-    if (histogram.value("backend", "") != backend) continue;
-    for (const auto& count : histogram.value("counts", nlohmann::json::array()))
-      calls += std::stoull(count.is_string() ? count.get<std::string>() : count.dump());  // uint64 is a JSON string
-  }
-  return calls;
-}
 
 TEST_F(BackendSwap, SwapToAnotherBackendDuringAnEvaluationKeepsTheRunAndRoutesLaterCalls) {
   ASSERT_NO_FATAL_FAILURE(start_stack());
@@ -149,17 +105,17 @@ TEST_F(BackendSwap, SwapToAnotherBackendDuringAnEvaluationKeepsTheRunAndRoutesLa
   const auto before = nlohmann::json::parse(before_text);
   const auto after = nlohmann::json::parse(after_text);
   EXPECT_EQ(before.value("backend", ""), "sim");
-  EXPECT_GT(calls_on(before, "sim"), 0u) << "the first episode made no model call: nothing was swapped mid-run";
-  EXPECT_EQ(calls_on(before, "openai"), 0u);
+  EXPECT_GT(fsnav::test::calls_on(before, "sim"), 0u) << "the first episode made no model call: nothing was swapped mid-run";
+  EXPECT_EQ(fsnav::test::calls_on(before, "openai"), 0u);
   EXPECT_EQ(after.value("backend", ""), "openai");
   EXPECT_EQ(after.value("swaps", nlohmann::json()).dump(), "\"1\"");
-  EXPECT_GT(calls_on(after, "openai"), 0u) << "no call reached the new backend after the swap";
+  EXPECT_GT(fsnav::test::calls_on(after, "openai"), 0u) << "no call reached the new backend after the swap";
   EXPECT_GT(stub_.requests(), stub_requests_at_swap);
   EXPECT_EQ(after.at("breakerState").value("openai", ""), "closed");
   const auto refusals = after.value("refusals", nlohmann::json::object());
   EXPECT_FALSE(refusals.contains("REFUSAL_BACKEND_ERROR")) << refusals.dump();
   EXPECT_FALSE(refusals.contains("REFUSAL_TIMEOUT")) << refusals.dump();
-  EXPECT_EQ(unanswerable_.load(), 0);
+  EXPECT_EQ(stub_.unanswerable(), 0);
 }
 
 }  // namespace
