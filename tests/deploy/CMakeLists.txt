@@ -1,1 +1,2 @@
 fsnav_test(deploy compose)
+fsnav_test(deploy k8s_job)
