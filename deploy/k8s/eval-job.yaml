@@ -1,6 +1,7 @@
 # Sharded evaluation: one pod per shard (an Indexed Job), each running the whole stack
-# on its own DDS domain inside the pod and writing results/shard-<index>.jsonl to a
-# shared volume; then `fsnav-eval merge` (see deploy/README.md).
+# on its own DDS domain inside the pod and writing /results/shard-<index>/episodes.jsonl to
+# a shared volume; then `fsnav-eval merge` (see deploy/README.md, which says how this file
+# is tested: `completions` and the `/8` of --shard must agree).
 apiVersion: batch/v1
 kind: Job
 metadata:
