@@ -1,5 +1,9 @@
 fsnav_test(deploy compose)
 
+# The Kubernetes Job: schema (npm kubernetes-models) and shard arithmetic on fake stacks (domains 160-168).
+fsnav_test(deploy k8s_job LIBS fsnav_eval LABELS dds)
+add_dependencies(test_deploy_k8s_job fsnav-eval fsnav_test_eval_fake_stack)
+
 # The compose deployment run for real under rootful podman (DDS domain 169): the image is
 # built from this build's binaries, so every binary deploy/stage-runtime copies comes first.
 fsnav_test(deploy compose_up LIBS fsnav_eval fsnav_sim nlohmann_json::nlohmann_json)
