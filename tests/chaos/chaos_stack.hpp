@@ -53,11 +53,7 @@ class ChaosStack : public ::testing::Test {
     ASSERT_NO_FATAL_FAILURE(fsnav::testing::copy_shipped_config(config));
     // A proxy port of its own: chaos tests run in parallel with each other and with other stacks.
     ASSERT_NO_FATAL_FAILURE(fsnav::testing::tune_for_a_test_stack(config, dir_));
-    edit_config(config / "vlm_sim.yaml", "sleep: *false", "sleep: true");
-    edit_config(config / "vlm_sim.yaml", "text_call_s: *[0-9.]+", "text_call_s: 1.0");
-    edit_config(config / "vlm_sim.yaml", "error_rate: *[0-9.]+", "error_rate: 0.0");
-    edit_config(config / "vlm_sim.yaml", "timeout_rate: *[0-9.]+", "timeout_rate: 0.0");
-    edit_config(config / "vlm_sim.yaml", "malformed_rate: *[0-9.]+", "malformed_rate: 0.0");
+    fsnav::testing::model_calls_take_their_time(config, "1.0");
     if (tune) tune(config);
     ASSERT_NO_FATAL_FAILURE(make_episodes());
 

@@ -19,11 +19,13 @@
 #include <vector>
 
 #include "fsnav/common/process.hpp"
+#include "../support/find_program.hpp"
 #include "../support/shipped_config.hpp"
 
 namespace fsnav_deploy {
 
 namespace fs = std::filesystem;
+using fsnav::testing::find_program;
 using namespace std::chrono_literals;
 
 struct CommandResult {
@@ -31,17 +33,6 @@ struct CommandResult {
   std::string output;  // stdout and stderr merged
   bool ok() const { return status == 0; }
 };
-
-// The absolute path of `name` on PATH, or "" when it is not installed.
-inline std::string find_program(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  std::stringstream folders(path ? path : "/usr/bin:/bin");
-  for (std::string folder; std::getline(folders, folder, ':');) {
-    const fs::path candidate = fs::path(folder) / name;
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
-  }
-  return "";
-}
 
 class PodmanHost {
  public:

@@ -65,12 +65,8 @@ class ComposeUp : public ::testing::Test {
     ASSERT_NO_FATAL_FAILURE(fsnav::testing::copy_shipped_config(config));
     ASSERT_NO_FATAL_FAILURE(fsnav::testing::tune_for_a_test_stack(config, dir_));
     edit_config(config / "deliberator.yaml", "skills_dir: *[^ #\n]+", "skills_dir: /opt/fsnav/skills");
-    edit_config(config / "vlm_sim.yaml", "sleep: *false", "sleep: true");
-    // Long enough for a docker-compose command (about a second) to land inside a deliberation.
-    edit_config(config / "vlm_sim.yaml", "text_call_s: *[0-9.]+", "text_call_s: 6.0");
-    edit_config(config / "vlm_sim.yaml", "error_rate: *[0-9.]+", "error_rate: 0.0");
-    edit_config(config / "vlm_sim.yaml", "timeout_rate: *[0-9.]+", "timeout_rate: 0.0");
-    edit_config(config / "vlm_sim.yaml", "malformed_rate: *[0-9.]+", "malformed_rate: 0.0");
+    // 6 s a call: long enough for a docker-compose command (about a second) to land inside one.
+    fsnav::testing::model_calls_take_their_time(config, "6.0");
     edit_config(config / "vlm_proxy.yaml", "base_url: *[^ #\n]+", "base_url: " + stub_.base_url());
     edit_config(config / "eval.yaml", "max_steps: *[0-9]+", "max_steps: 200");
     edit_config(config / "eval.yaml", "gnuplot: *[^ #\n]+", "gnuplot: \"\"");

@@ -28,6 +28,7 @@
 #include "fsnav/common/process.hpp"
 #include "fsnav/eval/results_file.hpp"
 #include "../support/config_copy.hpp"
+#include "../support/npm_tools.hpp"
 #include "../support/temp_dir.hpp"
 
 namespace {
@@ -40,7 +41,7 @@ using fsnav::testing::write_text;
 
 const fs::path kSource = FSNAV_SOURCE_DIR;
 const fs::path kManifest = kSource / "deploy" / "k8s" / "eval-job.yaml";
-const fs::path kNpmPrefix = kSource / "cache" / "npm";
+const fs::path kNpmPrefix = fsnav::testing::npm_prefix();
 const fs::path kChecker = kSource / "tests" / "deploy" / "k8s" / "check_job.mjs";
 const std::string kBin = FSNAV_BIN_DIR;
 const std::string kConfig = (kSource / "config").string();
@@ -49,39 +50,7 @@ constexpr int kWholeDomain = 160;   // the unsharded run
 constexpr int kFirstShardDomain = 161;  // shard i on 161 + i
 constexpr int kLastDomain = 168;
 
-// `name` on PATH (node, bash, sh), or "" when it is not there.
-std::string on_path(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  std::istringstream dirs(path ? path : "");
-  for (std::string dir; std::getline(dirs, dir, ':');) {
-    const fs::path candidate = fs::path(dir) / name;
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
-  }
-  return "";
-}
-
 // ---- the Kubernetes schema, through node -------------------------------------------------
-
-bool checker_packages_present() {
-  for (const char* package : {"kubernetes-models", "yaml"})
-    if (!fs::exists(kNpmPrefix / "node_modules" / package / "package.json")) return false;
-  return true;
-}
-
-// Empty when the npm packages are there (installing them first if needed); otherwise why not.
-std::string checker_problem() {
-  if (on_path("node").empty()) return "node is not on PATH";
-  if (checker_packages_present()) return "";
-  const TempDir tmp("k8s-npm");
-  fsnav::ProcessSpec spec;
-  spec.program = on_path("bash");
-  spec.args = {(kSource / "scripts" / "setup").string(), "npm"};
-  spec.stdout_file = spec.stderr_file = tmp.file("npm.log");
-  fsnav::Process install(spec);
-  const auto status = install.wait(600000ms);
-  if (status == 0 && checker_packages_present()) return "";
-  return "scripts/setup npm failed (status " + std::to_string(status.value_or(-1)) + "):\n" + read_text(tmp.file("npm.log"));
-}
 
 struct Checked {
   int status = -1;
@@ -90,7 +59,7 @@ struct Checked {
 
 Checked check_manifest(const fs::path& manifest, const TempDir& tmp) {
   fsnav::ProcessSpec spec;
-  spec.program = on_path("node");
+  spec.program = fsnav::testing::find_program("node");
   spec.args = {kChecker.string(), kNpmPrefix.string(), manifest.string()};
   spec.stdout_file = spec.stderr_file = tmp.file("check.log");
   fsnav::Process check(spec);
@@ -102,7 +71,7 @@ Checked check_manifest(const fs::path& manifest, const TempDir& tmp) {
 
 class K8sSchema : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { problem_ = new std::string(checker_problem()); }
+  static void SetUpTestSuite() { problem_ = new std::string(fsnav::testing::npm_tools_problem({"kubernetes-models", "yaml"})); }
   static void TearDownTestSuite() { delete problem_; }
   void SetUp() override {
     if (!problem_->empty()) GTEST_SKIP() << "npm could not install the Kubernetes schema checker: " << *problem_;
@@ -184,7 +153,7 @@ std::vector<std::string> pod_arguments(const JobShape& job, int index, const Tem
   EXPECT_FALSE(job.command.empty());
   if (job.command.empty()) return {};
   fsnav::ProcessSpec spec;
-  spec.program = job.command[0].find('/') == std::string::npos ? on_path(job.command[0]) : job.command[0];
+  spec.program = job.command[0].find('/') == std::string::npos ? fsnav::testing::find_program(job.command[0]) : job.command[0];
   spec.args.assign(job.command.begin() + 1, job.command.end());
   const char* path = std::getenv("PATH");
   spec.env = {{"JOB_COMPLETION_INDEX", std::to_string(index)}, {"PATH", stub_dir.string() + ":" + (path ? path : "")}};

@@ -21,6 +21,7 @@
 #include "fsnav/common/wait.hpp"
 #include "../common/msg_visit.hpp"
 #include "../support/config_copy.hpp"
+#include "../support/npm_tools.hpp"
 #include "../support/temp_dir.hpp"
 #include "sample_json.hpp"
 
@@ -33,45 +34,15 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const fs::path kSource = FSNAV_SOURCE_DIR;
-const fs::path kNpmPrefix = kSource / "cache" / "npm";
+const fs::path kNpmPrefix = fsnav::testing::npm_prefix();
 const fs::path kScripts = kSource / "tests" / "spy" / "ecosystem";
-
-// `name` on PATH (node, bash), or "" when it is not there.
-std::string on_path(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  std::istringstream dirs(path ? path : "");
-  for (std::string dir; std::getline(dirs, dir, ':');) {
-    const fs::path candidate = fs::path(dir) / name;
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
-  }
-  return "";
-}
-
-bool npm_tools_present() {
-  for (const char* package : {"@mcap/core", "@mcap/support", "@foxglove/omgidl-parser", "@foxglove/omgidl-serialization",
-                              "@foxglove/ws-protocol"})
-    if (!fs::exists(kNpmPrefix / "node_modules" / package / "package.json")) return false;
-  return true;
-}
-
-// Empty when the npm packages are there (installing them first if needed); otherwise why not.
-std::string npm_tools_problem() {
-  if (on_path("node").empty()) return "node is not on PATH";
-  if (npm_tools_present()) return "";
-  const fsnav::testing::TempDir tmp("ecosystem-npm");
-  fsnav::ProcessSpec spec;
-  spec.program = on_path("bash");
-  spec.args = {(kSource / "scripts" / "setup").string(), "npm"};
-  spec.stdout_file = spec.stderr_file = tmp.file("npm.log");
-  fsnav::Process install(spec);
-  const auto status = install.wait(600000ms);
-  if (status == 0 && npm_tools_present()) return "";
-  return "scripts/setup npm failed (status " + std::to_string(status.value_or(-1)) + "):\n" + read_text(tmp.file("npm.log"));
-}
 
 class Ecosystem : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { problem_ = new std::string(npm_tools_problem()); }
+  static void SetUpTestSuite() {
+    problem_ = new std::string(fsnav::testing::npm_tools_problem(
+        {"@mcap/core", "@mcap/support", "@foxglove/omgidl-parser", "@foxglove/omgidl-serialization", "@foxglove/ws-protocol"}));
+  }
   static void TearDownTestSuite() { delete problem_; }
   void SetUp() override {
     if (!problem_->empty()) GTEST_SKIP() << "npm could not install the ecosystem's readers: " << *problem_;
@@ -155,7 +126,7 @@ TEST_F(Ecosystem, McapRecordingIsReadAndDecodedByTheMcapAndFoxgloveLibraries) {
 
   std::ofstream(tmp.file("expected.json")) << expected.dump();
   const std::string log = tmp.file("check_mcap.log");
-  fsnav::Process check = start(on_path("node"),
+  fsnav::Process check = start(fsnav::testing::find_program("node"),
                                {(kScripts / "check_mcap.mjs").string(), kNpmPrefix.string(), recording, tmp.file("expected.json")},
                                log);
   EXPECT_EQ(check.wait(60000ms).value_or(-1), 0) << read_text(log);
@@ -174,7 +145,7 @@ TEST_F(Ecosystem, BridgeClockIsDecodedByTheFoxgloveWebSocketClient) {
       << read_text(bridge_log);
 
   const std::string log = tmp.file("check_bridge.log");
-  fsnav::Process client = start(on_path("node"),
+  fsnav::Process client = start(fsnav::testing::find_program("node"),
                                 {"--experimental-websocket", (kScripts / "check_bridge.mjs").string(), kNpmPrefix.string(),
                                  "ws://127.0.0.1:" + std::to_string(port), "fsnav/sim/clock"},
                                 log);

@@ -49,4 +49,13 @@ inline void tune_for_a_test_stack(const std::filesystem::path& config, const std
   edit_config(config / "deliberator.yaml", "proxy_address: *[^ #\n]+", "proxy_address: " + vlm_address);
 }
 
+// The sim VLM's calls take their modelled time for real (`text_call_s` each), so a deliberation
+// lasts long enough to be interrupted, and never fail, time out or come back malformed.
+inline void model_calls_take_their_time(const std::filesystem::path& config, const std::string& text_call_s) {
+  edit_config(config / "vlm_sim.yaml", "sleep: *false", "sleep: true");
+  edit_config(config / "vlm_sim.yaml", "text_call_s: *[0-9.]+", "text_call_s: " + text_call_s);
+  for (const char* rate : {"error_rate", "timeout_rate", "malformed_rate"})
+    edit_config(config / "vlm_sim.yaml", std::string(rate) + ": *[0-9.]+", std::string(rate) + ": 0.0");
+}
+
 }  // namespace fsnav::testing
