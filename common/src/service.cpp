@@ -14,21 +14,6 @@
 namespace fsnav {
 
 namespace {
-int parse_domain(const std::string& text) {
-  size_t used = 0;
-  int domain = -1;
-  try {
-    domain = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  // Cyclone maps domain d to port 7400 + 250·d; 0..230 keeps ports below 65536.
-  if (used != text.size() || domain < 0 || domain > 230) {
-    throw CommandLineError("--domain '" + text + "': allowed values are integers in [0, 230]");
-  }
-  return domain;
-}
-
 std::string parse_host_port(const std::string& text) {
   const size_t colon = text.rfind(':');
   const std::string port = colon == std::string::npos ? "" : text.substr(colon + 1);
@@ -62,7 +47,8 @@ ServiceOptions parse_service_args(const std::string& name, int argc, char** argv
   options.name = name;
   options.command_line = CommandLine::parse(service_flags(own_flags), argc, argv);
   const CommandLine& line = options.command_line;
-  if (auto domain = line.value("--domain")) options.domain = parse_domain(*domain);
+  // Cyclone maps domain d to port 7400 + 250·d; 0..230 keeps ports below 65536.
+  if (auto domain = line.integer("--domain", 0, 230)) options.domain = static_cast<int>(*domain);
   options.config_dir = line.value_or("--config-dir", options.config_dir);
   options.log_level = line.value_or("--log-level", options.log_level);
   options.log_dir = line.value_or("--log-dir", options.log_dir);
