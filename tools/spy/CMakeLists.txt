@@ -22,5 +22,5 @@ target_link_libraries(fsnav_spy PUBLIC fsnav_common nlohmann_json::nlohmann_json
 add_library(fsnav_spy_bridge STATIC foxglove_bridge.cpp)
 target_link_libraries(fsnav_spy_bridge PUBLIC fsnav_spy PRIVATE Boost::headers Threads::Threads fsnav_warnings)
 
-add_executable(fsnav-spy main.cpp)
+add_executable(fsnav-spy main.cpp spy_commands.cpp)
 target_link_libraries(fsnav-spy PRIVATE fsnav_spy fsnav_spy_bridge fsnav_warnings)
