@@ -1,4 +1,5 @@
 // fsnav-launch: the whole stack on one machine, without Docker.
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <thread>
@@ -10,49 +11,43 @@
 #include "launcher.hpp"
 
 namespace {
-void usage() {
-  std::cerr << "usage: fsnav-launch [--domain N] [--config-dir DIR] [--log-dir DIR] [--bin-dir DIR]\n"
-               "                    [--lock-dir DIR] [--only svc1,svc2] [--no-restart] [-- service args...]\n";
-}
-}  // namespace
 
-int main(int argc, char** argv) {
-  fsnav::ShutdownSignal::install();
-  fsnav::log::init("fsnav-launch", "info");
+const fsnav::Tool kLaunch{
+    .name = "fsnav-launch",
+    .commands = {{.flags = {{"--domain", "N", "DDS domain, 0-230 (default 0); one stack per domain"},
+                            {"--config-dir", "DIR", "the services' configuration folder (default config)"},
+                            {"--log-dir", "DIR", "the services' logs and raw stderr (default logs)"},
+                            {"--bin-dir", "DIR", "the service executables (default: beside fsnav-launch)"},
+                            {"--lock-dir", "DIR", "where domains are claimed (default cache/domains)"},
+                            {"--only", "SVC1,SVC2", "start only these services (default: all six)"},
+                            {"--no-restart", "", "leave a service that exits stopped"}},
+                  .passed_on = "SERVICE_ARGS"}},
+    .notes = "SERVICE_ARGS, after --, are appended to every service's command line.\n"
+             "exit status: 0 stopped cleanly, 1 a service did not, or the domain is taken, 2 a usage error "
+             "(the launcher's, or a service refusing SERVICE_ARGS)",
+};
+
+fsnav::launch::LaunchOptions launch_options(const fsnav::CommandLine& line) {
   fsnav::launch::LaunchOptions options;
-  std::string lock_dir = "cache/domains";  // fsnav-eval's domains.lock_dir in config/eval.yaml
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (arg == "--domain") options.domain = std::stoi(next());
-      else if (arg == "--config-dir") options.config_dir = next();
-      else if (arg == "--log-dir") options.log_dir = next();
-      else if (arg == "--bin-dir") options.bin_dir = next();
-      else if (arg == "--lock-dir") lock_dir = next();
-      else if (arg == "--no-restart") options.restart = false;
-      else if (arg == "--only") {
-        std::string list = next();
-        for (size_t pos = 0; pos <= list.size();) {
-          const size_t comma = std::min(list.find(',', pos), list.size());
-          options.services.push_back(list.substr(pos, comma - pos));
-          pos = comma + 1;
-        }
-      } else if (arg == "--") {
-        options.service_args.assign(argv + i + 1, argv + argc);
-        break;
-      } else {
-        usage();
-        return 2;
-      }
-    } catch (const std::exception& e) {
-      std::cerr << "fsnav-launch: " << e.what() << "\n";
-      return 2;
+  options.domain = static_cast<int>(line.integer("--domain", 0, 230).value_or(options.domain));
+  options.config_dir = line.value_or("--config-dir", options.config_dir);
+  options.log_dir = line.value_or("--log-dir", options.log_dir);
+  options.bin_dir = line.value_or("--bin-dir", options.bin_dir);
+  options.restart = !line.has("--no-restart");
+  if (const auto list = line.value("--only")) {
+    for (size_t pos = 0; pos <= list->size();) {
+      const size_t comma = std::min(list->find(',', pos), list->size());
+      options.services.push_back(list->substr(pos, comma - pos));
+      pos = comma + 1;
     }
   }
+  options.service_args = line.passed_on();
+  return options;
+}
+
+int launch(const fsnav::launch::LaunchOptions& options, const std::string& lock_dir) {
+  fsnav::ShutdownSignal::install();
+  fsnav::log::init("fsnav-launch", "info");
   fsnav::launch::Launcher launcher(options);
   // One stack per domain: held until this process ends; refused while another stack is there.
   ::setenv("CYCLONEDDS_URI", launcher.dds_uri().c_str(), 1);
@@ -72,4 +67,13 @@ int main(int argc, char** argv) {
   }
   spdlog::info("stopping all services");
   return launcher.stop_all() ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return fsnav::run_tool(kLaunch, argc, argv, [](const fsnav::CommandLine& line) {
+    // cache/domains: fsnav-eval's domains.lock_dir in config/eval.yaml.
+    return launch(launch_options(line), line.value_or("--lock-dir", "cache/domains"));
+  });
 }
