@@ -175,9 +175,19 @@ TEST_F(LogFixture, CliUsageErrors) {
   expect_has(run({}).err, "missing EPISODE_LOG");
   expect_has(run({dir}).err, "missing --out");
   EXPECT_EQ(run({dir, "--out", file("m.png"), "--zoom", "2"}).code, 2);
-  expect_has(run({dir, "--out", file("m.png"), "--zoom", "2"}).err, "unknown flag --zoom");
+  expect_has(run({dir, "--out", file("m.png"), "--zoom", "2"}).err, "unknown flag '--zoom'; allowed flags: --out PNG");
   expect_has(run({dir, "--out", file("m.png"), "--floor", "top"}).err, "--floor 'top'");
   expect_has(run({dir, "--out"}).err, "--out needs a value");
+  expect_has(run({dir, "also", "--out", file("m.png")}).err, "unexpected argument 'also'");
+}
+
+TEST_F(LogFixture, CliHelpPrintsTheUsageAndWritesNothing) {
+  for (const std::string flag : {"--help", "-h"}) {
+    const Cli c = run({flag});
+    EXPECT_EQ(c.code, 0) << flag << ": " << c.err;
+    EXPECT_EQ(c.out.rfind("usage: fsnav-map EPISODE_LOG [FLAGS]", 0), 0u) << c.out;
+    EXPECT_NE(c.out.find("--out PNG"), std::string::npos) << c.out;
+  }
 }
 
 TEST_F(LogFixture, CliMalformedLogIsExitOneWithTheReason) {

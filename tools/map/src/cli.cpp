@@ -1,9 +1,10 @@
 #include "fsnav/map/cli.hpp"
 
+#include <climits>
 #include <filesystem>
 #include <optional>
-#include <stdexcept>
 
+#include "fsnav/common/command_line.hpp"
 #include "fsnav/map/render.hpp"
 
 namespace fsnav::map {
@@ -11,13 +12,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kUsage =
-    "usage: fsnav-map EPISODE_LOG --out PNG [--floor F] [--episode ID] [--building PATH] [--buildings DIR]\n"
-    "  EPISODE_LOG   an episode log directory (reactive_base episode_log.dir/<episode>), or with\n"
-    "                --episode ID the directory holding all episode logs\n"
-    "  --floor F     the floor to draw (default: where the episode ended)\n"
-    "  --building    the building JSON (default: the path the episode was run with)\n"
-    "  --buildings   look the building up by name in DIR (DIR/<name>.json or DIR/<name>/<name>.json)\n";
+const Tool kMap{
+    .name = "fsnav-map",
+    .commands = {{.operands = {"EPISODE_LOG"},
+                  .flags = {{"--out", "PNG", "the picture to write"},
+                            {"--floor", "F", "the floor to draw (default: where the episode ended)"},
+                            {"--episode", "ID", "EPISODE_LOG holds all episode logs: draw this episode's"},
+                            {"--building", "PATH", "the building JSON (default: the path the episode was run with)"},
+                            {"--buildings", "DIR", "look the building up by name in DIR (DIR/<name>.json or "
+                                                   "DIR/<name>/<name>.json)"}},
+                  .required = {"--out"}}},
+    .notes = "EPISODE_LOG is an episode log directory (reactive_base episode_log.dir/<episode>), or with --episode ID\n"
+             "the directory holding all episode logs.\n"
+             "exit status: 0 written, 1 a log, building or render error, 2 a usage error",
+};
 
 struct Args {
   std::string log;
@@ -28,39 +36,14 @@ struct Args {
   std::optional<std::string> buildings_dir;
 };
 
-struct UsageError : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
-};
-
-int parse_floor(const std::string& text) {
-  size_t used = 0;
-  int value = 0;
-  try {
-    value = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size()) throw UsageError("--floor '" + text + "': expected an integer");
-  return value;
-}
-
-Args parse(const std::vector<std::string>& args) {
+Args args_of(const CommandLine& line) {
   Args a;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    const bool flag = arg.size() > 2 && arg.rfind("--", 0) == 0;
-    if (flag && i + 1 >= args.size()) throw UsageError(arg + " needs a value");
-    if (arg == "--out") a.out = args[++i];
-    else if (arg == "--floor") a.floor = parse_floor(args[++i]);
-    else if (arg == "--episode") a.episode = args[++i];
-    else if (arg == "--building") a.building = args[++i];
-    else if (arg == "--buildings") a.buildings_dir = args[++i];
-    else if (flag) throw UsageError("unknown flag " + arg);
-    else if (a.log.empty()) a.log = arg;
-    else throw UsageError("unexpected argument '" + arg + "' (one EPISODE_LOG only)");
-  }
-  if (a.log.empty()) throw UsageError("missing EPISODE_LOG");
-  if (a.out.empty()) throw UsageError("missing --out PNG");
+  a.log = line.operands().at(0);
+  a.out = *line.value("--out");
+  if (const auto floor = line.integer("--floor", INT_MIN, INT_MAX)) a.floor = static_cast<int>(*floor);
+  a.episode = line.value("--episode");
+  a.building = line.value("--building");
+  a.buildings_dir = line.value("--buildings");
   return a;
 }
 
@@ -120,14 +103,7 @@ int run(const Args& a, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 int run_map_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  Args parsed;
-  try {
-    parsed = parse(args);
-  } catch (const UsageError& e) {
-    err << "fsnav-map: " << e.what() << "\n" << kUsage;
-    return 2;
-  }
-  return run(parsed, out, err);
+  return run_tool(kMap, args, out, err, [&](const CommandLine& line) { return run(args_of(line), out, err); });
 }
 
 }  // namespace fsnav::map

@@ -9,7 +9,8 @@
 
 namespace fsnav::map {
 
-// Returns the exit code: 0 written, 1 a log/building/render error, 2 a usage error.
+// Returns the exit code: 0 written (or the usage printed for --help), 1 a log/building/render
+// error, 2 a usage error (the shared parser's, fsnav/common/command_line.hpp).
 int run_map_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 }  // namespace fsnav::map
