@@ -1,9 +1,10 @@
 # fsnav_eval: episodes, arms, the run loop, the DDS stack client, statistics and the
-# report. main.cpp only parses the command line.
+# report; src/cli.cpp is the command line, main.cpp only calls it.
 add_library(fsnav_eval STATIC
   src/arms.cpp
   src/audit.cpp
   src/charts.cpp
+  src/cli.cpp
   src/commands.cpp
   src/episodes.cpp
   src/eval_config.cpp
