@@ -72,7 +72,9 @@ std::string operands_taken(const Command& command) {
   return " (" + (command.name.empty() ? std::string("it takes") : command.name + " takes") + words + ")";
 }
 
+// The value after args[i] (i moves past it); a switch's is "".
 std::string value_of(const Flag& flag, const std::vector<std::string>& args, size_t& i) {
+  if (flag.value_name.empty()) return "";
   if (i + 1 >= args.size() || looks_like_flag(args[i + 1])) {
     throw CommandLineError(flag.name + " needs a value (" + spelled(flag) + ")");
   }
@@ -95,7 +97,7 @@ CommandLine CommandLine::parse(const std::vector<Flag>& flags, const std::vector
     }
     const Flag* flag = find_flag(flags, arg);
     if (!flag) throw CommandLineError(not_a_flag(arg) + "; allowed flags: " + allowed_flags(flags));
-    line.values_[flag->name].push_back(flag->value_name.empty() ? "" : value_of(*flag, args, i));
+    line.values_[flag->name].push_back(value_of(*flag, args, i));
   }
   return line;
 }
@@ -111,7 +113,7 @@ CommandLine CommandLine::parse(const Tool& tool, const std::vector<std::string>&
     if (is_help(arg)) {
       line.help_ = true;
     } else if (const Flag* flag = find_flag(tool.flags, arg)) {
-      line.values_[flag->name].push_back(flag->value_name.empty() ? "" : value_of(*flag, args, i));
+      line.values_[flag->name].push_back(value_of(*flag, args, i));
     } else if (!dashed(arg)) {
       command = &command_named(tool, arg);
     } else if (!tool.default_command.empty()) {
@@ -140,7 +142,7 @@ CommandLine CommandLine::parse(const Tool& tool, const std::vector<std::string>&
       line.passed_on_.assign(args.begin() + static_cast<long>(i) + 1, args.end());
       break;
     } else if (const Flag* flag = find_flag(flags, arg)) {
-      line.values_[flag->name].push_back(flag->value_name.empty() ? "" : value_of(*flag, args, i));
+      line.values_[flag->name].push_back(value_of(*flag, args, i));
     } else if (!dashed(arg) && (line.operands_.size() < command->operands.size() || variadic)) {
       line.operands_.push_back(arg);
     } else {
@@ -151,8 +153,10 @@ CommandLine CommandLine::parse(const Tool& tool, const std::vector<std::string>&
   if (line.help_) return line;
   if (line.operands_.size() < command->operands.size())
     throw CommandLineError(where + "missing " + command->operands[line.operands_.size()]);
-  for (const std::string& name : command->required)
-    if (!line.has(name)) throw CommandLineError(where + "missing " + spelled(*find_flag(flags, name)));
+  for (const std::string& name : command->required) {
+    const Flag* flag = find_flag(flags, name);
+    if (!line.has(name)) throw CommandLineError(where + "missing " + (flag ? spelled(*flag) : name));
+  }
   return line;
 }
 

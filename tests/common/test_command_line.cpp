@@ -21,13 +21,19 @@ const std::vector<Flag> kFlags{
     {"--verbose", "", "say more"},
 };
 
-std::string error_of(const std::vector<std::string>& args) {
+// The message of the CommandLineError `read` throws; "" when it throws none.
+template <class Read>
+std::string message_of(const Read& read) {
   try {
-    CommandLine::parse(kFlags, args);
+    read();
   } catch (const CommandLineError& e) {
     return e.what();
   }
   return "";
+}
+
+std::string error_of(const std::vector<std::string>& args) {
+  return message_of([&] { CommandLine::parse(kFlags, args); });
 }
 
 TEST(CommandLine, FlagsValuesAndSwitchesAreRead) {
@@ -125,12 +131,7 @@ const Tool kTool{
 };
 
 std::string tool_error_of(const Tool& tool, const std::vector<std::string>& args) {
-  try {
-    CommandLine::parse(tool, args);
-  } catch (const CommandLineError& e) {
-    return e.what();
-  }
-  return "";
+  return message_of([&] { CommandLine::parse(tool, args); });
 }
 
 TEST(ToolCommandLine, TheCommandItsOperandsAndFlagsAreRead) {
@@ -215,23 +216,13 @@ TEST(ToolCommandLine, NumbersAreCheckedWithTheFlagAndTheRangeNamed) {
   EXPECT_EQ(line.number("--domain", NumberRange::AboveZero), 7.0);
   EXPECT_EQ(CommandLine::parse(kFlags, std::vector<std::string>{}).integer("--domain", 0, 230), std::nullopt);
   auto integer_error = [](const std::string& text, long long min, long long max) {
-    try {
-      CommandLine::parse(kFlags, {"--domain", text}).integer("--domain", min, max);
-    } catch (const CommandLineError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    return message_of([&] { CommandLine::parse(kFlags, {"--domain", text}).integer("--domain", min, max); });
   };
   EXPECT_EQ(integer_error("231", 0, 230), "--domain '231': allowed values are integers in [0, 230]");
   EXPECT_EQ(integer_error("7x", 1, LLONG_MAX), "--domain '7x': allowed values are integers >= 1");
   EXPECT_EQ(integer_error("", LLONG_MIN, LLONG_MAX), "--domain '': allowed values are integers");
   auto number_error = [](const std::string& text, NumberRange range) {
-    try {
-      CommandLine::parse(kFlags, {"--domain", text}).number("--domain", range);
-    } catch (const CommandLineError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    return message_of([&] { CommandLine::parse(kFlags, {"--domain", text}).number("--domain", range); });
   };
   EXPECT_EQ(number_error("soon", NumberRange::Any), "--domain 'soon': allowed values are numbers");
   EXPECT_EQ(number_error("-0.5", NumberRange::ZeroOrMore), "--domain '-0.5': allowed values are numbers >= 0");
