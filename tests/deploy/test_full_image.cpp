@@ -25,8 +25,8 @@ TEST(FullImage, TheDockerfileBuildsFromSourceAndEveryBinaryStartsInIt) {
   for (const char* tool : {"fsnav-eval", "fsnav-ctl", "fsnav-spy", "fsnav-launch", "fsnav-map"}) binaries.push_back(tool);
   for (const auto& binary : binaries) {
     const CommandResult help = host.podman({"run", "--rm", "--network", "host", kImage, binary, "--help"});
-    // Its usage text shows it started: a missing library would stop the loader first (127).
-    EXPECT_NE(help.status, 127) << binary << " does not start in the image:\n" << help.output;
+    // A missing library would stop the loader first (exit 127, no usage).
+    EXPECT_TRUE(help.ok()) << binary << " does not start in the image:\n" << help.output;
     EXPECT_NE(help.output.find("usage"), std::string::npos) << binary << ":\n" << help.output;
   }
   const CommandResult spy = host.podman({"run", "--rm", "--network", "host", kImage, "fsnav-spy", "--domain", "168",
