@@ -1,6 +1,7 @@
 # What two or more parts share, one library per folder: folder = library (fsnav_<folder>) =
 # namespace (fsnav::<folder>) = include root (fsnav/<folder>/). A service's own headers are
 # private to it and its tests (docs/architecture.md "Layers").
+add_subdirectory(json_fields)
 add_subdirectory(vlm_reply)
 add_subdirectory(vlm_client)
 add_subdirectory(slow)
