@@ -37,7 +37,7 @@
 #include "fsnav/common/topics.hpp"
 #include "fsnav/eval/arms.hpp"
 #include "fsnav/eval/stack_client.hpp"
-#include "fsnav/sim/episodes.hpp"
+#include "fsnav/sim/episode_sampler.hpp"
 #include "fsnav/sim/generator.hpp"
 #include "../../tests/support/config_copy.hpp"
 #include "launcher.hpp"

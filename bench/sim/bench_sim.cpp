@@ -12,8 +12,8 @@
 #include "fsnav/common/dds/reader.hpp"
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/sim/episode.hpp"
-#include "fsnav/sim/episodes.hpp"
+#include "fsnav/sim/running_episode.hpp"
+#include "fsnav/sim/episode_sampler.hpp"
 #include "fsnav/sim/generator.hpp"
 #include "fsnav/sim/service.hpp"
 

@@ -3,18 +3,19 @@
 # wires it to the command line.
 add_library(fsnav_sim STATIC
   src/cli.cpp
-  src/episode.cpp
-  src/episodes.cpp
+  src/episode_sampler.cpp
+  src/episode_sets.cpp
   src/motion.cpp
   src/generator.cpp
   src/navigation.cpp
   src/oracle.cpp
   src/perception.cpp
   src/renderer.cpp
+  src/running_episode.cpp
   src/segmenter.cpp
   src/service.cpp)
 target_include_directories(fsnav_sim PUBLIC include PRIVATE src)
-target_link_libraries(fsnav_sim PUBLIC fsnav_building fsnav_common nlohmann_json::nlohmann_json PRIVATE fsnav_warnings)
+target_link_libraries(fsnav_sim PUBLIC fsnav_building fsnav_episodes fsnav_common nlohmann_json::nlohmann_json PRIVATE fsnav_warnings)
 
 add_executable(sim_bridge main.cpp)
 target_link_libraries(sim_bridge PRIVATE fsnav_sim fsnav_common fsnav_warnings)

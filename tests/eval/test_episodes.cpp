@@ -53,21 +53,16 @@ TEST(EvalEpisodes, LoadsAndResolvesBuildingsBothWays) {
   EXPECT_DOUBLE_EQ(episodes[0].yaw, 0.25);
 }
 
+// The fields of a line are checked by the one fsnav-episodes/1 parser
+// (tests/formats/test_episodes.cpp); here its errors come through as EpisodeFileError, and
+// the run's own rules name the line too.
 TEST(EvalEpisodes, MalformedEpisodesNameLineAndField) {
   EpisodeFiles files;
   expect_rejected(files, "{not json", "not valid JSON");
-  expect_rejected(files, episode_line(1, "Gamma"), "'building'");
-  expect_rejected(files, episode_line(0), "repeats");
+  expect_rejected(files, episode_line(1, "Gamma"), "field 'building' names \"Gamma\"");
+  expect_rejected(files, episode_line(0), "field 'episode_id' repeats");
   std::string line = episode_line(1);
-  expect_rejected(files, line.replace(line.find("[1.5,-2.0]"), 10, "[1.5]"), "'start_m'");
-  line = episode_line(1);
-  expect_rejected(files, line.replace(line.find("\"floor\":0"), 9, "\"floor\":-1"), "'floor'");
-  line = episode_line(1);
-  expect_rejected(files, line.replace(line.find("fsnav-episodes/1"), 16, "fsnav-episodes/9"), "'format'");
-  line = episode_line(1);
-  expect_rejected(files, line.replace(line.find("\"bed\""), 5, "\"\""), "'goal_category'");
-  line = episode_line(1);
-  expect_rejected(files, line.replace(line.find(",\"start_yaw_rad\":0.25"), 21, ""), "'start_yaw_rad'");
+  expect_rejected(files, line.replace(line.find("[1.5,-2.0]"), 10, "[1.5]"), "field 'start_m' must be [x, y]");
   files.write("\n");
   EXPECT_THROW(load_episodes(files.episodes, files.buildings), EpisodeFileError);
   EXPECT_THROW(load_episodes(files.dir.file("none.jsonl"), files.buildings), EpisodeFileError);
@@ -89,7 +84,7 @@ TEST(EvalEpisodes, SuccessRuleIsReadAndALineWithoutItIsTheViewPointRule) {
   EXPECT_EQ(view_point.at(1).success_rule, "habitat_view_point");
 }
 
-TEST(EvalEpisodes, CrossFloorIsReadAndAMistypedOneIsRefused) {
+TEST(EvalEpisodes, CrossFloorIsRead) {
   EpisodeFiles files;
   auto with_cross = [](int i, const std::string& value) {
     std::string line = episode_line(i);
@@ -100,13 +95,10 @@ TEST(EvalEpisodes, CrossFloorIsReadAndAMistypedOneIsRefused) {
   EXPECT_EQ(episodes.at(0).cross_floor, std::optional<bool>(true));
   EXPECT_EQ(episodes.at(1).cross_floor, std::optional<bool>(false));
   EXPECT_FALSE(episodes.at(2).cross_floor.has_value());
-  expect_rejected(files, with_cross(1, "1"), "field 'cross_floor' must be true or false, got 1");
 }
 
-TEST(EvalEpisodes, UnknownOrMixedSuccessRulesAreRefusedNamingLineAndField) {
+TEST(EvalEpisodes, MixedSuccessRulesAreRefusedNamingLineAndField) {
   EpisodeFiles files;
-  expect_rejected(files, with_rule(1, R"("within_a_metre")"), "field 'success_rule' must be");
-  expect_rejected(files, with_rule(1, "1"), "field 'success_rule' must be");
   // Line 1 has no rule (habitat_view_point), line 2 declares SemExp's.
   expect_rejected(files, with_rule(1, R"("semexp_footprint")"), "field 'success_rule' is \"semexp_footprint\" but");
 }

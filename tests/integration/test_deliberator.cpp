@@ -5,7 +5,7 @@
 // must answer each typed task from the oracle exactly.
 #include <csignal>
 
-#include "fsnav/sim/episodes.hpp"
+#include "fsnav/sim/episode_sampler.hpp"
 #include "fsnav/sim/navigation.hpp"
 #include "fsnav/vlm_client/client.hpp"
 #include "slow_stack.hpp"
@@ -36,7 +36,7 @@ struct Scene {
   Scene(const Scene&) = delete;
   Scene& operator=(const Scene&) = delete;
   World world;
-  sim::EpisodeRecord episode;
+  episodes::Episode episode;
   sim::GoalField field;
 };
 

@@ -20,7 +20,7 @@
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/sim/episodes.hpp"
+#include "fsnav/sim/episode_sampler.hpp"
 #include "fsnav/sim/generator.hpp"
 #include "../sim/sim_fixtures.hpp"
 
@@ -48,7 +48,7 @@ std::string room_of(const building::Building& b, int floor, double x, double y) 
 }
 
 // True when no instance of the goal category stands in a room of the start's room type.
-bool goal_in_another_room(const building::Building& b, const sim::EpisodeRecord& e) {
+bool goal_in_another_room(const building::Building& b, const episodes::Episode& e) {
   const std::string start_room = room_of(b, e.floor, e.start_x, e.start_y);
   for (size_t i : b.instances_of(e.goal_category)) {
     const building::ObjectBox& o = b.objects[i];
@@ -57,7 +57,7 @@ bool goal_in_another_room(const building::Building& b, const sim::EpisodeRecord&
   return true;
 }
 
-std::optional<sim::EpisodeRecord> episode_needing_exploration(const building::Building& b) {
+std::optional<episodes::Episode> episode_needing_exploration(const building::Building& b) {
   for (const auto& e : sim::sample_episodes(b, building::hm3d_categories(), 20, kEpisodeSeed))
     if (e.geodesic_m >= kMinGeodesicM && e.geodesic_m <= kMaxGeodesicM && goal_in_another_room(b, e)) return e;
   return std::nullopt;

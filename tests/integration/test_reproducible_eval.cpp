@@ -21,7 +21,8 @@
 #include "fsnav/building/building.hpp"
 #include "fsnav/building/categories.hpp"
 #include "fsnav/common/process.hpp"
-#include "fsnav/sim/episodes.hpp"
+#include "fsnav/episodes/episodes.hpp"
+#include "fsnav/sim/episode_sampler.hpp"
 #include "fsnav/sim/generator.hpp"
 #include "../sim/sim_fixtures.hpp"
 #include "../support/shipped_config.hpp"
@@ -68,7 +69,7 @@ void write_episodes(const fs::path& buildings, const fs::path& episodes_file) {
   for (const auto& e : sim::sample_episodes(building, building::hm3d_categories(), 40, kEpisodeSeed)) {
     if (count == kEpisodes) break;
     if (e.geodesic_m < kMinGeodesicM || e.geodesic_m > kMaxGeodesicM) continue;
-    out << sim::to_json_line(e) << "\n";
+    out << episodes::to_json_line(e) << "\n";
     ++count;
   }
   ASSERT_EQ(count, kEpisodes) << "the sampler drew too few episodes of " << kMinGeodesicM << "-" << kMaxGeodesicM

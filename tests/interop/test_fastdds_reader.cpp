@@ -25,7 +25,8 @@
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/wait.hpp"
 #include "fsnav/eval/results_file.hpp"
-#include "fsnav/sim/episodes.hpp"
+#include "fsnav/episodes/episodes.hpp"
+#include "fsnav/sim/episode_sampler.hpp"
 #include "../sim/sim_fixtures.hpp"
 #include "../support/shipped_config.hpp"
 
@@ -122,7 +123,7 @@ class FastddsReader : public ::testing::Test {
     for (const auto& e : fsnav::sim::sample_episodes(building, fsnav::building::hm3d_categories(), 40, 3)) {
       if (count == kEpisodes) break;
       if (e.geodesic_m < 3.0 || e.geodesic_m > 8.0) continue;
-      out << fsnav::sim::to_json_line(e) << "\n";
+      out << fsnav::episodes::to_json_line(e) << "\n";
       ++count;
     }
     ASSERT_EQ(count, kEpisodes) << "the sampler drew too few short episodes";

@@ -6,7 +6,8 @@
 #include <set>
 
 #include "fsnav/building/categories.hpp"
-#include "fsnav/sim/episodes.hpp"
+#include "fsnav/episodes/episodes.hpp"
+#include "fsnav/sim/episode_sampler.hpp"
 #include "fsnav/sim/navigation.hpp"
 
 namespace fs = std::filesystem;
@@ -72,7 +73,7 @@ TEST(SimGibson, SemexpSamplerStartsAtLeastHalfAMetreFromTheSuccessRegion) {
   std::set<std::string> categories;
   for (const auto& e : episodes) {
     categories.insert(e.goal_category);
-    EXPECT_EQ(e.success_rule, kRuleFootprint);
+    EXPECT_EQ(e.success_rule, fsnav::episodes::kRuleFootprint);
     EXPECT_TRUE(b->floor(e.floor)->navigable_at(e.start_x, e.start_y));
     EXPECT_GE(e.geodesic_m, 0.5);
     // The start's distance is to the footprint region, not to a view point.

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fsnav/sim/episode.hpp"
+#include "fsnav/sim/running_episode.hpp"
 #include "fsnav/sim/oracle.hpp"
 #include "fsnav/sim/renderer.hpp"
 #include "sim_fixtures.hpp"

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "fsnav/sim/episode.hpp"
-#include "fsnav/sim/episodes.hpp"
+#include "fsnav/sim/running_episode.hpp"
+#include "fsnav/episodes/episodes.hpp"
 #include "sim_fixtures.hpp"
 
 using namespace fsnav::sim;
@@ -129,8 +129,8 @@ TEST(SimNearMiss, OnlyAGoalStopCanBeANearMiss) {
 }
 
 TEST(SimSuccessRule, NamesRoundTripAndMatchTheEpisodeFormat) {
-  EXPECT_STREQ(to_string(SuccessRule::HabitatViewPoint), kRuleViewPoint);
-  EXPECT_STREQ(to_string(SuccessRule::SemexpFootprint), kRuleFootprint);
+  EXPECT_STREQ(to_string(SuccessRule::HabitatViewPoint), fsnav::episodes::kRuleViewPoint);
+  EXPECT_STREQ(to_string(SuccessRule::SemexpFootprint), fsnav::episodes::kRuleFootprint);
   EXPECT_EQ(success_rule_from_string("semexp_footprint"), SuccessRule::SemexpFootprint);
   EXPECT_EQ(success_rule_from_string("habitat_view_point"), SuccessRule::HabitatViewPoint);
   EXPECT_FALSE(success_rule_from_string("footprint"));

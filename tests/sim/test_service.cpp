@@ -14,7 +14,7 @@
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/sim/episodes.hpp"
+#include "fsnav/sim/episode_sampler.hpp"
 #include "fsnav/sim/generator.hpp"
 #include "sim_fixtures.hpp"
 
@@ -77,7 +77,7 @@ struct RunResult {
   bool foreign_oracle_ok = true;
 };
 
-RunResult drive(Client& c, const sim::EpisodeRecord& e, const std::string& building_path, const std::string& id,
+RunResult drive(Client& c, const episodes::Episode& e, const std::string& building_path, const std::string& id,
                 const std::vector<fsnav_msg_ActionKind>& script, const std::string& run_id = "run-1",
                 std::optional<size_t> late_step = std::nullopt) {
   RunResult run;

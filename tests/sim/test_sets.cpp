@@ -8,20 +8,22 @@
 #include <fstream>
 
 #include "fsnav/building/categories.hpp"
-#include "fsnav/sim/episodes.hpp"
+#include "fsnav/episodes/episodes.hpp"
+#include "fsnav/sim/episode_sampler.hpp"
+#include "fsnav/sim/episode_sets.hpp"
 #include "fsnav/sim/generator.hpp"
 #include "fsnav/sim/navigation.hpp"
 #include "sim_fixtures.hpp"
 
 using namespace fsnav::sim;
 namespace building = fsnav::building;
+namespace episodes = fsnav::episodes;
 
 namespace {
 
 void expect_all_reachable(const SetInfo& set) {
-  auto episodes = load_episodes(set.episodes_path);
-  ASSERT_TRUE(episodes) << episodes.error();
-  ASSERT_EQ(static_cast<int>(episodes->size()), set.episode_count);
+  const auto episodes = fsnav::episodes::read_episodes(set.episodes_path);
+  ASSERT_EQ(static_cast<int>(episodes.size()), set.episode_count);
   std::map<std::string, building::Building> buildings;
   for (const auto& path : set.building_paths) {
     auto b = building::load_building(path);
@@ -29,7 +31,7 @@ void expect_all_reachable(const SetInfo& set) {
     buildings.emplace(b->name, std::move(*b));
   }
   std::map<std::pair<std::string, std::string>, GoalField> fields;
-  for (const auto& e : *episodes) {
+  for (const auto& e : episodes) {
     const building::Building& b = buildings.at(e.building);
     ASSERT_TRUE(b.floor(e.floor)->navigable_at(e.start_x, e.start_y)) << e.episode_id;
     for (const building::Stair& s : b.stairs)  // a start on a ramp stands part way up, on neither floor
@@ -56,15 +58,14 @@ TEST(SimSets, Hm3dLikeEpisodesAreAllReachable) {
   expect_all_reachable(*set);
   // The default cross-floor share (config/sets.yaml, docs/sim.md) holds on the whole set, and
   // every line says whether it is cross-floor, truly.
-  auto episodes = load_episodes(set->episodes_path);
-  ASSERT_TRUE(episodes);
+  const auto episodes = fsnav::episodes::read_episodes(set->episodes_path);
   int cross = 0;
   std::map<std::string, building::Building> buildings;
   for (const auto& path : set->building_paths) {
     auto b = building::load_building(path);
     buildings.emplace(b->name, std::move(*b));
   }
-  for (const auto& e : *episodes) {
+  for (const auto& e : episodes) {
     ASSERT_TRUE(e.cross_floor.has_value()) << e.episode_id;
     EXPECT_EQ(*e.cross_floor, goal_only_on_other_floors(buildings.at(e.building), e.goal_category, e.floor)) << e.episode_id;
     cross += *e.cross_floor ? 1 : 0;
@@ -89,7 +90,7 @@ GeneratorParams generator_params(const std::string& name, uint64_t seed, int flo
 
 building::Building two_floor_building() { return generate_building(generator_params("xf", 7, 2, 16, 11)); }
 
-int cross_floor_count(const std::vector<EpisodeRecord>& episodes) {
+int cross_floor_count(const std::vector<episodes::Episode>& episodes) {
   int n = 0;
   for (const auto& e : episodes) n += e.cross_floor.value_or(false) ? 1 : 0;
   return n;
@@ -108,20 +109,6 @@ TEST(SimSets, SamplerGivesTheAskedCrossFloorEpisodesDeterministically) {
   ASSERT_EQ(again.size(), asked.size());
   for (size_t i = 0; i < asked.size(); ++i) EXPECT_EQ(to_json_line(again[i]), to_json_line(asked[i]));
   EXPECT_EQ(cross_floor_count(sample_episodes(b, building::hm3d_categories(), 60, 11, 0)), 0);
-}
-
-TEST(SimSets, EpisodeLinesCarryCrossFloorAndRefuseAMistypedOne) {
-  EpisodeRecord e{"b:1", "b", "chair", 1, 2.0, 3.0, 0.5, 4.0};
-  e.cross_floor = true;
-  auto back = parse_episode_line(to_json_line(e), "eps.jsonl", 1);
-  ASSERT_TRUE(back) << back.error();
-  EXPECT_EQ(back->cross_floor, std::optional<bool>(true));
-  auto old = parse_episode_line(R"({"episode_id":"b:1","building":"b","goal_category":"chair","floor":0,"start_m":[1,2],"start_yaw_rad":0})", "eps.jsonl", 2);
-  ASSERT_TRUE(old) << old.error();
-  EXPECT_FALSE(old->cross_floor.has_value());
-  auto bad = parse_episode_line(R"({"episode_id":"b:1","building":"b","goal_category":"chair","floor":0,"start_m":[1,2],"start_yaw_rad":0,"cross_floor":"yes"})", "eps.jsonl", 3);
-  ASSERT_FALSE(bad);
-  EXPECT_NE(bad.error().find("eps.jsonl:3: field 'cross_floor'"), std::string::npos) << bad.error();
 }
 
 TEST(SimSets, MalformedCrossFloorShareIsRefusedNamingKeyAndValue) {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "fsnav/sim/episode.hpp"
+#include "fsnav/sim/running_episode.hpp"
 #include "fsnav/sim/motion.hpp"
 #include "fsnav/sim/navigation.hpp"
 #include "fsnav/sim/renderer.hpp"

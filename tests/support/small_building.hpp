@@ -12,7 +12,7 @@
 
 #include "fsnav/building/building.hpp"
 #include "fsnav/eval/episodes.hpp"
-#include "fsnav/sim/episodes.hpp"
+#include "fsnav/sim/episode_sampler.hpp"
 #include "fsnav/sim/generator.hpp"
 
 namespace fsnav::testing {

@@ -14,7 +14,7 @@ add_library(fsnav_eval STATIC
   src/stack_client.cpp
   src/stats.cpp)
 target_include_directories(fsnav_eval PUBLIC include PRIVATE src)
-target_link_libraries(fsnav_eval PUBLIC fsnav_common fsnav_episode_log nlohmann_json::nlohmann_json
+target_link_libraries(fsnav_eval PUBLIC fsnav_common fsnav_episodes fsnav_episode_log fsnav_json_fields nlohmann_json::nlohmann_json
   PRIVATE fsnav_launch fsnav_warnings)
 
 add_executable(fsnav-eval main.cpp)

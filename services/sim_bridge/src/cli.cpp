@@ -6,7 +6,9 @@
 
 #include "fsnav/building/building.hpp"
 #include "fsnav/common/image.hpp"
-#include "fsnav/sim/episodes.hpp"
+#include "fsnav/episodes/episodes.hpp"
+#include "fsnav/sim/episode_sampler.hpp"
+#include "fsnav/sim/episode_sets.hpp"
 #include "fsnav/sim/motion.hpp"
 #include "fsnav/sim/navigation.hpp"
 #include "fsnav/sim/renderer.hpp"
@@ -147,7 +149,7 @@ int sample(const CommandLine& args) {
   const std::string protocol = args.value_or("--protocol", "stratified");
   // The six Gibson ObjectNav goal categories (SemExp), which HM3D's six also are.
   const std::vector<std::string> categories{"chair", "bed", "plant", "toilet", "tv_monitor", "sofa"};
-  std::vector<EpisodeRecord> episodes;
+  std::vector<episodes::Episode> episodes;
   if (protocol == "stratified") {
     episodes = sample_episodes(*b, categories, count, seed);
   } else if (protocol == "semexp") {

@@ -3,18 +3,15 @@
 #include "random_index.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
-#include <set>
+
+#include "fsnav/episodes/episodes.hpp"
 
 namespace fsnav::eval {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 namespace {
 
@@ -27,82 +24,28 @@ std::string find_building(const std::string& buildings_dir, const std::string& n
   return {};
 }
 
-EpisodeEntry parse_episode(const std::string& line, const std::string& where, const std::string& buildings_dir) {
-  json object;
-  try {
-    object = json::parse(line);
-  } catch (const json::parse_error& e) {
-    throw EpisodeFileError(where + ": not valid JSON (" + e.what() + ")");
-  }
-  auto fail = [&](const std::string& field, const std::string& problem) -> EpisodeFileError {
-    return EpisodeFileError(where + ": field '" + field + "' " + problem);
-  };
-  if (!object.is_object()) throw EpisodeFileError(where + ": an episode must be a JSON object");
-  auto text = [&](const char* key) {
-    if (!object.contains(key)) throw fail(key, "is missing");
-    if (!object[key].is_string() || object[key].get<std::string>().empty())
-      throw fail(key, "must be a non-empty string, got " + object[key].dump());
-    return object[key].get<std::string>();
-  };
-  auto number = [&](const json& value, const std::string& key) {
-    if (!value.is_number() || !std::isfinite(value.get<double>())) throw fail(key, "must be a finite number, got " + value.dump());
-    return value.get<double>();
-  };
-  if (object.contains("format") && object["format"] != "fsnav-episodes/1")
-    throw fail("format", "must be \"fsnav-episodes/1\", got " + object["format"].dump());
-  EpisodeEntry e;
-  e.episode_id = text("episode_id");
-  e.building = text("building");
-  e.goal_category = text("goal_category");
-  if (!object.contains("floor") || !object["floor"].is_number_integer() || object["floor"].get<long long>() < 0)
-    throw fail("floor", "must be a non-negative integer, got " + (object.contains("floor") ? object["floor"].dump() : "nothing"));
-  e.floor = object["floor"].get<int>();
-  if (!object.contains("start_m") || !object["start_m"].is_array() || object["start_m"].size() != 2)
-    throw fail("start_m", "must be [x, y] in metres");
-  e.x = number(object["start_m"][0], "start_m");
-  e.y = number(object["start_m"][1], "start_m");
-  if (!object.contains("start_yaw_rad")) throw fail("start_yaw_rad", "is missing");
-  e.yaw = number(object["start_yaw_rad"], "start_yaw_rad");
-  if (object.contains("success_rule")) {
-    const json& rule = object["success_rule"];
-    if (!rule.is_string() || !is_success_rule(rule.get<std::string>()))
-      throw fail("success_rule", std::string("must be \"") + kRuleViewPoint + "\" or \"" + kRuleFootprint + "\", got " +
-                                     rule.dump());
-    e.success_rule = rule.get<std::string>();
-  }
-  if (object.contains("cross_floor")) {
-    if (!object["cross_floor"].is_boolean()) throw fail("cross_floor", "must be true or false, got " + object["cross_floor"].dump());
-    e.cross_floor = object["cross_floor"].get<bool>();
-  }
-  e.building_path = find_building(buildings_dir, e.building);
-  if (e.building_path.empty())
-    throw fail("building", "names \"" + e.building + "\", which is neither " + buildings_dir + "/" + e.building +
-                               ".json nor " + buildings_dir + "/" + e.building + "/" + e.building + ".json");
-  return e;
-}
-
 }  // namespace
 
 std::vector<EpisodeEntry> load_episodes(const std::string& episodes_path, const std::string& buildings_dir) {
-  std::ifstream in(episodes_path);
-  if (!in) throw EpisodeFileError(episodes_path + ": cannot be read");
-  std::vector<EpisodeEntry> episodes;
-  std::set<std::string> ids;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = episodes_path + ":" + std::to_string(number);
-    EpisodeEntry e = parse_episode(line, where, buildings_dir);
-    if (!ids.insert(e.episode_id).second)
-      throw EpisodeFileError(where + ": field 'episode_id' repeats \"" + e.episode_id + "\"");
-    if (!episodes.empty() && e.success_rule != episodes.front().success_rule)
-      throw EpisodeFileError(where + ": field 'success_rule' is \"" + e.success_rule + "\" but the first episode's is \"" +
-                             episodes.front().success_rule + "\" (a line without it means " + kRuleViewPoint +
-                             "): one run is scored by one rule, so split the file by rule");
-    episodes.push_back(std::move(e));
+  std::vector<EpisodeEntry> entries;
+  try {
+    episodes::for_each_episode(episodes_path, [&](const episodes::Episode& e, const std::string& where) {
+      if (!entries.empty() && e.success_rule != entries.front().success_rule)
+        throw EpisodeFileError(where + ": field 'success_rule' is \"" + e.success_rule + "\" but the first episode's is \"" +
+                               entries.front().success_rule + "\" (a line without it means " + kRuleViewPoint +
+                               "): one run is scored by one rule, so split the file by rule");
+      EpisodeEntry entry{e.episode_id, e.building, find_building(buildings_dir, e.building), e.goal_category, e.floor,
+                         e.start_x, e.start_y, e.start_yaw, e.success_rule, e.cross_floor};
+      if (entry.building_path.empty())
+        throw EpisodeFileError(where + ": field 'building' names \"" + e.building + "\", which is neither " + buildings_dir +
+                               "/" + e.building + ".json nor " + buildings_dir + "/" + e.building + "/" + e.building + ".json");
+      entries.push_back(std::move(entry));
+    });
+  } catch (const json_fields::FieldError& e) {
+    throw EpisodeFileError(e.what());
   }
-  if (episodes.empty()) throw EpisodeFileError(episodes_path + ": holds no episodes");
-  return episodes;
+  if (entries.empty()) throw EpisodeFileError(episodes_path + ": holds no episodes");
+  return entries;
 }
 
 std::vector<EpisodeEntry> seeded_subset(const std::vector<EpisodeEntry>& episodes, long limit, uint64_t seed) {

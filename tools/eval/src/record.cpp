@@ -178,8 +178,6 @@ size_t failure_index(FailureClass failure) {
   return static_cast<size_t>(it - kFailureClasses.begin());
 }
 
-bool is_success_rule(const std::string& text) { return text == kRuleViewPoint || text == kRuleFootprint; }
-
 std::optional<FailureClass> failure_from_string(const std::string& text) {
   for (size_t i = 0; i < kFailureNames.size(); ++i)
     if (text == kFailureNames[i]) return static_cast<FailureClass>(i);

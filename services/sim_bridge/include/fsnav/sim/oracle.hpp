@@ -4,7 +4,7 @@
 #include <utility>
 #include <vector>
 
-#include "fsnav/sim/episode.hpp"
+#include "fsnav/sim/running_episode.hpp"
 
 namespace fsnav::sim {
 

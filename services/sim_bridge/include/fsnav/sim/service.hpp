@@ -10,7 +10,7 @@
 
 #include "fsnav/common/config.hpp"
 #include "fsnav/common/dds/participant.hpp"
-#include "fsnav/sim/episode.hpp"
+#include "fsnav/sim/running_episode.hpp"
 
 namespace fsnav::sim {
 

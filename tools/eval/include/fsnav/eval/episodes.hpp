@@ -1,6 +1,7 @@
 #pragma once
-// Episode lists (fsnav-episodes/1 JSON Lines, DESIGN.md §5) and the seeded, sharded
-// selection of the episodes a run executes. Every arm runs the same selection.
+// The episodes of a run: an fsnav-episodes/1 file (read by libs/episodes) with each
+// building resolved, and the seeded, sharded selection of the episodes a run executes.
+// Every arm runs the same selection.
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -33,9 +34,10 @@ class EpisodeFileError : public std::runtime_error {
 };
 
 // Reads an episode file; each building is found as <buildings_dir>/<name>.json or
-// <buildings_dir>/<name>/<name>.json. Throws EpisodeFileError naming file, line and field,
-// also when the lines declare different success rules: a run is scored by one rule, and
-// its report states it.
+// <buildings_dir>/<name>/<name>.json. Throws EpisodeFileError naming file, line and field
+// (a malformed line, as episodes::parse_episode_line words it; a building not found), also
+// when the lines declare different success rules: a run is scored by one rule, and its
+// report states it; and for a file without episodes.
 std::vector<EpisodeEntry> load_episodes(const std::string& episodes_path, const std::string& buildings_dir);
 
 // `limit` episodes drawn without replacement by `seed`, kept in file order; all when

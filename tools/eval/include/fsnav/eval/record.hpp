@@ -9,6 +9,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "fsnav/episodes/episodes.hpp"
+
 namespace fsnav::eval {
 
 // The failure classes of DESIGN.md §6 and near_miss (a failed goal STOP within 2 x the
@@ -24,9 +26,9 @@ std::optional<FailureClass> failure_from_string(const std::string& text);
 size_t failure_index(FailureClass failure);
 
 // The success rules an episode set may declare (fsnav-episodes/1 `success_rule`).
-inline constexpr const char* kRuleViewPoint = "habitat_view_point";
-inline constexpr const char* kRuleFootprint = "semexp_footprint";
-bool is_success_rule(const std::string& text);
+using episodes::is_success_rule;
+using episodes::kRuleFootprint;
+using episodes::kRuleViewPoint;
 
 // Where and how an episode ended, as the sim measured it (absent from records written
 // before these were recorded).

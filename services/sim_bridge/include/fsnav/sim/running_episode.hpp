@@ -21,7 +21,7 @@ enum class StopReason { None, GoalReached, NoFrontier };
 enum class Failure { None, FalsePositive, FalseNegative, NoFrontier, StepOut, NearMiss };
 const char* to_string(Failure failure);
 
-// How a STOP is judged (episodes.hpp: kRuleViewPoint, kRuleFootprint):
+// How a STOP is judged (fsnav/episodes/episodes.hpp: kRuleViewPoint, kRuleFootprint):
 //   HabitatViewPoint  within view_point_tolerance_m of geodesic of a view point (a navigable
 //                     cell within success_distance_m of a goal box that sees an exposed cell);
 //   SemexpFootprint   on a cell of footprint_region: a navigable cell whose centre is within

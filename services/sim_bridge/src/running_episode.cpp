@@ -1,8 +1,10 @@
-#include "fsnav/sim/episode.hpp"
+#include "fsnav/sim/running_episode.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "fsnav/episodes/episodes.hpp"
 
 namespace fsnav::sim {
 namespace {
@@ -23,7 +25,7 @@ const char* to_string(Failure failure) {
 }
 
 const char* to_string(SuccessRule rule) {
-  return rule == SuccessRule::SemexpFootprint ? "semexp_footprint" : "habitat_view_point";
+  return rule == SuccessRule::SemexpFootprint ? episodes::kRuleFootprint : episodes::kRuleViewPoint;
 }
 
 std::optional<SuccessRule> success_rule_from_string(const std::string& text) {
