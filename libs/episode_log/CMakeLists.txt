@@ -4,4 +4,4 @@ add_library(fsnav_episode_log STATIC src/episode_log.cpp)
 target_include_directories(fsnav_episode_log PUBLIC include)
 target_link_libraries(fsnav_episode_log
   PUBLIC fsnav_common
-  PRIVATE fsnav_warnings nlohmann_json::nlohmann_json OpenCV::core OpenCV::imgcodecs)
+  PRIVATE fsnav_json_fields fsnav_warnings nlohmann_json::nlohmann_json OpenCV::core OpenCV::imgcodecs)

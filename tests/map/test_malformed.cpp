@@ -77,8 +77,7 @@ TEST_F(LogFixture, TruncatedJson) {
 
 TEST_F(LogFixture, WrongFormat) {
   edit_json([](json& j) { j["format"] = "fsnav-episode-log/0"; });
-  expect_has(error(), "field 'format'");
-  expect_has(error(), "fsnav-episode-log/1");
+  expect_has(error(), "field 'format' must be \"fsnav-episode-log/1\", got \"fsnav-episode-log/0\"");
 }
 
 TEST_F(LogFixture, MissingTopLevelField) {
@@ -90,18 +89,18 @@ TEST_F(LogFixture, MissingTopLevelField) {
 TEST_F(LogFixture, WrongTypeInTheTrajectory) {
   edit_json([](json& j) { j["trajectory"][3]["x"] = nullptr; });
   expect_has(error(), "field 'trajectory[3].x'");
-  expect_has(error(), "expected a number");
+  expect_has(error(), "must be a number, got null");
 }
 
 TEST_F(LogFixture, WrongTypeInAFloorGrid) {
   edit_json([](json& j) { j["floors"][0]["grid"]["rows"] = "80"; });
   expect_has(error(), "field 'floors[0].grid.rows'");
-  expect_has(error(), "expected an integer");
+  expect_has(error(), "must be an integer, got \"80\"");
 }
 
 TEST_F(LogFixture, NonPositiveResolution) {
   edit_json([](json& j) { j["floors"][0]["grid"]["resolution"] = 0; });
-  expect_has(error(), "field 'floors[0].grid.resolution'");
+  expect_has(error(), "field 'floors[0].grid.resolution' must be > 0, got 0");
 }
 
 TEST_F(LogFixture, MalformedFootprintPoint) {

@@ -57,39 +57,39 @@ TEST_F(BuildingFile, MissingFieldIsNamed) {
   doc_["objects"][0].erase("z_m");
   const std::string e = load_error();
   EXPECT_NE(e.find("b.json"), std::string::npos) << e;
-  EXPECT_NE(e.find("field 'objects[0].z_m': missing"), std::string::npos) << e;
+  EXPECT_NE(e.find("field 'objects[0].z_m' is missing"), std::string::npos) << e;
 }
 
 TEST_F(BuildingFile, WrongFormatTagIsRejected) {
   doc_["format"] = "fsnav-building/2";
-  EXPECT_NE(load_error().find("field 'format': expected \"fsnav-building/1\", got \"fsnav-building/2\""), std::string::npos);
+  EXPECT_NE(load_error().find("field 'format' must be \"fsnav-building/1\", got \"fsnav-building/2\""), std::string::npos);
 }
 
 TEST_F(BuildingFile, PngSizeMismatchIsRejected) {
   doc_["floors"][0]["solid"] = "small.png";
   const std::string e = load_error();
-  EXPECT_NE(e.find("field 'floors[0].solid': PNG 'small.png' is 30x20 but the navigable PNG is 40x20"), std::string::npos) << e;
+  EXPECT_NE(e.find("field 'floors[0].solid' names PNG 'small.png', which is 30x20 but the navigable PNG is 40x20"), std::string::npos) << e;
 }
 
 TEST_F(BuildingFile, ObjectOffTheMapIsRejected) {
   doc_["objects"][0]["box_m"] = {1.5, 0.2, 2.5, 0.8};
   const std::string e = load_error();
-  EXPECT_NE(e.find("field 'objects[0].box_m': box [1.5, 0.2, 2.5, 0.8] lies off the map of floor 0"), std::string::npos) << e;
+  EXPECT_NE(e.find("field 'objects[0].box_m' holds box [1.5, 0.2, 2.5, 0.8], which lies off the map of floor 0"), std::string::npos) << e;
 }
 
 TEST_F(BuildingFile, StairToMissingFloorIsRejected) {
   doc_["stairs"][0]["upper_floor"] = 4;
-  EXPECT_NE(load_error().find("field 'stairs[0].upper_floor': floor 4 does not exist"), std::string::npos);
+  EXPECT_NE(load_error().find("field 'stairs[0].upper_floor' names floor 4, which does not exist"), std::string::npos);
 }
 
 TEST_F(BuildingFile, UnknownCategoryIsRejected) {
   doc_["objects"][0]["category"] = "spaceship";
-  EXPECT_NE(load_error().find("field 'objects[0].category': unknown category 'spaceship'"), std::string::npos);
+  EXPECT_NE(load_error().find("field 'objects[0].category' names an unknown category 'spaceship'"), std::string::npos);
 }
 
 TEST_F(BuildingFile, MissingPngAndBadJsonAreReported) {
   doc_["floors"][1]["navigable"] = "nope.png";
-  EXPECT_NE(load_error().find("field 'floors[1].navigable': cannot read PNG"), std::string::npos);
+  EXPECT_NE(load_error().find("field 'floors[1].navigable' names PNG '" + dir_.file("nope.png") + "', which cannot be read"), std::string::npos);
   write_text(dir_.file("bad.json"), "{\"format\": ");
   auto b = building::load_building(dir_.file("bad.json"));
   ASSERT_FALSE(b);

@@ -10,7 +10,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
+
+#include "fsnav/json_fields/json_fields.hpp"
 
 namespace fsnav::episode_log {
 namespace {
@@ -151,57 +154,9 @@ json episode_json(const EpisodeLog& log, const fs::path& dir) {
 }
 
 // ---------------------------------------------------------------- reading
-// A JSON value together with its dotted path, so every error names the field.
-class Field {
- public:
-  Field(const json& value, std::string path, const std::string& file) : value_(value), path_(std::move(path)), file_(file) {}
-
-  Field operator[](const std::string& key) const {
-    if (!value_.is_object()) fail("expected an object");
-    auto it = value_.find(key);
-    if (it == value_.end()) throw LogError(file_ + ": field '" + join(key) + "' is missing");
-    return Field(*it, join(key), file_);
-  }
-  bool has(const std::string& key) const { return value_.is_object() && value_.contains(key); }
-  bool is_null() const { return value_.is_null(); }
-  std::vector<Field> items() const {
-    if (!value_.is_array()) fail("expected an array");
-    std::vector<Field> out;
-    for (size_t i = 0; i < value_.size(); ++i) out.emplace_back(value_[i], path_ + "[" + std::to_string(i) + "]", file_);
-    return out;
-  }
-  double number() const {
-    if (!value_.is_number()) fail("expected a number");
-    const double v = value_.get<double>();
-    if (!std::isfinite(v)) fail("expected a finite number");
-    return v;
-  }
-  long integer(long min, long max) const {
-    if (!value_.is_number_integer()) fail("expected an integer");
-    const long v = value_.get<long>();
-    if (v < min || v > max) fail("expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
-    return v;
-  }
-  std::string text() const {
-    if (!value_.is_string()) fail("expected a string");
-    return value_.get<std::string>();
-  }
-  bool boolean() const {
-    if (!value_.is_boolean()) fail("expected true or false");
-    return value_.get<bool>();
-  }
-  [[noreturn]] void fail(const std::string& what) const {
-    throw LogError(file_ + ": field '" + path_ + "' = " + value_.dump().substr(0, 60) + ": " + what);
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-
-  const json& value_;
-  std::string path_;
-  const std::string& file_;
-};
+// Every field is read through the shared reader (libs/json_fields): its errors name the
+// file and the field's dotted path.
+using json_fields::Field;
 
 constexpr long kMaxLong = 1L << 40;
 constexpr long kMaxCells = 100000;
@@ -213,8 +168,7 @@ Layer<T> layer_of(const Field& grid) {
   Layer<T> layer;
   layer.grid.origin_x = grid["origin_x"].number();
   layer.grid.origin_y = grid["origin_y"].number();
-  layer.grid.resolution = grid["resolution"].number();
-  if (layer.grid.resolution <= 0) grid["resolution"].fail("expected a positive number");
+  layer.grid.resolution = grid["resolution"].positive();
   layer.rows = static_cast<int>(grid["rows"].integer(1, kMaxCells));
   layer.cols = static_cast<int>(grid["cols"].integer(1, kMaxCells));
   return layer;
@@ -222,7 +176,7 @@ Layer<T> layer_of(const Field& grid) {
 
 cv::Mat read_png(const fs::path& dir, const Field& name, int depth, int rows, int cols) {
   const std::string file = name.text();
-  if (file.empty() || file.find('/') != std::string::npos) name.fail("expected a file name in the log directory");
+  if (file.empty() || file.find('/') != std::string::npos) name.fail_got("must be a file name in the log directory");
   const fs::path path = dir / file;
   if (!fs::exists(path)) throw LogError(path.string() + " (named by field '" + name.path() + "'): file is missing");
   cv::Mat image;
@@ -291,9 +245,8 @@ LoggedInstance read_instance(const Field& f) {
   i.confirmed = f["confirmed"].boolean();
   i.best_score = static_cast<float>(f["best_score"].number());
   for (const Field& p : f["footprint"].items()) {
-    const auto xy = p.items();
-    if (xy.size() != 2) p.fail("expected [x, y]");
-    i.footprint.emplace_back(xy[0].number(), xy[1].number());
+    const auto xy = p.numbers(2, "[x, y]");
+    i.footprint.emplace_back(xy[0], xy[1]);
   }
   return i;
 }
@@ -327,9 +280,7 @@ LoggedTrigger read_trigger(const Field& t) {
   out.floor = floor_of(t);
   out.x = t["x"].number(), out.y = t["y"].number(), out.yaw = t["yaw"].number();
   if (!t.has("resolution")) return out;  // a log from before the audit fields
-  out.resolution = t["resolution"].text();
-  if (out.resolution != "command" && out.resolution != "fallback" && out.resolution != "unanswered")
-    t["resolution"].fail("expected \"command\", \"fallback\" or \"unanswered\"");
+  out.resolution = t["resolution"].one_of({"command", "fallback", "unanswered"});
   out.fallback = t["fallback"].text();
   out.base_choice = t["base_choice"].text();
   out.model_choice = t["model_choice"].text();
@@ -362,14 +313,10 @@ EpisodeLog read_log(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw LogError(dir.string() + ": not an episode log directory");
   std::ifstream in(file);
   if (!in) throw LogError(name + ": file is missing or unreadable");
-  json document;
-  try {
-    document = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw LogError(name + ": not valid JSON (" + e.what() + ")");
-  }
-  const Field root(document, "", name);
-  if (root["format"].text() != kEpisodeLogFormat) root["format"].fail(std::string("expected \"") + kEpisodeLogFormat + "\"");
+  const json document =
+      json_fields::parse_object(std::string(std::istreambuf_iterator<char>(in), {}), name, "an episode log");
+  const Field root(document, name);
+  root["format"].one_of({kEpisodeLogFormat});
   EpisodeLog log;
   log.episode_id = root["episode_id"].text();
   log.arm = root["arm"].text();
@@ -382,7 +329,7 @@ EpisodeLog read_log(const fs::path& dir) {
   log.triggers_fired = static_cast<uint64_t>(root["triggers_fired"].integer(0, kMaxLong));
   log.fallbacks = static_cast<uint64_t>(root["fallbacks"].integer(0, kMaxLong));
   for (const Field& r : root["room_types"].items()) log.room_types.push_back(r.text());
-  if (log.room_types.size() > 255) root["room_types"].fail("at most 255 room types");
+  if (log.room_types.size() > 255) root["room_types"].fail("must hold at most 255 room types");
   read_events(root, log);
   for (const Field& f : root["floors"].items()) log.floors.push_back(read_floor(dir, f, log.room_types.size()));
   return log;
@@ -421,6 +368,8 @@ Expected<EpisodeLog, std::string> read_episode_log(const std::string& episode_di
   try {
     return read_log(fs::path(episode_dir));
   } catch (const LogError& e) {
+    return unexpected(std::string(e.what()));
+  } catch (const json_fields::FieldError& e) {
     return unexpected(std::string(e.what()));
   }
 }

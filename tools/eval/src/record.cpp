@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fsnav/common/fallback_causes.hpp"
+#include "fsnav/json_fields/json_fields.hpp"
 
 namespace fsnav::eval {
 
@@ -16,73 +17,10 @@ namespace {
 constexpr std::array<const char*, 6> kFailureNames{"none",        "false_positive", "false_negative",
                                                    "no_frontier", "step_out",       "near_miss"};
 
-// Reads one field with its type checked; the error names the line and the field.
-class FieldReader {
- public:
-  FieldReader(const json& object, const std::string& where) : object_(object), where_(where) {}
+using json_fields::Field;
 
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    throw RecordError(where_ + ": field '" + key + "' " + problem);
-  }
-
-  bool has(const std::string& key) const { return object_.contains(key); }
-
-  const json& require(const std::string& key) const {
-    const auto it = object_.find(key);
-    if (it == object_.end()) fail(key, "is missing");
-    return *it;
-  }
-
-  std::string text(const std::string& key) const {
-    const json& value = require(key);
-    if (!value.is_string()) fail(key, "must be a string, got " + value.dump());
-    return value.get<std::string>();
-  }
-
-  std::string text_or_empty(const std::string& key) const { return object_.contains(key) ? text(key) : ""; }
-
-  bool boolean(const std::string& key) const {
-    const json& value = require(key);
-    if (!value.is_boolean()) fail(key, "must be true or false, got " + value.dump());
-    return value.get<bool>();
-  }
-
-  double number(const std::string& key, double min, double max) const {
-    const json& value = require(key);
-    if (!value.is_number()) fail(key, "must be a number, got " + value.dump());
-    const double x = value.get<double>();
-    if (!(x >= min && x <= max))
-      fail(key, "must lie in [" + json(min).dump() + ", " + json(max).dump() + "], got " + value.dump());
-    return x;
-  }
-
-  const json& array_of_numbers(const std::string& key, size_t size, const std::string& shape) const {
-    const json& value = require(key);
-    bool ok = value.is_array() && value.size() == size;
-    for (size_t i = 0; ok && i < size; ++i) ok = value[i].is_number() && std::isfinite(value[i].get<double>());
-    if (!ok) fail(key, "must be " + shape + " (" + std::to_string(size) + " finite numbers), got " + value.dump());
-    return value;
-  }
-
-  long count(const std::string& key) const {
-    const json& value = require(key);
-    if (!value.is_number_integer() || value.get<long long>() < 0)
-      fail(key, "must be a non-negative integer, got " + value.dump());
-    return value.get<long>();
-  }
-
-  unsigned long long seed(const std::string& key) const {
-    if (!object_.contains(key)) return 0;
-    const json& value = object_.at(key);
-    if (!value.is_number_unsigned() && !(value.is_number_integer() && value.get<long long>() >= 0))
-      fail(key, "must be a non-negative integer, got " + value.dump());
-    return value.get<unsigned long long>();
-  }
-
- private:
-  const json& object_;
-  const std::string& where_;
-};
+// The text of an optional field; empty when absent.
+std::string optional_text(const Field& in, const std::string& key) { return in.has(key) ? in[key].text() : ""; }
 
 json counters_to_json(const Counters& c) {
   json out{{"calls", c.calls},
@@ -101,43 +39,40 @@ json counters_to_json(const Counters& c) {
 }
 
 // {"cause": count, ...}: known causes, positive counts, summing to `fallbacks`.
-std::map<std::string, long> read_fallback_causes(const FieldReader& in, long fallbacks) {
-  const json& value = in.require("fallback_causes");
-  if (!value.is_object()) in.fail("fallback_causes", "must be an object of cause: count, got " + value.dump());
+std::map<std::string, long> read_fallback_causes(const Field& field, long fallbacks) {
+  if (!field.value().is_object()) field.fail_got("must be an object of cause: count");
   std::map<std::string, long> causes;
   long sum = 0;
-  for (const auto& [name, count] : value.items()) {
+  for (const auto& [name, count] : field.value().items()) {
     const auto cause = msg::fallback_cause_from_name(name);
-    if (!cause || *cause == fsnav_msg_FALLBACK_NONE)
-      in.fail("fallback_causes", "names an unknown cause \"" + name + "\"");
+    if (!cause || *cause == fsnav_msg_FALLBACK_NONE) field.fail("names an unknown cause \"" + name + "\"");
     if (!count.is_number_integer() || count.get<long long>() <= 0)
-      in.fail("fallback_causes", "must count \"" + name + "\" with a positive integer, got " + count.dump());
+      field.fail("must count \"" + name + "\" with a positive integer, got " + count.dump());
     causes[name] = count.get<long>();
     sum += causes[name];
   }
-  if (sum != fallbacks)
-    in.fail("fallback_causes", "sums to " + std::to_string(sum) + " but fallbacks is " + std::to_string(fallbacks));
+  if (sum != fallbacks) field.fail("sums to " + std::to_string(sum) + " but fallbacks is " + std::to_string(fallbacks));
   return causes;
 }
 
-Counters read_counters(const FieldReader& in) {
+Counters read_counters(const Field& in) {
   Counters c;
-  c.calls = in.count("calls");
-  c.image_calls = in.count("image_calls");
-  c.think_s = in.number("think_s", 0, 1e9);
-  c.gate_calls = in.count("gate_calls");
-  c.gate_vetoes = in.count("gate_vetoes");
-  c.gate_fail_open = in.count("gate_fail_open");
-  c.floor_calls = in.count("floor_calls");
-  c.rescans_fired = in.count("rescans_fired");
-  c.rescans_yielding = in.count("rescans_yielding");
-  c.triggers = in.count("triggers");
-  c.fallbacks = in.count("fallbacks");
-  if (in.has("fallback_causes")) c.fallback_causes = read_fallback_causes(in, c.fallbacks);
-  if (c.image_calls > c.calls) in.fail("image_calls", "exceeds calls (" + std::to_string(c.calls) + ")");
-  if (c.gate_vetoes > c.gate_calls) in.fail("gate_vetoes", "exceeds gate_calls (" + std::to_string(c.gate_calls) + ")");
+  c.calls = in["calls"].count();
+  c.image_calls = in["image_calls"].count();
+  c.think_s = in["think_s"].number(0, 1e9);
+  c.gate_calls = in["gate_calls"].count();
+  c.gate_vetoes = in["gate_vetoes"].count();
+  c.gate_fail_open = in["gate_fail_open"].count();
+  c.floor_calls = in["floor_calls"].count();
+  c.rescans_fired = in["rescans_fired"].count();
+  c.rescans_yielding = in["rescans_yielding"].count();
+  c.triggers = in["triggers"].count();
+  c.fallbacks = in["fallbacks"].count();
+  if (const auto causes = in.optional("fallback_causes")) c.fallback_causes = read_fallback_causes(*causes, c.fallbacks);
+  if (c.image_calls > c.calls) in["image_calls"].fail("exceeds calls (" + std::to_string(c.calls) + ")");
+  if (c.gate_vetoes > c.gate_calls) in["gate_vetoes"].fail("exceeds gate_calls (" + std::to_string(c.gate_calls) + ")");
   if (c.rescans_yielding > c.rescans_fired)
-    in.fail("rescans_yielding", "exceeds rescans_fired (" + std::to_string(c.rescans_fired) + ")");
+    in["rescans_yielding"].fail("exceeds rescans_fired (" + std::to_string(c.rescans_fired) + ")");
   return c;
 }
 
@@ -151,20 +86,19 @@ json end_state_to_json(const EndState& end) {
 }
 
 // The end state is recorded whole or not at all (files written before it was recorded).
-std::optional<EndState> read_end_state(const FieldReader& in, bool success) {
+std::optional<EndState> read_end_state(const Field& in, bool success) {
   static const std::array<const char*, 4> kKeys{"dts_m", "end_pose", "end_floor", "goal_distance_m"};
   if (std::none_of(kKeys.begin(), kKeys.end(), [&](const char* key) { return in.has(key); })) return std::nullopt;
   EndState end;
-  end.dts_m = in.number("dts_m", 0, 1e9);
-  if (success && end.dts_m != 0) in.fail("dts_m", "must be 0 for a successful episode, got " + json(end.dts_m).dump());
-  const json& pose = in.array_of_numbers("end_pose", 3, "[x, y, yaw]");
-  for (size_t i = 0; i < 3; ++i) end.pose[i] = pose[i].get<double>();
-  const long floor = in.count("end_floor");
-  if (floor > 1000) in.fail("end_floor", "must be a floor index below 1000, got " + std::to_string(floor));
+  end.dts_m = in["dts_m"].number(0, 1e9);
+  if (success && end.dts_m != 0) in["dts_m"].fail_got("must be 0 for a successful episode");
+  const auto pose = in["end_pose"].numbers(3, "[x, y, yaw]");
+  std::copy(pose.begin(), pose.end(), end.pose.begin());
+  const long floor = in["end_floor"].count();
+  if (floor > 1000) in["end_floor"].fail_got("must be a floor index below 1000");
   end.floor = static_cast<int>(floor);
-  const json& goal_distance = in.require("goal_distance_m");
-  end.goal_distance_m =
-      goal_distance.is_null() ? std::numeric_limits<double>::infinity() : in.number("goal_distance_m", 0, 1e9);
+  const Field goal_distance = in["goal_distance_m"];
+  end.goal_distance_m = goal_distance.is_null() ? std::numeric_limits<double>::infinity() : goal_distance.number(0, 1e9);
   return end;
 }
 
@@ -204,53 +138,51 @@ std::string to_json_line(const EpisodeRecord& r) {
   return line.dump();
 }
 
-EpisodeRecord parse_record(const std::string& line, const std::string& where) {
-  json object;
-  try {
-    object = json::parse(line);
-  } catch (const json::parse_error& e) {
-    throw RecordError(where + ": not valid JSON (" + e.what() + ")");
-  }
-  if (!object.is_object()) throw RecordError(where + ": a results line must be a JSON object");
-  const FieldReader in(object, where);
+namespace {
+
+EpisodeRecord read_record(const std::string& line, const std::string& where) {
+  const nlohmann::json object = json_fields::parse_object(line, where, "a results line");
+  const Field in(object, where);
   EpisodeRecord r;
-  r.episode_id = in.text("episode_id");
-  r.arm = in.text("arm");
-  if (r.episode_id.empty()) in.fail("episode_id", "is empty");
-  if (r.arm.empty()) in.fail("arm", "is empty");
-  r.benchmark = in.text_or_empty("benchmark");
-  r.building = in.text_or_empty("building");
-  r.goal = in.text_or_empty("goal");
-  r.seed = in.seed("seed");
-  r.wall_s = object.contains("wall_s") ? in.number("wall_s", 0, 1e9) : 0;
-  r.success_rule = in.text_or_empty("success_rule");
-  if (in.has("success_rule") && !is_success_rule(r.success_rule))
-    in.fail("success_rule", std::string("must be \"") + kRuleViewPoint + "\" or \"" + kRuleFootprint + "\", got \"" +
-                                r.success_rule + "\"");
-  if (in.has("cross_floor")) r.cross_floor = in.boolean("cross_floor");
-  if (object.contains("error")) {
-    r.error = in.text("error");
-    if (r.error.empty()) in.fail("error", "is empty (leave it out for a finished episode)");
+  r.episode_id = in["episode_id"].text();
+  r.arm = in["arm"].text();
+  if (r.episode_id.empty()) in["episode_id"].fail("is empty");
+  if (r.arm.empty()) in["arm"].fail("is empty");
+  r.benchmark = optional_text(in, "benchmark");
+  r.building = optional_text(in, "building");
+  r.goal = optional_text(in, "goal");
+  if (const auto seed = in.optional("seed")) r.seed = seed->unsigned_integer();
+  if (const auto wall = in.optional("wall_s")) r.wall_s = wall->number(0, 1e9);
+  if (const auto rule = in.optional("success_rule")) r.success_rule = rule->one_of({kRuleViewPoint, kRuleFootprint});
+  if (const auto cross = in.optional("cross_floor")) r.cross_floor = cross->boolean();
+  if (const auto error = in.optional("error")) {
+    r.error = error->text();
+    if (r.error.empty()) error->fail("is empty (leave it out for a finished episode)");
     return r;
   }
-  r.success = in.boolean("success");
-  r.spl = in.number("spl", 0, 1);
-  r.steps = in.count("steps");
-  r.path_length_m = in.number("path_length_m", 0, 1e9);
-  r.geodesic_m = in.number("geodesic_m", 0, 1e9);
-  const std::string failure = in.text("failure_class");
-  const auto parsed = failure_from_string(failure);
-  if (!parsed)
-    in.fail("failure_class",
-            "must be one of none, false_positive, false_negative, no_frontier, step_out, near_miss, got \"" +
-                failure + "\"");
-  r.failure = *parsed;
+  r.success = in["success"].boolean();
+  r.spl = in["spl"].number(0, 1);
+  r.steps = in["steps"].count();
+  r.path_length_m = in["path_length_m"].number(0, 1e9);
+  r.geodesic_m = in["geodesic_m"].number(0, 1e9);
+  const Field failure = in["failure_class"];
+  r.failure = *failure_from_string(failure.one_of({kFailureNames.begin(), kFailureNames.end()}));
   if (r.success != (r.failure == FailureClass::None))
-    in.fail("failure_class", std::string("is \"") + failure + "\" but success is " + (r.success ? "true" : "false"));
-  if (!r.success && r.spl > 0) in.fail("spl", "must be 0 for a failed episode");
+    failure.fail(std::string("is \"") + to_string(r.failure) + "\" but success is " + (r.success ? "true" : "false"));
+  if (!r.success && r.spl > 0) in["spl"].fail("must be 0 for a failed episode");
   r.counters = read_counters(in);
   r.end = read_end_state(in, r.success);
   return r;
+}
+
+}  // namespace
+
+EpisodeRecord parse_record(const std::string& line, const std::string& where) {
+  try {
+    return read_record(line, where);
+  } catch (const json_fields::FieldError& e) {
+    throw RecordError(e.what());
+  }
 }
 
 }  // namespace fsnav::eval
