@@ -1,0 +1,90 @@
+#pragma once
+// The renderer's shading: renderer.cpp casts the rays and finds what each pixel shows; these
+// give it its colour (surface textures, stair treads, fog, in blocks that vectorize). Private
+// to the sim.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "fsnav/building/building.hpp"
+#include "fsnav/building/categories.hpp"
+
+namespace fsnav::sim::shading {
+
+constexpr building::Rgb kWallColour{205, 200, 190}, kCeilingColour{232, 232, 228}, kVoidColour{20, 20, 24};
+
+inline uint32_t hash2(int32_t a, int32_t b) {
+  uint32_t h = static_cast<uint32_t>(a) * 0x8da6b343u ^ static_cast<uint32_t>(b) * 0xd8163841u;
+  h ^= h >> 13;
+  h *= 0x85ebca6bu;
+  return h ^ (h >> 16);
+}
+
+// std::floor to an integer without the library call (x within int32, as texture cells are).
+inline int32_t floor_to_int(double x) {
+  const int32_t i = static_cast<int32_t>(x);
+  return i - (x < i ? 1 : 0);
+}
+
+// A little texture: ±12 % of brightness from 2 cm cells of the surface.
+inline int32_t texture_cell(double u) { return floor_to_int(u * 50); }
+inline float brightness(uint32_t h) { return 0.88f + 0.24f * static_cast<float>(h & 0xff) / 255.0f; }
+inline float texture(double u, double v) { return brightness(hash2(texture_cell(u), texture_cell(v))); }
+
+// Stairs are carpeted rust red (a fixed colour, outside the hashed category/room palettes).
+constexpr building::Rgb kStairColour{168, 64, 40};
+
+// Colour channel × shade to a byte. Every shade is a product of positive factors (the fog is
+// at least 0.52), so only the upper clamp can apply; written as a select it is one min
+// instruction (std::clamp compiles to branches here).
+inline uint8_t to_byte(float v) { return static_cast<uint8_t>(static_cast<int>(v < 255.0f ? v : 255.0f)); }
+
+// std::fmod(x, period) < threshold for x ≥ 0 (the library fmod costs a call per floor pixel).
+// With the right quotient the remainder below is within x·2⁻⁵³ of fmod's exact one, and a
+// quotient one off puts it outside [0, period); so it decides unless it lies within the
+// margin of 0, the threshold or the period, where fmod itself decides: the same outcome.
+inline bool remainder_below(double x, double period, double threshold) {
+  const double r = x - static_cast<double>(static_cast<int64_t>(x / period)) * period;
+  const double margin = 1e-12 * (1.0 + x);
+  if (r > margin && r < threshold - margin) return true;
+  if (r > threshold + margin && r < period - margin) return false;
+  return std::fmod(x, period) < threshold;
+}
+
+// Treads 0.25 m deep with a dark nosing on the sloped surface; the side faces darker.
+float stair_shade(const building::Building& building, const building::Floor& floor, const building::Stair& stair, double x,
+                  double y, double z);
+
+// A pixel's colour is base · shade · texture(u, v) · fog (texture 1 when not textured), in
+// that order of float products. The first pass over a row finds what each pixel shows and
+// fills these (one array per field); the second computes the colours with no branch on the
+// kind of surface, in blocks of kShadeBlock pixels: loops of a fixed count over arrays, which
+// the compiler turns into vector instructions (GCC at -O2 only vectorizes loops that need no
+// scalar remainder). Lane by lane these are the same IEEE operations, so the same bytes.
+constexpr int kShadeBlock = 16;
+
+struct RowSurfaces {
+  std::vector<double> u, v;
+  std::vector<float> shade, fog;
+  std::vector<building::Rgb> base;
+  std::vector<int32_t> textured;  // 1 or 0
+
+  void resize(int width) {
+    const size_t n = static_cast<size_t>((width + kShadeBlock - 1) / kShadeBlock * kShadeBlock);
+    for (auto* f : {&u, &v}) f->assign(n, 0.0);
+    for (auto* f : {&shade, &fog}) f->assign(n, 1.0f);
+    base.assign(n, building::Rgb{0, 0, 0});
+    textured.assign(n, 0);
+  }
+  void set(int i, double tu, double tv, float s, float f, building::Rgb colour, bool with_texture) {
+    const size_t k = static_cast<size_t>(i);
+    u[k] = tu, v[k] = tv, shade[k] = s, fog[k] = f, base[k] = colour;
+    textured[k] = with_texture ? 1 : 0;
+  }
+};
+
+// Colours of the pixels [start, start + count) of a row, count ≤ kShadeBlock, into `out`.
+void shade_block(const RowSurfaces& row, size_t start, int count, uint8_t* out);
+
+}  // namespace fsnav::sim::shading
