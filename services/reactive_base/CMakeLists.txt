@@ -4,22 +4,31 @@ add_library(fsnav_reactive STATIC
   src/arbiter.cpp
   src/base_node.cpp
   src/config.cpp
+  src/decision_maker.cpp
   src/detection.cpp
   src/episode_recorder.cpp
+  src/floor_maps.cpp
   src/floor_planes.cpp
   src/floor_stall.cpp
   src/frontiers.cpp
   src/gate_ledger.cpp
+  src/gate_requests.cpp
   src/mask.cpp
+  src/memory_writer.cpp
   src/messages.cpp
   src/names.cpp
   src/object_map.cpp
   src/occupancy_map.cpp
+  src/path_follower.cpp
   src/planner.cpp
   src/reactive_base.cpp
-  src/reactive_decide.cpp
+  src/rgb_input.cpp
   src/slow_layer_waits.cpp
+  src/stair_controller.cpp
   src/step_pairing.cpp
+  src/target_suppression.cpp
+  src/trigger_audit.cpp
+  src/trigger_manager.cpp
   src/triggers.cpp
   src/value_map.cpp
   src/view_scan.cpp)

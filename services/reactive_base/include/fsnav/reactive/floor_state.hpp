@@ -13,6 +13,9 @@
 
 namespace fsnav::reactive {
 
+// A stair landmark whose points rise above this height (above the floor) leads up.
+inline constexpr double kStairUpHeight = 0.2;
+
 struct StairLandmark {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   bool leads_up = true;

@@ -1,0 +1,69 @@
+// MemoryWriter: the keyframe and semantic-observation policy of the base.
+#include "fsnav/reactive/memory_writer.hpp"
+
+#include <cmath>
+#include <set>
+#include <utility>
+
+#include "fsnav/common/geometry.hpp"
+#include "fsnav/common/image.hpp"
+#include "fsnav/reactive/rgb_input.hpp"
+
+namespace fsnav::reactive {
+
+void MemoryWriter::write(const StepInput& input, int floor, const GridTransform& grid,
+                         const std::vector<VisibleCell>& visible, const std::vector<ObjectSighting>& context,
+                         PerceptionOutput& out) {
+  if (keyframe_due()) write_keyframe(input, floor, context, out);
+  write_semantics(input, floor, grid, visible, context, out);
+}
+
+bool MemoryWriter::keyframe_due() const {
+  const Pose3& pose = robot_.pose;
+  return !last_keyframe_pose_ ||
+         std::hypot(pose.x - last_keyframe_pose_->x, pose.y - last_keyframe_pose_->y) >= config_.keyframe_translation_m ||
+         std::abs(wrap_angle(pose.yaw - last_keyframe_pose_->yaw)) >= config_.keyframe_rotation_rad;
+}
+
+void MemoryWriter::write_keyframe(const StepInput& input, int floor, const std::vector<ObjectSighting>& context,
+                                  PerceptionOutput& out) {
+  std::vector<std::string> errors;
+  if (auto rgb = decode_rgb(input, errors)) {
+    KeyframeWrite k;
+    k.keyframe_id = ++keyframe_id_;
+    k.step = robot_.step;
+    k.floor = floor;
+    k.pose = robot_.pose;
+    k.hfov_rad = static_cast<float>(input.camera.hfov_rad);
+    k.jpeg = encode_jpeg(resize(*rgb, config_.thumbnail_width, config_.thumbnail_height));
+    k.visible_objects = context;
+    last_keyframe_pose_ = robot_.pose;
+    out.keyframes.push_back(std::move(k));
+  }
+  for (auto& e : errors) out.input_errors.push_back(e + "; no keyframe");
+}
+
+void MemoryWriter::write_semantics(const StepInput& input, int floor, const GridTransform& grid,
+                                   const std::vector<VisibleCell>& visible,
+                                   const std::vector<ObjectSighting>& context, PerceptionOutput& out) const {
+  SemanticWrite s;
+  s.step = robot_.step;
+  s.floor = floor;
+  s.pose = robot_.pose;
+  s.keyframe_id = keyframe_id_;
+  s.grid_origin_x = grid.origin_x;
+  s.grid_origin_y = grid.origin_y;
+  s.grid_resolution_m = grid.resolution;
+  s.room_probabilities = input.room_probabilities;
+  // One occupancy cell per covered semantic block: the memory aggregates by ⌊cell/8⌋ anyway.
+  const int block = config_.semantic_block;
+  std::set<std::pair<int, int>> blocks;
+  for (const VisibleCell& v : visible) blocks.emplace(v.cell.row / block, v.cell.col / block);
+  for (const auto& [r, c] : blocks) s.footprint.push_back(CellRef{r * block, c * block});
+  for (const ObjectSighting& o : context) {
+    if (o.category != goal_category_) s.objects.push_back(o);
+  }
+  out.semantics.push_back(std::move(s));
+}
+
+}  // namespace fsnav::reactive

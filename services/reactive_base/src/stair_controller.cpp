@@ -1,0 +1,147 @@
+// StairController: the choice of stair and floor, and the stair FSM.
+#include "fsnav/reactive/stair_controller.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "fsnav/reactive/floor_stall.hpp"
+#include "fsnav/reactive/planner.hpp"
+
+namespace fsnav::reactive {
+
+bool StairController::start(std::optional<int> wanted_floor) {
+  const int here = maps_.index();
+  const StairLandmark* best = nullptr;
+  double best_distance = INFINITY;
+  const auto landmarks = maps_.here().stairs(kStairUpHeight);
+  for (const StairLandmark& s : landmarks) {
+    const int destination = s.to_floor;
+    // A floor with no stair from here to it is reached by way of the floors between: a stair
+    // toward it is taken when none leads there, the nearest of those that do when some do.
+    const bool toward = wanted_floor && (destination - here) * (*wanted_floor - here) > 0;
+    if (wanted_floor && !toward) continue;
+    const double penalty = wanted_floor && destination != *wanted_floor ? 1e6 : 0.0;
+    std::set<int> seen{here};
+    if (!wanted_floor && !worth_visiting(destination, seen)) continue;
+    const double d = (s.position - robot_.position()).norm() + penalty;
+    if (!stair_failed(s.position) && d < best_distance) {
+      best_distance = d;
+      best = &s;
+    }
+  }
+  if (!best) return false;
+  // A passage is approached to its level point, close enough that its heading walks onto the stair.
+  const double radius = best->heading ? config_.behaviour.forward_m : config_.stairs.approach_radius_m;
+  run_ = StairRun{StairPhase::Approach, best->position, here, 0, robot_.step, best->heading, radius, best->seen_from};
+  path_.reset();
+  spdlog::info("step {}: stairs at ({:.2f}, {:.2f}) toward floor {}{}", robot_.step, best->position.x(),
+               best->position.y(), best->to_floor, best->heading ? " (a passage taken before)" : "");
+  return true;
+}
+
+bool StairController::worth_visiting(int index, std::set<int>& seen) const {
+  const FloorState* there = maps_.floor(index);
+  if (!there || !there->exhausted) return true;  // not visited, or something left there
+  seen.insert(index);
+  // An exhausted floor is worth passing through to one that is not.
+  for (const StairLandmark& s : there->stairs(kStairUpHeight)) {
+    if (!seen.count(s.to_floor) && worth_visiting(s.to_floor, seen)) return true;
+  }
+  return false;
+}
+
+void StairController::fail() {
+  spdlog::info("step {}: stairs at ({:.2f}, {:.2f}) did not change the floor", robot_.step, run_.stair.x(),
+               run_.stair.y());
+  failed_stairs_.push_back(FailedStair{run_.from_floor, run_.stair});
+  // The steps of the run tell nothing of what staying on the floor yields: judged again over
+  // a fresh window (else the failed run itself reads as a floor that gave up).
+  maps_.here().explored_history.clear();
+  run_ = StairRun{};
+  path_.reset();
+}
+
+std::optional<ActionKind> StairController::act(Eigen::Vector2d& target) {
+  target = run_.stair;
+  if (run_.phase == StairPhase::Approach) {
+    bool arrived = false;
+    const auto a = approach(arrived);
+    if (!arrived) return a;
+  }
+  if (robot_.step - run_.phase_start > config_.stairs.climb_max_steps) return std::nullopt;
+  // Climbing: hold the heading onto the stairs; the map is not used (the ramp looks like an obstacle).
+  return face(robot_.pose.yaw, run_.climb_heading, config_.planner.turn_threshold_rad);
+}
+
+std::optional<ActionKind> StairController::approach(bool& arrived) {
+  const OccupancyMap& map = maps_.here().occupancy;
+  if (robot_.step - run_.phase_start > config_.stairs.approach_max_steps) return std::nullopt;
+  // A stair down is seen as the stairwell's walls below the floor, beyond the opening: its
+  // points lie at the stair's far end, and the nearest way to them may end at the
+  // stairwell's closed side. From where the robot saw them, the opening lies between, and
+  // it was mapped free by the rays that passed over it: the path from there goes in by the
+  // stair's open end.
+  if (run_.via) {
+    const double reached_m = config_.frontiers.reached_radius_m;
+    if ((*run_.via - robot_.position()).norm() > reached_m) {
+      if (auto a = path_.go_to(map, *run_.via, reached_m)) return a;
+    }
+    run_.via.reset();  // there, or no way there: on to the stair's points
+    path_.reset();
+  }
+  const Eigen::Vector2d d = run_.stair - robot_.position();
+  if (d.norm() > run_.approach_radius_m) return path_.go_to(map, run_.stair, run_.approach_radius_m);
+  run_.phase = StairPhase::Climb;
+  run_.climb_heading = run_.heading.value_or(std::atan2(d.y(), d.x()));
+  run_.phase_start = robot_.step;
+  arrived = true;
+  return std::nullopt;
+}
+
+bool StairController::stair_failed(const Eigen::Vector2d& position) const {
+  return std::any_of(failed_stairs_.begin(), failed_stairs_.end(), [&](const FailedStair& failed) {
+    return failed.floor == maps_.index() && (failed.position - position).norm() <= config_.stairs.merge_radius_m;
+  });
+}
+
+std::optional<int> StairController::floor_rank(int index, std::set<int>& seen) const {
+  const FloorState* there = maps_.floor(index);
+  if (!there) return 0;                                                // not visited yet
+  if (!there->exhausted && !gave_up(there->last_stall)) return 1;      // left while area still came
+  seen.insert(index);
+  std::optional<int> best;
+  for (const StairLandmark& s : there->stairs(kStairUpHeight)) {
+    if (seen.count(s.to_floor)) continue;
+    const auto rank = floor_rank(s.to_floor, seen);
+    if (rank && (!best || *rank < *best)) best = rank;
+  }
+  return best;
+}
+
+std::optional<int> StairController::base_floor_choice() const {
+  if (active()) return std::nullopt;
+  const FloorState& f = maps_.here();
+  // Going back is worth its stairs only when this floor gave up; a floor left for lack of a
+  // cue while this one also lacks one would only trade places.
+  const bool may_return = gave_up(f.last_stall);
+  std::optional<int> choice;
+  int best_rank = 0;
+  double best_distance = INFINITY;
+  for (const StairLandmark& s : f.stairs(kStairUpHeight)) {
+    if (stair_failed(s.position)) continue;
+    std::set<int> seen{maps_.index()};
+    const auto rank = floor_rank(s.to_floor, seen);
+    if (!rank || (*rank > 0 && !may_return)) continue;
+    const double d = (s.position - robot_.position()).norm();
+    if (!choice || *rank < best_rank || (*rank == best_rank && d < best_distance)) {
+      choice = s.to_floor;
+      best_rank = *rank;
+      best_distance = d;
+    }
+  }
+  return choice;
+}
+
+}  // namespace fsnav::reactive
