@@ -8,20 +8,14 @@
 #include "fsnav/reactive/floor_planes.hpp"
 #include "fsnav/reactive/floor_stall.hpp"
 #include "fsnav/reactive/reactive_base.hpp"
+#include "shipped_config.hpp"
 #include "synthetic_world.hpp"
 
 namespace fsnav::reactive {
 namespace {
 
-// The shipped configuration: the floor keys are tested with the values the base runs with.
-const ReactiveConfig& base_config() {
-  static const ReactiveConfig shipped =
-      load_reactive_config(Config::load(std::string(FSNAV_SOURCE_DIR) + "/config/reactive_base.yaml"));
-  return shipped;
-}
-
 TEST(FloorPlanes, AClimbLeavesTheFloorOnlyWhenTheRobotIsLevelOnTheNextOne) {
-  FloorPlanes planes(base_config().floors);
+  FloorPlanes planes(testing::shipped_config().floors);
   EXPECT_EQ(planes.update(Pose3{0, 0, 0, 0}, false), 0);
   // Up a 45° ramp: every forward move rises as far as it travels.
   for (int i = 1; i <= 12; ++i) EXPECT_EQ(planes.update(Pose3{0.25 * i, 0, 0.25 * i, 0}, true), 0) << "step " << i;
@@ -34,13 +28,13 @@ TEST(FloorPlanes, AClimbLeavesTheFloorOnlyWhenTheRobotIsLevelOnTheNextOne) {
 }
 
 TEST(FloorPlanes, LabelsAreStoreysAboveTheOriginAndNeverShared) {
-  FloorPlanes planes(base_config().floors);
+  FloorPlanes planes(testing::shipped_config().floors);
   EXPECT_EQ(planes.update(Pose3{0, 0, 6.0, 0}, false), 2) << "a start 6 m up is the third storey";
   EXPECT_EQ(planes.update(Pose3{0.25, 0, 6.05, 0}, true), 2) << "drift within the gap: the same floor";
   EXPECT_EQ(planes.update(Pose3{0.5, 0, 2.9, 0}, false), 2) << "no level move yet: still upstairs";
   EXPECT_EQ(planes.update(Pose3{0.75, 0, 2.9, 0}, true), 1);
   // Storeys of 1.6 m: each is a floor of its own, though 3.2 m rounds to storey 1 as 1.6 m does.
-  FloorPlanes low(base_config().floors);
+  FloorPlanes low(testing::shipped_config().floors);
   EXPECT_EQ(low.update(Pose3{0, 0, 0.0, 0}, false), 0);
   EXPECT_EQ(low.update(Pose3{0.25, 0, 1.6, 0}, false), 0);
   EXPECT_EQ(low.update(Pose3{0.5, 0, 1.6, 0}, true), 1);
@@ -69,7 +63,7 @@ FloorRun run_two_floors(const std::function<int(long step, int true_floor)>& sim
   EpisodeContext context;
   context.episode_id = "floors:0";
   context.goal_category = "bed";  // in neither world: the run explores to the end
-  ReactiveBase base(base_config(), context);
+  ReactiveBase base(testing::shipped_config(), context);
   const CameraModel camera = testing::test_camera();
   const std::vector<uint8_t> rgb = testing::grey_jpeg(160, 120);
   std::vector<uint16_t> depth;
@@ -111,9 +105,9 @@ TEST(ReactiveBase, AWrongFloorIndexChangesNoDecision) {
 // frontier with a cue of the goal; not before a full window on the floor, not while one
 // frontier scores at the no-cue level's threshold, and not once every known floor is visited.
 TEST(FloorStall, AFloorStallsByGainOrByValueAfterAFullWindow) {
-  TriggerConfig t = base_config().triggers;
+  TriggerConfig t = testing::shipped_config().triggers;
   t.floor_stall_value_below = 0.18;  // the rule's candidate value (off as shipped)
-  auto floor = make_floor(0, 0, 0, base_config());
+  auto floor = make_floor(0, 0, 0, testing::shipped_config());
   EXPECT_EQ(floor_stall_cause(*floor, t, true), FloorStallCause::NoFrontier);
   Frontier dull;
   dull.value = t.floor_stall_value_below - 0.01;

@@ -1,0 +1,80 @@
+// MemoryWriter: a keyframe when the robot moved or turned far enough, a semantic observation
+// at every mapped step, one footprint cell per semantic block, no goal objects in it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fsnav/reactive/memory_writer.hpp"
+#include "shipped_config.hpp"
+#include "synthetic_world.hpp"
+
+namespace fsnav::reactive {
+namespace {
+
+using testing::shipped_config;
+
+struct Writes {
+  RobotState robot;
+  MemoryWriter writer{shipped_config().memory, "chair", robot};
+  std::vector<uint8_t> rgb = testing::grey_jpeg(160, 120);
+  GridTransform grid{-5, -5, 0.05};
+
+  PerceptionOutput at(const Pose3& pose, const std::vector<VisibleCell>& visible = {},
+                      const std::vector<ObjectSighting>& context = {}) {
+    ++robot.step;
+    robot.pose = pose;
+    StepInput input;
+    input.step = robot.step;
+    input.pose = pose;
+    input.camera = testing::test_camera();
+    input.rgb = rgb;
+    PerceptionOutput out;
+    writer.write(input, 0, grid, visible, context, out);
+    return out;
+  }
+};
+
+TEST(MemoryWriter, AKeyframeOnlyAfterMovingOrTurningFarEnough) {
+  Writes w;
+  EXPECT_EQ(w.at(Pose3{0, 0, 0, 0}).keyframes.size(), 1u) << "the first step";
+  EXPECT_EQ(w.writer.keyframe_id(), 1u);
+  EXPECT_TRUE(w.at(Pose3{0.5, 0, 0, 0.5}).keyframes.empty()) << "0.5 m and 0.5 rad: not far enough";
+  EXPECT_EQ(w.at(Pose3{0.8, 0, 0, 0}).keyframes.size(), 1u) << "0.8 m from the last keyframe";
+  const PerceptionOutput turned = w.at(Pose3{0.8, 0, 0, 0.8});
+  ASSERT_EQ(turned.keyframes.size(), 1u) << "turned 0.8 rad";
+  EXPECT_EQ(turned.keyframes[0].keyframe_id, 3u);
+  ASSERT_EQ(turned.semantics.size(), 1u);
+  EXPECT_EQ(turned.semantics[0].keyframe_id, 3u) << "the observation refers to the latest keyframe";
+}
+
+TEST(MemoryWriter, WithoutAnImageNoKeyframeButStillAnObservation) {
+  Writes w;
+  w.rgb.clear();
+  const PerceptionOutput out = w.at(Pose3{0, 0, 0, 0});
+  EXPECT_TRUE(out.keyframes.empty());
+  ASSERT_EQ(out.semantics.size(), 1u);
+  EXPECT_EQ(out.semantics[0].keyframe_id, 0u) << "none yet";
+}
+
+TEST(MemoryWriter, OneFootprintCellPerSemanticBlockAndNoGoalObjects) {
+  Writes w;
+  std::vector<VisibleCell> visible;
+  for (int c = 0; c < 16; ++c) visible.push_back(VisibleCell{Cell{3, c}});  // blocks (0,0) and (0,1)
+  visible.push_back(VisibleCell{Cell{9, 9}});                                 // block (1,1)
+  const std::vector<ObjectSighting> context{{"chair", 1, 1, 0, 0.9f}, {"table", 2, 1, 0, 0.8f}};
+  const PerceptionOutput out = w.at(Pose3{0, 0, 0, 0}, visible, context);
+  ASSERT_EQ(out.semantics.size(), 1u);
+  const SemanticWrite& s = out.semantics[0];
+  ASSERT_EQ(s.footprint.size(), 3u);
+  EXPECT_EQ(s.footprint[0].row, 0);
+  EXPECT_EQ(s.footprint[1].col, 8);
+  EXPECT_EQ(s.footprint[2].row, 8);
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.objects[0].category, "table") << "the goal's detections go through the gate, not the memory";
+  ASSERT_EQ(out.keyframes.size(), 1u);
+  EXPECT_EQ(out.keyframes[0].visible_objects.size(), 2u) << "the keyframe lists everything in view";
+  EXPECT_DOUBLE_EQ(s.grid_resolution_m, 0.05);
+}
+
+}  // namespace
+}  // namespace fsnav::reactive

@@ -1,0 +1,67 @@
+// StairController: the floor the base chooses on a floor stall, the stair run toward a floor,
+// and a failed stair failed on its own floor.
+#include <gtest/gtest.h>
+
+#include "fsnav/reactive/stair_controller.hpp"
+#include "shipped_config.hpp"
+
+namespace fsnav::reactive {
+namespace {
+
+// The robot on floor 0 at the origin, with passages (level point, heading) to the floors given.
+struct Floors {
+  RobotState robot;
+  FloorMaps maps{testing::shipped_config(), robot};
+  PathFollower path{testing::shipped_config().planner, robot};
+  StairController stairs{testing::shipped_config(), robot, maps, path};
+
+  explicit Floors(const std::vector<std::pair<Eigen::Vector2d, int>>& passages) {
+    robot.step = 0;
+    robot.pose = Pose3{0, 0, 0, 0};
+    robot.have_pose = true;
+    maps.update_floor(ActionKind::TurnLeft);
+    for (const auto& [at, to] : passages) {
+      maps.here().passages.push_back(StairLandmark{at, to > 0, false, to, 0.0, std::nullopt});
+    }
+  }
+};
+
+TEST(StairController, AFloorStallTakesTheNearestStairToAFloorNotVisited) {
+  Floors f({{Eigen::Vector2d(4, 0), 1}, {Eigen::Vector2d(2, 0), -1}});
+  EXPECT_EQ(f.stairs.base_floor_choice(), -1) << "both unvisited: the nearer stair";
+  ASSERT_TRUE(f.stairs.start(1));
+  EXPECT_TRUE(f.stairs.active());
+  EXPECT_FALSE(f.stairs.climbing()) << "a run starts with the approach";
+  EXPECT_EQ(f.stairs.base_floor_choice(), std::nullopt) << "no floor choice while on a run";
+}
+
+TEST(StairController, AStairToNoWantedFloorIsNotTaken) {
+  Floors f({{Eigen::Vector2d(4, 0), 1}});
+  EXPECT_FALSE(f.stairs.start(-1)) << "the only stair leads up";
+  EXPECT_FALSE(f.stairs.active());
+}
+
+TEST(StairController, ARunOutOfTimeFailsItsStairOnThisFloor) {
+  Floors f({{Eigen::Vector2d(4, 0), 1}});
+  ASSERT_TRUE(f.stairs.start(std::nullopt));
+  Eigen::Vector2d target;
+  EXPECT_TRUE(f.stairs.act(target)) << "approaching";
+  EXPECT_EQ(target, Eigen::Vector2d(4, 0));
+  f.robot.step = testing::shipped_config().stairs.approach_max_steps + 1;
+  EXPECT_FALSE(f.stairs.act(target)) << "the approach took too long";
+  f.stairs.fail();
+  EXPECT_FALSE(f.stairs.active());
+  EXPECT_EQ(f.stairs.base_floor_choice(), std::nullopt) << "the failed stair is not chosen again";
+  EXPECT_FALSE(f.stairs.start(std::nullopt));
+}
+
+TEST(StairController, AtThePassageItClimbsAlongThePassagesHeading) {
+  Floors f({{Eigen::Vector2d(0.1, 0), 1}});
+  ASSERT_TRUE(f.stairs.start(1));
+  Eigen::Vector2d target;
+  EXPECT_EQ(f.stairs.act(target), ActionKind::MoveForward) << "within a step of the level point, heading 0";
+  EXPECT_TRUE(f.stairs.climbing());
+}
+
+}  // namespace
+}  // namespace fsnav::reactive
