@@ -53,7 +53,7 @@ class OracleSight : public ::testing::Test {
   // in_sight of each target from a camera at (x, y).
   std::vector<bool> in_sight(double x, double y, std::vector<std::pair<double, double>> targets) {
     OracleQuestion q;
-    q.kind = OracleKind::LineOfSight;
+    q.kind = fsnav_msg_ORACLE_LINE_OF_SIGHT;
     q.x = x, q.y = y;
     q.targets = std::move(targets);
     const OracleAnswer a = answer_oracle(*episode_, q);
@@ -87,11 +87,20 @@ TEST_F(OracleSight, APointOnTheEdgeOfAWallIsStillInSight) {
   EXPECT_EQ(in_sight(1.0, 0.5, {}), std::vector<bool>{});
 }
 
+// A kind the IDL does not define (a malformed OracleQuery) is answered with an error, not a guess.
+TEST_F(OracleSight, AnUnknownKindIsAnError) {
+  OracleQuestion q;
+  q.kind = static_cast<fsnav::OracleKind>(fsnav_msg_ORACLE_LINE_OF_SIGHT + 7);
+  const OracleAnswer a = answer_oracle(*episode_, q);
+  EXPECT_FALSE(a.ok);
+  EXPECT_NE(a.json.find("unknown oracle kind"), std::string::npos) << a.json;
+}
+
 // Rescan's passage question casts its rays by the same rule: a view facing a wardrobe does
 // not see the unexplored floor behind it.
 TEST_F(OracleSight, KeyframePassageDoesNotSeeThroughTallFurniture) {
   OracleQuestion q;
-  q.kind = OracleKind::KeyframePassage;
+  q.kind = fsnav_msg_ORACLE_KEYFRAME_PASSAGE;
   q.x = 1.6, q.y = 1.35, q.yaw = 0.0;  // 0.2 m in front of the wardrobe, facing it
   const OracleAnswer a = answer_oracle(*episode_, q);
   ASSERT_TRUE(a.ok) << a.json;

@@ -30,12 +30,12 @@ class FakeOracle final : public Oracle {
     ++questions;
     if (fail) return fsnav::unexpected(std::string("no sim_bridge serves the oracle"));
     switch (q.kind) {
-      case OracleKind::BehindFrontier: return behind.at({q.x, q.y});
-      case OracleKind::IsGoalInstance: return nlohmann::json{{"is_goal", is_goal}};
-      case OracleKind::FreeHeadings: return headings;
-      case OracleKind::KeyframePassage: return nlohmann::json{{"shows_passage", passage[{q.x, q.y}]}, {"kind", "door"}};
-      case OracleKind::GoalFloor: return nlohmann::json{{"goal_floors", goal_floors}, {"robot_floor", 0}};
-      case OracleKind::LineOfSight: {
+      case fsnav_msg_ORACLE_BEHIND_FRONTIER: return behind.at({q.x, q.y});
+      case fsnav_msg_ORACLE_IS_GOAL_INSTANCE: return nlohmann::json{{"is_goal", is_goal}};
+      case fsnav_msg_ORACLE_FREE_HEADINGS: return headings;
+      case fsnav_msg_ORACLE_KEYFRAME_PASSAGE: return nlohmann::json{{"shows_passage", passage[{q.x, q.y}]}, {"kind", "door"}};
+      case fsnav_msg_ORACLE_GOAL_FLOOR: return nlohmann::json{{"goal_floors", goal_floors}, {"robot_floor", 0}};
+      case fsnav_msg_ORACLE_LINE_OF_SIGHT: {
         ++sight_questions;
         nlohmann::json in_sight = nlohmann::json::array();
         for (const auto& point : q.targets) in_sight.push_back(!hidden.count(point));

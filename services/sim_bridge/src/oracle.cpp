@@ -202,15 +202,15 @@ OracleAnswer goal_floor(const Episode& e, const OracleQuestion& q) {
 }  // namespace
 
 OracleAnswer answer_oracle(const Episode& episode, const OracleQuestion& q) {
-  if (q.kind != OracleKind::GoalFloor && !episode.building().floor(q.floor))
+  if (q.kind != fsnav_msg_ORACLE_GOAL_FLOOR && !episode.building().floor(q.floor))
     return error("floor " + std::to_string(q.floor) + " does not exist in " + episode.building().name);
   switch (q.kind) {
-    case OracleKind::BehindFrontier: return behind_frontier(episode, q);
-    case OracleKind::IsGoalInstance: return is_goal_instance(episode, q);
-    case OracleKind::FreeHeadings: return free_headings(episode, q);
-    case OracleKind::KeyframePassage: return keyframe_passage(episode, q);
-    case OracleKind::GoalFloor: return goal_floor(episode, q);
-    case OracleKind::LineOfSight: return line_of_sight_answer(episode, q);
+    case fsnav_msg_ORACLE_BEHIND_FRONTIER: return behind_frontier(episode, q);
+    case fsnav_msg_ORACLE_IS_GOAL_INSTANCE: return is_goal_instance(episode, q);
+    case fsnav_msg_ORACLE_FREE_HEADINGS: return free_headings(episode, q);
+    case fsnav_msg_ORACLE_KEYFRAME_PASSAGE: return keyframe_passage(episode, q);
+    case fsnav_msg_ORACLE_GOAL_FLOOR: return goal_floor(episode, q);
+    case fsnav_msg_ORACLE_LINE_OF_SIGHT: return line_of_sight_answer(episode, q);
   }
   return error("unknown oracle kind");
 }

@@ -316,7 +316,7 @@ void SimService::on_oracle() {
     } else if (q.kind < fsnav_msg_ORACLE_BEHIND_FRONTIER || q.kind > fsnav_msg_ORACLE_LINE_OF_SIGHT) {
       answer = {false, "{\"error\": \"unknown oracle kind\"}"};
     } else {
-      OracleQuestion question{static_cast<OracleKind>(q.kind), q.floor, q.pose.x, q.pose.y, q.pose.yaw,
+      OracleQuestion question{q.kind, q.floor, q.pose.x, q.pose.y, q.pose.yaw,
                               q.from_x, q.from_y, q.category, {}};
       for (const auto& t : dds::items(q.targets)) question.targets.emplace_back(t.x, t.y);
       answer = answer_oracle(*episode_, question);

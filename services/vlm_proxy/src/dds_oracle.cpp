@@ -6,20 +6,6 @@
 
 namespace fsnav::vlm {
 
-namespace {
-fsnav_msg_OracleKind to_msg(OracleKind kind) {
-  switch (kind) {
-    case OracleKind::BehindFrontier: return fsnav_msg_ORACLE_BEHIND_FRONTIER;
-    case OracleKind::IsGoalInstance: return fsnav_msg_ORACLE_IS_GOAL_INSTANCE;
-    case OracleKind::FreeHeadings: return fsnav_msg_ORACLE_FREE_HEADINGS;
-    case OracleKind::KeyframePassage: return fsnav_msg_ORACLE_KEYFRAME_PASSAGE;
-    case OracleKind::GoalFloor: return fsnav_msg_ORACLE_GOAL_FLOOR;
-    case OracleKind::LineOfSight: return fsnav_msg_ORACLE_LINE_OF_SIGHT;
-  }
-  return fsnav_msg_ORACLE_BEHIND_FRONTIER;
-}
-}  // namespace
-
 struct DdsOracle::Impl {
   Impl(const dds::Participant& participant, const std::string& name)
       : requester(participant, topics::kOracleQuery, topics::kOracleReply, name) {}
@@ -36,7 +22,7 @@ Expected<nlohmann::json, std::string> DdsOracle::ask(const OracleQuestion& quest
   dds::Sample<fsnav_msg_OracleQuery> query;
   dds::assign(query->episode_id, question.episode_id);
   query->step = question.step;
-  query->kind = to_msg(question.kind);
+  query->kind = question.kind;
   query->floor = question.floor;
   query->pose.x = question.x;
   query->pose.y = question.y;

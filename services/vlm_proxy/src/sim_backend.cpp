@@ -137,7 +137,7 @@ Expected<std::vector<bool>, std::string> SimBackend::candidates_shown(const Comp
     if (!part.has_image()) continue;
     const auto& view = part.image();
     // Inside the field of view and range: then the building decides whether a wall is in between.
-    OracleQuestion q{OracleKind::LineOfSight, "", 0, view.floor(), view.x(), view.y(), view.yaw(), 0.0, 0.0, "", {}};
+    OracleQuestion q{fsnav_msg_ORACLE_LINE_OF_SIGHT, "", 0, view.floor(), view.x(), view.y(), view.yaw(), 0.0, 0.0, "", {}};
     std::vector<size_t> asked;
     for (int i = 0; i < cands.size() && asked.size() < kMaxSightTargets; ++i) {
       const Candidate& c = cands[i];
@@ -175,7 +175,7 @@ SimBackend::Answer SimBackend::frontier_choice(const CompleteRequest& request, s
 
   // What the oracle says lies behind a candidate: 2 goal within 3 m, 1 within 6 m, else 0.
   auto truth = [&](const Candidate& c) -> Expected<double, std::string> {
-    OracleQuestion q{OracleKind::BehindFrontier, "", 0, c.floor(), c.x(), c.y(), 0.0, ctx.robot_x(), ctx.robot_y(), "", {}};
+    OracleQuestion q{fsnav_msg_ORACLE_BEHIND_FRONTIER, "", 0, c.floor(), c.x(), c.y(), 0.0, ctx.robot_x(), ctx.robot_y(), "", {}};
     auto answer = ask(q, request, context);
     if (!answer) return unexpected(answer.error());
     const auto within = answer->value("goal_within_m", nlohmann::json::object());
@@ -231,7 +231,7 @@ SimBackend::Answer SimBackend::frontier_choice(const CompleteRequest& request, s
 SimBackend::Answer SimBackend::verify(const CompleteRequest& request, std::mt19937_64& rng,
                                       const CallContext& context) const {
   const auto& ctx = request.context();
-  OracleQuestion q{OracleKind::IsGoalInstance, "", 0, ctx.floor(), ctx.robot_x(), ctx.robot_y(), 0.0, 0.0, 0.0,
+  OracleQuestion q{fsnav_msg_ORACLE_IS_GOAL_INSTANCE, "", 0, ctx.floor(), ctx.robot_x(), ctx.robot_y(), 0.0, 0.0, 0.0,
                    ctx.goal_category(), {}};
   if (!ctx.candidates().empty()) {
     const auto& d = ctx.candidates(0);
@@ -251,7 +251,7 @@ SimBackend::Answer SimBackend::verify(const CompleteRequest& request, std::mt199
 SimBackend::Answer SimBackend::escape_heading(const CompleteRequest& request, std::mt19937_64& rng,
                                               const CallContext& context) const {
   const auto& ctx = request.context();
-  OracleQuestion q{OracleKind::FreeHeadings, "", 0, ctx.floor(), ctx.robot_x(), ctx.robot_y(), ctx.robot_yaw(),
+  OracleQuestion q{fsnav_msg_ORACLE_FREE_HEADINGS, "", 0, ctx.floor(), ctx.robot_x(), ctx.robot_y(), ctx.robot_yaw(),
                    0.0, 0.0, "", {}};
   auto answer = ask(q, request, context);
   if (!answer) return {nullptr, "", answer.error()};
@@ -296,7 +296,7 @@ SimBackend::Answer SimBackend::rescan(const CompleteRequest& request, std::mt199
   // Every view packed into the call dilutes, tiles of a montage as much as separate images.
   const double p_detect = image_call_accuracy(static_cast<int>(views.size()));
   for (const RescanView& view : views) {
-    OracleQuestion q{OracleKind::KeyframePassage, "", 0, view.floor, view.x, view.y, view.yaw, 0.0, 0.0, "", {}};
+    OracleQuestion q{fsnav_msg_ORACLE_KEYFRAME_PASSAGE, "", 0, view.floor, view.x, view.y, view.yaw, 0.0, 0.0, "", {}};
     auto answer = ask(q, request, context);
     if (!answer) return {nullptr, "", answer.error()};
     if (answer->value("shows_passage", false) && chance(rng, p_detect)) {
@@ -328,7 +328,7 @@ int SimBackend::floor_evidence(const std::string& goal, const std::string& summa
 SimBackend::Answer SimBackend::floor_change(const CompleteRequest& request, std::mt19937_64& rng,
                                             const CallContext& context) const {
   const auto& ctx = request.context();
-  OracleQuestion q{OracleKind::GoalFloor, "", 0, ctx.floor(), 0.0, 0.0, 0.0, 0.0, 0.0, ctx.goal_category(), {}};
+  OracleQuestion q{fsnav_msg_ORACLE_GOAL_FLOOR, "", 0, ctx.floor(), 0.0, 0.0, 0.0, 0.0, 0.0, ctx.goal_category(), {}};
   auto answer = ask(q, request, context);
   if (!answer) return {nullptr, "", answer.error()};
   const auto goal_floors = answer->value("goal_floors", std::vector<int>{});

@@ -4,15 +4,13 @@
 #include <utility>
 #include <vector>
 
+#include "fsnav/common/oracle_kind.hpp"
 #include "fsnav/sim/running_episode.hpp"
 
 namespace fsnav::sim {
 
-// Same order as the IDL's OracleKind.
-enum class OracleKind { BehindFrontier, IsGoalInstance, FreeHeadings, KeyframePassage, GoalFloor, LineOfSight };
-
 struct OracleQuestion {
-  OracleKind kind = OracleKind::GoalFloor;
+  OracleKind kind = fsnav_msg_ORACLE_GOAL_FLOOR;
   int floor = 0;
   double x = 0, y = 0, yaw = 0;  // the frontier, the detection or the (keyframe) pose
   double from_x = 0, from_y = 0;

@@ -12,13 +12,12 @@
 
 #include "fsnav/common/dds/participant.hpp"
 #include "fsnav/common/expected.hpp"
+#include "fsnav/common/oracle_kind.hpp"
 
 namespace fsnav::vlm {
 
-enum class OracleKind { BehindFrontier, IsGoalInstance, FreeHeadings, KeyframePassage, GoalFloor, LineOfSight };
-
 struct OracleQuestion {
-  OracleKind kind = OracleKind::BehindFrontier;
+  OracleKind kind = fsnav_msg_ORACLE_BEHIND_FRONTIER;
   std::string episode_id;
   int step = 0;
   int floor = 0;
