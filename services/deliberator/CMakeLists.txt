@@ -13,7 +13,7 @@ add_library(fsnav_delib STATIC
   src/floor_loop.cpp
   src/deliberator_node.cpp)
 target_include_directories(fsnav_delib PUBLIC include PRIVATE src)
-target_link_libraries(fsnav_delib PUBLIC fsnav_slow PRIVATE fsnav_warnings)
+target_link_libraries(fsnav_delib PUBLIC fsnav_slow PRIVATE fsnav_vlm_reply fsnav_warnings)
 
 add_executable(deliberator main.cpp)
 target_link_libraries(deliberator PRIVATE fsnav_delib fsnav_vlm_client fsnav_common fsnav_warnings)

@@ -1,6 +1,13 @@
 // The compiled-in registry: what the runtime uses for a skill whose file is missing or
 // invalid. Same loops, same caps, terser prompts; each one is parsed by the same loader.
+// The reply schemas are not written here: `{schema}` becomes the skill file's own, compiled in
+// from skills/<name>.md at build time (fsnav/vlm_reply/skill_schemas.hpp).
 #include "fsnav/delib/builtin_skills.hpp"
+
+#include <algorithm>
+#include <string_view>
+
+#include "fsnav/vlm_reply/skill_schemas.hpp"
 
 namespace fsnav::delib {
 
@@ -11,7 +18,7 @@ name: recovery
 triggers: [contact_stall, no_displacement]
 backend: vlm_proxy
 budget: {rounds: 3, images_per_call: 1, wall_clock_s: 60}
-reply_schema: '{"type":"object","required":["heading_deg"],"properties":{"heading_deg":{"type":"number","minimum":-180,"maximum":180},"reason":{"type":"string"}}}'
+reply_schema: {schema}
 ---
 ## system
 You steer an indoor robot that is stuck while searching for a {{goal}}. Answer only with one JSON object.
@@ -27,7 +34,7 @@ name: distant_frontier
 triggers: [distant_frontier]
 backend: vlm_proxy
 budget: {rounds: 3, images_per_call: 2, wall_clock_s: 90}
-reply_schema: '{"type":"object","required":["decision"],"properties":{"decision":{"type":"string","enum":["commit","request_images"]},"choice":{"type":"string"},"candidates":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":2},"reason":{"type":"string"}}}'
+reply_schema: {schema}
 ---
 ## system
 You choose where an indoor robot searching for a {{goal}} explores next, among distant frontiers. Answer only with one JSON object.
@@ -54,7 +61,7 @@ name: rescan
 triggers: [frontier_exhaustion]
 backend: vlm_proxy
 budget: {rounds: 1, images_per_call: 1, wall_clock_s: 60}
-reply_schema: '{"type":"object","required":["found"],"properties":{"found":{"type":"boolean"},"view":{"type":"integer","minimum":1},"reason":{"type":"string"}}}'
+reply_schema: {schema}
 ---
 ## system
 An indoor robot searching for a {{goal}} has no unexplored frontier left on floor {{floor}}. Answer only with one JSON object.
@@ -70,7 +77,7 @@ name: floor_change
 triggers: [floor_stall]
 backend: vlm_proxy
 budget: {rounds: 1, images_per_call: 0, wall_clock_s: 30}
-reply_schema: '{"type":"object","required":["move"],"properties":{"move":{"type":"string","enum":["stay","up","down"]},"stair":{"type":"string"},"reason":{"type":"string"}}}'
+reply_schema: {schema}
 ---
 ## system
 An indoor robot searching a multi-storey house for a {{goal}} has stalled on floor {{current_floor}}. Answer only with one JSON object.
@@ -81,13 +88,28 @@ Choices (a floor not visited yet is known only from a stair that leads there):
 Reply {"move": "stay"}, or {"move": "up" or "down", "stair": "<S1, S2, ...>"} to take that stair.
 )";
 
+// `markdown` with its `{schema}` replaced by `schema` as a YAML block.
+std::string with_schema(std::string_view markdown, std::string_view schema) {
+  std::string block = "|\n";
+  for (size_t start = 0; start < schema.size();) {
+    const size_t end = std::min(schema.find('\n', start), schema.size());
+    block.append("  ").append(schema.substr(start, end - start)).append("\n");
+    start = end + 1;
+  }
+  std::string out(markdown);
+  const std::string_view placeholder = "{schema}\n";
+  out.replace(out.find(placeholder), placeholder.size(), block);
+  return out;
+}
+
 }  // namespace
 
 const std::vector<BuiltinSkill>& builtin_skills() {
-  static const std::vector<BuiltinSkill> skills{{"recovery", kRecovery},
-                                                {"distant_frontier", kDistantFrontier},
-                                                {"rescan", kRescan},
-                                                {"floor_change", kFloorChange}};
+  static const std::vector<BuiltinSkill> skills{
+      {"recovery", with_schema(kRecovery, vlm_reply::kEscapeHeadingSchema)},
+      {"distant_frontier", with_schema(kDistantFrontier, vlm_reply::kFrontierChoiceSchema)},
+      {"rescan", with_schema(kRescan, vlm_reply::kRescanSchema)},
+      {"floor_change", with_schema(kFloorChange, vlm_reply::kFloorChangeSchema)}};
   return skills;
 }
 

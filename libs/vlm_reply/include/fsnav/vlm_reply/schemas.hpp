@@ -9,39 +9,24 @@
 //   escape heading   {"heading_deg": 90, "reason": "..."}   relative to the robot's heading,
 //                                                           counter-clockwise, (-180, 180]
 //   rescan           {"found": true, "view": 3, "reason": "..."}            (view: the image's number)
-//   floor change     {"change": true, "floor": 1}                           (floor required when change)
+//   floor change     {"move": "up", "stair": "S1"} or {"move": "stay"}      (stair required when up/down)
 #include <nlohmann/json.hpp>
 
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "fsnav/vlm_reply/skill_schemas.hpp"
 #include "vlm.pb.h"
 
 namespace fsnav::vlm_reply {
 
-inline constexpr std::string_view kFrontierChoiceSchema = R"({"type":"object","properties":{)"
-    R"("decision":{"type":"string","enum":["commit","request_images"]},)"
-    R"("choice":{"type":"string"},)"
-    R"("candidates":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":2},)"
-    R"("reason":{"type":"string"}},"required":["decision"]})";
-
+// The skills' schemas (kFrontierChoiceSchema: distant_frontier, kEscapeHeadingSchema: recovery,
+// kRescanSchema: rescan, kFloorChangeSchema: floor_change) are generated at build time from the
+// `reply_schema` of skills/<name>.md, their one source. The gate's verify schema is written here only.
 inline constexpr std::string_view kVerifySchema = R"({"type":"object","properties":{)"
     R"("is_target":{"type":"boolean"},)"
     R"("confidence":{"type":"number","minimum":0,"maximum":1}},"required":["is_target","confidence"]})";
-
-inline constexpr std::string_view kEscapeHeadingSchema = R"({"type":"object","properties":{)"
-    R"("heading_deg":{"type":"number","minimum":-180,"maximum":180},)"
-    R"("reason":{"type":"string"}},"required":["heading_deg"]})";
-
-inline constexpr std::string_view kRescanSchema = R"({"type":"object","properties":{)"
-    R"("found":{"type":"boolean"},)"
-    R"("view":{"type":"integer","minimum":1},)"
-    R"("reason":{"type":"string"}},"required":["found"]})";
-
-inline constexpr std::string_view kFloorChangeSchema = R"({"type":"object","properties":{)"
-    R"("move":{"type":"string","enum":["stay","up","down"]},)"
-    R"("stair":{"type":"string"}},"required":["move"]})";
 
 // The schema of a task; empty for TASK_UNSPECIFIED.
 std::string_view reply_schema(vlm::Task task);
