@@ -1,5 +1,11 @@
 include(GoogleTest)
 
+# Test support: the helpers under tests/support/ and the fixtures one area's tests share with
+# another's or with a bench (sim/sim_fixtures.hpp, reactive/synthetic_world.hpp, ...), included
+# from the tests/ root as "support/temp_dir.hpp", never by a relative path.
+add_library(fsnav_test_support INTERFACE)
+target_include_directories(fsnav_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
 # fsnav_test(<area> <unit> [LIBS ...] [LABELS ...] [NO_AREA_LABEL] [TIMEOUT S]):
 # tests/<area>/test_<unit>.cpp as executable test_<area>_<unit>, registered per test case
 # with CTest, labelled <area> (unless NO_AREA_LABEL) and LABELS; TIMEOUT overrides ctest's.
@@ -7,7 +13,7 @@ function(fsnav_test area unit)
   cmake_parse_arguments(ARG "NO_AREA_LABEL" "TIMEOUT" "LIBS;LABELS" ${ARGN})
   set(target test_${area}_${unit})
   add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${area}/test_${unit}.cpp)
-  target_link_libraries(${target} PRIVATE ${ARG_LIBS} fsnav_common GTest::gtest GTest::gtest_main fsnav_warnings)
+  target_link_libraries(${target} PRIVATE ${ARG_LIBS} fsnav_test_support fsnav_common GTest::gtest GTest::gtest_main fsnav_warnings)
   target_compile_definitions(${target} PRIVATE
     FSNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FSNAV_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
   gtest_discover_tests(${target}

@@ -39,7 +39,7 @@
 #include "fsnav/eval/stack_client.hpp"
 #include "fsnav/sim/episode_sampler.hpp"
 #include "fsnav/sim/generator.hpp"
-#include "../../tests/support/config_copy.hpp"
+#include "support/config_copy.hpp"
 #include "launcher.hpp"
 
 namespace {

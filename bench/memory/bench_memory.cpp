@@ -12,7 +12,7 @@
 #include <random>
 #include <string>
 
-#include "memory_fixtures.hpp"
+#include "memory/memory_fixtures.hpp"
 
 namespace {
 

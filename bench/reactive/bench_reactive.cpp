@@ -12,7 +12,7 @@
 
 #include "fsnav/reactive/config.hpp"
 #include "fsnav/reactive/reactive_base.hpp"
-#include "synthetic_world.hpp"
+#include "reactive/synthetic_world.hpp"
 
 using namespace fsnav::reactive;
 

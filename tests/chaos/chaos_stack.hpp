@@ -24,8 +24,8 @@
 #include "fsnav/eval/runner.hpp"
 #include "fsnav/eval/stack_client.hpp"
 #include "launcher.hpp"
-#include "../support/shipped_config.hpp"
-#include "../support/small_building.hpp"
+#include "support/shipped_config.hpp"
+#include "support/small_building.hpp"
 
 namespace fsnav_chaos {
 

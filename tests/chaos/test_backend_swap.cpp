@@ -8,7 +8,7 @@
 
 #include "chaos_stack.hpp"
 #include "fsnav/common/process.hpp"
-#include "../support/openai_task_stub.hpp"
+#include "support/openai_task_stub.hpp"
 
 namespace fsnav_chaos {
 namespace {

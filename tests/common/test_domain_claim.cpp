@@ -6,7 +6,7 @@
 
 #include <optional>
 
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "fsnav/common/dds/participant.hpp"
 #include "fsnav/common/domain_claim.hpp"
 

@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "fsnav/common/process.hpp"
-#include "../support/find_program.hpp"
-#include "../support/shipped_config.hpp"
+#include "support/find_program.hpp"
+#include "support/shipped_config.hpp"
 
 namespace fsnav_deploy {
 

@@ -7,7 +7,7 @@
 
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/service.hpp"
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 

@@ -24,9 +24,9 @@
 #include "fsnav/common/topics.hpp"
 #include "fsnav/eval/results_file.hpp"
 #include "podman_host.hpp"
-#include "../support/openai_task_stub.hpp"
-#include "../support/shipped_config.hpp"
-#include "../support/small_building.hpp"
+#include "support/openai_task_stub.hpp"
+#include "support/shipped_config.hpp"
+#include "support/small_building.hpp"
 
 namespace fsnav_deploy {
 namespace {

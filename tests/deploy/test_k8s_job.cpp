@@ -27,9 +27,9 @@
 
 #include "fsnav/common/process.hpp"
 #include "fsnav/eval/results_file.hpp"
-#include "../support/config_copy.hpp"
-#include "../support/npm_tools.hpp"
-#include "../support/temp_dir.hpp"
+#include "support/config_copy.hpp"
+#include "support/npm_tools.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The eval tests' temp folders and text files: the shared test support, in this namespace.
-#include "../support/config_copy.hpp"
-#include "../support/temp_dir.hpp"
+#include "support/config_copy.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fsnav::eval::testing {
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "fsnav/eval/audit.hpp"
-#include "../map/sample_log.hpp"
+#include "map/sample_log.hpp"
 #include "temp_dir.hpp"
 
 namespace fsnav::eval {

@@ -9,7 +9,7 @@
 #include <regex>
 #include <set>
 
-#include "../support/shipped_config.hpp"
+#include "support/shipped_config.hpp"
 #include "fsnav/common/domain_claim.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/service.hpp"

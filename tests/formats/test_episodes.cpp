@@ -2,7 +2,7 @@
 // malformed line is refused naming file, line and field.
 #include <gtest/gtest.h>
 
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "fsnav/episodes/episodes.hpp"
 
 namespace fsnav::episodes {

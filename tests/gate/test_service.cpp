@@ -5,7 +5,7 @@
 #include <fstream>
 #include <thread>
 
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "fsnav/common/dds/request_reply.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"

@@ -2,7 +2,7 @@
 // fail-open on every failure, its own cap, malformed requests.
 #include <gtest/gtest.h>
 
-#include "../delib/slow_fakes.hpp"
+#include "delib/slow_fakes.hpp"
 #include "fsnav/gate/verification_gate.hpp"
 
 using namespace fsnav;

@@ -32,7 +32,7 @@
 #include "fsnav/sim/generator.hpp"
 #include "fsnav/sim/navigation.hpp"
 #include "fsnav/slow/ports.hpp"
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fsnav::integration {
 

@@ -22,7 +22,7 @@
 #include "fsnav/common/topics.hpp"
 #include "fsnav/sim/episode_sampler.hpp"
 #include "fsnav/sim/generator.hpp"
-#include "../sim/sim_fixtures.hpp"
+#include "sim/sim_fixtures.hpp"
 
 namespace fsnav::integration {
 namespace {

@@ -24,8 +24,8 @@
 #include "fsnav/episodes/episodes.hpp"
 #include "fsnav/sim/episode_sampler.hpp"
 #include "fsnav/sim/generator.hpp"
-#include "../sim/sim_fixtures.hpp"
-#include "../support/shipped_config.hpp"
+#include "sim/sim_fixtures.hpp"
+#include "support/shipped_config.hpp"
 
 namespace fsnav::integration {
 namespace {

@@ -27,8 +27,8 @@
 #include "fsnav/eval/results_file.hpp"
 #include "fsnav/episodes/episodes.hpp"
 #include "fsnav/sim/episode_sampler.hpp"
-#include "../sim/sim_fixtures.hpp"
-#include "../support/shipped_config.hpp"
+#include "sim/sim_fixtures.hpp"
+#include "support/shipped_config.hpp"
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "fsnav/common/process.hpp"
-#include "../support/config_copy.hpp"
-#include "../support/temp_dir.hpp"
+#include "support/config_copy.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 

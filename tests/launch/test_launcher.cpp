@@ -9,8 +9,8 @@
 #include <sstream>
 #include <thread>
 
-#include "../support/shipped_config.hpp"
-#include "../support/temp_dir.hpp"
+#include "support/shipped_config.hpp"
+#include "support/temp_dir.hpp"
 #include "fsnav/common/loopback_port.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/service.hpp"

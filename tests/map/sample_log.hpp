@@ -6,7 +6,7 @@
 #include <unistd.h>
 
 #include "fsnav/episode_log/episode_log.hpp"
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fsnav::map::testing {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "../reactive/synthetic_world.hpp"
+#include "reactive/synthetic_world.hpp"
 #include "fsnav/reactive/config.hpp"
 #include "fsnav/reactive/episode_recorder.hpp"
 #include "sample_log.hpp"

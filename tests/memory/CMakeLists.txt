@@ -5,7 +5,3 @@ foreach(unit semantic_grid view_ranking recall_ladder keyframe_store malformed_w
 endforeach()
 fsnav_test(memory memory_process LIBS fsnav_memory LABELS multiprocess)
 add_dependencies(test_memory_memory_process memory_store)
-foreach(unit semantic_grid view_ranking recall_ladder keyframe_store malformed_writes memory_service memory_config
-        query_queue memory_process)
-  target_include_directories(test_memory_${unit} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/memory)
-endforeach()

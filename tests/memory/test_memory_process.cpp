@@ -8,8 +8,8 @@
 #include <limits>
 #include <thread>
 
-#include "../support/shipped_config.hpp"
-#include "../support/temp_dir.hpp"
+#include "support/shipped_config.hpp"
+#include "support/temp_dir.hpp"
 #include "dds_builders.hpp"
 #include "fsnav/common/dds/request_reply.hpp"
 #include "fsnav/common/process.hpp"

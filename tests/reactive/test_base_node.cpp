@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "fsnav/common/config.hpp"
 #include "fsnav/common/dds/reader.hpp"
 #include "fsnav/common/dds/writer.hpp"

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/service.hpp"
 

@@ -7,7 +7,7 @@
 #include "fsnav/building/building.hpp"
 #include "fsnav/common/image.hpp"
 #include "fsnav/sim/generator.hpp"
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fsnav::sim::testing {
 

@@ -1,7 +1,6 @@
 fsnav_test(spy spy LIBS fsnav_spy)
 add_dependencies(test_spy_spy fsnav-spy fsnav_test_dds_peer)
 fsnav_test(spy recording LIBS fsnav_spy LABELS dds)
-target_include_directories(test_spy_recording PRIVATE ${CMAKE_CURRENT_LIST_DIR}/../common)
 add_dependencies(test_spy_recording fsnav-spy)
 fsnav_test(spy mcap_writer LIBS fsnav_spy)
 fsnav_test(spy foxglove_bridge LABELS dds)

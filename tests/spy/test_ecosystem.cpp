@@ -19,10 +19,10 @@
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
 #include "fsnav/common/wait.hpp"
-#include "../common/msg_visit.hpp"
-#include "../support/config_copy.hpp"
-#include "../support/npm_tools.hpp"
-#include "../support/temp_dir.hpp"
+#include "common/msg_visit.hpp"
+#include "support/config_copy.hpp"
+#include "support/npm_tools.hpp"
+#include "support/temp_dir.hpp"
 #include "sample_json.hpp"
 
 namespace {

@@ -14,8 +14,8 @@
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
 #include "fsnav/common/wait.hpp"
-#include "../support/config_copy.hpp"
-#include "../support/temp_dir.hpp"
+#include "support/config_copy.hpp"
+#include "support/temp_dir.hpp"
 #include "ws_test_client.hpp"
 
 namespace {

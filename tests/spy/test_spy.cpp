@@ -11,7 +11,7 @@
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "spy.hpp"
 
 namespace {

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fsnav/vlm/openai_backend.hpp"
-#include "../support/http_stub.hpp"
+#include "support/http_stub.hpp"
 
 using namespace fsnav::vlm;
 using fsnav::test::HttpStub;

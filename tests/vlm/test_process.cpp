@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/wait.hpp"
 #include "fsnav/vlm_client/client.hpp"

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "fake_backend.hpp"
 #include "fsnav/vlm/admin.hpp"
 #include "fsnav/vlm/proxy.hpp"

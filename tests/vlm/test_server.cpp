@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "fake_backend.hpp"
 #include "fsnav/common/wait.hpp"
 #include "fsnav/vlm/server.hpp"

@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "fsnav/vlm_client/endpoint.hpp"
 
 using fsnav::vlm_client::ProxyEndpoint;
