@@ -6,6 +6,7 @@ fsnav_test(vlm openai_backend LIBS fsnav_vlm)
 fsnav_test(vlm proxy LIBS fsnav_vlm)
 fsnav_test(vlm server LIBS fsnav_vlm_server fsnav_vlm_client gRPC::grpc++)
 fsnav_test(vlm process LIBS fsnav_vlm_client)
+add_dependencies(test_vlm_process vlm_proxy fsnav-ctl)
 
 # The reply parser's fuzz target over the seed corpus, bounded: libFuzzer runs a fixed
 # number of inputs; the replay driver a fixed number of seeded mutations per seed.
