@@ -27,7 +27,6 @@
 #include <thread>
 #include <vector>
 
-#include "fsnav/building/building.hpp"
 #include "fsnav/common/config.hpp"
 #include "fsnav/common/dds/qos.hpp"
 #include "fsnav/common/dds/reader.hpp"
@@ -37,9 +36,8 @@
 #include "fsnav/common/topics.hpp"
 #include "fsnav/eval/arms.hpp"
 #include "fsnav/eval/stack_client.hpp"
-#include "fsnav/sim/episode_sampler.hpp"
-#include "fsnav/sim/generator.hpp"
 #include "support/config_copy.hpp"
+#include "support/small_building.hpp"
 #include "launcher.hpp"
 
 namespace {
@@ -102,26 +100,6 @@ fs::path prepare_config(const Options& o) {
   for (const char* rate : {"error_rate", "timeout_rate", "malformed_rate"})
     edit_config(config / "vlm_sim.yaml", std::string(rate) + ": *[0-9.]+", std::string(rate) + ": 0.0");
   return config;
-}
-
-// Episodes on one generated one-floor building, the farthest first (they deliberate most).
-std::vector<fsnav::eval::EpisodeEntry> make_episodes(const fs::path& dir) {
-  fsnav::sim::GeneratorParams params;
-  params.name = "fallback";
-  params.seed = 11;
-  params.width_m = 14;
-  params.depth_m = 10;
-  const auto building = fsnav::sim::generate_building(params);
-  const auto written = fsnav::building::write_building(building, (dir / "buildings").string());
-  if (!written) throw std::runtime_error(written.error());
-  auto sampled = fsnav::sim::sample_episodes(building, {"bed", "toilet", "sofa", "tv_monitor", "plant"}, 8, 3);
-  std::sort(sampled.begin(), sampled.end(), [](const auto& a, const auto& b) { return a.geodesic_m > b.geodesic_m; });
-  std::vector<fsnav::eval::EpisodeEntry> episodes;
-  for (const auto& e : sampled)
-    episodes.push_back({e.episode_id, e.building, written.value(), e.goal_category, e.floor, e.start_x, e.start_y,
-                        e.start_yaw});
-  if (episodes.empty()) throw std::runtime_error("the generated building has no episode");
-  return episodes;
 }
 
 struct Fallback {
@@ -228,7 +206,7 @@ int run(const Options& o) {
   fs::remove_all(o.work_dir);
   fs::create_directories(o.work_dir);
   const fs::path config = prepare_config(o);
-  const auto episodes = make_episodes(o.work_dir);
+  const auto episodes = fsnav::testing::make_small_building(o.work_dir / "buildings", "fallback", 8).episodes;
   const auto arms = fsnav::eval::load_arms(fsnav::Config::load((config / "arms.yaml").string()));
   const fsnav::eval::Arm* arm = fsnav::eval::find_arm(arms, "always_deliberate");
   if (!arm) throw std::runtime_error("config has no arm always_deliberate");

@@ -99,8 +99,7 @@ class ChaosStack : public ::testing::Test {
 
   // Episodes on one small one-floor building, the farthest first (they need deliberation).
   void make_episodes() {
-    fsnav::testing::SmallBuilding small;
-    ASSERT_NO_FATAL_FAILURE(fsnav::testing::make_small_building(dir_ / "buildings", small));
+    const fsnav::testing::SmallBuilding small = fsnav::testing::make_small_building(dir_ / "buildings");
     building_path_ = small.building_path;
     episodes_ = std::move(small.episodes);
   }

@@ -232,9 +232,7 @@ TEST_F(ComposeUp, ThreeEpisodesAgainstTheContainersSurviveACrashAKillAndABackend
   const CommandResult image = host_->build_runtime_image(kImageTag);
   ASSERT_TRUE(image.ok()) << "the fsnav image was not built: " << image.output;
   ASSERT_NO_FATAL_FAILURE(write_config());
-  fsnav::testing::SmallBuilding building;
-  ASSERT_NO_FATAL_FAILURE(fsnav::testing::make_small_building(dir_ / "buildings", building));
-  episodes_ = building.episodes;
+  episodes_ = fsnav::testing::make_small_building(dir_ / "buildings").episodes;
   ASSERT_GE(episodes_.size(), 3u);
   write_override();
   hand_work_folder_to_the_containers();

@@ -1,12 +1,13 @@
 #pragma once
 // One small generated one-floor building with episodes sampled in it, the farthest first
-// (those need deliberation): what the chaos and deploy tests run whole stacks on.
-#include <gtest/gtest.h>
+// (those need deliberation): what the chaos and deploy tests and the fallback bench run whole
+// stacks on.
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -22,32 +23,28 @@ struct SmallBuilding {
   std::vector<fsnav::eval::EpisodeEntry> episodes;  // farthest first
 };
 
-// Writes the building into `buildings_dir` (a test failure when that fails).
-inline void make_small_building(const std::filesystem::path& buildings_dir, SmallBuilding& out) {
+// Generates the building `name` (always the same 14 x 10 m floor), writes it into
+// `buildings_dir` and samples up to `episodes` episodes in it; throws std::runtime_error when
+// the building cannot be written or holds no episode. Tests and benches share it.
+inline SmallBuilding make_small_building(const std::filesystem::path& buildings_dir, const std::string& name = "chaos",
+                                         int episodes = 6) {
   fsnav::sim::GeneratorParams params;
-  params.name = "chaos";
+  params.name = name;
   params.seed = 11;
   params.width_m = 14;
   params.depth_m = 10;
   const auto building = fsnav::sim::generate_building(params);
   const auto written = fsnav::building::write_building(building, buildings_dir.string());
-  ASSERT_TRUE(written) << written.error();
-  out.building_path = written.value();
-  auto sampled = fsnav::sim::sample_episodes(building, {"bed", "toilet", "sofa", "tv_monitor", "plant"}, 6, 3);
-  ASSERT_FALSE(sampled.empty());
+  if (!written) throw std::runtime_error(written.error());
+  auto sampled = fsnav::sim::sample_episodes(building, {"bed", "toilet", "sofa", "tv_monitor", "plant"}, episodes, 3);
+  if (sampled.empty()) throw std::runtime_error("the generated building " + name + " has no episode");
   std::sort(sampled.begin(), sampled.end(), [](const auto& a, const auto& b) { return a.geodesic_m > b.geodesic_m; });
-  for (const auto& e : sampled) {
-    fsnav::eval::EpisodeEntry entry;
-    entry.episode_id = e.episode_id;
-    entry.building = e.building;
-    entry.building_path = out.building_path;
-    entry.goal_category = e.goal_category;
-    entry.floor = e.floor;
-    entry.x = e.start_x;
-    entry.y = e.start_y;
-    entry.yaw = e.start_yaw;
-    out.episodes.push_back(entry);
-  }
+  SmallBuilding out;
+  out.building_path = written.value();
+  for (const auto& e : sampled)
+    out.episodes.push_back({e.episode_id, e.building, out.building_path, e.goal_category, e.floor, e.start_x,
+                            e.start_y, e.start_yaw});
+  return out;
 }
 
 // The episodes as an fsnav-episodes/1 file, for a real `fsnav-eval run`.
