@@ -64,7 +64,7 @@ TEST(BaseCounters, FallbacksAreCountedByCauseAndSumToTheTotal) {
   base.note_fallback(FallbackCause::NoDeliberator);
   base.note_fallback(FallbackCause::NoDeliberator);
 
-  const Counters& c = base.counters();
+  const SlowLayerCounters& c = base.counters();
   EXPECT_EQ(c.fallbacks, 6u);
   const auto at = [&](FallbackCause cause) { return c.fallback_causes[static_cast<size_t>(cause)]; };
   EXPECT_EQ(at(FallbackCause::Budget), 1u);

@@ -288,7 +288,7 @@ TEST(ReactiveBase, GatePathFusesOnlyAcceptedOrUnansweredCandidatesAndKeepsEachVe
   EXPECT_EQ(e.base.verdicts_reused(), 2u);
   candidate_step(4.6, true, std::nullopt);  // closer again; no verdict by the decision: fail-open
   EXPECT_GT(e.base.current_floor().goals.point_count(), after_reuse);
-  const Counters& c = e.base.counters();
+  const SlowLayerCounters& c = e.base.counters();
   EXPECT_EQ(c.gate_calls, 3u);
   EXPECT_EQ(c.gate_vetoes, 1u);
   EXPECT_EQ(c.gate_fail_open, 1u);

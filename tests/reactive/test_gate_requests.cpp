@@ -12,7 +12,7 @@ namespace {
 
 struct Gate {
   RobotState robot;
-  Counters counters;
+  SlowLayerCounters counters;
   FloorMaps maps{testing::shipped_config(), robot};
   GateRequests gate{testing::shipped_config().gate, robot, maps, counters};
   StepInput input;

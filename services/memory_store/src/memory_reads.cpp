@@ -33,7 +33,7 @@ std::string CoordinateMemory::floor_problem(int floor) const {
   return {};
 }
 
-Instance CoordinateMemory::named(const ObjectInstance& instance) const {
+Instance CoordinateMemory::named(const IndexedInstance& instance) const {
   return Instance{config_.object_categories[static_cast<size_t>(instance.category)],
                   instance.x,
                   instance.y,

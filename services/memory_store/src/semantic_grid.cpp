@@ -104,7 +104,7 @@ void SemanticGrid::add_view_id(SemanticCell& cell, KeyframeId keyframe) const {
 
 bool SemanticGrid::add_sighting(FloorGrid& grid, const IndexedSighting& s, KeyframeId keyframe) const {
   // Merge into the nearest instance of the same class within the merge radius, wherever it is anchored.
-  ObjectInstance* best = nullptr;
+  IndexedInstance* best = nullptr;
   double best_distance = settings_.instance_merge_radius_m;
   const Cell center = grid.semantic.world_to_cell(s.x, s.y);
   const int reach = static_cast<int>(std::ceil(settings_.instance_merge_radius_m / grid.semantic.resolution));
@@ -132,7 +132,7 @@ bool SemanticGrid::add_sighting(FloorGrid& grid, const IndexedSighting& s, Keyfr
   }
   SemanticCell& cell = grid.cells[key(center)];
   if (cell.instances.size() >= static_cast<size_t>(settings_.instances_per_cell)) return false;
-  ObjectInstance created{s.category, s.x, s.y, s.z, 1, {}};
+  IndexedInstance created{s.category, s.x, s.y, s.z, 1, {}};
   push_bounded(created.supports, keyframe, static_cast<size_t>(settings_.supports_per_instance));
   cell.instances.push_back(std::move(created));
   return true;
@@ -160,8 +160,8 @@ RoomVoteResult SemanticGrid::room_at(int floor, double x, double y, double radiu
   return RoomVoteResult{static_cast<int>(winner - sum.begin()), *winner / total};
 }
 
-std::vector<ObjectInstance> SemanticGrid::confirmed_near(int floor, double x, double y, double radius_m) const {
-  std::vector<ObjectInstance> out;
+std::vector<IndexedInstance> SemanticGrid::confirmed_near(int floor, double x, double y, double radius_m) const {
+  std::vector<IndexedInstance> out;
   const FloorGrid* grid = find_floor(floor);
   if (!grid) return out;
   // Instances are anchored where first seen and may have drifted by up to the merge radius.
@@ -175,14 +175,14 @@ std::vector<ObjectInstance> SemanticGrid::confirmed_near(int floor, double x, do
                        }
                      }
                    });
-  std::sort(out.begin(), out.end(), [&](const ObjectInstance& a, const ObjectInstance& b) {
+  std::sort(out.begin(), out.end(), [&](const IndexedInstance& a, const IndexedInstance& b) {
     return distance(a.x, a.y, x, y) < distance(b.x, b.y, x, y);
   });
   return out;
 }
 
-std::vector<ObjectInstance> SemanticGrid::confirmed_on(int floor) const {
-  std::vector<ObjectInstance> out;
+std::vector<IndexedInstance> SemanticGrid::confirmed_on(int floor) const {
+  std::vector<IndexedInstance> out;
   const FloorGrid* grid = find_floor(floor);
   if (!grid) return out;
   for (const auto& [k, cell] : grid->cells) {
@@ -191,7 +191,7 @@ std::vector<ObjectInstance> SemanticGrid::confirmed_on(int floor) const {
     }
   }
   // Best supported first; position breaks ties so the order does not depend on hashing.
-  std::sort(out.begin(), out.end(), [](const ObjectInstance& a, const ObjectInstance& b) {
+  std::sort(out.begin(), out.end(), [](const IndexedInstance& a, const IndexedInstance& b) {
     if (a.count != b.count) return a.count > b.count;
     return a.x != b.x ? a.x < b.x : a.y < b.y;
   });

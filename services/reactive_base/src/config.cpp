@@ -134,10 +134,10 @@ GateConfig load_gate(const Config& c) {
   return g;
 }
 
-MemoryConfig load_memory(const Config& c) {
+MemoryWriterConfig load_memory(const Config& c) {
   c.expect_only({"keyframe_translation_m", "keyframe_rotation_rad", "thumbnail_width", "thumbnail_height",
                  "semantic_block"});
-  MemoryConfig m;
+  MemoryWriterConfig m;
   m.keyframe_translation_m = c.get_double("keyframe_translation_m", 0.01, 100.0);
   m.keyframe_rotation_rad = c.get_double("keyframe_rotation_rad", 0.01, 6.3);
   m.thumbnail_width = c.get_int32("thumbnail_width", 8, 1024);

@@ -18,7 +18,7 @@ static_assert(static_cast<int>(ControlMode::Stopped) == fsnav_msg_MODE_STOPPED);
 static_assert(static_cast<int>(CommandKind::ChangeFloor) == fsnav_msg_COMMAND_CHANGE_FLOOR);
 static_assert(static_cast<int>(FrontierChoice::DeliberateAll) == fsnav_msg_FRONTIER_DELIBERATE_ALL);
 static_assert(static_cast<int>(FallbackCause::NoDeliberator) == fsnav_msg_FALLBACK_NO_DELIBERATOR);
-static_assert(std::is_same_v<decltype(Counters::fallback_causes), msg::FallbackTally>);
+static_assert(std::is_same_v<decltype(SlowLayerCounters::fallback_causes), msg::FallbackTally>);
 
 fsnav_msg_OdomPose to_msg(const Pose3& p) { return fsnav_msg_OdomPose{p.x, p.y, p.z, p.yaw}; }
 
@@ -107,7 +107,7 @@ void fill_action(fsnav_msg_Action& out, const std::string& episode_id, long step
   out.step = static_cast<int32_t>(step);
   out.kind = static_cast<fsnav_msg_ActionKind>(d.action);
   out.stop_reason = static_cast<fsnav_msg_StopReason>(d.stop_reason);
-  const Counters& c = d.counters;
+  const SlowLayerCounters& c = d.counters;
   out.counters = fsnav_msg_EpisodeCounters{static_cast<uint32_t>(c.calls),         static_cast<uint32_t>(c.image_calls),
                                            c.think_s,
                                            static_cast<uint32_t>(c.gate_calls),    static_cast<uint32_t>(c.gate_vetoes),

@@ -14,7 +14,7 @@
 namespace fsnav::reactive {
 
 TriggerManager::TriggerManager(const ReactiveConfig& config, const EpisodeContext& episode, const RobotState& robot,
-                               Counters& counters, Parts parts)
+                               SlowLayerCounters& counters, Parts parts)
     : config_(config),
       episode_(episode),
       robot_(robot),

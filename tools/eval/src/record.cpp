@@ -22,7 +22,7 @@ using json_fields::Field;
 // The text of an optional field; empty when absent.
 std::string optional_text(const Field& in, const std::string& key) { return in.has(key) ? in[key].text() : ""; }
 
-json counters_to_json(const Counters& c) {
+json counters_to_json(const RecordCounters& c) {
   json out{{"calls", c.calls},
               {"image_calls", c.image_calls},
               {"think_s", c.think_s},
@@ -55,8 +55,8 @@ std::map<std::string, long> read_fallback_causes(const Field& field, long fallba
   return causes;
 }
 
-Counters read_counters(const Field& in) {
-  Counters c;
+RecordCounters read_counters(const Field& in) {
+  RecordCounters c;
   c.calls = in["calls"].count();
   c.image_calls = in["image_calls"].count();
   c.think_s = in["think_s"].number(0, 1e9);

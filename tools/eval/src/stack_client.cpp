@@ -85,7 +85,7 @@ EpisodeOutcome outcome_from(const fsnav_msg_EpisodeResult& result) {
   o.end = end_state_from(result);
   o.success_rule = rule_name(result.success_rule);
   const auto& c = result.counters;
-  o.counters = Counters{static_cast<long>(c.calls),          static_cast<long>(c.image_calls),
+  o.counters = RecordCounters{static_cast<long>(c.calls),          static_cast<long>(c.image_calls),
                         c.think_s,                           static_cast<long>(c.gate_calls),
                         static_cast<long>(c.gate_vetoes),    static_cast<long>(c.gate_fail_open),
                         static_cast<long>(c.floor_calls),    static_cast<long>(c.rescans_fired),

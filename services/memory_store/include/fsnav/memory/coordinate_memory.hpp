@@ -123,7 +123,7 @@ class CoordinateMemory {
   std::string floor_problem(int floor) const;
   void recall_ladder(const RetrievalQuery& query, const std::vector<KeyframeId>& instance_views,
                      Retrieval& out) const;
-  Instance named(const ObjectInstance& instance) const;
+  Instance named(const IndexedInstance& instance) const;
 
   MemoryConfig config_;
   std::unordered_map<std::string, int> object_index_;

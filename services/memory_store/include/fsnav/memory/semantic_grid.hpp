@@ -26,7 +26,7 @@ struct IndexedSighting {
   double z = 0;
 };
 
-struct ObjectInstance {
+struct IndexedInstance {
   int category = 0;
   double x = 0;  // running mean of the sightings
   double y = 0;
@@ -62,8 +62,8 @@ class SemanticGrid {
   // The cell's votes, or when it has none the summed votes of cells within `radius_m`.
   RoomVoteResult room_at(int floor, double x, double y, double radius_m) const;
   // Confirmed instances within `radius_m`, nearest first.
-  std::vector<ObjectInstance> confirmed_near(int floor, double x, double y, double radius_m) const;
-  std::vector<ObjectInstance> confirmed_on(int floor) const;
+  std::vector<IndexedInstance> confirmed_near(int floor, double x, double y, double radius_m) const;
+  std::vector<IndexedInstance> confirmed_on(int floor) const;
   // Seen fraction of the occupancy cells within `radius_m` (0 on an unseen floor).
   float coverage(int floor, double x, double y, double radius_m) const;
   // Keyframe ids of the cells within `ring` cells (Chebyshev) of the query's cell; 0 = the cell only.
@@ -81,7 +81,7 @@ class SemanticGrid {
     std::vector<KeyframeId> views;  // ring of at most keyframe_ring ids
     size_t next_view = 0;           // ring slot to overwrite once full
     uint64_t last_view = 0;         // stamp of the last view that touched the cell
-    std::vector<ObjectInstance> instances;
+    std::vector<IndexedInstance> instances;
   };
   struct FloorGrid {
     GridTransform occupancy;  // anchor transform (5 cm)

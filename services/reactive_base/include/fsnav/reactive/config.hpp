@@ -103,7 +103,7 @@ struct GateConfig {
   double reask_extent_ratio = 2.0;      // ... or its box covers this many times more (or less) of it
 };
 
-struct MemoryConfig {
+struct MemoryWriterConfig {
   double keyframe_translation_m = 0.75;
   double keyframe_rotation_rad = 0.785;
   int thumbnail_width = 160;
@@ -136,7 +136,7 @@ struct ReactiveConfig {
   FloorConfig floors;
   StairConfig stairs;
   GateConfig gate;
-  MemoryConfig memory;
+  MemoryWriterConfig memory;
   ServiceConfig service;
   EpisodeLogConfig episode_log;
 };

@@ -46,7 +46,7 @@ class EpisodeRecorder {
   std::vector<std::string> room_types_;
   std::map<int, std::map<BlockKey, RoomVotes>> room_votes_;  // per floor
   StopReason stop_reason_ = StopReason::None;
-  Counters counters_;
+  SlowLayerCounters counters_;
 };
 
 }  // namespace fsnav::reactive

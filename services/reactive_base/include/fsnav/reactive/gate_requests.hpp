@@ -22,7 +22,7 @@ namespace fsnav::reactive {
 
 class GateRequests {
  public:
-  GateRequests(const GateConfig& config, const RobotState& robot, FloorMaps& maps, Counters& counters)
+  GateRequests(const GateConfig& config, const RobotState& robot, FloorMaps& maps, SlowLayerCounters& counters)
       : config_(config), robot_(robot), maps_(maps), counters_(counters), ledger_(config) {}
 
   void set_gate_present(bool present) { gate_present_ = present; }
@@ -55,7 +55,7 @@ class GateRequests {
   GateConfig config_;
   const RobotState& robot_;
   FloorMaps& maps_;
-  Counters& counters_;
+  SlowLayerCounters& counters_;
   bool gate_present_ = false;
   GateLedger ledger_;
   std::map<uint32_t, PendingCandidate> pending_;

@@ -16,7 +16,7 @@ namespace fsnav::reactive {
 
 class MemoryWriter {
  public:
-  MemoryWriter(const MemoryConfig& config, std::string goal_category, const RobotState& robot)
+  MemoryWriter(const MemoryWriterConfig& config, std::string goal_category, const RobotState& robot)
       : config_(config), goal_category_(std::move(goal_category)), robot_(robot) {}
 
   // The writes of this step on `floor`, into `out`: `visible` the cells the view covered in
@@ -34,7 +34,7 @@ class MemoryWriter {
                        const std::vector<VisibleCell>& visible, const std::vector<ObjectSighting>& context,
                        PerceptionOutput& out) const;
 
-  MemoryConfig config_;
+  MemoryWriterConfig config_;
   std::string goal_category_;
   const RobotState& robot_;
   uint32_t keyframe_id_ = 0;

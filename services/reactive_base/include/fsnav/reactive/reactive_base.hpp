@@ -54,7 +54,7 @@ class ReactiveBase {
   // Read access for tests, the map renderer and the benchmark.
   const FloorState* floor(int index) const { return p_->maps.floor(index); }
   const FloorState& current_floor() const { return p_->maps.here(); }
-  const Counters& counters() const { return p_->counters; }
+  const SlowLayerCounters& counters() const { return p_->counters; }
   uint64_t ungated_fusions() const { return p_->gate.ungated_fusions(); }
   // Goal detections settled by a verdict the ledger kept (fused or dropped without a call).
   uint64_t verdicts_reused() const { return p_->gate.verdicts_reused(); }
@@ -85,7 +85,7 @@ class ReactiveBase {
     ReactiveConfig config;
     EpisodeContext episode;
     RobotState robot;
-    Counters counters;
+    SlowLayerCounters counters;
     TargetSuppression suppression;
     FloorMaps maps;
     PathFollower path;

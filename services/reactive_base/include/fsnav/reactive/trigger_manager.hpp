@@ -37,7 +37,7 @@ class TriggerManager {
     const MemoryWriter& memory;
   };
   TriggerManager(const ReactiveConfig& config, const EpisodeContext& episode, const RobotState& robot,
-                 Counters& counters, Parts parts);
+                 SlowLayerCounters& counters, Parts parts);
 
   // A new step: nothing raised, answered or waited for yet.
   void begin_step();
@@ -73,7 +73,7 @@ class TriggerManager {
   const ReactiveConfig& config_;
   const EpisodeContext& episode_;
   const RobotState& robot_;
-  Counters& counters_;
+  SlowLayerCounters& counters_;
   Parts parts_;
   ContactStallDetector contact_;
   DisplacementDetector displacement_;

@@ -224,7 +224,7 @@ struct PerceptionOutput {
   std::vector<std::string> input_errors;  // malformed parts of the input, each skipped
 };
 
-struct Counters {
+struct SlowLayerCounters {
   uint64_t calls = 0;
   uint64_t image_calls = 0;
   double think_s = 0;
@@ -254,7 +254,7 @@ struct StepTraceOut {
 struct Decision {
   ActionKind action = ActionKind::Stop;
   StopReason stop_reason = StopReason::None;
-  Counters counters;
+  SlowLayerCounters counters;
   StepTraceOut trace;
 };
 

@@ -42,7 +42,7 @@ struct EndState {
 };
 
 // Cumulative slow-layer counters of one episode (IDL EpisodeCounters).
-struct Counters {
+struct RecordCounters {
   long calls = 0;
   long image_calls = 0;
   double think_s = 0;
@@ -76,7 +76,7 @@ struct EpisodeRecord {
   double path_length_m = 0;
   double geodesic_m = 0;
   FailureClass failure = FailureClass::None;
-  Counters counters;
+  RecordCounters counters;
   std::optional<EndState> end;  // dts_m, end_pose, end_floor, goal_distance_m
   std::string success_rule;     // the rule it was scored by; empty in older files
   // The episode's goal category exists only on other floors than its start (the episode

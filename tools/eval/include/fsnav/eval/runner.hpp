@@ -34,7 +34,7 @@ struct EpisodeOutcome {
   double path_length_m = 0;
   double geodesic_m = 0;
   FailureClass failure = FailureClass::None;
-  Counters counters;
+  RecordCounters counters;
   EndState end;
   std::string success_rule;  // the rule the sim scored by
 };
