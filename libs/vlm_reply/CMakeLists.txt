@@ -24,8 +24,11 @@ target_link_libraries(fsnav_vlm_reply
   PUBLIC fsnav_common fsnav_vlm_proto nlohmann_json::nlohmann_json PRIVATE fsnav_warnings)
 
 # The reply parser's fuzz target: libFuzzer under clang, a corpus replay driver otherwise.
+# It compiles the parser itself, with its own sanitizer flags, so it links no fsnav library; the
+# parser's one fsnav header (fsnav/common/expected.hpp) comes from fsnav_common's include root.
 add_executable(fuzz_vlm_reply_parser src/fuzz_parser.cpp src/parser.cpp)
-target_include_directories(fuzz_vlm_reply_parser PRIVATE include ${PROJECT_SOURCE_DIR}/common/include)
+target_include_directories(fuzz_vlm_reply_parser
+  PRIVATE include $<TARGET_PROPERTY:fsnav_common,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(fuzz_vlm_reply_parser PRIVATE nlohmann_json::nlohmann_json fsnav_warnings)
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   target_compile_options(fuzz_vlm_reply_parser PRIVATE -fsanitize=fuzzer,address,undefined)
