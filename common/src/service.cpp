@@ -35,7 +35,7 @@ const std::vector<Flag>& standard_service_flags() {
   static const std::vector<Flag> flags{
       {"--domain", "N", "DDS domain, 0-230 (default 0); parallel stacks take different domains"},
       {"--config-dir", "DIR", "the configuration folder (default config)"},
-      {"--log-level", "LEVEL", "trace, debug, info (default), warn, error or off"},
+      {"--log-level", "LEVEL", "trace, debug, info (default), warn, error or off", log::kLevels},
       {"--log-dir", "DIR", "also log to DIR/<service>.log (default: stderr only)"},
       {"--vlm-address", "HOST:PORT", "the stack's vlm_proxy, over the config files' address"},
   };

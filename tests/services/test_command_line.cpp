@@ -98,6 +98,17 @@ TEST(ServiceCommandLine, TheFlagsPassedTodayAreKnown) {
   }
 }
 
+// spdlog would read "warning" as warn; the flag takes only the levels its help lists.
+TEST(ServiceCommandLine, ALogLevelNotAllowedIsRefusedWithTheLevelsAllowed) {
+  for (const auto& service : fsnav::kServiceNames) {
+    const Outcome r = run(service, {"--domain", "3", "--log-level", "warning"});
+    EXPECT_EQ(r.status, 2) << service << ": " << r.err;
+    EXPECT_NE(r.err.find("--log-level 'warning': allowed values are trace, debug, info, warn, error, off"),
+              std::string::npos)
+        << service << ": " << r.err;
+  }
+}
+
 TEST(ServiceCommandLine, ABackendOfNoOneIsRefusedWithTheBackendsAllowed) {
   const Outcome r = run("vlm_proxy", {"--backend", "nope"});
   EXPECT_EQ(r.status, 2) << r.err;
@@ -197,6 +208,24 @@ TEST(ToolCommandLine, AnUnknownCommandIsRefusedWithTheCommandsAllowed) {
               std::string::npos)
         << r.err;
   }
+}
+
+TEST(ToolCommandLine, FsnavEvalRefusesALogLevelNotAllowed) {
+  const Outcome r = run("fsnav-eval", {"run", "--set", "hm3d-like", "--log-level", "critical"});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--log-level 'critical': allowed values are trace, debug, info, warn, error, off"),
+            std::string::npos)
+      << r.err;
+}
+
+// A misspelt service in --only would start an incomplete stack that waits for a service forever.
+TEST(ToolCommandLine, FsnavLaunchRefusesAnUnknownServiceInOnly) {
+  const Outcome r = run("fsnav-launch", {"--domain", "3", "--only", "sim_bridge,memory-store"});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--only: unknown service 'memory-store'; allowed services: sim_bridge, reactive_base, "
+                       "memory_store, verification_gate, deliberator, vlm_proxy"),
+            std::string::npos)
+      << r.err;
 }
 
 // The lines the tools' callers pass today (scripts/run, config/eval.yaml's map_command, the

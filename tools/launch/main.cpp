@@ -7,6 +7,7 @@
 #include "fsnav/common/command_line.hpp"
 #include "fsnav/common/domain_claim.hpp"
 #include "fsnav/common/log.hpp"
+#include "fsnav/common/service.hpp"
 #include "fsnav/common/shutdown.hpp"
 #include "launcher.hpp"
 
@@ -27,6 +28,15 @@ const fsnav::Tool kLaunch{
              "(the launcher's, or a service refusing SERVICE_ARGS)",
 };
 
+// A name of --only's list, refused unless it is one of the six services.
+std::string known_service(const std::string& name) {
+  const auto& known = fsnav::kServiceNames;
+  if (std::find(known.begin(), known.end(), name) != known.end()) return name;
+  std::string allowed;
+  for (const auto& service : known) allowed += (allowed.empty() ? "" : ", ") + service;
+  throw fsnav::CommandLineError("--only: unknown service '" + name + "'; allowed services: " + allowed);
+}
+
 fsnav::launch::LaunchOptions launch_options(const fsnav::CommandLine& line) {
   fsnav::launch::LaunchOptions options;
   options.domain = static_cast<int>(line.integer("--domain", 0, 230).value_or(options.domain));
@@ -37,7 +47,7 @@ fsnav::launch::LaunchOptions launch_options(const fsnav::CommandLine& line) {
   if (const auto list = line.value("--only")) {
     for (size_t pos = 0; pos <= list->size();) {
       const size_t comma = std::min(list->find(',', pos), list->size());
-      options.services.push_back(list->substr(pos, comma - pos));
+      options.services.push_back(known_service(list->substr(pos, comma - pos)));
       pos = comma + 1;
     }
   }

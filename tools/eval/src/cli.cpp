@@ -33,7 +33,7 @@ const Tool kEval{
                     {"--timeout-s", "S", "an episode's time limit (default: eval.yaml's)"},
                     {"--stack-bin-dir", "DIR", "the services' folder (default: eval.yaml's, else beside fsnav-eval)"},
                     kConfigDir,
-                    {"--log-level", "LEVEL", "trace, debug, info (default), warn, error or off"}},
+                    {"--log-level", "LEVEL", "trace, debug, info (default), warn, error or off", fsnav::log::kLevels}},
           .help = "episodes under each arm: --set NAME, or --buildings DIR --episodes FILE.jsonl"},
          {.name = "merge",
           .operands = {"SHARD.jsonl..."},
