@@ -16,7 +16,8 @@ add_library(fsnav_sim STATIC
   src/shading.cpp
   src/service.cpp)
 target_include_directories(fsnav_sim PUBLIC include PRIVATE src)
-target_link_libraries(fsnav_sim PUBLIC fsnav_building fsnav_episodes fsnav_common nlohmann_json::nlohmann_json PRIVATE fsnav_warnings)
+target_link_libraries(fsnav_sim PUBLIC fsnav_building fsnav_episodes fsnav_common nlohmann_json::nlohmann_json
+  PRIVATE fsnav_json_fields fsnav_warnings)
 
 add_executable(sim_bridge main.cpp)
 target_link_libraries(sim_bridge PRIVATE fsnav_sim fsnav_common fsnav_warnings)

@@ -150,6 +150,31 @@ TEST(SimSets, ShippedSetsConfigHoldsTheDocumentedDefaults) {
     EXPECT_DOUBLE_EQ(load_set_options(config, name).cross_floor_share, default_set_options(name)->cross_floor_share) << name;
 }
 
+// A cached copy's manifest of this version with a malformed field: the error names the file and
+// the field (each case alone), and the copy is not silently used.
+TEST(SimSets, MalformedManifestIsRefusedNamingTheField) {
+  const std::string share = std::to_string(default_set_options("hm3d-like")->cross_floor_share);
+  const std::string head = R"({"set": "hm3d-like", "version": 4, )";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {head + R"("cross_floor_share": "0.2", "buildings": []})", "field 'cross_floor_share' must be a number"},
+      {head + R"("cross_floor_share": )" + share + R"(})", "field 'buildings' is missing"},
+      {head + R"("cross_floor_share": )" + share + R"(, "buildings": [{"name": "b", "file": 3, "floors": 1}]})",
+       "field 'buildings[0].file' must be a non-empty string, got 3"},
+      {head + R"("cross_floor_share": )" + share + R"(, "buildings": [{"name": "b", "file": "b.json", "floors": 0}]})",
+       "field 'buildings[0].floors' must lie in [1, 99]"},
+      {R"({"set": 7, "version": 4})", "field 'set' must be a non-empty string"},
+  };
+  for (const auto& [manifest, problem] : cases) {
+    fsnav::sim::testing::TempDir cache("sets-manifest");
+    std::filesystem::create_directories(cache.str() + "/hm3d-like");
+    std::ofstream(cache.str() + "/hm3d-like/set.json") << manifest;
+    auto set = make_builtin_set("hm3d-like", cache.str());
+    ASSERT_FALSE(set) << manifest;
+    EXPECT_NE(set.error().find(cache.str() + "/hm3d-like/set.json: " + problem), std::string::npos) << set.error();
+    EXPECT_NE(set.error().find("delete " + cache.str() + "/hm3d-like"), std::string::npos) << set.error();
+  }
+}
+
 TEST(SimSets, UnknownSetIsRefused) {
   auto set = make_builtin_set("gibson-like", "/tmp");
   ASSERT_FALSE(set);

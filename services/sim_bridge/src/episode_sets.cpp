@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "fsnav/building/categories.hpp"
+#include "fsnav/json_fields/json_fields.hpp"
 #include "fsnav/sim/episode_sampler.hpp"
 #include "fsnav/sim/generator.hpp"
 #include "fsnav/sim/rng.hpp"
@@ -153,14 +154,41 @@ std::optional<std::string> refuse_options(const std::string& name, const std::ve
          std::to_string(total) + " episodes are in buildings of more than one floor)";
 }
 
+// The manifest set.json of a cached copy, read when it is this version's manifest of `name`;
+// empty when there is none or it is another version's or set's, which is made again.
+struct Manifest {
+  double cross_floor_share = 0;
+  std::vector<std::pair<std::string, int>> buildings;  // file, floors
+  std::map<std::string, int> floors_of;                // building name -> floors
+};
+
+// A manifest of this version whose fields are malformed throws json_fields::FieldError
+// naming the file and the field: the copy was written by this code, so something damaged it.
+std::optional<Manifest> read_manifest(const std::string& path, const std::string& name) {
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  const json m = json::parse(in, nullptr, false);
+  if (m.is_discarded() || !m.is_object()) return std::nullopt;
+  const json_fields::Field root(m, path);
+  const auto version = root.optional("version");
+  if (!version || !version->value().is_number_integer() || version->value().get<long long>() != kSetVersion)
+    return std::nullopt;
+  if (root["set"].non_empty_text() != name) return std::nullopt;
+  Manifest manifest;
+  manifest.cross_floor_share = root["cross_floor_share"].number(0.0, 1.0);
+  for (const auto& b : root["buildings"].items()) {
+    const std::string file = b["file"].non_empty_text();
+    const int floors = static_cast<int>(b["floors"].integer(1, 99));
+    manifest.buildings.emplace_back(file, floors);
+    manifest.floors_of[b["name"].non_empty_text()] = floors;
+  }
+  return manifest;
+}
+
 // A cached copy is reused only when it is of this version and was made with these options.
 std::optional<SetInfo> cached_set(const std::string& name, const SetInfo& where, const SetOptions& options) {
-  std::ifstream manifest(where.directory + "/set.json");
-  json m;
-  if (!manifest || !(manifest >> m) || m.value("version", 0) != kSetVersion || m.value("set", "") != name) return std::nullopt;
-  if (!m.contains("cross_floor_share") || !m["cross_floor_share"].is_number() ||
-      m["cross_floor_share"].get<double>() != options.cross_floor_share)
-    return std::nullopt;
+  const auto manifest = read_manifest(where.directory + "/set.json", name);
+  if (!manifest || manifest->cross_floor_share != options.cross_floor_share) return std::nullopt;
   std::vector<episodes::Episode> lines;
   try {
     lines = episodes::read_episodes(where.episodes_path);
@@ -168,13 +196,9 @@ std::optional<SetInfo> cached_set(const std::string& name, const SetInfo& where,
     return std::nullopt;  // a damaged copy is made again
   }
   SetInfo info = where;
-  std::map<std::string, int> floors_of;
-  for (const auto& b : m["buildings"]) {
-    info.building_paths.push_back(info.directory + "/" + b["file"].get<std::string>());
-    floors_of[b["name"]] = b["floors"];
-  }
+  for (const auto& [file, floors] : manifest->buildings) info.building_paths.push_back(info.directory + "/" + file);
   info.episode_count = static_cast<int>(lines.size());
-  info.difficulty = difficulty_of(lines, floors_of);
+  info.difficulty = difficulty_of(lines, manifest->floors_of);
   info.from_cache = true;
   return info;
 }
@@ -221,7 +245,12 @@ Expected<SetInfo, std::string> make_builtin_set(const std::string& name, const s
   info.name = name;
   info.directory = (std::filesystem::path(cache_dir) / name).string();
   info.episodes_path = info.directory + "/episodes.jsonl";
-  if (auto cached = cached_set(name, info, options)) return *cached;
+  try {
+    if (auto cached = cached_set(name, info, options)) return *cached;
+  } catch (const json_fields::FieldError& e) {
+    return unexpected(std::string(e.what()) + " (the set's cached copy is damaged: delete " + info.directory +
+                      " and it is made again)");
+  }
   std::map<std::string, int> floors_of;
   std::vector<episodes::Episode> all;
   json manifest_buildings = json::array();
