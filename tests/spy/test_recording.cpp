@@ -250,9 +250,9 @@ TEST(RecordingFile, EachMalformedLineIsNamedCountedAndSkipped) {
   EXPECT_FALSE(read.torn);
   EXPECT_NE(read.problems.find("line 3: not valid JSON"), std::string::npos) << read.problems;
   EXPECT_NE(read.problems.find("line 4: unknown topic 'fsnav/no/such'"), std::string::npos) << read.problems;
-  EXPECT_NE(read.problems.find("line 5: \"t\" is missing"), std::string::npos) << read.problems;
+  EXPECT_NE(read.problems.find("line 5: field 't' is missing"), std::string::npos) << read.problems;
   EXPECT_NE(read.problems.find("line 6: fsnav/sim/clock: real_time: missing"), std::string::npos) << read.problems;
-  EXPECT_NE(read.problems.find("line 7: \"sample\" is missing"), std::string::npos) << read.problems;
+  EXPECT_NE(read.problems.find("line 7: field 'sample' is missing"), std::string::npos) << read.problems;
   EXPECT_NE(read.problems.find("line 8: not a JSON object"), std::string::npos) << read.problems;
 }
 
@@ -271,6 +271,29 @@ TEST(RecordingFile, BadHeaderRefusesTheFile) {
   for (const std::string text : {"", "not json\n", R"({"format":"other/1"})", R"({"format":"fsnav-recording/1"})"}) {
     std::istringstream in(text);
     EXPECT_THROW(fsnav::spy::RecordingReader(in, codecs, {}, problems), fsnav::spy::RecordingError) << text;
+  }
+}
+
+// A header that names no field it lacks would leave the reader guessing what to fix.
+TEST(RecordingFile, BadHeaderNamesTheField) {
+  const auto codecs = fsnav::spy::topic_codecs();
+  const std::string good_start = R"({"format":"fsnav-recording/1","domain":3,"started_utc":"2026-01-01T00:00:00Z",)";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {R"({"format":"other/1"})", "line 1: field 'format' must be \"fsnav-recording/1\", got \"other/1\""},
+      {R"({"format":"fsnav-recording/1"})", "line 1: field 'domain' is missing"},
+      {R"({"format":"fsnav-recording/1","domain":"3"})", "line 1: field 'domain' must be an integer"},
+      {good_start + R"("topics":{}})", "line 1: field 'topics' must be an array"},
+      {good_start + R"("topics":[{"name":"fsnav/sim/clock"}]})", "line 1: field 'topics[0].type' is missing"},
+  };
+  for (const auto& [header, problem] : cases) {
+    std::istringstream in(header + "\n");
+    std::ostringstream problems;
+    try {
+      fsnav::spy::RecordingReader reader(in, codecs, {}, problems);
+      ADD_FAILURE() << "accepted " << header;
+    } catch (const fsnav::spy::RecordingError& e) {
+      EXPECT_NE(std::string(e.what()).find(problem), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -16,7 +16,7 @@ add_library(fsnav_spy STATIC spy.cpp idl_ops.cpp topic_codec.cpp recording.cpp r
   ${fsnav_idl_text})
 target_include_directories(fsnav_spy PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fsnav_spy PUBLIC fsnav_common nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 fsnav_warnings)
+  PRIVATE fsnav_json_fields PkgConfig::ZSTD PkgConfig::LZ4 fsnav_warnings)
 
 # Boost.Beast stays in its own library: only the bridge's translation unit includes it.
 add_library(fsnav_spy_bridge STATIC foxglove_bridge.cpp)

@@ -1,6 +1,8 @@
 #include "recording.hpp"
 
-#include <cmath>
+#include <string>
+
+#include "fsnav/json_fields/json_fields.hpp"
 
 #include "sample_reader.hpp"
 
@@ -19,16 +21,16 @@ std::string header_line(const RecordingHeader& header) {
 RecordingHeader parse_header(const std::string& line) {
   const auto json = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
   if (!json.is_object()) throw RecordingError("line 1: the header is not a JSON object");
-  if (json.value("format", "") != kRecordingFormat)
-    throw RecordingError(std::string("line 1: format is not \"") + kRecordingFormat + "\"");
   RecordingHeader header;
   try {
-    header.domain = json.at("domain").get<int>();
-    header.started_utc = json.at("started_utc").get<std::string>();
-    for (const auto& topic : json.at("topics"))
-      header.topics.push_back({topic.at("name").get<std::string>(), topic.at("type").get<std::string>()});
-  } catch (const nlohmann::json::exception& e) {
-    throw RecordingError(std::string("line 1: header: ") + e.what());
+    const json_fields::Field root(json, "line 1");
+    root["format"].one_of({kRecordingFormat});
+    header.domain = root["domain"].integer();
+    header.started_utc = root["started_utc"].text();
+    for (const auto& topic : root["topics"].items())
+      header.topics.push_back({topic["name"].non_empty_text(), topic["type"].non_empty_text()});
+  } catch (const json_fields::FieldError& e) {
+    throw RecordingError(e.what());
   }
   return header;
 }
@@ -72,21 +74,25 @@ std::optional<RecordedSample> RecordingReader::decode(const std::string& text, b
   }
   if (json.is_discarded()) return reject("not valid JSON");
   if (!json.is_object()) return reject("not a JSON object");
-  const auto t = json.find("t");
-  if (t == json.end() || !t->is_number() || !std::isfinite(t->get<double>()) || t->get<double>() < 0)
-    return reject("\"t\" is missing or not a time in seconds >= 0");
-  const auto topic = json.find("topic");
-  if (topic == json.end() || !topic->is_string()) return reject("\"topic\" is missing or not a string");
-  const auto& name = topic->get_ref<const std::string&>();
-  if (!selected_.empty() && !selected_.count(name)) return std::nullopt;
-  const TopicCodec* codec = find_codec(codecs_, name);
-  if (!codec) return reject("unknown topic '" + name + "'");
-  const auto sample = json.find("sample");
-  if (sample == json.end()) return reject("\"sample\" is missing");
+  const json_fields::Field root(json, "line " + std::to_string(line_));
   try {
-    return RecordedSample{line_, t->get<double>(), codec, codec->decode(*sample)};
-  } catch (const SampleError& e) {
-    return reject(name + ": " + e.what());
+    const json_fields::Field time = root["t"];
+    const double t = time.number();
+    if (t < 0) time.fail_got("must be a time in seconds >= 0");
+    const std::string name = root["topic"].text();
+    if (!selected_.empty() && !selected_.count(name)) return std::nullopt;
+    const TopicCodec* codec = find_codec(codecs_, name);
+    if (!codec) return reject("unknown topic '" + name + "'");
+    const auto sample = root["sample"];
+    try {
+      return RecordedSample{line_, t, codec, codec->decode(sample.value())};
+    } catch (const SampleError& e) {
+      return reject(name + ": " + e.what());
+    }
+  } catch (const json_fields::FieldError& e) {
+    ++malformed_;
+    problems_ << e.what() << "\n";  // "line N: field 't' is missing"
+    return std::nullopt;
   }
 }
 
