@@ -38,7 +38,7 @@
 #include "fsnav/eval/stack_client.hpp"
 #include "support/config_copy.hpp"
 #include "support/small_building.hpp"
-#include "launcher.hpp"
+#include "fsnav/launch/launcher.hpp"
 
 namespace {
 

@@ -1,9 +1,9 @@
 // The layers of docs/architecture.md ("Layers"), checked on the source tree: idl → common →
-// libs → services and tools. A file of services/<a>/ includes no header of services/<b>/,
-// tools/ includes no service header, libs/ and common/ include no service or tool header, and
-// common/ includes no library of libs/. Every services/*/main.cpp is at most 80 lines and no
-// source file of services/, tools/, libs/ or common/ is over 500 lines. Each failure names the
-// file and the line.
+// libs → services and tools. A file of services/<a>/ includes no header of services/<b>/, a
+// file of tools/<a>/ none of a service or of tools/<b>/, libs/ and common/ include no service
+// or tool header, and common/ includes no library of libs/. Every services/*/main.cpp is at
+// most 80 lines and no source file of services/, tools/, libs/ or common/ is over 500 lines.
+// Each failure names the file and the line.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -62,8 +62,8 @@ class Tree {
       const std::size_t base = part.layer == "common" ? 1 : 2;
       if (parts.size() > base + 2 && parts[base] == "include" && parts[base + 1] == "fsnav")
         roots_.emplace(parts[base + 2].string(), part);
-      // A header in the part's own folder (tools/launch/launcher.hpp, tools/spy/*.hpp): the
-      // folder itself is the include directory its CMake target exports.
+      // A header in the part's own folder (none today): the folder itself would be the include
+      // directory its CMake target exports.
       if (part.layer != "common" && parts.size() == base + 1 && file.extension() == ".hpp")
         flat_headers_.emplace(file.filename().string(), part);
     }
@@ -108,6 +108,8 @@ std::string forbidden(const Part& from, const Part& to) {
   if (from.layer == "services" && to.layer == "services")
     return "a service includes another service's header (shared code belongs in libs/)";
   if (from.layer == "tools" && to.layer == "services") return "a tool includes a service's header";
+  if (from.layer == "tools" && to.layer == "tools")
+    return "a tool includes another tool's header (shared code belongs in libs/)";
   if ((from.layer == "libs" || from.layer == "common") && (to.layer == "services" || to.layer == "tools"))
     return from.layer + "/ includes a " + (to.layer == "services" ? "service's" : "tool's") + " header";
   if (from.layer == "common" && to.layer == "libs") return "common/ includes a header of libs/";
@@ -192,6 +194,9 @@ TEST(Layers, FindsTheIncludeRootOfEveryPart) {
   for (const auto& [root, part] :
        std::vector<std::pair<std::string, std::string>>{{"slow", "libs/slow"},
                                                         {"vlm_client", "libs/vlm_client"},
+                                                        {"launch", "libs/launch"},
+                                                        {"spy", "tools/spy"},
+                                                        {"map", "tools/map"},
                                                         {"delib", "services/deliberator"},
                                                         {"gate", "services/verification_gate"},
                                                         {"reactive", "services/reactive_base"},
@@ -235,7 +240,9 @@ TEST(Layers, NamesTheFileAndLineOfEachBreach) {
         "#include \"fsnav/b/b.hpp\"\n#include <vector>\n  #  include \"fsnav/a/a.hpp\"\n"
         "#include \"../../a/src/private.hpp\"\n");
   write(root / "tools/launch/launcher.hpp", "#pragma once\n");
-  write(root / "tools/t/main.cpp", "#include \"fsnav/b/b.hpp\"\n#include \"launcher.hpp\"\n");
+  write(root / "tools/u/include/fsnav/u/u.hpp", "#pragma once\n");
+  write(root / "tools/t/main.cpp",
+        "#include \"fsnav/b/b.hpp\"\n#include \"launcher.hpp\"\n#include \"fsnav/u/u.hpp\"\n#include \"fsnav/json/json.hpp\"\n");
   write(root / "services/b/main.cpp", std::string(81, '\n'));
   write(root / "services/a/main.cpp", std::string(80, '\n'));
   write(root / "libs/json/src/long.cpp", std::string(501, '\n'));
@@ -251,6 +258,10 @@ TEST(Layers, NamesTheFileAndLineOfEachBreach) {
       "services/b/src/b.cpp:4: a service includes another service's header (shared code belongs in libs/): "
       "#include \"../../a/src/private.hpp\" (of services/a)",
       "tools/t/main.cpp:1: a tool includes a service's header: #include \"fsnav/b/b.hpp\" (of services/b)",
+      "tools/t/main.cpp:2: a tool includes another tool's header (shared code belongs in libs/): "
+      "#include \"launcher.hpp\" (of tools/launch)",
+      "tools/t/main.cpp:3: a tool includes another tool's header (shared code belongs in libs/): "
+      "#include \"fsnav/u/u.hpp\" (of tools/u)",
   };
   EXPECT_EQ(includes, expected_includes) << listed(includes);
 

@@ -23,7 +23,7 @@
 #include "support/config_copy.hpp"
 #include "support/npm_tools.hpp"
 #include "support/temp_dir.hpp"
-#include "sample_json.hpp"
+#include "fsnav/spy/sample_json.hpp"
 
 namespace {
 

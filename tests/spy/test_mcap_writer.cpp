@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "fsnav_idl.hpp"
-#include "mcap_reader.hpp"
-#include "mcap_recording.hpp"
-#include "mcap_writer.hpp"
+#include "fsnav/spy/fsnav_idl.hpp"
+#include "fsnav/spy/mcap_reader.hpp"
+#include "fsnav/spy/mcap_recording.hpp"
+#include "fsnav/spy/mcap_writer.hpp"
 
 namespace {
 

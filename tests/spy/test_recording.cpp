@@ -18,9 +18,9 @@
 #include "support/config_copy.hpp"
 #include "support/temp_dir.hpp"
 #include "common/msg_visit.hpp"
-#include "recorder.hpp"
-#include "sample_json.hpp"
-#include "sample_reader.hpp"
+#include "fsnav/spy/recorder.hpp"
+#include "fsnav/spy/sample_json.hpp"
+#include "fsnav/spy/sample_reader.hpp"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
 #include "support/temp_dir.hpp"
-#include "spy.hpp"
+#include "fsnav/spy/spy.hpp"
 
 namespace {
 

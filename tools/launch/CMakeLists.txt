@@ -1,5 +1,2 @@
-add_library(fsnav_launch STATIC launcher.cpp)
-target_include_directories(fsnav_launch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fsnav_launch PUBLIC fsnav_common PRIVATE fsnav_warnings)
 add_executable(fsnav-launch main.cpp)
 target_link_libraries(fsnav-launch PRIVATE fsnav_launch fsnav_warnings)

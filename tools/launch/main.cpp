@@ -9,7 +9,7 @@
 #include "fsnav/common/log.hpp"
 #include "fsnav/common/service.hpp"
 #include "fsnav/common/shutdown.hpp"
-#include "launcher.hpp"
+#include "fsnav/launch/launcher.hpp"
 
 namespace {
 

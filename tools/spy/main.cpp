@@ -3,7 +3,7 @@
 // WebSocket server (foxglove_bridge.hpp). The commands are in spy_commands.cpp.
 #include "fsnav/common/command_line.hpp"
 #include "fsnav/common/shutdown.hpp"
-#include "spy_commands.hpp"
+#include "fsnav/spy/spy_commands.hpp"
 
 namespace {
 

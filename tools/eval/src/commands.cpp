@@ -23,7 +23,7 @@
 #include "fsnav/eval/results_file.hpp"
 #include "fsnav/eval/runner.hpp"
 #include "fsnav/eval/stack_client.hpp"
-#include "launcher.hpp"
+#include "fsnav/launch/launcher.hpp"
 
 namespace fsnav::eval {
 

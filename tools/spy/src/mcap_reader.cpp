@@ -1,4 +1,4 @@
-#include "mcap_reader.hpp"
+#include "fsnav/spy/mcap_reader.hpp"
 
 namespace fsnav::spy::mcap {
 

@@ -10,7 +10,7 @@
 #include "fsnav/common/dds/entity.hpp"
 #include "fsnav/common/dds/participant.hpp"
 #include "fsnav/common/dds/sample.hpp"
-#include "topic_codec.hpp"
+#include "fsnav/spy/topic_codec.hpp"
 
 namespace fsnav::spy {
 

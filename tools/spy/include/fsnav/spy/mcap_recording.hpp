@@ -11,9 +11,9 @@
 #include <string>
 
 #include "fsnav/common/dds/participant.hpp"
-#include "mcap_writer.hpp"
-#include "recorder.hpp"
-#include "serialized_samples.hpp"
+#include "fsnav/spy/mcap_writer.hpp"
+#include "fsnav/spy/recorder.hpp"
+#include "fsnav/spy/serialized_samples.hpp"
 
 namespace fsnav::spy {
 

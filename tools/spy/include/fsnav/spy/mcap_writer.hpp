@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "mcap_bytes.hpp"
+#include "fsnav/spy/mcap_bytes.hpp"
 
 namespace fsnav::spy::mcap {
 

@@ -1,4 +1,4 @@
-#include "recorder.hpp"
+#include "fsnav/spy/recorder.hpp"
 
 #include <dds/dds.h>
 
@@ -10,8 +10,8 @@
 #include <stdexcept>
 
 #include "fsnav/common/shutdown.hpp"
-#include "replay_pacing.hpp"
-#include "tap_set.hpp"
+#include "fsnav/spy/replay_pacing.hpp"
+#include "fsnav/spy/tap_set.hpp"
 
 namespace fsnav::spy {
 

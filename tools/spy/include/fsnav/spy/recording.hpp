@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "topic_codec.hpp"
+#include "fsnav/spy/topic_codec.hpp"
 
 namespace fsnav::spy {
 

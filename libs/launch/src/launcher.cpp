@@ -1,4 +1,4 @@
-#include "launcher.hpp"
+#include "fsnav/launch/launcher.hpp"
 
 #include <spdlog/spdlog.h>
 

@@ -1,4 +1,4 @@
-#include "fsnav_idl.hpp"
+#include "fsnav/spy/fsnav_idl.hpp"
 
 #include <cctype>
 

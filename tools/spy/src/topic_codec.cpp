@@ -1,4 +1,4 @@
-#include "topic_codec.hpp"
+#include "fsnav/spy/topic_codec.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 #include "fsnav/common/dds/reader.hpp"
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/topics.hpp"
-#include "sample_reader.hpp"
+#include "fsnav/spy/sample_reader.hpp"
 
 namespace fsnav::spy {
 

@@ -1,4 +1,4 @@
-#include "spy.hpp"
+#include "fsnav/spy/spy.hpp"
 
 #include <dds/dds.h>
 

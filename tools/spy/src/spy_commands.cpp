@@ -1,16 +1,16 @@
-#include "spy_commands.hpp"
+#include "fsnav/spy/spy_commands.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iostream>
 
-#include "foxglove_bridge.hpp"
+#include "fsnav/spy/foxglove_bridge.hpp"
 #include "fsnav/common/shutdown.hpp"
-#include "mcap_reader.hpp"
-#include "mcap_recording.hpp"
-#include "recorder.hpp"
-#include "spy.hpp"
+#include "fsnav/spy/mcap_reader.hpp"
+#include "fsnav/spy/mcap_recording.hpp"
+#include "fsnav/spy/recorder.hpp"
+#include "fsnav/spy/spy.hpp"
 
 namespace fsnav::spy {
 

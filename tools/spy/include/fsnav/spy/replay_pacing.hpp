@@ -4,7 +4,7 @@
 #include <chrono>
 #include <vector>
 
-#include "topic_codec.hpp"
+#include "fsnav/spy/topic_codec.hpp"
 
 namespace fsnav::spy {
 

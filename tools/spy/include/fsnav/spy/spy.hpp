@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "fsnav/common/dds/participant.hpp"
-#include "topic_codec.hpp"
+#include "fsnav/spy/topic_codec.hpp"
 
 namespace fsnav::spy {
 

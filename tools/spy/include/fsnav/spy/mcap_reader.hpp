@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "mcap_bytes.hpp"
+#include "fsnav/spy/mcap_bytes.hpp"
 
 namespace fsnav::spy::mcap {
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "fsnav/common/dds/participant.hpp"
-#include "sample_json.hpp"
-#include "serialized_samples.hpp"
+#include "fsnav/spy/sample_json.hpp"
+#include "fsnav/spy/serialized_samples.hpp"
 
 namespace fsnav::spy {
 

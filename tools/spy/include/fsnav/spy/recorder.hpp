@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "fsnav/common/dds/participant.hpp"
-#include "mcap_bytes.hpp"
-#include "recording.hpp"
+#include "fsnav/spy/mcap_bytes.hpp"
+#include "fsnav/spy/recording.hpp"
 
 namespace fsnav::spy {
 

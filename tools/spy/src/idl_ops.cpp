@@ -1,4 +1,4 @@
-#include "idl_ops.hpp"
+#include "fsnav/spy/idl_ops.hpp"
 
 #include <dds/dds.h>
 #include <dds/ddsc/dds_opcodes.h>

@@ -1,4 +1,4 @@
-#include "mcap_bytes.hpp"
+#include "fsnav/spy/mcap_bytes.hpp"
 
 #include <lz4frame.h>
 #include <zstd.h>

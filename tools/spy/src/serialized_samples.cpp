@@ -1,4 +1,4 @@
-#include "serialized_samples.hpp"
+#include "fsnav/spy/serialized_samples.hpp"
 
 #include <dds/ddsi/ddsi_serdata.h>
 #include <dds/ddsi/ddsi_sertype.h>

@@ -1,13 +1,13 @@
-#include "mcap_recording.hpp"
+#include "fsnav/spy/mcap_recording.hpp"
 
 #include <algorithm>
 #include <set>
 
 #include "fsnav/common/shutdown.hpp"
-#include "fsnav_idl.hpp"
-#include "mcap_reader.hpp"
-#include "replay_pacing.hpp"
-#include "tap_set.hpp"
+#include "fsnav/spy/fsnav_idl.hpp"
+#include "fsnav/spy/mcap_reader.hpp"
+#include "fsnav/spy/replay_pacing.hpp"
+#include "fsnav/spy/tap_set.hpp"
 
 namespace fsnav::spy {
 

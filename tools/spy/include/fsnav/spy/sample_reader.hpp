@@ -19,7 +19,7 @@
 #include "fsnav/common/base64.hpp"
 #include "fsnav/common/dds/sample.hpp"
 #include "fsnav/common/msg_fields.hpp"
-#include "idl_ops.hpp"
+#include "fsnav/spy/idl_ops.hpp"
 
 namespace fsnav::spy {
 

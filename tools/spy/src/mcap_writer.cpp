@@ -1,4 +1,4 @@
-#include "mcap_writer.hpp"
+#include "fsnav/spy/mcap_writer.hpp"
 
 #include <algorithm>
 

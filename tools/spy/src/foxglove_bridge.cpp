@@ -1,5 +1,5 @@
 // The only translation unit that includes Boost.Beast (it is heavy to compile).
-#include "foxglove_bridge.hpp"
+#include "fsnav/spy/foxglove_bridge.hpp"
 
 #include <atomic>
 #include <boost/asio.hpp>
@@ -16,8 +16,8 @@
 #include <thread>
 
 #include "fsnav/common/shutdown.hpp"
-#include "fsnav_idl.hpp"
-#include "tap_set.hpp"
+#include "fsnav/spy/fsnav_idl.hpp"
+#include "fsnav/spy/tap_set.hpp"
 
 namespace fsnav::spy {
 

@@ -1,4 +1,4 @@
-#include "replay_pacing.hpp"
+#include "fsnav/spy/replay_pacing.hpp"
 
 #include <algorithm>
 #include <thread>

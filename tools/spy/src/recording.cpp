@@ -1,10 +1,10 @@
-#include "recording.hpp"
+#include "fsnav/spy/recording.hpp"
 
 #include <string>
 
 #include "fsnav/json_fields/json_fields.hpp"
 
-#include "sample_reader.hpp"
+#include "fsnav/spy/sample_reader.hpp"
 
 namespace fsnav::spy {
 
