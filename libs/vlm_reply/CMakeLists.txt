@@ -17,7 +17,7 @@ add_custom_command(OUTPUT ${skill_schemas_header}
   VERBATIM)
 add_custom_target(fsnav_skill_schemas DEPENDS ${skill_schemas_header})
 
-add_library(fsnav_vlm_reply STATIC src/parser.cpp src/schemas.cpp ${skill_schemas_header})
+add_library(fsnav_vlm_reply STATIC src/parser.cpp src/schemas.cpp src/schema_check.cpp ${skill_schemas_header})
 add_dependencies(fsnav_vlm_reply fsnav_skill_schemas)
 target_include_directories(fsnav_vlm_reply PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(fsnav_vlm_reply

@@ -1,6 +1,6 @@
 fsnav_test(delib skills LIBS fsnav_delib)
 fsnav_test(delib skill_schemas LIBS fsnav_delib fsnav_vlm_reply)
-fsnav_test(delib schema LIBS fsnav_slow)
+fsnav_test(delib schema LIBS fsnav_vlm_reply)
 fsnav_test(delib loops LIBS fsnav_delib)
 fsnav_test(delib service LIBS fsnav_delib LABELS multiprocess)
 add_dependencies(test_delib_service deliberator)

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "fsnav/slow/schema_check.hpp"
+#include "fsnav/vlm_reply/schema_check.hpp"
 
-using fsnav::slow::check_schema;
-using fsnav::slow::check_schema_is_supported;
+using fsnav::vlm_reply::check_schema;
+using fsnav::vlm_reply::check_schema_is_supported;
 using nlohmann::json;
 
 namespace {

@@ -64,18 +64,28 @@ TEST(ReplySchemas, RejectWrongShapesNamingTheField) {
   auto error = [](Task task, const char* text) {
     return check_task_reply(task, nlohmann::json::parse(text)).value_or("accepted");
   };
-  EXPECT_EQ(error(TASK_FRONTIER_CHOICE, R"({"decision":"commit"})"), "missing \"choice\"");
+  // The schema's rules, as check_schema names them ...
   EXPECT_EQ(error(TASK_FRONTIER_CHOICE, R"({"decision":"request_images","candidates":["A","B","C"]})"),
-            "\"candidates\" must be an array of 1 or 2 candidate labels");
+            "$.candidates: more than 2 items");
   EXPECT_EQ(error(TASK_FRONTIER_CHOICE, R"({"decision":"maybe"})"),
-            "\"decision\" must be \"commit\" or \"request_images\"");
-  EXPECT_EQ(error(TASK_VERIFY, R"({"is_target": "yes", "confidence": 0.8})"), "\"is_target\" must be a boolean");
-  EXPECT_EQ(error(TASK_VERIFY, R"({"is_target": true, "confidence": 1.5})"),
-            "\"confidence\" must be a number in [0, 1]");
-  EXPECT_EQ(error(TASK_ESCAPE_HEADING, R"({"heading_deg": 270})"), "\"heading_deg\" must be a number in [-180, 180]");
-  EXPECT_EQ(error(TASK_RESCAN, R"({"found": true})"), "missing \"view\"");
-  EXPECT_EQ(error(TASK_FLOOR_CHANGE, R"({"move": "down"})"), "missing \"stair\"");
-  EXPECT_EQ(error(TASK_FLOOR_CHANGE, R"({"move": "sideways"})"), "\"move\" must be \"stay\", \"up\" or \"down\"");
+            "$.decision: \"maybe\" is not one of [\"commit\",\"request_images\"]");
+  EXPECT_EQ(error(TASK_VERIFY, R"({"is_target": "yes", "confidence": 0.8})"), "$.is_target: expected boolean, got string");
+  EXPECT_EQ(error(TASK_VERIFY, R"({"is_target": true, "confidence": 1.5})"), "$.confidence: 1.5 is above the maximum 1");
+  EXPECT_EQ(error(TASK_ESCAPE_HEADING, R"({"heading_deg": 270})"), "$.heading_deg: 270 is above the maximum 180");
+  EXPECT_EQ(error(TASK_FLOOR_CHANGE, R"({"move": "sideways"})"),
+            "$.move: \"sideways\" is not one of [\"stay\",\"up\",\"down\"]");
+  EXPECT_EQ(error(TASK_RESCAN, R"({"found": true, "view": 2, "reason": 5})"), "$.reason: expected string, got number");
+  // ... and those a schema of the subset cannot state.
+  EXPECT_EQ(error(TASK_FRONTIER_CHOICE, R"({"decision":"commit"})"),
+            "missing \"choice\" (required when decision is \"commit\")");
+  EXPECT_EQ(error(TASK_FRONTIER_CHOICE, R"({"decision":"commit","choice":""})"),
+            "\"choice\" must be a non-empty candidate label");
+  EXPECT_EQ(error(TASK_FRONTIER_CHOICE, R"({"decision":"request_images"})"),
+            "missing \"candidates\" (required when decision is \"request_images\")");
+  EXPECT_EQ(error(TASK_RESCAN, R"({"found": true})"), "missing \"view\" (required when found is true)");
+  EXPECT_EQ(error(TASK_FLOOR_CHANGE, R"({"move": "down"})"),
+            "missing \"stair\" (required when move is \"up\" or \"down\")");
+  EXPECT_EQ(error(TASK_FLOOR_CHANGE, R"({"move": "up", "stair": ""})"), "\"stair\" must be a non-empty stair label");
 }
 
 TEST(ReplySchemas, EverySchemaIsValidJson) {

@@ -1,7 +1,7 @@
 #include "fsnav/slow/model_call.hpp"
 
 #include "fsnav/common/fallback_causes.hpp"
-#include "fsnav/slow/schema_check.hpp"
+#include "fsnav/vlm_reply/schema_check.hpp"
 
 namespace fsnav::slow {
 
@@ -68,7 +68,7 @@ CallOutcome call_model(ModelPort& model, const vlm::CompleteRequest& request, co
     out.detail = "proxy json field is not JSON: " + reply.json().substr(0, 120);
     return out;
   }
-  if (auto violation = check_schema(schema, parsed)) {
+  if (auto violation = vlm_reply::check_schema(schema, parsed)) {
     out.cause = fsnav_msg_FALLBACK_UNPARSABLE;
     out.detail = "reply breaks the skill's schema: " + *violation;
     return out;

@@ -1,10 +1,10 @@
-#include "fsnav/slow/schema_check.hpp"
+#include "fsnav/vlm_reply/schema_check.hpp"
 
 #include <algorithm>
 #include <array>
 #include <string_view>
 
-namespace fsnav::slow {
+namespace fsnav::vlm_reply {
 
 namespace {
 
@@ -98,4 +98,4 @@ std::optional<std::string> check_schema_is_supported(const nlohmann::json& schem
   return std::nullopt;
 }
 
-}  // namespace fsnav::slow
+}  // namespace fsnav::vlm_reply

@@ -1,60 +1,59 @@
 #include "fsnav/vlm_reply/schemas.hpp"
 
+#include <map>
+
+#include "fsnav/vlm_reply/schema_check.hpp"
+
 namespace fsnav::vlm_reply {
 
 namespace {
 
-std::optional<std::string> require(const nlohmann::json& reply, const char* key, bool ok, const char* expected) {
-  if (!reply.contains(key)) return std::string("missing \"") + key + "\"";
-  if (!ok) return std::string("\"") + key + "\" must be " + expected;
+// What the schemas cannot say. The subset of JSON Schema they are written in (schema_check.hpp)
+// has no conditionals (if/then, oneOf) and no minLength: OpenAI-compatible structured output
+// takes only such plain schemas, and the skills send theirs as response_format. So a field
+// required by another field's value, and a label that must not be empty, are checked here,
+// after the schema.
+std::optional<std::string> required_when(const nlohmann::json& r, const char* key, const char* when) {
+  if (!r.contains(key)) return std::string("missing \"") + key + "\" (required when " + when + ")";
   return std::nullopt;
 }
 
-bool is_number_in(const nlohmann::json& value, double low, double high) {
-  return value.is_number() && value.get<double>() >= low && value.get<double>() <= high;
+std::optional<std::string> non_empty(const nlohmann::json& r, const char* key, const char* what) {
+  if (r.contains(key) && r[key].is_string() && r[key].get<std::string>().empty())
+    return std::string("\"") + key + "\" must be " + what;
+  return std::nullopt;
 }
 
-std::optional<std::string> check_frontier(const nlohmann::json& r) {
-  const auto decision = r.value("decision", nlohmann::json());
-  if (auto e = require(r, "decision", decision.is_string(), "\"commit\" or \"request_images\"")) return e;
-  if (decision == "commit") {
-    const bool ok = r.contains("choice") && r["choice"].is_string() && !r["choice"].get<std::string>().empty();
-    return require(r, "choice", ok, "a non-empty candidate label");
+std::optional<std::string> check_conditions(vlm::Task task, const nlohmann::json& r) {
+  switch (task) {
+    case vlm::TASK_FRONTIER_CHOICE:
+      if (r["decision"] == "commit") {
+        if (auto e = required_when(r, "choice", "decision is \"commit\"")) return e;
+        return non_empty(r, "choice", "a non-empty candidate label");
+      }
+      return required_when(r, "candidates", "decision is \"request_images\"");
+    case vlm::TASK_RESCAN:
+      return r["found"].get<bool>() ? required_when(r, "view", "found is true") : std::nullopt;
+    case vlm::TASK_FLOOR_CHANGE:
+      if (r["move"] == "stay") return std::nullopt;
+      if (auto e = required_when(r, "stair", "move is \"up\" or \"down\"")) return e;
+      return non_empty(r, "stair", "a non-empty stair label");
+    default:
+      return std::nullopt;
   }
-  if (decision == "request_images") {
-    const auto& c = r.value("candidates", nlohmann::json());
-    bool ok = c.is_array() && !c.empty() && c.size() <= 2;
-    for (const auto& label : c) ok = ok && label.is_string();
-    return require(r, "candidates", ok, "an array of 1 or 2 candidate labels");
-  }
-  return std::string("\"decision\" must be \"commit\" or \"request_images\"");
 }
 
-std::optional<std::string> check_verify(const nlohmann::json& r) {
-  if (auto e = require(r, "is_target", r.contains("is_target") && r["is_target"].is_boolean(), "a boolean")) return e;
-  return require(r, "confidence", r.contains("confidence") && is_number_in(r["confidence"], 0.0, 1.0),
-                 "a number in [0, 1]");
-}
-
-std::optional<std::string> check_escape(const nlohmann::json& r) {
-  return require(r, "heading_deg", r.contains("heading_deg") && is_number_in(r["heading_deg"], -180.0, 180.0),
-                 "a number in [-180, 180]");
-}
-
-std::optional<std::string> check_rescan(const nlohmann::json& r) {
-  if (auto e = require(r, "found", r.contains("found") && r["found"].is_boolean(), "a boolean")) return e;
-  if (!r["found"].get<bool>()) return std::nullopt;
-  return require(r, "view", r.contains("view") && r["view"].is_number_integer() && r["view"].get<long>() >= 1,
-                 "an integer ≥ 1 when found is true");
-}
-
-std::optional<std::string> check_floor(const nlohmann::json& r) {
-  const bool known_move = r.contains("move") && r["move"].is_string() &&
-                          (r["move"] == "stay" || r["move"] == "up" || r["move"] == "down");
-  if (auto e = require(r, "move", known_move, "\"stay\", \"up\" or \"down\"")) return e;
-  if (r["move"] == "stay") return std::nullopt;
-  return require(r, "stair", r.contains("stair") && r["stair"].is_string() && !r["stair"].get<std::string>().empty(),
-                 "a stair label when move is up or down");
+// The task's schema, parsed once.
+const nlohmann::json* parsed_schema(vlm::Task task) {
+  static const std::map<vlm::Task, nlohmann::json> schemas = [] {
+    std::map<vlm::Task, nlohmann::json> out;
+    for (vlm::Task t : {vlm::TASK_FRONTIER_CHOICE, vlm::TASK_VERIFY, vlm::TASK_ESCAPE_HEADING, vlm::TASK_RESCAN,
+                        vlm::TASK_FLOOR_CHANGE})
+      out[t] = nlohmann::json::parse(reply_schema(t));
+    return out;
+  }();
+  const auto found = schemas.find(task);
+  return found == schemas.end() ? nullptr : &found->second;
 }
 
 }  // namespace
@@ -83,14 +82,10 @@ std::string_view task_name(vlm::Task task) {
 
 std::optional<std::string> check_task_reply(vlm::Task task, const nlohmann::json& reply) {
   if (!reply.is_object()) return std::string("reply is not a JSON object");
-  switch (task) {
-    case vlm::TASK_FRONTIER_CHOICE: return check_frontier(reply);
-    case vlm::TASK_VERIFY: return check_verify(reply);
-    case vlm::TASK_ESCAPE_HEADING: return check_escape(reply);
-    case vlm::TASK_RESCAN: return check_rescan(reply);
-    case vlm::TASK_FLOOR_CHANGE: return check_floor(reply);
-    default: return std::string("no schema for an unspecified task");
-  }
+  const nlohmann::json* schema = parsed_schema(task);
+  if (!schema) return std::string("no schema for an unspecified task");
+  if (auto violation = check_schema(*schema, reply)) return violation;
+  return check_conditions(task, reply);
 }
 
 }  // namespace fsnav::vlm_reply

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "fsnav/common/config.hpp"
-#include "fsnav/slow/schema_check.hpp"
+#include "fsnav/vlm_reply/schema_check.hpp"
 
 namespace fsnav::delib {
 
@@ -166,7 +166,7 @@ Expected<SkillSpec, std::string> parse_skill(const std::string& text, const std:
   spec.purpose = shape.purpose;
   spec.reply_schema = nlohmann::json::parse(schema_text, nullptr, false);
   if (spec.reply_schema.is_discarded()) return unexpected(source + ": reply_schema: not valid JSON");
-  if (auto bad = slow::check_schema_is_supported(spec.reply_schema)) return unexpected(source + ": reply_schema: " + *bad);
+  if (auto bad = vlm_reply::check_schema_is_supported(spec.reply_schema)) return unexpected(source + ": reply_schema: " + *bad);
   if (spec.reply_schema.value("type", "") != "object" || !spec.reply_schema.contains("required")) {
     return unexpected(source + ": reply_schema: must be an object schema with a 'required' list");
   }

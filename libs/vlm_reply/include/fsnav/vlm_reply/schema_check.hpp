@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-namespace fsnav::slow {
+namespace fsnav::vlm_reply {
 
 // nullopt when `value` satisfies `schema`, else the first violation with its JSON path.
 std::optional<std::string> check_schema(const nlohmann::json& schema, const nlohmann::json& value,
@@ -16,4 +16,4 @@ std::optional<std::string> check_schema(const nlohmann::json& schema, const nloh
 // nullopt when `schema` uses only the supported keywords and is an object schema.
 std::optional<std::string> check_schema_is_supported(const nlohmann::json& schema);
 
-}  // namespace fsnav::slow
+}  // namespace fsnav::vlm_reply

@@ -34,7 +34,9 @@ std::string_view reply_schema(vlm::Task task);
 // Lower-case task name as used in logs and replay files ("frontier_choice", ...).
 std::string_view task_name(vlm::Task task);
 
-// nullopt when `reply` satisfies the task's schema, otherwise what is wrong with it.
+// nullopt when `reply` satisfies the task's schema (check_schema, the one schema validator) and
+// the rules a schema of that subset cannot state (a field required by another's value, a label
+// that must not be empty); otherwise what is wrong with it.
 std::optional<std::string> check_task_reply(vlm::Task task, const nlohmann::json& reply);
 
 }  // namespace fsnav::vlm_reply
