@@ -2,7 +2,9 @@
 // Field lists of every IDL type: one visit() per type names its fields once, so generic
 // code (the spy's JSON printer, the tests' filler and comparer) walks any sample field by
 // field. visit(a, b, f) calls f(a.field, b.field, "field") for each field in IDL order;
-// a one-sample walk passes the same sample twice. Keep in step with idl/fsnav.idl.
+// a one-sample walk passes the same sample twice. Kept in step with idl/fsnav.idl by hand;
+// tests/spy/test_msg_fields.cpp walks idlc's descriptor of every topic type and fails on a
+// field missing, out of order or of another kind.
 #include <type_traits>
 #include <utility>
 
