@@ -2,7 +2,7 @@
 //   dds_peer DOMAIN echo            republishes every test type from to_peer/* on from_peer/*
 //   dds_peer DOMAIN heartbeat       writes the heartbeat topic every 100 ms
 //   dds_peer DOMAIN replier         answers test requests (context = "reply to <request_id>")
-//   dds_peer DOMAIN silent-replier  takes test requests and never answers
+//   dds_peer DOMAIN silent-replier  takes test requests and never answers (prints "took <id>")
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -58,7 +58,12 @@ void run_replier(const fsnav::dds::Participant& p, bool answer) {
   while (!fsnav::ShutdownSignal::requested()) {
     replier.requests().wait(std::chrono::milliseconds(50));
     for (auto& request : replier.take_requests()) {
-      if (!answer) continue;
+      if (!answer) {
+        // What a test waits for before it kills the replier: this request arrived.
+        std::printf("took %s\n", request.data->request_id);
+        std::fflush(stdout);
+        continue;
+      }
       fsnav::dds::Sample<fsnav_msg_MemoryReply> reply;
       fsnav::dds::assign(reply->step_context, std::string("reply to ") + request.data->request_id);
       replier.reply(*request.data, *reply);

@@ -9,10 +9,13 @@
 
 namespace fsnav_test {
 
-inline fsnav::Process start_peer(int domain, const std::string& mode) {
+// `stdout_file`: where the peer's standard output goes (the silent replier names there each
+// request it took), empty: inherited.
+inline fsnav::Process start_peer(int domain, const std::string& mode, const std::string& stdout_file = "") {
   fsnav::ProcessSpec spec;
   spec.program = std::string(FSNAV_BIN_DIR) + "/fsnav_test_dds_peer";
   spec.args = {std::to_string(domain), mode};
+  spec.stdout_file = stdout_file;
   return fsnav::Process(spec);
 }
 

@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include "fsnav/common/dds/request_reply.hpp"
 #include "peer.hpp"
+#include "support/temp_dir.hpp"
 #include "test_topics.hpp"
 
 namespace {
@@ -13,6 +17,17 @@ namespace {
 using namespace std::chrono_literals;
 using Requester = fsnav::dds::Requester<fsnav_msg_MemoryQuery, fsnav_msg_MemoryReply>;
 using Clock = std::chrono::steady_clock;
+
+// True once the silent replier printed that it took request `id` (within 10 s).
+bool took(const std::string& out_file, const std::string& id) {
+  return fsnav_test::eventually(
+      [&] {
+        std::ifstream in(out_file);
+        const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        return text.find("took " + id + "\n") != std::string::npos;
+      },
+      10000ms);
+}
 
 bool wait_for_replier(Requester& requester) {
   return fsnav_test::eventually([&] { return requester.replier_present(); }, 10000ms);
@@ -64,13 +79,14 @@ TEST(RequestReply, SilentReplierTimesOutWithinTheDeadline) {
 }
 
 TEST(RequestReply, ReplierKilledMidRequestIsReportedBeforeTheDeadline) {
-  fsnav::Process peer = fsnav_test::start_peer(15, "silent-replier");
+  const fsnav::testing::TempDir dir("silent-replier");
+  fsnav::Process peer = fsnav_test::start_peer(15, "silent-replier", dir.file("out"));
   fsnav::dds::Participant participant(15, "test");
   Requester requester(participant, fsnav_test::kTestRequest, fsnav_test::kTestReply, "abandoned");
   ASSERT_TRUE(wait_for_replier(requester));
   fsnav::dds::Sample<fsnav_msg_MemoryQuery> request;
   const std::string id = requester.send(*request);
-  std::this_thread::sleep_for(100ms);
+  ASSERT_TRUE(took(dir.file("out"), id)) << "the replier never took the request";
   peer.signal(SIGKILL);
   const auto start = Clock::now();
   auto reply = requester.wait_reply(id, start + 20000ms);
@@ -83,13 +99,14 @@ TEST(RequestReply, ReplierKilledMidRequestIsReportedBeforeTheDeadline) {
 // A supervisor restarts a killed replier faster than its lease runs out: the new one never
 // got the request, so the wait must still end as ReplierLost, not run into its deadline.
 TEST(RequestReply, ReplierRestartedBeforeTheLeaseEndsIsStillReportedLost) {
+  const fsnav::testing::TempDir dir("silent-replier");
   fsnav::dds::Participant participant(20, "test");
-  fsnav::Process first = fsnav_test::start_peer(20, "silent-replier");
+  fsnav::Process first = fsnav_test::start_peer(20, "silent-replier", dir.file("out"));
   Requester requester(participant, fsnav_test::kTestRequest, fsnav_test::kTestReply, "restarted");
   ASSERT_TRUE(wait_for_replier(requester));
   fsnav::dds::Sample<fsnav_msg_MemoryQuery> request;
   const std::string id = requester.send(*request);
-  std::this_thread::sleep_for(100ms);
+  ASSERT_TRUE(took(dir.file("out"), id)) << "the replier never took the request";
   first.signal(SIGKILL);
   fsnav::Process second = fsnav_test::start_peer(20, "silent-replier");
   const auto start = Clock::now();
@@ -118,7 +135,9 @@ TEST(RequestReply, AReplierThatOutlivedAStallPastItsLeaseIsAskedAgain) {
   fsnav::dds::Sample<fsnav_msg_MemoryQuery> request;
   ASSERT_TRUE(requester.call(*request, 5000ms));
   peer.signal(SIGSTOP);
-  std::this_thread::sleep_for(3 * std::chrono::nanoseconds(fsnav::dds::kLivelinessLease));
+  // The stall outlasts the lease: the requester sees the replier's liveliness lost.
+  ASSERT_TRUE(fsnav_test::eventually([&] { return !requester.replier_present(); }, 20000ms))
+      << "the stopped replier's liveliness was never lost";
   peer.signal(SIGCONT);
   auto reply = requester.call(*request, 10000ms);
   ASSERT_TRUE(reply) << fsnav::dds::to_string(reply.error());
