@@ -12,7 +12,6 @@
 #include <optional>
 #include <ostream>
 #include <string>
-#include <thread>
 
 #include "fsnav/building/building.hpp"
 #include "fsnav/building/categories.hpp"
@@ -124,7 +123,8 @@ TEST_P(GeneratedBuilding, ReactiveOnlyFindsTheGoalInAnotherRoom) {
   };
   ASSERT_TRUE(specs.wait_for_readers(2, 20s)) << "sim_bridge and reactive_base never both subscribed\n" << logs();
   ASSERT_TRUE(actions.wait_for_writers(1, 10s)) << "reactive_base never published actions\n" << logs();
-  std::this_thread::sleep_for(500ms);  // let the two services match each other before step 0
+  // The two services may not have matched each other yet: no sleep stands in for that. A step
+  // the base misses is sent again (republish_s: 0.5 above) and the waits below have deadlines.
 
   const std::string& episode_id = episode->episode_id;
   dds::Sample<fsnav_msg_EpisodeSpec> spec;

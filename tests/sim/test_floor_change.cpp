@@ -15,7 +15,6 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
-#include <thread>
 
 #include "fsnav/building/building.hpp"
 #include "fsnav/common/dds/reader.hpp"
@@ -190,7 +189,8 @@ FloorEpisode run_episode(int domain, const building::Building& building, long st
   EXPECT_TRUE(specs.wait_for_readers(2, 20s)) << "sim_bridge and reactive_base never both subscribed";
   EXPECT_TRUE(observations.wait_for_writers(1, 10s));
   EXPECT_TRUE(actions.wait_for_writers(1, 10s)) << "reactive_base never published actions";
-  std::this_thread::sleep_for(500ms);  // let the two services match each other before step 0
+  // The two services may not have matched each other yet: no sleep stands in for that. A step
+  // the base misses is sent again (republish_s: 0.5 above) and the waits below have deadlines.
 
   dds::Sample<fsnav_msg_EpisodeSpec> spec;
   dds::assign(spec->episode_id, "floors:0");
