@@ -4,7 +4,7 @@
 file(READ ${IDL} text)
 file(WRITE ${OUT}.tmp
   "// Generated from idl/fsnav.idl by tools/spy/embed_idl.cmake; do not edit.\n"
-  "#include \"fsnav_idl.hpp\"\n"
+  "#include \"fsnav/spy/fsnav_idl.hpp\"\n"
   "namespace fsnav::spy {\n"
   "std::string_view fsnav_idl() {\n"
   "  static constexpr char text[] = R\"fsnav_idl(${text})fsnav_idl\";\n"
