@@ -90,8 +90,9 @@ std::vector<Eigen::Vector3d> mask_points(const DetectionInput& detection, const 
       mask_samples(b, erode_mask(whole, b.x1 - b.x0, b.y1 - b.y0, objects.mask_erosion_px), camera, depth_mm);
   if (samples.empty()) samples = mask_samples(b, whole, camera, depth_mm);
   std::vector<Eigen::Vector3d> points;
+  const BackProjection to_world(camera, pose);
   for (const Sample& s : samples) {
-    const Eigen::Vector3d p = back_project(camera, pose, s.u, s.v, s.depth);
+    const Eigen::Vector3d p = to_world(s.u, s.v, s.depth);
     if (p.z() >= objects.min_point_height_m) points.push_back(p);
   }
   return largest_cluster(points, objects.mask_cluster_m);
@@ -132,9 +133,10 @@ std::vector<Eigen::Vector3d> detection_points(const DetectionInput& detection, c
   // The detector's median when it sent one, else the box's own.
   const double median = detection.median_depth_m > 0 ? detection.median_depth_m : median_depth(samples);
   std::vector<Eigen::Vector3d> points;
+  const BackProjection to_world(camera, pose);
   for (const Sample& s : samples) {
     if (std::abs(s.depth - median) > objects.depth_band_m) continue;
-    const Eigen::Vector3d p = back_project(camera, pose, s.u, s.v, s.depth);
+    const Eigen::Vector3d p = to_world(s.u, s.v, s.depth);
     if (p.z() >= objects.min_point_height_m) points.push_back(p);
   }
   return points;

@@ -23,16 +23,27 @@ std::string validate_view(const CameraModel& camera, size_t depth_values) {
 }
 
 Eigen::Vector3d back_project(const CameraModel& camera, const Pose3& pose, double u, double v, double depth_m) {
+  return BackProjection(camera, pose)(u, v, depth_m);
+}
+
+BackProjection::BackProjection(const CameraModel& camera, const Pose3& pose)
+    : camera_(camera),
+      pose_(pose),
+      cos_tilt_(std::cos(camera.tilt_rad)),
+      sin_tilt_(std::sin(camera.tilt_rad)),
+      cos_yaw_(std::cos(pose.yaw)),
+      sin_yaw_(std::sin(pose.yaw)) {}
+
+Eigen::Vector3d BackProjection::operator()(double u, double v, double depth_m) const {
   // Camera frame: x right, y down, z forward; tilt rotates it about x (positive looks up).
-  const double cam_x = (u - camera.cx) / camera.fx * depth_m;
-  const double cam_y = (v - camera.cy) / camera.fy * depth_m;
+  const double cam_x = (u - camera_.cx) / camera_.fx * depth_m;
+  const double cam_y = (v - camera_.cy) / camera_.fy * depth_m;
   const double cam_z = depth_m;
-  const double c = std::cos(camera.tilt_rad), s = std::sin(camera.tilt_rad);
-  const double forward = cam_z * c + cam_y * s;
-  const double up = -cam_y * c + cam_z * s;
+  const double forward = cam_z * cos_tilt_ + cam_y * sin_tilt_;
+  const double up = -cam_y * cos_tilt_ + cam_z * sin_tilt_;
   const double left = -cam_x;
-  const double cy = std::cos(pose.yaw), sy = std::sin(pose.yaw);
-  return {pose.x + forward * cy - left * sy, pose.y + forward * sy + left * cy, camera.height_m + up};
+  return {pose_.x + forward * cos_yaw_ - left * sin_yaw_, pose_.y + forward * sin_yaw_ + left * cos_yaw_,
+          camera_.height_m + up};
 }
 
 std::optional<ImagePoint> project(const CameraModel& camera, const Pose3& pose, const Eigen::Vector3d& point) {
@@ -83,6 +94,7 @@ ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_m
   std::vector<float> nearest_obstacle(bins, std::numeric_limits<float>::infinity());
   const double cos_yaw = std::cos(pose.yaw), sin_yaw = std::sin(pose.yaw);
   scan.reach_m.assign(bins, 0.0f);
+  const BackProjection to_world(camera, pose);
 
   for (int v = stride / 2; v < camera.height; v += stride) {
     for (int u = stride / 2; u < camera.width; u += stride) {
@@ -90,7 +102,7 @@ ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_m
       if (mm == 0) continue;
       const double depth = mm * 0.001;
       if (depth < camera.min_depth_m || depth > camera.max_depth_m) continue;
-      const Eigen::Vector3d p = back_project(camera, pose, u, v, depth);
+      const Eigen::Vector3d p = to_world(u, v, depth);
       const double dx = p.x() - pose.x, dy = p.y() - pose.y;
       const double forward = dx * cos_yaw + dy * sin_yaw;
       const double left = -dx * sin_yaw + dy * cos_yaw;
@@ -107,6 +119,31 @@ ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_m
   for (int b = 0; b < bins; ++b) scan.reach_m[b] = std::min(farthest_return[b], nearest_obstacle[b]);
   return scan;
 }
+
+namespace {
+// Whether a direction lies outside the view cone by more than a margin, without atan2: most
+// of the cone's bounding box is outside it, and those cells need no bearing. The margin
+// (1 mrad) dwarfs the rounding of both tests, so a cell it rejects bin_of rejects too.
+class ConeTest {
+ public:
+  ConeTest(double yaw, double half_fov)
+      : cos_yaw_(std::cos(yaw)),
+        sin_yaw_(std::sin(yaw)),
+        usable_(half_fov + 2 * kMarginRad < M_PI / 2),
+        tan_edge_(usable_ ? std::tan(half_fov + kMarginRad) : 0) {}
+  bool surely_outside(double dx, double dy) const {
+    if (!usable_ || (dx == 0 && dy == 0)) return false;  // atan2(0, 0) is 0: the heading's own cell
+    const double forward = dx * cos_yaw_ + dy * sin_yaw_, lateral = -dx * sin_yaw_ + dy * cos_yaw_;
+    return forward <= 0 || std::abs(lateral) > forward * tan_edge_;
+  }
+
+ private:
+  static constexpr double kMarginRad = 1e-3;
+  double cos_yaw_, sin_yaw_;
+  bool usable_;
+  double tan_edge_;
+};
+}  // namespace
 
 std::vector<VisibleCell> visible_cells(const ViewScan& scan, const GridTransform& transform, int rows, int cols) {
   std::vector<VisibleCell> out;
@@ -128,12 +165,13 @@ std::vector<VisibleCell> visible_cells(const ViewScan& scan, const GridTransform
   const int c0 = std::max(0, lo.col), c1 = std::min(cols - 1, hi.col);
   const float half_cell = static_cast<float>(transform.resolution / 2);
   out.reserve(static_cast<size_t>(std::max(0, r1 - r0 + 1)) * std::max(0, c1 - c0 + 1) / 2);
+  const ConeTest cone(scan.yaw, scan.hfov_rad / 2);
   for (int r = r0; r <= r1; ++r) {
     const double cy = transform.origin_y + (r + 0.5) * transform.resolution - scan.y;
     for (int c = c0; c <= c1; ++c) {
       const double cx = transform.origin_x + (c + 0.5) * transform.resolution - scan.x;
       const float range = static_cast<float>(std::hypot(cx, cy));
-      if (range > reach) continue;
+      if (range > reach || cone.surely_outside(cx, cy)) continue;
       const double bearing = wrap_angle(std::atan2(cy, cx) - scan.yaw);
       const int bin = scan.bin_of(bearing);
       if (bin < 0) continue;

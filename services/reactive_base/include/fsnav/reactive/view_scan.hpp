@@ -21,6 +21,19 @@ std::string validate_view(const CameraModel& camera, size_t depth_values);
 // A pixel with depth `depth_m` as a world point; z is the height above the floor.
 Eigen::Vector3d back_project(const CameraModel& camera, const Pose3& pose, double u, double v, double depth_m);
 
+// back_project for many pixels of one view: the tilt's and the heading's sine and cosine once
+// (a step back-projects some 20 000 depth samples), the same arithmetic, so the same points.
+class BackProjection {
+ public:
+  BackProjection(const CameraModel& camera, const Pose3& pose);
+  Eigen::Vector3d operator()(double u, double v, double depth_m) const;
+
+ private:
+  const CameraModel& camera_;
+  const Pose3& pose_;
+  double cos_tilt_, sin_tilt_, cos_yaw_, sin_yaw_;
+};
+
 // Where a world point (z above the floor) lands in the image: its pixel and its planar depth.
 struct ImagePoint {
   double u = 0, v = 0, depth_m = 0;
