@@ -149,7 +149,7 @@ StackFigures run_stack(const Options& o, const StackSpec& stack) {
     shards.emplace_back(shard_command(o, stack, k, dir));
     roots.push_back(shards.back().pid());
   }
-  std::cerr << "bench_stack: " << stack.name << ": " << o.shards << " shards of " << o.limit << " episodes x " << o.arms
+  std::cerr << "bench_stack: " << stack.name << ": " << o.limit << " episodes x " << o.arms << " in " << o.shards << " shards"
             << " (" << stack.bin_dir << ", " << stack.config_dir << "), logs in " << stack_dir.string() << "\n";
   fsnav::bench::ServiceCpuSampler sampler(roots);
   // The run ends when the last service is gone (the shards' reports after it are not timed).
