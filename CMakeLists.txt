@@ -37,6 +37,7 @@ find_package(CURL REQUIRED)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(octomap REQUIRED)  # libs/voxel_map only
 
 enable_testing()
 

@@ -1,0 +1,111 @@
+// VoxelMap over OctoMap's OcTree: the one translation unit that includes OctoMap.
+#include "fsnav/voxel_map/voxel_map.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "fsnav/voxel_map/bt_check.hpp"
+
+namespace fsnav::voxel_map {
+
+struct VoxelMap::Tree {
+  explicit Tree(double resolution) : octree(resolution) {}
+  octomap::OcTree octree;
+};
+
+namespace {
+
+octomap::point3d point(const Point3& p) {
+  return octomap::point3d(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
+}
+
+// The world direction of pixel (u, v) scaled to planar depth 1 (camera z = 1).
+Point3 pixel_ray(const DepthView& view, double u, double v) {
+  const double cam_x = (u - view.cx) / view.fx, cam_y = (v - view.cy) / view.fy;
+  const double c = std::cos(view.tilt_rad), s = std::sin(view.tilt_rad);
+  const double forward = c + cam_y * s, up = s - cam_y * c, left = -cam_x;
+  const double cy = std::cos(view.yaw), sy = std::sin(view.yaw);
+  return {forward * cy - left * sy, forward * sy + left * cy, up};
+}
+
+}  // namespace
+
+VoxelMap::VoxelMap(MapSettings settings) : tree_(std::make_unique<Tree>(settings.resolution_m)), settings_(settings) {}
+VoxelMap::VoxelMap(std::unique_ptr<Tree> tree, MapSettings settings) : tree_(std::move(tree)), settings_(settings) {}
+VoxelMap::~VoxelMap() = default;
+VoxelMap::VoxelMap(VoxelMap&&) noexcept = default;
+VoxelMap& VoxelMap::operator=(VoxelMap&&) noexcept = default;
+
+void VoxelMap::insert(const DepthView& view) {
+  octomap::Pointcloud cloud;
+  cloud.reserve(view.depth_mm.size());
+  const Point3& o = view.camera;
+  // No return: the ray is free up to the range, so its end lies beyond it (insertPointCloud
+  // then inserts free voxels only, as for any ray longer than max_range_m).
+  const double beyond = settings_.max_range_m + settings_.resolution_m;
+  for (int v = 0; v < view.height; ++v) {
+    for (int u = 0; u < view.width; ++u) {
+      const uint16_t mm = view.depth_mm[static_cast<size_t>(v) * view.width + u];
+      const Point3 ray = pixel_ray(view, u, v);
+      const double planar = mm > 0 ? mm * 0.001 : beyond / std::sqrt(ray.x * ray.x + ray.y * ray.y + ray.z * ray.z);
+      cloud.push_back(static_cast<float>(o.x + ray.x * planar), static_cast<float>(o.y + ray.y * planar),
+                      static_cast<float>(o.z + ray.z * planar));
+    }
+  }
+  // discretize: one ray per end voxel (the 80×60 rays of a keyframe share end voxels at 10 cm).
+  tree_->octree.insertPointCloud(cloud, point(o), settings_.max_range_m, /*lazy_eval=*/false, /*discretize=*/true);
+}
+
+bool VoxelMap::line_of_sight(const Point3& from, const Point3& to, double end_tolerance_m) const {
+  const Point3 d{to.x - from.x, to.y - from.y, to.z - from.z};
+  const double length = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+  if (length <= end_tolerance_m) return true;
+  octomap::point3d end;
+  // ignoreUnknownCells: unknown space does not block; maxRange stops short of the target's surface.
+  return !tree_->octree.castRay(point(from), point(d), end, /*ignoreUnknownCells=*/true, length - end_tolerance_m);
+}
+
+double VoxelMap::known_volume_m3(double z_min, double z_max) const {
+  double volume = 0;
+  for (auto it = tree_->octree.begin_leafs(), end = tree_->octree.end_leafs(); it != end; ++it) {
+    const double z = it.getZ();
+    if (z < z_min || z >= z_max) continue;
+    const double size = it.getSize();
+    volume += size * size * size;
+  }
+  return volume;
+}
+
+std::vector<Voxel> VoxelMap::occupied_voxels() const {
+  std::vector<Voxel> out;
+  for (auto it = tree_->octree.begin_leafs(), end = tree_->octree.end_leafs(); it != end; ++it) {
+    if (tree_->octree.isNodeOccupied(*it)) out.push_back(Voxel{{it.getX(), it.getY(), it.getZ()}, it.getSize()});
+  }
+  return out;
+}
+
+double VoxelMap::resolution_m() const { return tree_->octree.getResolution(); }
+size_t VoxelMap::node_count() const { return tree_->octree.size(); }
+size_t VoxelMap::approximate_bytes() const { return tree_->octree.memoryUsage(); }
+void VoxelMap::clear() { tree_->octree.clear(); }
+
+std::string VoxelMap::to_bt() const {
+  std::ostringstream out;
+  tree_->octree.writeBinaryConst(out);
+  return out.str();
+}
+
+Expected<VoxelMap, std::string> VoxelMap::from_bt(std::string_view bytes) {
+  const auto header = check_bt(bytes);
+  if (!header) return unexpected(header.error());
+  auto tree = std::make_unique<Tree>(header->resolution_m);
+  std::istringstream in{std::string(bytes)};
+  if (!tree->octree.readBinary(in)) return unexpected(std::string("OctoMap could not read the checked file"));
+  MapSettings settings;
+  settings.resolution_m = header->resolution_m;
+  return VoxelMap(std::move(tree), settings);
+}
+
+}  // namespace fsnav::voxel_map
