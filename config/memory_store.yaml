@@ -26,6 +26,18 @@ retrieval:
   default_keyframes: 4
   context_lines: 8
   wait_for_writes_s: 0.5        # a query of step k waits at most this long for the base's writes of step k
+  occlusion_check: true         # a candidate view must see the point through the 3-D map (false: the ablation)
+  occlusion_tolerance_m: 0.3    # ... the ray's last 0.3 m may be occupied: the target's own surface
+  target_height_m: 0.5          # ... the point is 0.5 m above the keyframe's floor (queries are 2-D)
+map3d:
+  resolution_m: 0.2             # OcTree voxel edge: 1.3 ms CPU per keyframe (0.1 m: 9 ms; bench_map3d, docs/memory.md)
+  max_range_m: 5.0              # ray-cast insertion up to the depth sensor's range; longer rays mark free space only
+  max_depth_m: 10.0             # a keyframe depth value above 10 m is malformed (0 = no return)
+  max_depth_width: 80           # a keyframe's depth is at most 80×60 (the IDL holds 4800 values)
+  max_depth_height: 60
+episode_log:
+  dir: episodes                 # each episode's 3-D map as <dir>/<episode>/map3d.bt, beside the reactive base's log of it
+                                # (the same key there); relative: under --log-dir (off without one); empty: off
 montage:
   max_tiles: 8                  # the rescan loop's montage of ≤ 8 keyframes
   tile_width: 160

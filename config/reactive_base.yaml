@@ -95,6 +95,8 @@ memory:
   thumbnail_width: 160
   thumbnail_height: 120
   semantic_block: 8
+  depth_stride: 8             # a keyframe carries every 8th depth pixel (80×60 of 640×480) for the memory's 3-D map;
+                              # a camera too large for the IDL's 4800 values gets a wider stride
 service:
   gate_timeout_ms: 500        # per step, for all gate verdicts; unanswered candidates fail open
   command_timeout_ms: 5000    # per trigger; the deliberator's own watchdog is longer in modelled time

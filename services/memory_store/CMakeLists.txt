@@ -5,12 +5,14 @@ add_library(fsnav_memory STATIC
   src/memory_node.cpp
   src/memory_reads.cpp
   src/memory_service.cpp
+  src/map_archive.cpp
+  src/map_writes.cpp
   src/montage.cpp
   src/query_queue.cpp
   src/semantic_grid.cpp
   src/view_ranking.cpp)
 target_include_directories(fsnav_memory PUBLIC include)
-target_link_libraries(fsnav_memory PUBLIC fsnav_common PRIVATE fsnav_warnings)
+target_link_libraries(fsnav_memory PUBLIC fsnav_common fsnav_voxel_map fsnav_episode_log PRIVATE fsnav_warnings)
 
 add_executable(memory_store main.cpp)
 target_link_libraries(memory_store PRIVATE fsnav_memory fsnav_common fsnav_warnings)

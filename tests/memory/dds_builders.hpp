@@ -22,6 +22,17 @@ inline dds::Sample<fsnav_msg_Keyframe> keyframe_sample(const std::string& episod
   return k;
 }
 
+// A depth image on the keyframe: `width`×`height` intrinsics of a 79° camera, `values` as given.
+inline void set_depth(fsnav_msg_Keyframe& k, int width, int height, const std::vector<uint16_t>& values) {
+  k.depth.width = static_cast<uint16_t>(width);
+  k.depth.height = static_cast<uint16_t>(height);
+  k.depth.fx = k.depth.fy = static_cast<float>((width / 2.0) / std::tan(79.0 * M_PI / 360.0));
+  k.depth.cx = static_cast<float>(width / 2.0);
+  k.depth.cy = static_cast<float>(height / 2.0);
+  k.depth.camera_height_m = 0.88f;
+  dds::assign_sequence(k.depth.depth_mm, values);
+}
+
 inline void set_objects(fsnav_msg_SemanticObservation& o, const std::vector<Sighting>& objects) {
   dds::resize_sequence(o.objects, objects.size());
   for (size_t i = 0; i < objects.size(); ++i) {

@@ -6,6 +6,7 @@
 
 #include "fsnav/common/image.hpp"
 #include "fsnav/memory/coordinate_memory.hpp"
+#include "voxel_map/wall_view.hpp"
 
 namespace fsnav::memory::fixtures {
 
@@ -32,6 +33,14 @@ inline KeyframeRecord keyframe(KeyframeId id, int floor, double x, double y, dou
   k.pose = Pose2{x, y, yaw};
   k.hfov_rad = 79.0 * M_PI / 180.0;
   k.jpeg = jpeg;
+  return k;
+}
+
+// The keyframe's camera (0.88 m up, level) sees a wall `wall_m` ahead at every pixel of an 80×60 depth.
+inline KeyframeRecord facing_wall(KeyframeRecord k, double wall_m) {
+  const testing::WallDepth wall;
+  k.depth = KeyframeDepth{wall.width, wall.height, wall.fx(), wall.fx(), wall.cx(), wall.cy(), 0.88, 0.0,
+                          wall.at(wall_m)};
   return k;
 }
 

@@ -111,6 +111,45 @@ TEST_F(MalformedWrites, KeyframeWithImpossibleFieldOfView) {
   expect_rejected_keyframe(std::move(k), RejectReason::BadFieldOfView);
 }
 
+// Depth: 0 is "no return"; uint16 millimetres cannot be NaN or negative, so what is left to
+// break is the size, the intrinsics and values beyond map3d.max_depth_m.
+TEST_F(MalformedWrites, KeyframeWhoseDepthDoesNotMatchItsSize) {
+  auto k = keyframe_sample(kEpisode, 2, 0, 1.0, 1.0, 0.0);
+  set_depth(*k, 20, 15, std::vector<uint16_t>(299, 1000));
+  expect_rejected_keyframe(std::move(k), RejectReason::MalformedDepth);
+}
+
+TEST_F(MalformedWrites, KeyframeWhoseDepthIsLargerThanTheBound) {
+  auto k = keyframe_sample(kEpisode, 2, 0, 1.0, 1.0, 0.0);
+  set_depth(*k, 96, 50, std::vector<uint16_t>(96 * 50, 1000));  // 4800 values, but wider than 80
+  expect_rejected_keyframe(std::move(k), RejectReason::MalformedDepth);
+}
+
+TEST_F(MalformedWrites, KeyframeWithADepthValueBeyondTheRange) {
+  auto k = keyframe_sample(kEpisode, 2, 0, 1.0, 1.0, 0.0);
+  std::vector<uint16_t> values(20 * 15, 1000);
+  values[17] = 65535;  // 65.5 m: above max_depth_m (10 m)
+  set_depth(*k, 20, 15, values);
+  expect_rejected_keyframe(std::move(k), RejectReason::MalformedDepth);
+}
+
+TEST_F(MalformedWrites, KeyframeWithNaNDepthIntrinsics) {
+  auto k = keyframe_sample(kEpisode, 2, 0, 1.0, 1.0, 0.0);
+  set_depth(*k, 20, 15, std::vector<uint16_t>(20 * 15, 1000));
+  k->depth.fx = std::numeric_limits<float>::quiet_NaN();
+  expect_rejected_keyframe(std::move(k), RejectReason::MalformedDepth);
+}
+
+TEST_F(MalformedWrites, KeyframeWithAWellFormedDepthIsAcceptedAndReachesTheMap) {
+  auto k = keyframe_sample(kEpisode, 2, 0, 1.0, 1.0, 0.0);
+  std::vector<uint16_t> values(20 * 15, 2000);
+  values[0] = 0;  // no return
+  set_depth(*k, 20, 15, values);
+  EXPECT_FALSE(service.on_keyframe(*k));
+  EXPECT_EQ(service.rejected_total(), 0u);
+  EXPECT_FALSE(service.memory().map().occupied_voxels().empty());
+}
+
 TEST_F(MalformedWrites, WriteOfAnotherEpisode) {
   expect_rejected_keyframe(keyframe_sample("ep-0", 2, 0, 1.0, 1.0, 0.0), RejectReason::WrongEpisode);
 }

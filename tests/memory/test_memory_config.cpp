@@ -43,6 +43,26 @@ TEST(MemoryConfig, AWrongValueNamesKeyValueAndAllowed) {
   EXPECT_NE(e.find("[1, 8]"), std::string::npos) << e;
 }
 
+TEST(MemoryConfig, TheMapAndTheOcclusionCheckAreValidated) {
+  const MemoryConfig c = load_memory_config(Config::load(std::string(FSNAV_SOURCE_DIR) + "/config/memory_store.yaml"));
+  EXPECT_TRUE(c.retrieval.occlusion_check);
+  EXPECT_DOUBLE_EQ(c.map3d.resolution_m, 0.2);
+  std::string e = error_of(shipped_with("resolution_m: 0.2", "resolution_m: 0"));
+  EXPECT_NE(e.find("map3d.resolution_m"), std::string::npos) << e;
+  e = error_of(shipped_with("max_range_m: 5.0", "max_range_m: -1"));
+  EXPECT_NE(e.find("map3d.max_range_m"), std::string::npos) << e;
+  e = error_of(shipped_with("max_depth_m: 10.0", "max_depth_m: 70"));
+  EXPECT_NE(e.find("map3d.max_depth_m"), std::string::npos) << e;
+  e = error_of(shipped_with("max_depth_width: 80", "max_depth_width: 160"));
+  EXPECT_NE(e.find("4800"), std::string::npos) << e;
+  e = error_of(shipped_with("occlusion_check: true", "occlusion_check: maybe"));
+  EXPECT_NE(e.find("retrieval.occlusion_check"), std::string::npos) << e;
+  e = error_of(shipped_with("occlusion_tolerance_m: 0.3", "occlusion_tolerance_m: 5"));
+  EXPECT_NE(e.find("retrieval.occlusion_tolerance_m"), std::string::npos) << e;
+  e = error_of(shipped_with("target_height_m: 0.5", "target_height_m: -0.5"));
+  EXPECT_NE(e.find("retrieval.target_height_m"), std::string::npos) << e;
+}
+
 TEST(MemoryConfig, ATypoedKeyIsRefused) {
   const std::string e = error_of(shipped_with("lambda_per_m:", "lamda_per_m:"));
   EXPECT_NE(e.find("unknown key 'retrieval.lamda_per_m'"), std::string::npos) << e;

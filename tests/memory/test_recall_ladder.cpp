@@ -129,4 +129,46 @@ TEST(RecallLadder, KeyframesCarryTheBackFilledRoomLabel) {
   EXPECT_EQ(memory.room_label(*memory.keyframes().find(1)).room_type, "bathroom") << "filled in once known";
 }
 
+// Occlusion-aware recall: keyframe 1 at (1, 5) facing +x sees a wall 2.05 m ahead (x = 3.05).
+// Its footprint claims the cells beyond the wall too (what a 2-D view cone would say).
+CoordinateMemory memory_with_wall(bool check) {
+  MemoryConfig config = fixtures::small_config();
+  config.retrieval.occlusion_check = check;
+  CoordinateMemory memory(config);
+  EXPECT_FALSE(memory.add_keyframe(fixtures::facing_wall(keyframe(1, 0, 1.0, 5.0, 0.0, 1), 2.05)));
+  EXPECT_FALSE(memory.add_observation(observation(0, 1, square(test_grid(), 2.0, 4.8, 5.2, 5.6), {{"kitchen", 1}})));
+  return memory;
+}
+
+TEST(OcclusionCheck, AKeyframeBehindAWallIsNotRecalledForAPointBeyondIt) {
+  CoordinateMemory memory = memory_with_wall(true);
+  const Retrieval beyond = memory.retrieve(at(4.5, 5.1));
+  EXPECT_TRUE(beyond.keyframes.empty()) << "the wall stands between keyframe 1 and (4.5, 5.1)";
+  EXPECT_EQ(beyond.rung, RecallRung::Empty);
+  const Retrieval in_front = memory.retrieve(at(2.5, 5.1));
+  ASSERT_EQ(in_front.keyframes.size(), 1u) << "in front of the wall it is a view";
+  EXPECT_EQ(in_front.rung, RecallRung::ExactFootprint);
+}
+
+TEST(OcclusionCheck, TheSameKeyframeIsRecalledWithTheCheckOff) {
+  CoordinateMemory memory = memory_with_wall(false);
+  const Retrieval beyond = memory.retrieve(at(4.5, 5.1));
+  ASSERT_EQ(beyond.keyframes.size(), 1u);
+  EXPECT_EQ(beyond.keyframes[0].id, 1u);
+  EXPECT_EQ(beyond.rung, RecallRung::ExactFootprint);
+}
+
+TEST(OcclusionCheck, TheDiscoveryFrameRungAppliesItToo) {
+  for (const bool check : {true, false}) {
+    MemoryConfig config = fixtures::small_config();
+    config.retrieval.occlusion_check = check;
+    CoordinateMemory memory(config);
+    ASSERT_FALSE(memory.add_keyframe(fixtures::facing_wall(keyframe(1, 0, 1.0, 5.0, 0.0, 1), 2.05)));
+    // No footprint: only the discovery frame can answer.
+    const Retrieval r = memory.retrieve(at(4.5, 5.1, 1));
+    EXPECT_EQ(r.rung, check ? RecallRung::Empty : RecallRung::DiscoveryFrame) << "check " << check;
+  }
+}
+
 }  // namespace
+

@@ -76,5 +76,42 @@ TEST(MemoryWriter, OneFootprintCellPerSemanticBlockAndNoGoalObjects) {
   EXPECT_DOUBLE_EQ(s.grid_resolution_m, 0.05);
 }
 
+TEST(MemoryWriter, TheKeyframeCarriesItsDepthSubsampledWithMatchingIntrinsics) {
+  Writes w;
+  const CameraModel camera = testing::test_camera();  // 160×120
+  std::vector<uint16_t> depth(static_cast<size_t>(camera.width) * camera.height);
+  for (size_t i = 0; i < depth.size(); ++i) depth[i] = static_cast<uint16_t>(500 + i);
+  w.robot.step = 1;
+  w.robot.pose = Pose3{0, 0, 0, 0};
+  StepInput input;
+  input.step = 1;
+  input.camera = camera;
+  input.rgb = w.rgb;
+  input.depth_mm = depth;
+  PerceptionOutput out;
+  w.writer.write(input, 0, w.grid, {}, {}, out);
+  ASSERT_EQ(out.keyframes.size(), 1u);
+  const KeyframeDepthWrite& d = out.keyframes[0].depth;
+  ASSERT_EQ(d.width, 20) << "stride 8 of 160 columns";
+  ASSERT_EQ(d.height, 15);
+  ASSERT_EQ(d.depth_mm.size(), 300u);
+  EXPECT_EQ(d.depth_mm[0], depth[0]);
+  EXPECT_EQ(d.depth_mm[20 + 3], depth[8 * 160 + 3 * 8]) << "row 1, column 3 is camera pixel (24, 8)";
+  EXPECT_DOUBLE_EQ(d.fx, camera.fx / 8);
+  EXPECT_DOUBLE_EQ(d.cx, camera.cx / 8);
+  EXPECT_DOUBLE_EQ(d.camera_height_m, camera.height_m);
+}
+
+TEST(MemoryWriter, ADepthTooLargeForTheIdlGetsAWiderStrideAndAMismatchedOneNone) {
+  const CameraModel big = testing::test_camera(1280, 960);
+  std::vector<uint16_t> depth(static_cast<size_t>(big.width) * big.height, 1000);
+  const KeyframeDepthWrite d = subsample_depth(big, depth, 8);  // 160×120 would be 19 200 values
+  EXPECT_LE(d.depth_mm.size(), kKeyframeDepthValues);
+  EXPECT_EQ(d.depth_mm.size(), static_cast<size_t>(d.width) * d.height);
+  EXPECT_EQ(d.width, 80) << "stride 16";
+  depth.pop_back();
+  EXPECT_EQ(subsample_depth(big, depth, 8).width, 0) << "depth of the wrong size: no depth";
+}
+
 }  // namespace
 }  // namespace fsnav::reactive

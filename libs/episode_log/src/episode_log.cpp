@@ -115,7 +115,7 @@ json floor_json(const FloorLog& f, const fs::path& dir) {
 json episode_json(const EpisodeLog& log, const fs::path& dir) {
   json trajectory = json::array();
   for (const auto& p : log.trajectory)
-    trajectory.push_back({{"step", p.step}, {"floor", p.floor}, {"x", p.x}, {"y", p.y}, {"yaw", p.yaw},
+    trajectory.push_back({{"step", p.step}, {"floor", p.floor}, {"x", p.x}, {"y", p.y}, {"z", p.z}, {"yaw", p.yaw},
                           {"mode", p.mode}, {"action", p.action}});
   json triggers = json::array();
   const auto optional_number = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
@@ -295,7 +295,8 @@ LoggedTrigger read_trigger(const Field& t) {
 void read_events(const Field& root, EpisodeLog& log) {
   for (const Field& p : root["trajectory"].items())
     log.trajectory.push_back(LoggedPose{p["step"].integer(-1, kMaxLong), floor_of(p), p["x"].number(), p["y"].number(),
-                                        p["yaw"].number(), p["mode"].text(), p["action"].text()});
+                                        p["yaw"].number(), p["mode"].text(), p["action"].text(),
+                                        p.has("z") ? p["z"].number() : 0.0});
   for (const Field& t : root["triggers"].items()) log.triggers.push_back(read_trigger(t));
   for (const Field& k : root["keyframes"].items())
     log.keyframes.push_back(LoggedKeyframe{static_cast<uint32_t>(k["id"].integer(0, UINT32_MAX)),

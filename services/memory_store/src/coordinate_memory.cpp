@@ -23,6 +23,7 @@ const char* to_string(RejectReason reason) {
     case RejectReason::OversizedImage: return "oversized_image";
     case RejectReason::UndecodableImage: return "undecodable_image";
     case RejectReason::BadFieldOfView: return "bad_field_of_view";
+    case RejectReason::MalformedDepth: return "malformed_depth";
     case RejectReason::PreviousEpisode: return "previous_episode";
     case RejectReason::WrongEpisode: return "wrong_episode";
   }
@@ -55,11 +56,13 @@ CoordinateMemory::CoordinateMemory(MemoryConfig config)
       object_index_(index_of(config_.object_categories)),
       room_index_(index_of(config_.room_types)),
       grid_(config_.grid, config_.room_types.size()),
-      store_(config_.keyframes.per_floor_capacity) {}
+      store_(config_.keyframes.per_floor_capacity),
+      map_(voxel_map::MapSettings{config_.map3d.resolution_m, config_.map3d.max_range_m}) {}
 
 void CoordinateMemory::reset(bool semantic_grid) {
   grid_.clear();
   store_.clear();
+  map_.clear();
   dropped_sightings_ = 0;
   semantic_grid_enabled_ = semantic_grid;
 }
@@ -113,6 +116,7 @@ WriteOutcome CoordinateMemory::validate(const KeyframeRecord& k) const {
                   "jpeg of " + std::to_string(image->width) + "x" + std::to_string(image->height) + ": at most " +
                       std::to_string(limits.max_width) + "x" + std::to_string(limits.max_height));
   }
+  if (auto bad = validate_depth(k.depth)) return bad;
   return validate_sightings(k.visible_objects, "visible_objects");
 }
 
@@ -159,6 +163,7 @@ WriteOutcome CoordinateMemory::validate(const ObservationRecord& o) const {
 
 WriteOutcome CoordinateMemory::add_keyframe(KeyframeRecord keyframe) {
   if (auto bad = validate(keyframe)) return bad;
+  insert_depth(keyframe);
   store_.insert(std::move(keyframe));
   return std::nullopt;
 }

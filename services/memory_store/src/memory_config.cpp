@@ -50,7 +50,8 @@ KeyframeSettings keyframe_settings(const Config& c) {
 
 RetrievalSettings retrieval_settings(const Config& c) {
   c.expect_only({"lambda_per_m", "min_distance_m", "max_distance_m", "relaxed_radius_cells", "instance_radius_m",
-                 "coverage_radius_m", "room_radius_m", "default_keyframes", "context_lines", "wait_for_writes_s"});
+                 "coverage_radius_m", "room_radius_m", "default_keyframes", "context_lines", "wait_for_writes_s",
+                 "occlusion_check", "occlusion_tolerance_m", "target_height_m"});
   RetrievalSettings r;
   r.lambda_per_m = c.get_double("lambda_per_m", 0.0, 10.0);
   r.min_distance_m = c.get_double("min_distance_m", 0.0, 50.0);
@@ -66,7 +67,27 @@ RetrievalSettings retrieval_settings(const Config& c) {
   r.default_keyframes = c.get_int32("default_keyframes", 1, 32);  // MemoryReply.keyframes holds 32
   r.context_lines = c.get_int32("context_lines", 1, 64);
   r.wait_for_writes_s = c.get_double("wait_for_writes_s", 0.0, 10.0);
+  r.occlusion_check = c.get_bool("occlusion_check");
+  r.occlusion_tolerance_m = c.get_double("occlusion_tolerance_m", 0.0, 2.0);
+  r.target_height_m = c.get_double("target_height_m", 0.0, 3.0);
   return r;
+}
+
+Map3dSettings map3d_settings(const Config& c) {
+  c.expect_only({"resolution_m", "max_range_m", "max_depth_m", "max_depth_width", "max_depth_height"});
+  Map3dSettings m;
+  m.resolution_m = c.get_double("resolution_m", 0.01, 1.0);
+  m.max_range_m = c.get_double("max_range_m", 0.5, 50.0);
+  m.max_depth_m = c.get_double("max_depth_m", 0.5, 65.0);  // depth travels as uint16 millimetres
+  m.max_depth_width = c.get_int32("max_depth_width", 1, 4800);
+  m.max_depth_height = c.get_int32("max_depth_height", 1, 4800);
+  constexpr long kIdlDepthValues = 4800;  // idl KeyframeDepth.depth_mm
+  if (static_cast<long>(m.max_depth_width) * m.max_depth_height > kIdlDepthValues) {
+    throw ConfigError(c.source() + ": keys '" + c.prefix() + ".max_depth_width' x 'max_depth_height' = " +
+                      std::to_string(m.max_depth_width) + "x" + std::to_string(m.max_depth_height) +
+                      ": at most 4800 values (the IDL's bound)");
+  }
+  return m;
 }
 
 MontageSettings montage_settings(const Config& c) {
@@ -82,12 +103,14 @@ MontageSettings montage_settings(const Config& c) {
 }  // namespace
 
 MemoryConfig load_memory_config(const Config& config) {
-  config.expect_only({"grid", "keyframes", "retrieval", "montage", "categories"});
+  config.expect_only({"grid", "keyframes", "retrieval", "map3d", "montage", "episode_log", "categories"});
   MemoryConfig out;
   out.grid = grid_settings(config.section("grid"));
   out.keyframes = keyframe_settings(config.section("keyframes"));
   out.retrieval = retrieval_settings(config.section("retrieval"));
+  out.map3d = map3d_settings(config.section("map3d"));
   out.montage = montage_settings(config.section("montage"));
+  out.episode_log = episode_log::load_episode_log_config(config.section("episode_log"));
   const Config categories = config.section("categories");
   categories.expect_only({"objects", "rooms"});
   out.object_categories = category_list(categories, "objects");

@@ -60,20 +60,24 @@ void CoordinateMemory::recall_ladder(const RetrievalQuery& query, const std::vec
     ids.insert(ids.end(), instance_views.begin(), instance_views.end());
     return ids;
   };
-  out.keyframes = rank_views(candidates_within(0), store_, query.floor, query.x, query.y, r, limit);
+  // Every rung: a view whose ray to the point meets a wall is no view of it (off: the ablation).
+  SeesPoint sees_query;
+  if (r.occlusion_check) sees_query = [&](const KeyframeRecord& k) { return sees(k, query.x, query.y); };
+  out.keyframes = rank_views(candidates_within(0), store_, query.floor, query.x, query.y, r, limit, sees_query);
   if (!out.keyframes.empty()) {
     out.rung = RecallRung::ExactFootprint;
     return;
   }
-  out.keyframes =
-      rank_views(candidates_within(r.relaxed_radius_cells), store_, query.floor, query.x, query.y, r, limit);
+  out.keyframes = rank_views(candidates_within(r.relaxed_radius_cells), store_, query.floor, query.x, query.y, r,
+                             limit, sees_query);
   if (!out.keyframes.empty()) {
     out.rung = RecallRung::RelaxedFootprint;
     return;
   }
-  // The frame that discovered the frontier saw it by construction: no gate on this rung.
+  // The frame that discovered the frontier saw it by construction: no field-of-view gate on this
+  // rung, but the occlusion check still (the map may since have found a wall in between).
   const KeyframeRecord* discovery = store_.find(query.discovery_keyframe);
-  if (discovery && discovery->floor == query.floor) {
+  if (discovery && discovery->floor == query.floor && (!sees_query || sees_query(*discovery))) {
     const ViewScore s = score_view(discovery->pose, discovery->hfov_rad, query.x, query.y, r);
     out.keyframes = {RankedView{discovery->id, s.score}};
     out.rung = RecallRung::DiscoveryFrame;

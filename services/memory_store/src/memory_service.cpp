@@ -31,6 +31,9 @@ KeyframeRecord record_of(const fsnav_msg_Keyframe& k) {
   r.hfov_rad = k.hfov_rad;
   if (k.jpeg._length > 0) r.jpeg.assign(k.jpeg._buffer, k.jpeg._buffer + k.jpeg._length);
   r.visible_objects = sightings_of(k.visible_objects);
+  const fsnav_msg_KeyframeDepth& d = k.depth;
+  r.depth = KeyframeDepth{d.width, d.height, d.fx, d.fy, d.cx, d.cy, d.camera_height_m, d.tilt_rad, {}};
+  if (d.depth_mm._length > 0) r.depth.depth_mm.assign(d.depth_mm._buffer, d.depth_mm._buffer + d.depth_mm._length);
   return r;
 }
 
@@ -103,6 +106,11 @@ void fill_floors(fsnav_msg_MemoryReply& reply, const std::vector<FloorSummary>& 
 }
 
 }  // namespace
+
+bool MemoryService::leaves_episode(const fsnav_msg_EpisodeSpec& spec) const {
+  const bool same_episode = episode_id_ == spec.episode_id && (run_id_ == spec.run_id || run_id_.empty());
+  return !episode_id_.empty() && !same_episode;
+}
 
 std::optional<ResetEvent> MemoryService::on_episode(const fsnav_msg_EpisodeSpec& spec) {
   if (episode_id_ == spec.episode_id && run_id_ == spec.run_id) return std::nullopt;

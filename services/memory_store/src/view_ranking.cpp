@@ -18,7 +18,8 @@ ViewScore score_view(const Pose2& view, double hfov_rad, double query_x, double 
 }
 
 std::vector<RankedView> rank_views(const std::vector<KeyframeId>& candidates, const KeyframeStore& store, int floor,
-                                   double query_x, double query_y, const RetrievalSettings& settings, size_t limit) {
+                                   double query_x, double query_y, const RetrievalSettings& settings, size_t limit,
+                                   const SeesPoint& sees) {
   std::vector<KeyframeId> unique = candidates;  // footprints and instance supports overlap
   std::sort(unique.begin(), unique.end());
   unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
@@ -27,7 +28,8 @@ std::vector<RankedView> rank_views(const std::vector<KeyframeId>& candidates, co
     const KeyframeRecord* k = store.find(id);
     if (!k || k->floor != floor) continue;  // evicted, or a view of another floor
     const ViewScore s = score_view(k->pose, k->hfov_rad, query_x, query_y, settings);
-    if (s.admitted) ranked.push_back(RankedView{id, s.score});
+    // The gate first: the ray cast costs more than the score.
+    if (s.admitted && (!sees || sees(*k))) ranked.push_back(RankedView{id, s.score});
   }
   std::sort(ranked.begin(), ranked.end(), [](const RankedView& a, const RankedView& b) {
     return a.score != b.score ? a.score > b.score : a.id < b.id;

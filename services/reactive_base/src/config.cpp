@@ -1,8 +1,5 @@
 #include "fsnav/reactive/config.hpp"
 
-#include <filesystem>
-#include <system_error>
-
 namespace fsnav::reactive {
 namespace {
 
@@ -136,13 +133,14 @@ GateConfig load_gate(const Config& c) {
 
 MemoryConfig load_memory(const Config& c) {
   c.expect_only({"keyframe_translation_m", "keyframe_rotation_rad", "thumbnail_width", "thumbnail_height",
-                 "semantic_block"});
+                 "semantic_block", "depth_stride"});
   MemoryConfig m;
   m.keyframe_translation_m = c.get_double("keyframe_translation_m", 0.01, 100.0);
   m.keyframe_rotation_rad = c.get_double("keyframe_rotation_rad", 0.01, 6.3);
   m.thumbnail_width = c.get_int32("thumbnail_width", 8, 1024);
   m.thumbnail_height = c.get_int32("thumbnail_height", 8, 1024);
   m.semantic_block = c.get_int32("semantic_block", 1, 64);
+  m.depth_stride = c.get_int32("depth_stride", 1, 64);
   return m;
 }
 
@@ -156,12 +154,6 @@ ServiceConfig load_service(const Config& c) {
   return s;
 }
 
-EpisodeLogConfig load_episode_log(const Config& c) {
-  c.expect_only({"dir"});
-  EpisodeLogConfig e;
-  e.dir = c.get_string("dir");
-  return e;
-}
 
 }  // namespace
 
@@ -180,32 +172,8 @@ ReactiveConfig load_reactive_config(const Config& config) {
   r.gate = load_gate(config.section("gate"));
   r.memory = load_memory(config.section("memory"));
   r.service = load_service(config.section("service"));
-  r.episode_log = load_episode_log(config.section("episode_log"));
+  r.episode_log = episode_log::load_episode_log_config(config.section("episode_log"));
   return r;
-}
-
-std::string prepare_episode_log_dir(const Config& config, const EpisodeLogConfig& episode_log,
-                                    const std::optional<std::string>& override_dir,
-                                    const std::string& service_log_dir) {
-  namespace fs = std::filesystem;
-  fs::path dir;
-  std::string origin;
-  if (override_dir) {
-    dir = *override_dir;
-    origin = "flag --episode-log-dir '" + *override_dir + "'";
-  } else {
-    dir = episode_log.dir;
-    origin = config.source() + ": key 'episode_log.dir' = '" + episode_log.dir + "'";
-    if (dir.is_relative() && !dir.empty()) dir = service_log_dir.empty() ? fs::path() : fs::path(service_log_dir) / dir;
-  }
-  if (dir.empty()) return "";
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    throw ConfigError(origin + ": cannot create the directory " + dir.string() + " (" +
-                      (ec ? ec.message() : std::string("not a directory")) + ")");
-  }
-  return dir.string();
 }
 
 }  // namespace fsnav::reactive

@@ -94,7 +94,8 @@ void EpisodeRecorder::record(long step, const PerceptionOutput& out) {
 void EpisodeRecorder::record(const Decision& decision) {
   const StepTraceOut& t = decision.trace;
   trajectory_.push_back(
-      episode_log::LoggedPose{t.step, t.floor, t.pose.x, t.pose.y, t.pose.yaw, to_string(t.mode), to_string(t.action)});
+      episode_log::LoggedPose{t.step, t.floor, t.pose.x, t.pose.y, t.pose.yaw, to_string(t.mode), to_string(t.action),
+                              t.pose.z});
   stop_reason_ = decision.stop_reason;
   counters_ = decision.counters;
 }

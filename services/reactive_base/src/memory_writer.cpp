@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <set>
+#include <tuple>
+#include <algorithm>
 #include <utility>
 
 #include "fsnav/common/geometry.hpp"
@@ -10,6 +12,28 @@
 #include "fsnav/reactive/rgb_input.hpp"
 
 namespace fsnav::reactive {
+
+KeyframeDepthWrite subsample_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, int stride) {
+  KeyframeDepthWrite out;
+  if (camera.width <= 0 || camera.height <= 0 || depth_mm.size() != static_cast<size_t>(camera.width) * camera.height)
+    return out;  // the step's view was refused; its keyframe carries no depth
+  // Pixel (u', v') of the result is pixel (u'·s, v'·s) of the camera's, so the intrinsics scale by 1/s exactly.
+  int s = std::max(stride, 1);
+  auto size_at = [&](int st) { return std::pair{(camera.width + st - 1) / st, (camera.height + st - 1) / st}; };
+  while (static_cast<size_t>(size_at(s).first) * size_at(s).second > kKeyframeDepthValues) ++s;
+  std::tie(out.width, out.height) = size_at(s);
+  out.fx = camera.fx / s;
+  out.fy = camera.fy / s;
+  out.cx = camera.cx / s;
+  out.cy = camera.cy / s;
+  out.camera_height_m = camera.height_m;
+  out.tilt_rad = camera.tilt_rad;
+  out.depth_mm.reserve(static_cast<size_t>(out.width) * out.height);
+  for (int v = 0; v < out.height; ++v) {
+    for (int u = 0; u < out.width; ++u) out.depth_mm.push_back(depth_mm[static_cast<size_t>(v * s) * camera.width + u * s]);
+  }
+  return out;
+}
 
 void MemoryWriter::write(const StepInput& input, int floor, const GridTransform& grid,
                          const std::vector<VisibleCell>& visible, const std::vector<ObjectSighting>& context,
@@ -37,6 +61,7 @@ void MemoryWriter::write_keyframe(const StepInput& input, int floor, const std::
     k.hfov_rad = static_cast<float>(input.camera.hfov_rad);
     k.jpeg = encode_jpeg(resize(*rgb, config_.thumbnail_width, config_.thumbnail_height));
     k.visible_objects = context;
+    k.depth = subsample_depth(input.camera, input.depth_mm, config_.depth_stride);
     last_keyframe_pose_ = robot_.pose;
     out.keyframes.push_back(std::move(k));
   }

@@ -166,6 +166,16 @@ void fill_keyframe(fsnav_msg_Keyframe& out, const std::string& episode_id, const
   out.hfov_rad = k.hfov_rad;
   dds::assign_sequence(out.jpeg, k.jpeg);
   fill_sightings(out.visible_objects, k.visible_objects);
+  const KeyframeDepthWrite& d = k.depth;
+  out.depth.width = static_cast<uint16_t>(d.width);
+  out.depth.height = static_cast<uint16_t>(d.height);
+  out.depth.fx = static_cast<float>(d.fx);
+  out.depth.fy = static_cast<float>(d.fy);
+  out.depth.cx = static_cast<float>(d.cx);
+  out.depth.cy = static_cast<float>(d.cy);
+  out.depth.camera_height_m = static_cast<float>(d.camera_height_m);
+  out.depth.tilt_rad = static_cast<float>(d.tilt_rad);
+  dds::assign_sequence(out.depth.depth_mm, d.depth_mm);
 }
 
 void fill_semantic(fsnav_msg_SemanticObservation& out, const std::string& episode_id, const SemanticWrite& s) {

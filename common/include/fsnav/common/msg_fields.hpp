@@ -61,9 +61,13 @@ template <class F> void visit(fsnav_msg_Clock& a, fsnav_msg_Clock& b, F& f) { FI
 template <class F> void visit(fsnav_msg_ObjectSighting& a, fsnav_msg_ObjectSighting& b, F& f) {
   FIELD(category); FIELD(x); FIELD(y); FIELD(z); FIELD(score);
 }
+template <class F> void visit(fsnav_msg_KeyframeDepth& a, fsnav_msg_KeyframeDepth& b, F& f) {
+  FIELD(width); FIELD(height); FIELD(fx); FIELD(fy); FIELD(cx); FIELD(cy); FIELD(camera_height_m); FIELD(tilt_rad);
+  FIELD(depth_mm);
+}
 template <class F> void visit(fsnav_msg_Keyframe& a, fsnav_msg_Keyframe& b, F& f) {
   FIELD(episode_id); FIELD(step); FIELD(keyframe_id); FIELD(floor); FIELD(pose); FIELD(hfov_rad); FIELD(jpeg);
-  FIELD(visible_objects);
+  FIELD(visible_objects); FIELD(depth);
 }
 template <class F> void visit(fsnav_msg_CellIndex& a, fsnav_msg_CellIndex& b, F& f) { FIELD(row); FIELD(col); }
 template <class F> void visit(fsnav_msg_SemanticObservation& a, fsnav_msg_SemanticObservation& b, F& f) {

@@ -5,6 +5,8 @@
 //   occupancy.f<F>.png      8-bit: 255 free, 0 obstacle, 128 unknown (the map_server look)
 //   value.f<F>.png          16-bit: 0 never seen, else 1 + round(value·65534), value in [0, 1]
 //   rooms.f<F>.png          8-bit, one pixel per semantic block: 0 none, i = room_types[i-1]
+//   map3d.bt                memory_store's 3-D map of the episode (an OctoMap OcTree, .bt), written
+//                           by memory_store beside the base's files (fsnav/memory/map_archive.hpp)
 // Grid row r is y (cell (r, c) as in DESIGN.md §5), so the PNGs are upside down when viewed.
 // Maps are cropped to the explored area, so each floor records its own grid transform.
 #include <cstdint>
@@ -19,6 +21,7 @@ namespace fsnav::episode_log {
 
 inline constexpr const char* kEpisodeLogFormat = "fsnav-episode-log/1";
 inline constexpr const char* kEpisodeLogFile = "episode.json";
+inline constexpr const char* kMap3dFile = "map3d.bt";
 inline constexpr float kUnseenValue = -1.0f;
 
 enum class MapCell : uint8_t { Unknown = 0, Free = 1, Obstacle = 2 };
@@ -31,6 +34,7 @@ struct LoggedPose {
   double yaw = 0;
   std::string mode;    // ControlMode name ("frontier", "goal", ...)
   std::string action;  // ActionKind name ("MOVE_FORWARD", ...)
+  double z = 0;        // the pose's height (0 in logs written before it was recorded)
 };
 
 struct LoggedTrigger {

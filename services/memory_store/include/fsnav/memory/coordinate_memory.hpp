@@ -11,6 +11,7 @@
 #include "fsnav/memory/records.hpp"
 #include "fsnav/memory/semantic_grid.hpp"
 #include "fsnav/memory/view_ranking.hpp"
+#include "fsnav/voxel_map/voxel_map.hpp"
 
 namespace fsnav::memory {
 
@@ -110,13 +111,21 @@ class CoordinateMemory {
   const MemoryConfig& config() const { return config_; }
   const KeyframeStore& keyframes() const { return store_; }
   const SemanticGrid& grid() const { return grid_; }
+  // The episode's 3-D map, built from keyframe depth (docs/memory.md "The 3-D map").
+  const voxel_map::VoxelMap& map() const { return map_; }
+  // Whether keyframe `k`'s camera sees (x, y) through the 3-D map (RetrievalSettings::occlusion_check).
+  bool sees(const KeyframeRecord& k, double x, double y) const;
   size_t dropped_sightings() const { return dropped_sightings_; }
-  size_t approximate_bytes() const { return grid_.approximate_bytes() + store_.approximate_bytes(); }
+  size_t approximate_bytes() const {
+    return grid_.approximate_bytes() + store_.approximate_bytes() + map_.approximate_bytes();
+  }
 
  private:
   WriteOutcome validate(const KeyframeRecord& keyframe) const;
   WriteOutcome validate(const ObservationRecord& observation) const;
   WriteOutcome validate_floor(int floor) const;
+  WriteOutcome validate_depth(const KeyframeDepth& depth) const;
+  void insert_depth(KeyframeRecord& keyframe);
   WriteOutcome validate_sightings(const std::vector<Sighting>& sightings, const char* field) const;
   bool floor_seen(int floor) const;
   bool floor_in_range(int floor) const;
@@ -130,6 +139,7 @@ class CoordinateMemory {
   std::unordered_map<std::string, int> room_index_;
   SemanticGrid grid_;
   KeyframeStore store_;
+  voxel_map::VoxelMap map_;
   bool semantic_grid_enabled_ = true;
   size_t dropped_sightings_ = 0;
 };

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "fsnav/common/config.hpp"
+#include "fsnav/episode_log/log_dir.hpp"
 
 namespace fsnav::memory {
 
@@ -38,6 +39,21 @@ struct RetrievalSettings {
   int default_keyframes = 4;       // when MemoryQuery.max_items is 0
   int context_lines = 8;           // keyframes listed in a step context
   double wait_for_writes_s = 0.5;  // a query of step k waits at most this long for the writes of step k
+  // Occlusion-aware recall (docs/memory.md "The 3-D map"): a keyframe is a candidate view of a
+  // query point only when the ray from its camera to the point, `target_height_m` above the
+  // keyframe's floor, crosses no occupied voxel before its last `occlusion_tolerance_m`.
+  bool occlusion_check = true;
+  double occlusion_tolerance_m = 0.3;
+  double target_height_m = 0.5;
+};
+
+// The 3-D map built from keyframe depth (an OcTree) and the bounds of that depth.
+struct Map3dSettings {
+  double resolution_m = 0.2;   // voxel edge
+  double max_range_m = 5.0;    // ray-cast insertion up to here (the depth sensor's range); beyond, free space only
+  double max_depth_m = 10.0;   // a depth value above this is malformed (0 = no return)
+  int max_depth_width = 80;    // a keyframe's depth image is at most this size (the IDL holds 4800 values)
+  int max_depth_height = 60;
 };
 
 struct MontageSettings {
@@ -51,7 +67,9 @@ struct MemoryConfig {
   GridSettings grid;
   KeyframeSettings keyframes;
   RetrievalSettings retrieval;
+  Map3dSettings map3d;
   MontageSettings montage;
+  episode_log::EpisodeLogConfig episode_log;  // where each episode's map3d.bt goes (map_archive.hpp)
   std::vector<std::string> object_categories;
   std::vector<std::string> room_types;
 };

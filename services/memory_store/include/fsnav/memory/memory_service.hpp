@@ -25,6 +25,8 @@ class MemoryService {
 
   // Resets when the episode id differs from the current one; returns what was dropped.
   std::optional<ResetEvent> on_episode(const fsnav_msg_EpisodeSpec& spec);
+  // True when `spec` ends the episode the memory holds (on_episode would reset it).
+  bool leaves_episode(const fsnav_msg_EpisodeSpec& spec) const;
   WriteOutcome on_keyframe(const fsnav_msg_Keyframe& keyframe);
   WriteOutcome on_observation(const fsnav_msg_SemanticObservation& observation);
 

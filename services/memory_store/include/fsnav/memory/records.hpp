@@ -26,6 +26,17 @@ struct RoomVote {
   float probability = 0;
 };
 
+// A keyframe's subsampled depth (idl KeyframeDepth), for the 3-D map. 0×0 = none.
+struct KeyframeDepth {
+  int width = 0;
+  int height = 0;
+  double fx = 0, fy = 0, cx = 0, cy = 0;  // at this resolution
+  double camera_height_m = 0;             // optical centre above the pose's z
+  double tilt_rad = 0;
+  std::vector<uint16_t> depth_mm;  // row-major, 0 = no return; dropped once inserted into the map
+  bool empty() const { return width == 0 && height == 0 && depth_mm.empty(); }
+};
+
 // One thumbnail of the keyframe store (the fsnav/memory/keyframe write).
 struct KeyframeRecord {
   KeyframeId id = kNoKeyframe;
@@ -36,6 +47,7 @@ struct KeyframeRecord {
   double hfov_rad = 0;
   std::vector<uint8_t> jpeg;
   std::vector<Sighting> visible_objects;
+  KeyframeDepth depth;
 };
 
 // The semantics of one view over the occupancy cells it covered (fsnav/memory/observation).
@@ -64,6 +76,7 @@ enum class RejectReason {
   OversizedImage,
   UndecodableImage,
   BadFieldOfView,
+  MalformedDepth,
   PreviousEpisode,  // a late write of the episode that just ended: expected at a switch
   WrongEpisode,
 };

@@ -3,6 +3,7 @@
 // s(k) = cos(Δβ_k) − λ·d_k, admitted only when |Δβ_k| ≤ HFOV/2 and d_k is inside the
 // distance band. Δβ_k is the offset between keyframe k's heading and the bearing from k to
 // the query point; d_k the distance from k to the query point.
+#include <functional>
 #include <vector>
 
 #include "fsnav/memory/keyframe_store.hpp"
@@ -25,9 +26,13 @@ struct RankedView {
   double score = 0;
 };
 
-// Admitted candidates (ids not in the store are skipped), best first, at most `limit`.
-// Ties are broken by id so the order is deterministic.
+// Whether a keyframe's camera sees the query point (the occlusion check); empty: every one does.
+using SeesPoint = std::function<bool(const KeyframeRecord&)>;
+
+// Admitted candidates (ids not in the store are skipped) that `sees` lets through, best first,
+// at most `limit`. Ties are broken by id so the order is deterministic.
 std::vector<RankedView> rank_views(const std::vector<KeyframeId>& candidates, const KeyframeStore& store, int floor,
-                                   double query_x, double query_y, const RetrievalSettings& settings, size_t limit);
+                                   double query_x, double query_y, const RetrievalSettings& settings, size_t limit,
+                                   const SeesPoint& sees = {});
 
 }  // namespace fsnav::memory

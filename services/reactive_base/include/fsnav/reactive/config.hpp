@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "fsnav/common/config.hpp"
+#include "fsnav/episode_log/log_dir.hpp"
 
 namespace fsnav::reactive {
 
@@ -109,6 +110,7 @@ struct MemoryConfig {
   int thumbnail_width = 160;
   int thumbnail_height = 120;
   int semantic_block = 8;          // Π = ⌊Π_px / 8⌋
+  int depth_stride = 8;            // a keyframe's depth: every 8th pixel (80×60 of 640×480), widened to fit the IDL
 };
 
 // How long BaseNode waits for the slow layer within one step (wall-clock; slow_layer_waits.hpp).
@@ -121,10 +123,10 @@ struct ServiceConfig {
   int command_timeout_fast_ms = 60000;
 };
 
-// Per-episode logs for fsnav-map (docs/map.md), written at episode end only.
-struct EpisodeLogConfig {
-  std::string dir;  // empty: off; relative: under the service's --log-dir (off without one)
-};
+// Per-episode logs for fsnav-map (docs/map.md), written at episode end only; shared with
+// memory_store, which puts each episode's 3-D map beside them.
+using EpisodeLogConfig = episode_log::EpisodeLogConfig;
+using episode_log::prepare_episode_log_dir;
 
 struct ReactiveConfig {
   MapConfig map;
@@ -144,13 +146,5 @@ struct ReactiveConfig {
 // Reads every key (all are required, so the file documents every default); throws
 // ConfigError naming file, key, value and what is allowed.
 ReactiveConfig load_reactive_config(const Config& config);
-
-// The directory episode logs go to, created if needed; empty when logging is off.
-// `override_dir` (the --episode-log-dir flag, relative to the working directory) wins over
-// `episode_log.dir`; `service_log_dir` is the service's --log-dir. Throws ConfigError naming
-// the key (or flag) and the value when the directory cannot be created.
-std::string prepare_episode_log_dir(const Config& config, const EpisodeLogConfig& episode_log,
-                                    const std::optional<std::string>& override_dir,
-                                    const std::string& service_log_dir);
 
 }  // namespace fsnav::reactive

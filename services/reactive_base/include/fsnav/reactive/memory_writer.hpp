@@ -3,6 +3,7 @@
 // pose, objects in view) when the robot moved or turned far enough since the last one, and a
 // semantic observation (room probabilities, the covered cells, the non-goal objects) always.
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,14 @@
 #include "fsnav/reactive/view_scan.hpp"
 
 namespace fsnav::reactive {
+
+// idl KeyframeDepth.depth_mm holds at most this many values.
+inline constexpr size_t kKeyframeDepthValues = 4800;
+
+// Every `stride`-th pixel of the step's depth on both axes, with the intrinsics at that
+// resolution; the stride is widened until the image fits kKeyframeDepthValues. Empty (0×0)
+// when the depth does not match the camera.
+KeyframeDepthWrite subsample_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, int stride);
 
 class MemoryWriter {
  public:

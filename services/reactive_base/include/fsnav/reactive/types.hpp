@@ -167,6 +167,16 @@ struct ObjectSighting {
   float score = 0;
 };
 
+// The keyframe's depth, every `stride`-th pixel of the camera's (idl KeyframeDepth).
+struct KeyframeDepthWrite {
+  int width = 0;  // 0×0: none
+  int height = 0;
+  double fx = 0, fy = 0, cx = 0, cy = 0;  // at this resolution
+  double camera_height_m = 0;
+  double tilt_rad = 0;
+  std::vector<uint16_t> depth_mm;  // row-major, 0 = no return
+};
+
 struct KeyframeWrite {
   uint32_t keyframe_id = 0;
   long step = 0;
@@ -175,6 +185,7 @@ struct KeyframeWrite {
   float hfov_rad = 0;
   std::vector<uint8_t> jpeg;  // 160×120 thumbnail
   std::vector<ObjectSighting> visible_objects;
+  KeyframeDepthWrite depth;
 };
 
 struct CellRef {

@@ -1,0 +1,73 @@
+// The 3-D map's side of the coordinate memory: keyframe depth checked, inserted into the
+// OcTree, and the occlusion check of recall (docs/memory.md "The 3-D map").
+#include <cmath>
+
+#include "fsnav/memory/coordinate_memory.hpp"
+#include "spdlog/fmt/fmt.h"
+
+namespace fsnav::memory {
+
+namespace {
+
+Rejection malformed(std::string detail) { return Rejection{RejectReason::MalformedDepth, "depth: " + std::move(detail)}; }
+
+bool finite_positive(double v) { return std::isfinite(v) && v > 0; }
+
+}  // namespace
+
+WriteOutcome CoordinateMemory::validate_depth(const KeyframeDepth& d) const {
+  if (d.empty()) return std::nullopt;  // a keyframe without depth does not reach the map
+  const Map3dSettings& m = config_.map3d;
+  if (d.width <= 0 || d.height <= 0 || d.width > m.max_depth_width || d.height > m.max_depth_height) {
+    return malformed(fmt::format("{}x{}: allowed 1x1 to {}x{} (map3d.max_depth_width/height)", d.width, d.height,
+                                 m.max_depth_width, m.max_depth_height));
+  }
+  const size_t expected = static_cast<size_t>(d.width) * static_cast<size_t>(d.height);
+  if (d.depth_mm.size() != expected) {
+    return malformed(fmt::format("{} values, {}x{} needs {}", d.depth_mm.size(), d.width, d.height, expected));
+  }
+  if (!finite_positive(d.fx) || !finite_positive(d.fy) || !std::isfinite(d.cx) || !std::isfinite(d.cy)) {
+    return malformed(fmt::format("intrinsics fx {} fy {} cx {} cy {}: focal lengths must be positive, all finite",
+                                 d.fx, d.fy, d.cx, d.cy));
+  }
+  if (!std::isfinite(d.camera_height_m) || !std::isfinite(d.tilt_rad) || std::abs(d.tilt_rad) >= M_PI / 2) {
+    return malformed(fmt::format("camera height {} m, tilt {} rad: finite, tilt within (-pi/2, pi/2)",
+                                 d.camera_height_m, d.tilt_rad));
+  }
+  // Millimetres as uint16 cannot be NaN or negative; 0 is "no return"; above the bound is broken.
+  const double limit_mm = m.max_depth_m * 1000.0;
+  for (size_t i = 0; i < d.depth_mm.size(); ++i) {
+    if (d.depth_mm[i] > limit_mm) {
+      return malformed(fmt::format("depth_mm[{}] = {}: above map3d.max_depth_m = {} m (0 means no return)", i,
+                                   d.depth_mm[i], m.max_depth_m));
+    }
+  }
+  return std::nullopt;
+}
+
+void CoordinateMemory::insert_depth(KeyframeRecord& k) {
+  if (k.depth.empty()) return;
+  voxel_map::DepthView view;
+  view.camera = voxel_map::Point3{k.pose.x, k.pose.y, k.z + k.depth.camera_height_m};
+  view.yaw = k.pose.yaw;
+  view.tilt_rad = k.depth.tilt_rad;
+  view.width = k.depth.width;
+  view.height = k.depth.height;
+  view.fx = k.depth.fx;
+  view.fy = k.depth.fy;
+  view.cx = k.depth.cx;
+  view.cy = k.depth.cy;
+  view.depth_mm = k.depth.depth_mm;
+  map_.insert(view);
+  k.depth.depth_mm = {};  // in the map now; the store keeps the camera's geometry only
+}
+
+bool CoordinateMemory::sees(const KeyframeRecord& k, double x, double y) const {
+  const RetrievalSettings& r = config_.retrieval;
+  // A keyframe without depth has no known camera height: its ray runs level at the target's.
+  const double camera_height = k.depth.empty() ? r.target_height_m : k.depth.camera_height_m;
+  return map_.line_of_sight(voxel_map::Point3{k.pose.x, k.pose.y, k.z + camera_height},
+                            voxel_map::Point3{x, y, k.z + r.target_height_m}, r.occlusion_tolerance_m);
+}
+
+}  // namespace fsnav::memory
