@@ -56,7 +56,7 @@ TEST(EvalReport, TablesChartsAndMapLinks) {
   EXPECT_NE(md.find("Table 2: ablations on bench"), std::string::npos);
   EXPECT_NE(md.find("| Greedy Frontier | 55.00 | 22.00 | 1.00 | 0.00 | 0.0 | 15.00 |"), std::string::npos) << md;
   EXPECT_NE(md.find("[map](maps/full/E14.png)"), std::string::npos) << md;
-  EXPECT_NE(md.find("no map logged"), std::string::npos) << md;  // E15 has none
+  EXPECT_NE(md.find("| not logged | not logged | not logged |"), std::string::npos) << md;  // E15 has none
   EXPECT_NE(read_text(files.html).find("<table>"), std::string::npos);
   EXPECT_TRUE(files.warnings.empty()) << files.warnings.front();
   // Two charts for bench; mp3d-like has no arm to compare, so only its SR-calls plot.
@@ -198,6 +198,23 @@ TEST(EvalReport, MapRendererHookIsCalledForMissingMaps) {
   EXPECT_TRUE(std::filesystem::exists(map_path(dir.path().string(), "full", "E14")));
   EXPECT_FALSE(std::filesystem::exists(map_path(dir.path().string(), "full", "E15")));  // one per class
   EXPECT_NE(read_text(files.markdown).find("[map](maps/full/E14.png)"), std::string::npos);
+}
+
+TEST(EvalReport, The3dViewAndItsBtAreRenderedAndLinkedBesideTheMap) {
+  TempDir dir;
+  ReportOptions options;
+  options.gnuplot.clear();
+  options.bootstrap = {200, 1};
+  options.maps_per_class = 1;
+  // A stand-in for fsnav-map --3d: writes {png} and copies the .bt to {bt}.
+  const std::string source = dir.file("source.bin");
+  testing::write_text(source, "fake");
+  options.map3d_command = {"/bin/sh", "-c", "cp \"$0\" \"$1\" && cp \"$0\" \"$2\"", source, "{png}", "{bt}"};
+  const ReportFiles files = write_report(records(), catalog(), dir.path().string(), options);
+  const std::string md = read_text(files.markdown);
+  EXPECT_NE(md.find("| not logged | [3-D](maps/full/E14.3d.png) | [.bt](maps/full/E14.bt) |"), std::string::npos)
+      << md;
+  EXPECT_NE(read_text(files.html).find("<a href=\"maps/full/E14.bt\">.bt</a>"), std::string::npos);
 }
 
 TEST(EvalReport, TerminalTablesListEveryArm) {

@@ -2,3 +2,4 @@ fsnav_test(map episode_log LIBS fsnav_reactive)
 fsnav_test(map render LIBS fsnav_map)
 fsnav_test(map malformed LIBS fsnav_map)
 add_dependencies(test_map_malformed fsnav-map)  # ExecutableExitCodes runs the binary
+fsnav_test(map map3d LIBS fsnav_map fsnav_voxel_map)

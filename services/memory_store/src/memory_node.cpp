@@ -7,6 +7,7 @@
 #include "fsnav/common/dds/request_reply.hpp"
 #include "fsnav/common/dds/waitset.hpp"
 #include "fsnav/common/topics.hpp"
+#include "fsnav/memory/map_archive.hpp"
 #include "fsnav/memory/memory_service.hpp"
 #include "fsnav/memory/query_queue.hpp"
 
@@ -22,8 +23,21 @@ void log_rejection(const MemoryService& service, const char* what, unsigned long
               to_string(rejection.reason), rejection.detail, service.rejected_total());
 }
 
+void save_map(const MapArchive& archive, const MemoryService& service) {
+  if (!archive.enabled() || service.episode_id().empty()) return;
+  const auto saved = archive.save(service.episode_id(), service.memory().map());
+  if (saved) {
+    spdlog::info("episode {}: 3-D map ({} nodes) saved to {}", service.episode_id(), service.memory().map().node_count(),
+                 *saved);
+  } else {
+    spdlog::error("episode {}: 3-D map not saved: {}", service.episode_id(), saved.error());
+  }
+}
+
 // The newest episode spec by source time: a late joiner is replayed up to four, by instance.
-void follow_episode(dds::Reader<fsnav_msg_EpisodeSpec>& reader, MemoryService& service, dds_time_t& applied_at) {
+// The episode it ends has its map saved first.
+void follow_episode(dds::Reader<fsnav_msg_EpisodeSpec>& reader, MemoryService& service, const MapArchive& archive,
+                    dds_time_t& applied_at) {
   const dds::Received<fsnav_msg_EpisodeSpec>* newest = nullptr;
   auto specs = reader.take_all();
   for (const auto& s : specs) {
@@ -32,6 +46,7 @@ void follow_episode(dds::Reader<fsnav_msg_EpisodeSpec>& reader, MemoryService& s
   }
   if (!newest) return;
   applied_at = newest->info.source_timestamp;
+  if (service.leaves_episode(*newest->data)) save_map(archive, service);
   if (auto reset = service.on_episode(*newest->data)) {
     spdlog::info("episode {} (semantic grid {}): memory reset, dropped {} keyframes, {} cells, {:.1f} MiB of '{}'",
                  service.episode_id(), service.memory().semantic_grid_enabled() ? "on" : "off", reset->keyframes,
@@ -42,8 +57,9 @@ void follow_episode(dds::Reader<fsnav_msg_EpisodeSpec>& reader, MemoryService& s
 }  // namespace
 
 struct MemoryNode::Io {
-  Io(dds::Participant& participant, const MemoryConfig& config)
+  Io(dds::Participant& participant, const MemoryConfig& config, std::string episode_log_dir)
       : service(config),
+        archive(std::move(episode_log_dir)),
         episodes(participant, topics::kEpisodeSpec),
         keyframes(participant, topics::kKeyframe),
         observations(participant, topics::kMemoryObservation),
@@ -74,7 +90,7 @@ struct MemoryNode::Io {
     });
   }
 
-  void follow() { follow_episode(episodes, service, episode_applied_at); }
+  void follow() { follow_episode(episodes, service, archive, episode_applied_at); }
 
   void send(const fsnav_msg_MemoryQuery& query, fsnav_msg_MemoryReply& reply, bool on_time) {
     if (!on_time) {
@@ -88,6 +104,7 @@ struct MemoryNode::Io {
   }
 
   MemoryService service;
+  MapArchive archive;
   dds::Reader<fsnav_msg_EpisodeSpec> episodes;
   dds::Reader<fsnav_msg_Keyframe> keyframes;
   dds::Reader<fsnav_msg_SemanticObservation> observations;
@@ -98,10 +115,10 @@ struct MemoryNode::Io {
   dds_time_t episode_applied_at = 0;
 };
 
-MemoryNode::MemoryNode(dds::Participant& participant, const MemoryConfig& config)
-    : io_(std::make_unique<Io>(participant, config)) {}
+MemoryNode::MemoryNode(dds::Participant& participant, const MemoryConfig& config, std::string episode_log_dir)
+    : io_(std::make_unique<Io>(participant, config, std::move(episode_log_dir))) {}
 
-MemoryNode::~MemoryNode() = default;
+MemoryNode::~MemoryNode() { save_map(io_->archive, io_->service); }
 
 void MemoryNode::poll() {
   // While a query waits for writes, look again soon; its writes wake the waitset anyway.

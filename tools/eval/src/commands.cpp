@@ -179,6 +179,7 @@ void print_and_report(const Settings& settings, const std::vector<EpisodeRecord>
   options.bootstrap = settings.eval.bootstrap;
   options.maps_per_class = settings.eval.maps_per_class;
   options.map_command = settings.eval.map_command;
+  options.map3d_command = settings.eval.map3d_command;
   options.log_dir = (fs::path(out_dir) / "logs").string();
   const auto files = write_report(records, settings.arms, out_dir, options);
   spdlog::info("report: {} and {} ({} figures)", files.markdown, files.html, files.figures.size());

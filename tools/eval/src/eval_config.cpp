@@ -41,10 +41,11 @@ EvalConfig load_eval_config(const Config& config) {
   stack.expect_only({"bin_dir"});
   c.stack_bin_dir = stack.get_string("bin_dir", "");
   const Config report = config.section("report");
-  report.expect_only({"gnuplot", "maps_per_class", "map_command"});
+  report.expect_only({"gnuplot", "maps_per_class", "map_command", "map3d_command"});
   c.gnuplot = report.get_string("gnuplot", "gnuplot");
   c.maps_per_class = static_cast<int>(report.get_int("maps_per_class", 0, 100));
   c.map_command = report.get_string_list("map_command");
+  c.map3d_command = report.get_string_list("map3d_command");
   return c;
 }
 

@@ -256,14 +256,17 @@ std::string substitute(std::string text, const std::map<std::string, std::string
   return text;
 }
 
-void render_map(const ReportOptions& options, const EpisodeRecord& r, const std::string& png,
-                std::vector<std::string>& warnings) {
+void render_map(const ReportOptions& options, const std::vector<std::string>& command, const EpisodeRecord& r,
+                const std::string& png, std::vector<std::string>& warnings) {
   fs::create_directories(fs::path(png).parent_path());
-  const std::map<std::string, std::string> values{
-      {"{episode}", r.episode_id}, {"{arm}", r.arm}, {"{log_dir}", options.log_dir}, {"{png}", png}};
+  const std::map<std::string, std::string> values{{"{episode}", r.episode_id},
+                                                  {"{arm}", r.arm},
+                                                  {"{log_dir}", options.log_dir},
+                                                  {"{png}", png},
+                                                  {"{bt}", fs::path(png).replace_extension("").replace_extension(".bt").string()}};
   ProcessSpec spec;
-  spec.program = substitute(options.map_command.front(), values);
-  for (size_t i = 1; i < options.map_command.size(); ++i) spec.args.push_back(substitute(options.map_command[i], values));
+  spec.program = substitute(command.front(), values);
+  for (size_t i = 1; i < command.size(); ++i) spec.args.push_back(substitute(command[i], values));
   try {
     Process process(spec);
     const auto status = process.wait(std::chrono::seconds(60));
@@ -276,7 +279,8 @@ void render_map(const ReportOptions& options, const EpisodeRecord& r, const std:
 // Failed episodes of full (or of the first arm), a few per class, with their maps.
 Table table_maps(const BenchmarkStatistics& b, const std::vector<EpisodeRecord>& records, const std::string& out_dir,
                  const ReportOptions& options, std::vector<std::string>& warnings) {
-  Table t{"Top-down maps of chosen failures on " + b.benchmark, {"episode", "arm", "failure", "steps", "map"}, {}};
+  Table t{"Top-down maps and 3-D views of chosen failures on " + b.benchmark,
+          {"episode", "arm", "failure", "steps", "map", "3-D view", "3-D map (.bt)"}, {}};
   if (b.statistics.arms.empty()) return t;
   const bool has_reference = std::any_of(b.statistics.arms.begin(), b.statistics.arms.end(),
                                          [](const ArmSummary& s) { return s.arm == kReferenceArm; });
@@ -286,14 +290,26 @@ Table table_maps(const BenchmarkStatistics& b, const std::vector<EpisodeRecord>&
     if (r.benchmark != b.benchmark || r.arm != arm || !r.ok() || r.success) continue;
     if (shown[r.failure]++ >= options.maps_per_class) continue;
     const std::string png = map_path(out_dir, r.arm, r.episode_id);
-    if (!fs::exists(png) && !options.map_command.empty()) render_map(options, r, png, warnings);
-    const std::string link = fs::exists(png) ? fs::relative(png, out_dir).string() : "";
-    t.rows.push_back({r.episode_id, r.arm, to_string(r.failure), std::to_string(r.steps), link});
+    if (!fs::exists(png) && !options.map_command.empty()) render_map(options, options.map_command, r, png, warnings);
+    const std::string png3d = fs::path(png).replace_extension(".3d.png").string();
+    const std::string bt = fs::path(png).replace_extension(".bt").string();
+    if (!fs::exists(png3d) && !options.map3d_command.empty())
+      render_map(options, options.map3d_command, r, png3d, warnings);
+    auto link = [&](const std::string& path) { return fs::exists(path) ? fs::relative(path, out_dir).string() : ""; };
+    t.rows.push_back({r.episode_id, r.arm, to_string(r.failure), std::to_string(r.steps), link(png), link(png3d),
+                      link(bt)});
   }
   return t;
 }
 
-std::string markdown_link(const std::string& path) { return path.empty() ? "no map logged" : "[map](" + path + ")"; }
+// The three map columns of a table_maps row: (label, path) of the top-down map, the 3-D view and its .bt.
+std::vector<std::pair<std::string, std::string>> map_links(const std::vector<std::string>& row) {
+  return {{"map", row[4]}, {"3-D", row[5]}, {".bt", row[6]}};
+}
+
+std::string markdown_link(const std::string& label, const std::string& path) {
+  return path.empty() ? "not logged" : "[" + label + "](" + path + ")";
+}
 
 const char* kStyle =
     "<style>body{font-family:sans-serif;max-width:72em;margin:2em auto;}table{border-collapse:collapse;margin:1em 0;}"
@@ -394,15 +410,19 @@ ReportFiles write_report(const std::vector<EpisodeRecord>& records, const ArmCat
     }
     Table maps = table_maps(b, records, out_dir, options, files.warnings);
     if (maps.rows.empty()) continue;
-    for (auto& row : maps.rows) row.back() = markdown_link(row.back());
-    md += to_markdown(maps);
     html += "<h3>" + html_escape(maps.title) + "</h3>\n<ul>\n";
     for (const auto& row : maps.rows) {
-      const std::string link = row.back().rfind("[map](", 0) == 0 ? row.back().substr(6, row.back().size() - 7) : "";
-      html += "<li>" + html_escape(row[0] + " (" + row[2] + ", " + row[3] + " steps)") +
-              (link.empty() ? " - no map logged" : ": <a href=\"" + html_escape(link) + "\">map</a>") + "</li>\n";
+      html += "<li>" + html_escape(row[0] + " (" + row[2] + ", " + row[3] + " steps)");
+      for (const auto& [label, path] : map_links(row))
+        html += path.empty() ? " - no " + label : " <a href=\"" + html_escape(path) + "\">" + html_escape(label) + "</a>";
+      html += "</li>\n";
     }
     html += "</ul>\n";
+    for (auto& row : maps.rows) {
+      const auto links = map_links(row);
+      for (size_t i = 0; i < links.size(); ++i) row[4 + i] = markdown_link(links[i].first, links[i].second);
+    }
+    md += to_markdown(maps);
   }
   html += "</body></html>\n";
   files.markdown = (fs::path(out_dir) / "report.md").string();

@@ -6,6 +6,7 @@
 
 #include "fsnav/common/command_line.hpp"
 #include "fsnav/map/render.hpp"
+#include "fsnav/map/render3d.hpp"
 
 namespace fsnav::map {
 namespace {
@@ -20,10 +21,13 @@ const Tool kMap{
                             {"--episode", "ID", "EPISODE_LOG holds all episode logs: draw this episode's"},
                             {"--building", "PATH", "the building JSON (default: the path the episode was run with)"},
                             {"--buildings", "DIR", "look the building up by name in DIR (DIR/<name>.json or "
-                                                   "DIR/<name>/<name>.json)"}},
+                                                   "DIR/<name>/<name>.json)"},
+                            {"--3d", "", "draw the episode's 3-D map (memory_store's map3d.bt in the log) in perspective"},
+                            {"--bt", "FILE", "with --3d: this .bt instead of the log's map3d.bt"},
+                            {"--bt-out", "FILE", "with --3d: also copy the .bt drawn to FILE (for reports)"}},
                   .required = {"--out"}}},
     .notes = "EPISODE_LOG is an episode log directory (reactive_base episode_log.dir/<episode>), or with --episode ID\n"
-             "the directory holding all episode logs.\n"
+             "the directory holding all episode logs. A .bt that is not a whole OctoMap OcTree is refused with the reason.\n"
              "exit status: 0 written, 1 a log, building or render error, 2 a usage error",
 };
 
@@ -34,6 +38,9 @@ struct Args {
   std::optional<std::string> episode;
   std::optional<std::string> building;
   std::optional<std::string> buildings_dir;
+  bool three_d = false;
+  std::optional<std::string> bt;
+  std::optional<std::string> bt_out;
 };
 
 Args args_of(const CommandLine& line) {
@@ -44,6 +51,10 @@ Args args_of(const CommandLine& line) {
   a.episode = line.value("--episode");
   a.building = line.value("--building");
   a.buildings_dir = line.value("--buildings");
+  a.three_d = line.has("--3d");
+  a.bt = line.value("--bt");
+  a.bt_out = line.value("--bt-out");
+  if ((a.bt || a.bt_out) && !a.three_d) throw CommandLineError("--bt and --bt-out need --3d");
   return a;
 }
 
@@ -60,6 +71,49 @@ std::optional<std::string> building_path(const Args& a, const std::string& logge
   return std::nullopt;
 }
 
+bool write_picture(const std::string& path, const Image& image, std::ostream& err) {
+  const fs::path out_path(path);
+  if (out_path.has_parent_path()) {
+    std::error_code ec;
+    fs::create_directories(out_path.parent_path(), ec);
+  }
+  if (!write_file(path, encode_png(image))) {
+    err << "fsnav-map: " << path << ": cannot write\n";
+    return false;
+  }
+  return true;
+}
+
+int run_3d(const Args& a, const std::string& dir, const episode_log::EpisodeLog& log, std::ostream& out,
+           std::ostream& err) {
+  const std::string bt = a.bt ? *a.bt : (fs::path(dir) / episode_log::kMap3dFile).string();
+  const auto bytes = read_file(bt);
+  if (!bytes) {
+    err << "fsnav-map: " << bt << ": " << bytes.error() << "\n";
+    return 1;
+  }
+  auto map = voxel_map::VoxelMap::from_bt(std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()));
+  if (!map) {
+    err << "fsnav-map: " << bt << ": refused: " << map.error() << "\n";
+    return 1;
+  }
+  Render3dOptions options;
+  options.title = log.episode_id;
+  const auto picture = render_map3d(*map, log.trajectory, options);
+  if (!picture) {
+    err << "fsnav-map: " << bt << ": " << picture.error() << "\n";
+    return 1;
+  }
+  if (!write_picture(a.out, *picture, err)) return 1;
+  if (a.bt_out && !write_file(*a.bt_out, *bytes)) {
+    err << "fsnav-map: " << *a.bt_out << ": cannot write\n";
+    return 1;
+  }
+  out << a.out << ": " << log.episode_id << " in 3-D from " << bt << ", " << picture->width << "×" << picture->height
+      << " px\n";
+  return 0;
+}
+
 int run(const Args& a, std::ostream& out, std::ostream& err) {
   const std::string dir = a.episode ? (fs::path(a.log) / episode_log::episode_log_dirname(*a.episode)).string() : a.log;
   const auto log = episode_log::read_episode_log(dir);
@@ -67,6 +121,7 @@ int run(const Args& a, std::ostream& out, std::ostream& err) {
     err << "fsnav-map: " << log.error() << "\n";
     return 1;
   }
+  if (a.three_d) return run_3d(a, dir, *log, out, err);
   std::optional<building::Building> building;
   if (const auto path = building_path(a, log->building)) {
     auto loaded = building::load_building(*path);
@@ -86,15 +141,7 @@ int run(const Args& a, std::ostream& out, std::ostream& err) {
     err << "fsnav-map: " << picture.error() << "\n";
     return 1;
   }
-  const fs::path out_path(a.out);
-  if (out_path.has_parent_path()) {
-    std::error_code ec;
-    fs::create_directories(out_path.parent_path(), ec);
-  }
-  if (!write_file(a.out, encode_png(picture->image))) {
-    err << "fsnav-map: " << a.out << ": cannot write\n";
-    return 1;
-  }
+  if (!write_picture(a.out, picture->image, err)) return 1;
   out << a.out << ": " << log->episode_id << " floor " << picture->floor << ", " << picture->image.width << "×"
       << picture->image.height << " px\n";
   return 0;

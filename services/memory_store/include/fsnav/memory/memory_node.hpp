@@ -2,6 +2,7 @@
 // memory_store's DDS adapter: wires the topics of DESIGN.md §3 to the coordinate-anchored
 // memory (MemoryService). Every handler first follows the episode, so writes of a new
 // episode never meet the old one; a query waits in the QueryQueue for the writes of its step.
+// Leaving an episode (a new one, or shutdown) saves its 3-D map into the episode log.
 #include <memory>
 
 #include "fsnav/common/dds/participant.hpp"
@@ -11,7 +12,9 @@ namespace fsnav::memory {
 
 class MemoryNode {
  public:
-  MemoryNode(dds::Participant& participant, const MemoryConfig& config);
+  // `episode_log_dir`: where each episode's 3-D map is saved when the memory leaves it
+  // (MapArchive); empty: not saved.
+  MemoryNode(dds::Participant& participant, const MemoryConfig& config, std::string episode_log_dir = {});
   ~MemoryNode();
   MemoryNode(const MemoryNode&) = delete;
   MemoryNode& operator=(const MemoryNode&) = delete;

@@ -26,6 +26,7 @@ struct EvalConfig {
   std::string gnuplot = "gnuplot";
   int maps_per_class = 2;
   std::vector<std::string> map_command;
+  std::vector<std::string> map3d_command;
 };
 
 EvalConfig load_eval_config(const Config& config);

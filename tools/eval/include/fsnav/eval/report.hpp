@@ -2,7 +2,8 @@
 // The paper's tables and figures from a results file: Table 1 (SR/SPL per benchmark),
 // Table 2 (ablations: SR, SPL, Calls, Img, Think, with the paired statistics against
 // full), the SR-against-calls plot, the failure-decomposition bar chart (PNG through
-// gnuplot) and links to per-episode top-down maps, as report.md and report.html.
+// gnuplot) and links to per-episode top-down maps and 3-D views (with their .bt), as
+// report.md and report.html.
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct ReportOptions {
   // Optional map renderer, run for a chosen episode whose map is not there yet. Each
   // argument may hold {episode} {arm} {log_dir} {png}; empty: only existing maps are linked.
   std::vector<std::string> map_command;
+  // The same for the episode's 3-D view: {png} the perspective picture, {bt} where the renderer
+  // copies the episode's map3d.bt (fsnav-map --3d --bt-out); the report links both.
+  std::vector<std::string> map3d_command;
   std::string log_dir;  // where the stack's episode logs are, for {log_dir}
 };
 
