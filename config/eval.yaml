@@ -27,5 +27,4 @@ report:
   map_command: [build/bin/fsnav-map, "{log_dir}/episodes", --episode, "{arm}/{episode}", --out, "{png}"]
   # The same episode's 3-D view (memory_store's map3d.bt in its log), with the .bt copied beside
   # it as {bt} so the report links both; empty: link existing ones only.
-  map3d_command: [build/bin/fsnav-map, "{log_dir}/episodes", --episode, "{arm}/{episode}", --3d, --out, "{png}",
-                  --bt-out, "{bt}"]
+  map3d_command: [build/bin/fsnav-map, "{log_dir}/episodes", --episode, "{arm}/{episode}", --3d, --out, "{png}", --bt-out, "{bt}"]

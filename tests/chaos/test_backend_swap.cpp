@@ -26,6 +26,7 @@ class BackendSwap : public ChaosStack {
       edit_config(config / "eval.yaml", "max_steps: *[0-9]+", "max_steps: 150");
       edit_config(config / "eval.yaml", "gnuplot: *[^ #\n]+", "gnuplot: \"\"");
       edit_config(config / "eval.yaml", "map_command: *\\[[^\n]*\\]", "map_command: []");
+      edit_config(config / "eval.yaml", "map3d_command: *\\[[^\n]*\\]", "map3d_command: []");
     }));
     write_episode_file();
   }

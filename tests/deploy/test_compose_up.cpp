@@ -71,6 +71,7 @@ class ComposeUp : public ::testing::Test {
     edit_config(config / "eval.yaml", "max_steps: *[0-9]+", "max_steps: 200");
     edit_config(config / "eval.yaml", "gnuplot: *[^ #\n]+", "gnuplot: \"\"");
     edit_config(config / "eval.yaml", "map_command: *\\[[^\n]*\\]", "map_command: []");
+    edit_config(config / "eval.yaml", "map3d_command: *\\[[^\n]*\\]", "map3d_command: []");
   }
 
   // A compose file over the shipped one: this run's config and work folder in every

@@ -55,6 +55,7 @@ void write_configs(const fs::path& config, const fs::path& work) {
   edit_config(config / "eval.yaml", "last: *[0-9]+", "last: 225");
   edit_config(config / "eval.yaml", "gnuplot: *[^ #\n]+", "gnuplot: \"\"");
   edit_config(config / "eval.yaml", "map_command: *\\[[^\n]*\\]", "map_command: []");
+  edit_config(config / "eval.yaml", "map3d_command: *\\[[^\n]*\\]", "map3d_command: []");
 }
 
 // The first kEpisodes short episodes the sim's sampler draws in a small generated building,

@@ -111,6 +111,7 @@ class FastddsReader : public ::testing::Test {
     edit_config(config_ / "eval.yaml", "max_steps: *[0-9]+", "max_steps: 150");
     edit_config(config_ / "eval.yaml", "gnuplot: *[^ #\n]+", "gnuplot: \"\"");
     edit_config(config_ / "eval.yaml", "map_command: *\\[[^\n]*\\]", "map_command: []");
+    edit_config(config_ / "eval.yaml", "map3d_command: *\\[[^\n]*\\]", "map3d_command: []");
   }
 
   // The first short episodes the sim's sampler draws in a small generated building.

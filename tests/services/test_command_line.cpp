@@ -214,6 +214,8 @@ TEST(ToolCommandLine, TheLinesPassedTodayAreKnown) {
       {"fsnav-eval", {"audit", "--results", "r.jsonl", "--episode-logs", "d"}},
       {"fsnav-map", {"logs/episodes", "--episode", "full/E1", "--out", "m.png", "--floor", "-1", "--building", "b.json",
                      "--buildings", "d"}},
+      {"fsnav-map", {"logs/episodes", "--episode", "full/E1", "--3d", "--out", "m.3d.png", "--bt-out", "m.bt"}},
+      {"fsnav-map", {"logs/episodes/full_E1", "--3d", "--bt", "map3d.bt", "--out", "m.3d.png"}},
       {"fsnav-ctl", {"--config-dir", "config", "--address", "127.0.0.1:1", "--token-file", "t", "--timeout", "2",
                      "set-backend", "replay", "--config", "c.yaml"}},
       {"fsnav-spy", {"--domain", "3", "list", "--json", "--wait", "5"}},
