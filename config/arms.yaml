@@ -51,5 +51,13 @@ arms:
     semantic_grid: true
     rescan: false
     slow_layer: false
+  no_occlusion_check:
+    label: "w/o Occlusion Check"
+    frontier_choice: deliberate_far
+    evidence: adaptive
+    semantic_grid: true
+    rescan: true
+    slow_layer: true
+    occlusion_check: false    # memory recall ignores its 3-D map (optional key, default true; issue 18)
 # What `fsnav-eval run` uses without --arms.
 default: [full, greedy_frontier, always_deliberate, one_shot, no_semantic_grid, no_rescan, reactive_only]

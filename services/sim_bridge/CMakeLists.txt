@@ -14,6 +14,7 @@ add_library(fsnav_sim STATIC
   src/running_episode.cpp
   src/segmenter.cpp
   src/shading.cpp
+  src/recall_audit.cpp
   src/service.cpp)
 target_include_directories(fsnav_sim PUBLIC include PRIVATE src)
 target_link_libraries(fsnav_sim PUBLIC fsnav_building fsnav_episodes fsnav_common nlohmann_json::nlohmann_json PRIVATE fsnav_warnings)

@@ -74,6 +74,18 @@ TEST(EvalRecords, FallbackCausesRoundTripAndMustAddUp) {
   expect_rejected(with(R"("fallbacks":1})", R"("fallbacks":1,"fallback_causes":["budget"]})"), "must be an object");
 }
 
+TEST(EvalRecords, TheRecallAuditRoundTripsAndCannotSeeMoreThanItRecalled) {
+  const std::string line =
+      with(R"("fallbacks":1})", R"("fallbacks":1,"recalled_views":12,"recalled_views_in_sight":5})");
+  const EpisodeRecord r = parse_record(line, "x");
+  EXPECT_EQ(r.counters.recalled_views, 12);
+  EXPECT_EQ(r.counters.recalled_views_in_sight, 5);
+  EXPECT_EQ(to_json_line(parse_record(to_json_line(r), "y")), to_json_line(r));
+  EXPECT_EQ(parse_record(kGood, "x").counters.recalled_views, 0) << "a line without it (an older file) reads 0";
+  expect_rejected(with(R"("fallbacks":1})", R"("fallbacks":1,"recalled_views":2,"recalled_views_in_sight":3})"),
+                  "exceeds recalled_views (2)");
+}
+
 const std::string kEnd = R"(,"dts_m":1.25,"end_pose":[3.5,-2,1.5],"end_floor":1,"goal_distance_m":1.4})";
 
 TEST(EvalRecords, EndStateAndRuleRoundTrip) {

@@ -184,12 +184,18 @@ TEST(EvalReport, WithoutGnuplotTheReportIsStillWritten) {
   EXPECT_NE(read_text(files.markdown).find("Table 2"), std::string::npos);
 }
 
-TEST(EvalReport, MapRendererHookIsCalledForMissingMaps) {
-  TempDir dir;
+// No charts, a quick bootstrap, one map per failure class: what the map-hook tests need.
+ReportOptions one_map_per_class() {
   ReportOptions options;
   options.gnuplot.clear();
   options.bootstrap = {200, 1};
   options.maps_per_class = 1;
+  return options;
+}
+
+TEST(EvalReport, MapRendererHookIsCalledForMissingMaps) {
+  TempDir dir;
+  ReportOptions options = one_map_per_class();
   // A stand-in renderer: copies a file to {png}.
   const std::string source = dir.file("source.png");
   testing::write_text(source, "fake png");
@@ -202,10 +208,7 @@ TEST(EvalReport, MapRendererHookIsCalledForMissingMaps) {
 
 TEST(EvalReport, The3dViewAndItsBtAreRenderedAndLinkedBesideTheMap) {
   TempDir dir;
-  ReportOptions options;
-  options.gnuplot.clear();
-  options.bootstrap = {200, 1};
-  options.maps_per_class = 1;
+  ReportOptions options = one_map_per_class();
   // A stand-in for fsnav-map --3d: writes {png} and copies the .bt to {bt}.
   const std::string source = dir.file("source.bin");
   testing::write_text(source, "fake");

@@ -241,7 +241,7 @@ class Driver {
     spec->max_steps = max_steps;
     spec->seed = 11;
     spec->ablation =
-        fsnav_msg_AblationSwitches{fsnav_msg_FRONTIER_DELIBERATE_FAR, fsnav_msg_EVIDENCE_ADAPTIVE, true, true, true};
+        fsnav_msg_AblationSwitches{fsnav_msg_FRONTIER_DELIBERATE_FAR, fsnav_msg_EVIDENCE_ADAPTIVE, true, true, true, true};
     if (!specs_.wait_for_readers(1, 15s)) return ::testing::AssertionFailure() << "nobody reads episode specs";
     specs_.write(spec);
     const auto until = std::chrono::steady_clock::now() + 20s;

@@ -22,15 +22,7 @@ namespace fs = std::filesystem;
 void add_floor(voxel_map::VoxelMap& map, int floor) {
   static const fsnav::testing::WallDepth wall;
   static const std::vector<uint16_t> depth = wall.at(3.05);
-  voxel_map::DepthView view;
-  view.camera = voxel_map::Point3{1.0, 2.0, 3.0 * floor + 0.88};
-  view.width = wall.width;
-  view.height = wall.height;
-  view.fx = view.fy = wall.fx();
-  view.cx = wall.cx();
-  view.cy = wall.cy();
-  view.depth_mm = depth;
-  map.insert(view);
+  map.insert(wall.view(voxel_map::Point3{1.0, 2.0, 3.0 * floor + 0.88}, depth));
 }
 
 struct Map3dFixture : ::testing::Test {

@@ -73,6 +73,7 @@ inline dds::Sample<fsnav_msg_EpisodeSpec> episode_sample(const std::string& epis
   spec->ablation.semantic_grid = semantic_grid;
   spec->ablation.rescan = true;
   spec->ablation.slow_layer = true;
+  spec->ablation.occlusion_check = true;
   return spec;
 }
 

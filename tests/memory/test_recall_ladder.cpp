@@ -158,6 +158,22 @@ TEST(OcclusionCheck, TheSameKeyframeIsRecalledWithTheCheckOff) {
   EXPECT_EQ(beyond.rung, RecallRung::ExactFootprint);
 }
 
+TEST(OcclusionCheck, TheArmSwitchTurnsItOffForOneEpisode) {
+  CoordinateMemory memory = memory_with_wall(true);
+  memory.reset(true, /*occlusion_check=*/false);  // the no_occlusion_check arm's episode spec
+  EXPECT_FALSE(memory.occlusion_check_enabled());
+  ASSERT_FALSE(memory.add_keyframe(fixtures::facing_wall(keyframe(1, 0, 1.0, 5.0, 0.0, 1), 2.05)));
+  ASSERT_FALSE(memory.add_observation(observation(0, 1, square(test_grid(), 2.0, 4.8, 5.2, 5.6), {{"kitchen", 1}})));
+  EXPECT_EQ(memory.retrieve(at(4.5, 5.1)).keyframes.size(), 1u);
+  memory.reset(true, true);
+  EXPECT_TRUE(memory.occlusion_check_enabled());
+  MemoryConfig off = fixtures::small_config();
+  off.retrieval.occlusion_check = false;
+  CoordinateMemory config_off(off);
+  config_off.reset(true, true);
+  EXPECT_FALSE(config_off.occlusion_check_enabled()) << "the config's switch wins over the arm's";
+}
+
 TEST(OcclusionCheck, TheDiscoveryFrameRungAppliesItToo) {
   for (const bool check : {true, false}) {
     MemoryConfig config = fixtures::small_config();

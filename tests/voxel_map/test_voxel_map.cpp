@@ -14,15 +14,7 @@ VoxelMap wall_map(double wall_m = 2.05) {
   static std::vector<uint16_t> depth;
   depth = wall.at(wall_m);
   VoxelMap map(MapSettings{0.1, 5.0});
-  DepthView view;
-  view.camera = Point3{0, 0, 1};
-  view.width = wall.width;
-  view.height = wall.height;
-  view.fx = view.fy = wall.fx();
-  view.cx = wall.cx();
-  view.cy = wall.cy();
-  view.depth_mm = depth;
-  map.insert(view);
+  map.insert(wall.view(Point3{0, 0, 1}, depth));
   return map;
 }
 

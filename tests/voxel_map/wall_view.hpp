@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "fsnav/voxel_map/voxel_map.hpp"
+
 namespace fsnav::testing {
 
 struct WallDepth {
@@ -17,6 +19,18 @@ struct WallDepth {
   // Every pixel `distance_m` away (0: no return anywhere).
   std::vector<uint16_t> at(double distance_m) const {
     return std::vector<uint16_t>(static_cast<size_t>(width) * height, static_cast<uint16_t>(std::lround(distance_m * 1000)));
+  }
+  // The view of `depth` (kept alive by the caller) from a level camera at `camera` facing +x.
+  voxel_map::DepthView view(const voxel_map::Point3& camera, const std::vector<uint16_t>& depth) const {
+    voxel_map::DepthView v;
+    v.camera = camera;
+    v.width = width;
+    v.height = height;
+    v.fx = v.fy = fx();
+    v.cx = cx();
+    v.cy = cy();
+    v.depth_mm = depth;
+    return v;
   }
 };
 

@@ -57,14 +57,16 @@ CoordinateMemory::CoordinateMemory(MemoryConfig config)
       room_index_(index_of(config_.room_types)),
       grid_(config_.grid, config_.room_types.size()),
       store_(config_.keyframes.per_floor_capacity),
-      map_(voxel_map::MapSettings{config_.map3d.resolution_m, config_.map3d.max_range_m}) {}
+      map_(voxel_map::MapSettings{config_.map3d.resolution_m, config_.map3d.max_range_m}),
+      occlusion_check_enabled_(config_.retrieval.occlusion_check) {}
 
-void CoordinateMemory::reset(bool semantic_grid) {
+void CoordinateMemory::reset(bool semantic_grid, bool occlusion_check) {
   grid_.clear();
   store_.clear();
   map_.clear();
   dropped_sightings_ = 0;
   semantic_grid_enabled_ = semantic_grid;
+  occlusion_check_enabled_ = config_.retrieval.occlusion_check && occlusion_check;
 }
 
 WriteOutcome CoordinateMemory::validate_floor(int floor) const {

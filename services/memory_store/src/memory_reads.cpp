@@ -62,7 +62,7 @@ void CoordinateMemory::recall_ladder(const RetrievalQuery& query, const std::vec
   };
   // Every rung: a view whose ray to the point meets a wall is no view of it (off: the ablation).
   SeesPoint sees_query;
-  if (r.occlusion_check) sees_query = [&](const KeyframeRecord& k) { return sees(k, query.x, query.y); };
+  if (occlusion_check_enabled_) sees_query = [&](const KeyframeRecord& k) { return sees(k, query.x, query.y); };
   out.keyframes = rank_views(candidates_within(0), store_, query.floor, query.x, query.y, r, limit, sees_query);
   if (!out.keyframes.empty()) {
     out.rung = RecallRung::ExactFootprint;

@@ -123,7 +123,7 @@ std::optional<ResetEvent> MemoryService::on_episode(const fsnav_msg_EpisodeSpec&
   previous_episode_id_ = episode_id_;
   episode_id_ = spec.episode_id;
   run_id_ = spec.run_id;
-  memory_.reset(spec.ablation.semantic_grid);
+  memory_.reset(spec.ablation.semantic_grid, spec.ablation.occlusion_check);
   arrived_ = ArrivedWrites{};
   return event;
 }

@@ -175,10 +175,6 @@ OracleAnswer keyframe_passage(const Episode& e, const OracleQuestion& q) {
   return {true, json{{"shows_passage", true}, {"passage_x", px}, {"passage_y", py}, {"kind", kind}}.dump()};
 }
 
-// A point on the edge of what it names (a frontier on the boundary of the robot's map, with
-// its pose error) may share a cell with the wall beside it: cells this close to it do not hide it.
-constexpr double kSightTargetSlackM = 0.15;
-
 OracleAnswer line_of_sight_answer(const Episode& e, const OracleQuestion& q) {
   const building::Building& b = e.building();
   const building::Floor& f = *b.floor(q.floor);

@@ -48,7 +48,9 @@ struct SimService::Io {
         observations(p, topics::kObservation),
         perception(p, topics::kPerception),
         clock(p, topics::kClock),
-        results(p, topics::kEpisodeResult) {}
+        results(p, topics::kEpisodeResult),
+        memory_queries(p, topics::kMemoryQuery),
+        memory_replies(p, topics::kMemoryReply) {}
   dds::Participant& participant;
   dds::Reader<fsnav_msg_EpisodeSpec> specs;
   dds::Reader<fsnav_msg_Action> actions;
@@ -57,6 +59,9 @@ struct SimService::Io {
   dds::Writer<fsnav_msg_PerceptionFrame> perception;
   dds::Writer<fsnav_msg_Clock> clock;
   dds::Writer<fsnav_msg_EpisodeResult> results;
+  // The memory's recalls, read for RecallAudit only (the sim is not their addressee).
+  dds::Reader<fsnav_msg_MemoryQuery> memory_queries;
+  dds::Reader<fsnav_msg_MemoryReply> memory_replies;
   fsnav_msg_EpisodeCounters last_counters{};
   // The current step as published, for re-sending it unchanged.
   std::optional<dds::Sample<fsnav_msg_Observation>> last_observation;
@@ -64,7 +69,10 @@ struct SimService::Io {
 };
 
 SimService::SimService(dds::Participant& participant, SimSettings settings, PerceptionParams perception)
-    : settings_(std::move(settings)), perception_(std::move(perception)), io_(std::make_unique<Io>(participant)) {
+    : settings_(std::move(settings)),
+      perception_(std::move(perception)),
+      io_(std::make_unique<Io>(participant)),
+      recall_audit_(settings_.camera.hfov_rad, settings_.camera.max_depth_m) {
   spdlog::info("sim_bridge ready: {} mode, camera {}x{}, perception {:.1f} ms/frame, {:.1f} of {:.0f} GB on the {}",
                settings_.real_time ? "real-time" : "fast", settings_.camera.width, settings_.camera.height,
                perception_.params().compute.frame_ms(), perception_.params().compute.memory_gb(),
@@ -82,8 +90,10 @@ void SimService::poll(std::chrono::milliseconds timeout) {
       break;
     io_->actions.wait(std::chrono::milliseconds(2));
   }
-  // Actions first: the last action of an episode may arrive just before the next spec.
+  // Actions first: the last action of an episode may arrive just before the next spec. The
+  // step's recalls came before its action.
   on_oracle();
+  on_recalls();
   on_action();
   on_spec();
   on_oracle();
@@ -139,6 +149,7 @@ void SimService::on_spec() {
     if (building) {
       auto started = Episode::start(*building, *renderers_[building->json_path], perception_, setup);
       if (started) episode_ = std::move(*started);
+      if (episode_) recall_audit_.start(id);
       else error = started.error();
     }
     if (!episode_) {
@@ -296,6 +307,8 @@ void SimService::finish() {
   result->end_pose = fsnav_msg_OdomPose{score.end_x, score.end_y, 0.0, score.end_yaw};
   result->end_floor = score.end_floor;
   result->goal_distance_m = std::isfinite(score.goal_distance_m) ? score.goal_distance_m : -1;
+  on_recalls();
+  result->recalls = recall_audit_.counts();
   io_->results.write(result);
   ++finished_episodes_;
   spdlog::info(
@@ -305,6 +318,12 @@ void SimService::finish() {
       score.path_length_m, score.geodesic_m, score.dts_m, score.goal_distance_m, to_string(score.failure),
       ignored_actions_);
   episode_.reset();
+}
+
+void SimService::on_recalls() {
+  for (const auto& q : io_->memory_queries.take_all()) recall_audit_.on_query(*q.data);
+  for (const auto& r : io_->memory_replies.take_all())
+    if (episode_) recall_audit_.on_reply(*r.data, episode_->building());
 }
 
 void SimService::on_oracle() {

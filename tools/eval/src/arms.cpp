@@ -14,7 +14,7 @@ std::string join(const std::vector<std::string>& items) {
 
 Arm read_arm(const Config& arms, const std::string& name) {
   const Config section = arms.section(name);
-  section.expect_only({"label", "frontier_choice", "evidence", "semantic_grid", "rescan", "slow_layer"});
+  section.expect_only({"label", "frontier_choice", "evidence", "semantic_grid", "rescan", "slow_layer", "occlusion_check"});
   Arm arm;
   arm.name = name;
   arm.label = section.get_string("label", name);
@@ -27,6 +27,7 @@ Arm read_arm(const Config& arms, const std::string& name) {
   arm.ablation.semantic_grid = section.get_bool("semantic_grid");
   arm.ablation.rescan = section.get_bool("rescan");
   arm.ablation.slow_layer = section.get_bool("slow_layer");
+  arm.ablation.occlusion_check = section.get_bool("occlusion_check", true);  // optional: the arms before it had it on
   return arm;
 }
 

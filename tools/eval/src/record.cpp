@@ -35,6 +35,10 @@ json counters_to_json(const Counters& c) {
               {"triggers", c.triggers},
               {"fallbacks", c.fallbacks}};
   if (!c.fallback_causes.empty()) out["fallback_causes"] = c.fallback_causes;
+  if (c.recalled_views > 0) {
+    out["recalled_views"] = c.recalled_views;
+    out["recalled_views_in_sight"] = c.recalled_views_in_sight;
+  }
   return out;
 }
 
@@ -69,6 +73,12 @@ Counters read_counters(const Field& in) {
   c.triggers = in["triggers"].count();
   c.fallbacks = in["fallbacks"].count();
   if (const auto causes = in.optional("fallback_causes")) c.fallback_causes = read_fallback_causes(*causes, c.fallbacks);
+  if (in.has("recalled_views")) {
+    c.recalled_views = in["recalled_views"].count();
+    c.recalled_views_in_sight = in["recalled_views_in_sight"].count();
+    if (c.recalled_views_in_sight > c.recalled_views)
+      in["recalled_views_in_sight"].fail("exceeds recalled_views (" + std::to_string(c.recalled_views) + ")");
+  }
   if (c.image_calls > c.calls) in["image_calls"].fail("exceeds calls (" + std::to_string(c.calls) + ")");
   if (c.gate_vetoes > c.gate_calls) in["gate_vetoes"].fail("exceeds gate_calls (" + std::to_string(c.gate_calls) + ")");
   if (c.rescans_yielding > c.rescans_fired)

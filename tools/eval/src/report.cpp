@@ -205,6 +205,18 @@ Table table_rates(const BenchmarkStatistics& b, const ArmCatalog& catalog) {
   return t;
 }
 
+// What the memory recalled, judged by the sim (its recall audit); empty when no arm recalled.
+Table table_recalls(const BenchmarkStatistics& b, const ArmCatalog& catalog) {
+  Table t{"Recalled views on " + b.benchmark + " (the sim's line of sight from each recalled keyframe to its query point)",
+          {"Configuration", "recalled views / episode", "of which show their point (%)", "Img"},
+          {}};
+  for (const auto& s : b.statistics.arms)
+    if (s.recalled_views > 0)
+      t.rows.push_back({charts::label_of(catalog, s.arm), fixed(s.recalled_views, 2), fixed(s.recall_in_sight, 1),
+                        fixed(s.img, 2)});
+  return t;
+}
+
 // Where goal STOPs ended, against the nearest goal box on the robot's floor.
 Table table_stop_distance(const BenchmarkStatistics& b, const ArmCatalog& catalog) {
   Table t{"Goal STOPs on " + b.benchmark +
@@ -348,6 +360,7 @@ std::string format_tables(const std::vector<BenchmarkStatistics>& statistics, co
     out += to_text(table_failures(b, catalog));
     out += to_text(table_stop_distance(b, catalog));
     out += to_text(table_rates(b, catalog));
+    if (const Table recalls = table_recalls(b, catalog); !recalls.rows.empty()) out += to_text(recalls);
   }
   return out;
 }
@@ -385,6 +398,10 @@ ReportFiles write_report(const std::vector<EpisodeRecord>& records, const ArmCat
                            table_rates(b, catalog), table_fallbacks(b, catalog)}) {
       md += to_markdown(t);
       html += to_html(t);
+    }
+    if (const Table recalls = table_recalls(b, catalog); !recalls.rows.empty()) {
+      md += to_markdown(recalls);
+      html += to_html(recalls);
     }
     if (!options.gnuplot.empty()) {
       const std::string stem = (fs::path(out_dir) / "figures" / sanitize(b.benchmark)).string();

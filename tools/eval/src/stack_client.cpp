@@ -70,6 +70,7 @@ void fill_spec(const EpisodeRequest& request, fsnav_msg_EpisodeSpec& spec) {
   spec.ablation.semantic_grid = a.semantic_grid;
   spec.ablation.rescan = a.rescan;
   spec.ablation.slow_layer = a.slow_layer;
+  spec.ablation.occlusion_check = a.occlusion_check;
   spec.success_rule = e.success_rule == kRuleFootprint ? fsnav_msg_SUCCESS_SEMEXP_FOOTPRINT
                                                        : fsnav_msg_SUCCESS_HABITAT_VIEW_POINT;
 }
@@ -91,6 +92,8 @@ EpisodeOutcome outcome_from(const fsnav_msg_EpisodeResult& result) {
                         static_cast<long>(c.floor_calls),    static_cast<long>(c.rescans_fired),
                         static_cast<long>(c.rescans_yielding), static_cast<long>(c.triggers),
                         static_cast<long>(c.fallbacks)};
+  o.counters.recalled_views = static_cast<long>(result.recalls.views);
+  o.counters.recalled_views_in_sight = static_cast<long>(result.recalls.views_in_sight);
   const msg::FallbackTally causes = msg::to_tally(c.fallback_causes);
   for (size_t cause = 1; cause < causes.size(); ++cause)
     if (causes[cause] > 0) o.counters.fallback_causes[msg::kFallbackCauseNames[cause]] = static_cast<long>(causes[cause]);

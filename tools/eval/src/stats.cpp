@@ -95,6 +95,7 @@ ArmSummary summarize(const std::string& arm, const std::vector<EpisodeRecord>& r
   s.arm = arm;
   double successes = 0, spl = 0, calls = 0, img = 0, think = 0, steps = 0;
   double rescan_fired = 0, rescan_yielded = 0, gate_calls = 0, gate_vetoes = 0, gate_fail_open = 0, fallbacks = 0;
+  double recalled = 0, recalled_in_sight = 0;
   std::array<double, kFailureClasses.size()> failures{};
   double dts = 0;
   for (const auto& r : records) {
@@ -125,6 +126,8 @@ ArmSummary summarize(const std::string& arm, const std::vector<EpisodeRecord>& r
     gate_fail_open += static_cast<double>(r.counters.gate_fail_open);
     fallbacks += static_cast<double>(r.counters.fallbacks);
     for (const auto& [cause, count] : r.counters.fallback_causes) s.fallback_causes[cause] += count;
+    recalled += static_cast<double>(r.counters.recalled_views);
+    recalled_in_sight += static_cast<double>(r.counters.recalled_views_in_sight);
   }
   const double n = static_cast<double>(s.episodes);
   s.sr = percent(successes, n);
@@ -135,7 +138,9 @@ ArmSummary summarize(const std::string& arm, const std::vector<EpisodeRecord>& r
     s.think_s = think / n;
     s.steps = steps / n;
     s.fallbacks = fallbacks / n;
+    s.recalled_views = recalled / n;
   }
+  s.recall_in_sight = percent(recalled_in_sight, recalled);
   if (s.dts_episodes > 0) s.dts_m = dts / static_cast<double>(s.dts_episodes);
   for (size_t c = 0; c < failures.size(); ++c) s.failure_rate[c] = percent(failures[c], n);
   s.rescan_trigger_rate = percent(rescan_fired, n);
@@ -271,7 +276,9 @@ nlohmann::json to_json(const Statistics& statistics) {
                        {"gate_veto_rate", s.gate_veto_rate},
                        {"gate_fail_open_rate", s.gate_fail_open_rate},
                        {"fallbacks", s.fallbacks},
-                       {"fallback_causes", s.fallback_causes}};
+                       {"fallback_causes", s.fallback_causes},
+                       {"recalled_views", s.recalled_views},
+                       {"recall_in_sight", s.recall_in_sight}};
   }
   for (const auto& c : statistics.comparisons) {
     json& arm = arms[c.arm];

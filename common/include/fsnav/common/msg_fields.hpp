@@ -23,7 +23,7 @@ template <class F> void visit(fsnav_msg_OdomPose& a, fsnav_msg_OdomPose& b, F& f
   FIELD(x); FIELD(y); FIELD(z); FIELD(yaw);
 }
 template <class F> void visit(fsnav_msg_AblationSwitches& a, fsnav_msg_AblationSwitches& b, F& f) {
-  FIELD(frontier_choice); FIELD(evidence); FIELD(semantic_grid); FIELD(rescan); FIELD(slow_layer);
+  FIELD(frontier_choice); FIELD(evidence); FIELD(semantic_grid); FIELD(rescan); FIELD(slow_layer); FIELD(occlusion_check);
 }
 template <class F> void visit(fsnav_msg_EpisodeSpec& a, fsnav_msg_EpisodeSpec& b, F& f) {
   FIELD(episode_id); FIELD(step); FIELD(run_id); FIELD(arm); FIELD(building); FIELD(goal_category); FIELD(floor);
@@ -115,10 +115,11 @@ template <class F> void visit(fsnav_msg_Command& a, fsnav_msg_Command& b, F& f) 
   FIELD(target_y); FIELD(target_floor); FIELD(validity_steps); FIELD(heading_rad); FIELD(macro); FIELD(region_radius_m);
   FIELD(calls); FIELD(image_calls); FIELD(think_s); FIELD(rationale);
 }
+template <class F> void visit(fsnav_msg_RecallCounts& a, fsnav_msg_RecallCounts& b, F& f) { FIELD(views); FIELD(views_in_sight); }
 template <class F> void visit(fsnav_msg_EpisodeResult& a, fsnav_msg_EpisodeResult& b, F& f) {
   FIELD(episode_id); FIELD(step); FIELD(run_id); FIELD(arm); FIELD(success); FIELD(spl); FIELD(steps);
   FIELD(path_length_m); FIELD(geodesic_m); FIELD(failure_class); FIELD(counters); FIELD(success_rule);
-  FIELD(dts_m); FIELD(end_pose); FIELD(end_floor); FIELD(goal_distance_m);
+  FIELD(dts_m); FIELD(end_pose); FIELD(end_floor); FIELD(goal_distance_m); FIELD(recalls);
 }
 template <class F> void visit(fsnav_msg_StepTrace& a, fsnav_msg_StepTrace& b, F& f) {
   FIELD(episode_id); FIELD(step); FIELD(pose); FIELD(floor); FIELD(mode); FIELD(target_x); FIELD(target_y);

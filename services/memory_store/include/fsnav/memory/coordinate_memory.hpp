@@ -89,8 +89,11 @@ class CoordinateMemory {
  public:
   explicit CoordinateMemory(MemoryConfig config);
 
-  // Forgets everything (a new episode). `semantic_grid` false is the "w/o Semantic Grid" arm.
-  void reset(bool semantic_grid);
+  // Forgets everything (a new episode). `semantic_grid` false is the "w/o Semantic Grid" arm,
+  // `occlusion_check` false the "w/o Occlusion Check" arm (the check also needs
+  // retrieval.occlusion_check in the config).
+  void reset(bool semantic_grid, bool occlusion_check = true);
+  bool occlusion_check_enabled() const { return occlusion_check_enabled_; }
   bool semantic_grid_enabled() const { return semantic_grid_enabled_; }
 
   // Each write is validated whole; a rejected write changes nothing.
@@ -141,6 +144,7 @@ class CoordinateMemory {
   KeyframeStore store_;
   voxel_map::VoxelMap map_;
   bool semantic_grid_enabled_ = true;
+  bool occlusion_check_enabled_ = true;  // this episode's: config and arm
   size_t dropped_sightings_ = 0;
 };
 

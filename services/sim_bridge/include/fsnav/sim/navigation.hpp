@@ -50,6 +50,11 @@ bool for_each_cell_on_segment(const GridTransform& grid, double ax, double ay, d
 bool blocks_sight(const building::Building& building, const building::Floor& floor, int row, int col,
                   const std::vector<int>& see_through = {});
 
+// A point on the edge of what it names (a frontier on the boundary of the robot's map, with
+// its pose error) may share a cell with the wall beside it: cells this close to it do not hide
+// it (the oracle's line of sight and the recall audit).
+inline constexpr double kSightTargetSlackM = 0.15;
+
 // Whether a camera at (ax, ay) on `floor` sees the point (bx, by) at camera height: no cell
 // the segment enters stops sight, except those whose centre lies within `target_slack_m` of
 // the point (the point may sit on the edge of what it names: a frontier, an object's face).

@@ -10,6 +10,7 @@
 
 #include "fsnav/common/config.hpp"
 #include "fsnav/common/dds/participant.hpp"
+#include "fsnav/sim/recall_audit.hpp"
 #include "fsnav/sim/running_episode.hpp"
 
 namespace fsnav::sim {
@@ -47,6 +48,7 @@ class SimService {
   void on_spec();
   void on_action();
   void on_oracle();
+  void on_recalls();
   void publish_step();
   void republish_step();
   void publish_clock();
@@ -56,6 +58,7 @@ class SimService {
   SimSettings settings_;
   Perception perception_;
   std::unique_ptr<Io> io_;
+  RecallAudit recall_audit_;
   std::map<std::string, std::unique_ptr<building::Building>> buildings_;  // loaded once, by path
   std::map<std::string, std::unique_ptr<Renderer>> renderers_;
   std::unique_ptr<Episode> episode_;

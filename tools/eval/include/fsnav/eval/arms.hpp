@@ -16,6 +16,7 @@ struct Ablation {
   bool semantic_grid = true;
   bool rescan = true;
   bool slow_layer = true;  // false = reactive_only: no gate, no deliberator
+  bool occlusion_check = true;  // false = no_occlusion_check: recall ignores the memory's 3-D map
 };
 
 struct Arm {

@@ -57,6 +57,10 @@ struct Counters {
   // Non-zero counts by cause name (the IDL FallbackCause names but "none"); they sum to
   // fallbacks. Empty in files written before the causes were recorded.
   std::map<std::string, long> fallback_causes;
+  // The sim's recall audit (EpisodeResult.recalls): keyframes memory RETRIEVE replies recalled,
+  // and of those the ones whose pose sees the query point. 0 in files written before it.
+  long recalled_views = 0;
+  long recalled_views_in_sight = 0;
 };
 
 struct EpisodeRecord {

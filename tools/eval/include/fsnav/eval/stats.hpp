@@ -48,6 +48,8 @@ struct ArmSummary {
   double gate_fail_open_rate = 0;  // % of gate decisions that failed open
   double fallbacks = 0;                         // slow-layer decisions ending in the base, per episode
   std::map<std::string, long> fallback_causes;  // their totals by cause
+  double recalled_views = 0;       // per episode (the sim's recall audit)
+  double recall_in_sight = 0;      // % of the recalled views that show their query point
 };
 
 struct McNemarResult {
