@@ -129,4 +129,62 @@ TEST(RecallLadder, KeyframesCarryTheBackFilledRoomLabel) {
   EXPECT_EQ(memory.room_label(*memory.keyframes().find(1)).room_type, "bathroom") << "filled in once known";
 }
 
+// Occlusion-aware recall: keyframe 1 at (1, 5) facing +x sees a wall 2.05 m ahead (x = 3.05).
+// Its footprint claims the cells beyond the wall too (what a 2-D view cone would say).
+CoordinateMemory memory_with_wall(bool check) {
+  MemoryConfig config = fixtures::small_config();
+  config.retrieval.occlusion_check = check;
+  CoordinateMemory memory(config);
+  EXPECT_FALSE(memory.add_keyframe(fixtures::facing_wall(keyframe(1, 0, 1.0, 5.0, 0.0, 1), 2.05)));
+  EXPECT_FALSE(memory.add_observation(observation(0, 1, square(test_grid(), 2.0, 4.8, 5.2, 5.6), {{"kitchen", 1}})));
+  return memory;
+}
+
+TEST(OcclusionCheck, AKeyframeBehindAWallIsNotRecalledForAPointBeyondIt) {
+  CoordinateMemory memory = memory_with_wall(true);
+  const Retrieval beyond = memory.retrieve(at(4.5, 5.1));
+  EXPECT_TRUE(beyond.keyframes.empty()) << "the wall stands between keyframe 1 and (4.5, 5.1)";
+  EXPECT_EQ(beyond.rung, RecallRung::Empty);
+  const Retrieval in_front = memory.retrieve(at(2.5, 5.1));
+  ASSERT_EQ(in_front.keyframes.size(), 1u) << "in front of the wall it is a view";
+  EXPECT_EQ(in_front.rung, RecallRung::ExactFootprint);
+}
+
+TEST(OcclusionCheck, TheSameKeyframeIsRecalledWithTheCheckOff) {
+  CoordinateMemory memory = memory_with_wall(false);
+  const Retrieval beyond = memory.retrieve(at(4.5, 5.1));
+  ASSERT_EQ(beyond.keyframes.size(), 1u);
+  EXPECT_EQ(beyond.keyframes[0].id, 1u);
+  EXPECT_EQ(beyond.rung, RecallRung::ExactFootprint);
+}
+
+TEST(OcclusionCheck, TheArmSwitchTurnsItOffForOneEpisode) {
+  CoordinateMemory memory = memory_with_wall(true);
+  memory.reset(true, /*occlusion_check=*/false);  // the no_occlusion_check arm's episode spec
+  EXPECT_FALSE(memory.occlusion_check_enabled());
+  ASSERT_FALSE(memory.add_keyframe(fixtures::facing_wall(keyframe(1, 0, 1.0, 5.0, 0.0, 1), 2.05)));
+  ASSERT_FALSE(memory.add_observation(observation(0, 1, square(test_grid(), 2.0, 4.8, 5.2, 5.6), {{"kitchen", 1}})));
+  EXPECT_EQ(memory.retrieve(at(4.5, 5.1)).keyframes.size(), 1u);
+  memory.reset(true, true);
+  EXPECT_TRUE(memory.occlusion_check_enabled());
+  MemoryConfig off = fixtures::small_config();
+  off.retrieval.occlusion_check = false;
+  CoordinateMemory config_off(off);
+  config_off.reset(true, true);
+  EXPECT_FALSE(config_off.occlusion_check_enabled()) << "the config's switch wins over the arm's";
+}
+
+TEST(OcclusionCheck, TheDiscoveryFrameRungAppliesItToo) {
+  for (const bool check : {true, false}) {
+    MemoryConfig config = fixtures::small_config();
+    config.retrieval.occlusion_check = check;
+    CoordinateMemory memory(config);
+    ASSERT_FALSE(memory.add_keyframe(fixtures::facing_wall(keyframe(1, 0, 1.0, 5.0, 0.0, 1), 2.05)));
+    // No footprint: only the discovery frame can answer.
+    const Retrieval r = memory.retrieve(at(4.5, 5.1, 1));
+    EXPECT_EQ(r.rung, check ? RecallRung::Empty : RecallRung::DiscoveryFrame) << "check " << check;
+  }
+}
+
 }  // namespace
+

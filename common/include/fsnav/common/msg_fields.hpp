@@ -25,7 +25,7 @@ template <class F> void visit(fsnav_msg_OdomPose& a, fsnav_msg_OdomPose& b, F& f
   FIELD(x); FIELD(y); FIELD(z); FIELD(yaw);
 }
 template <class F> void visit(fsnav_msg_AblationSwitches& a, fsnav_msg_AblationSwitches& b, F& f) {
-  FIELD(frontier_choice); FIELD(evidence); FIELD(semantic_grid); FIELD(rescan); FIELD(slow_layer);
+  FIELD(frontier_choice); FIELD(evidence); FIELD(semantic_grid); FIELD(rescan); FIELD(slow_layer); FIELD(occlusion_check);
 }
 template <class F> void visit(fsnav_msg_EpisodeSpec& a, fsnav_msg_EpisodeSpec& b, F& f) {
   FIELD(episode_id); FIELD(step); FIELD(run_id); FIELD(arm); FIELD(building); FIELD(goal_category); FIELD(floor);
@@ -63,9 +63,13 @@ template <class F> void visit(fsnav_msg_Clock& a, fsnav_msg_Clock& b, F& f) { FI
 template <class F> void visit(fsnav_msg_ObjectSighting& a, fsnav_msg_ObjectSighting& b, F& f) {
   FIELD(category); FIELD(x); FIELD(y); FIELD(z); FIELD(score);
 }
+template <class F> void visit(fsnav_msg_KeyframeDepth& a, fsnav_msg_KeyframeDepth& b, F& f) {
+  FIELD(width); FIELD(height); FIELD(fx); FIELD(fy); FIELD(cx); FIELD(cy); FIELD(camera_height_m); FIELD(tilt_rad);
+  FIELD(depth_mm);
+}
 template <class F> void visit(fsnav_msg_Keyframe& a, fsnav_msg_Keyframe& b, F& f) {
   FIELD(episode_id); FIELD(step); FIELD(keyframe_id); FIELD(floor); FIELD(pose); FIELD(hfov_rad); FIELD(jpeg);
-  FIELD(visible_objects);
+  FIELD(visible_objects); FIELD(depth);
 }
 template <class F> void visit(fsnav_msg_CellIndex& a, fsnav_msg_CellIndex& b, F& f) { FIELD(row); FIELD(col); }
 template <class F> void visit(fsnav_msg_SemanticObservation& a, fsnav_msg_SemanticObservation& b, F& f) {
@@ -113,10 +117,11 @@ template <class F> void visit(fsnav_msg_Command& a, fsnav_msg_Command& b, F& f) 
   FIELD(target_y); FIELD(target_floor); FIELD(validity_steps); FIELD(heading_rad); FIELD(macro); FIELD(region_radius_m);
   FIELD(calls); FIELD(image_calls); FIELD(think_s); FIELD(rationale);
 }
+template <class F> void visit(fsnav_msg_RecallCounts& a, fsnav_msg_RecallCounts& b, F& f) { FIELD(views); FIELD(views_in_sight); }
 template <class F> void visit(fsnav_msg_EpisodeResult& a, fsnav_msg_EpisodeResult& b, F& f) {
   FIELD(episode_id); FIELD(step); FIELD(run_id); FIELD(arm); FIELD(success); FIELD(spl); FIELD(steps);
   FIELD(path_length_m); FIELD(geodesic_m); FIELD(failure_class); FIELD(counters); FIELD(success_rule);
-  FIELD(dts_m); FIELD(end_pose); FIELD(end_floor); FIELD(goal_distance_m);
+  FIELD(dts_m); FIELD(end_pose); FIELD(end_floor); FIELD(goal_distance_m); FIELD(recalls);
 }
 template <class F> void visit(fsnav_msg_StepTrace& a, fsnav_msg_StepTrace& b, F& f) {
   FIELD(episode_id); FIELD(step); FIELD(pose); FIELD(floor); FIELD(mode); FIELD(target_x); FIELD(target_y);
