@@ -52,7 +52,7 @@ TEST(Proxy, UnparsableOrOffSchemaRepliesAreReturnedUnparsed) {
   VlmProxy off(options(), std::make_shared<FakeBackend>("sim", R"({"heading_deg": 90})"), clock);
   const auto b = off.complete(request(PURPOSE_GATE, TASK_VERIFY, true), seconds(5));
   EXPECT_FALSE(b.parsed());
-  EXPECT_EQ(b.message(), "reply does not fit the verify schema: missing \"is_target\"");
+  EXPECT_EQ(b.message(), "reply does not fit the verify schema: $: missing required \"is_target\"");
 }
 
 TEST(Proxy, MalformedRequestsAreRefusedWithoutSpendingBudget) {
