@@ -367,29 +367,38 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   frame.depth_m.resize(pixels);
   frame.instance.resize(pixels);
   const float min_depth = static_cast<float>(camera_.min_depth_m), max_depth = static_cast<float>(camera_.max_depth_m);
-  RowSurfaces& row = scratch_->row;
-  row.resize(w);
+  RowSurfaces& row_surfaces = scratch_->row;
+  row_surfaces.resize(w);
+  // Raw pointers, taken once (see RowSurfaces::Writer: the colour stores alias everything).
+  const RowSurfaces::Writer row = row_surfaces.writer();
+  const RayHits* const ray_hits = hits.data();
+  const int32_t* const ray_of = rays.ray.data();
+  const float* const slope = rays.slope.data();
+  const float* const inv_horizontal = rays.inv_horizontal.data();
+  uint16_t* const depth_mm = frame.depth_mm.data();
+  float* const depth_m = frame.depth_m.data();
+  int32_t* const instance = frame.instance.data();
   for (int j = 0; j < h; ++j) {
     const size_t row_start = static_cast<size_t>(j) * w;
     for (int i = 0; i < w; ++i) {
       const size_t k = row_start + i;
-      const RayHits& ray = hits[static_cast<size_t>(rays.ray[k])];
-      const float m = rays.slope[k];
+      const RayHits& ray = ray_hits[ray_of[k]];
+      const float m = slope[k];
       const PixelHit hit = first_hit(ray, eye, m, wall_h);
       const float best = hit.s;
       const int32_t what = hit.what;
       if (what == kPixelNothing || best > reach) {
-        frame.depth_mm[k] = 0;
-        frame.depth_m[k] = 0.0f;
-        frame.instance[k] = kPixelNothing;
+        depth_mm[k] = 0;
+        depth_m[k] = 0.0f;
+        instance[k] = kPixelNothing;
         row.set(i, 0, 0, 1.0f, 1.0f, kVoidColour, false);
         continue;
       }
-      const float depth = best * rays.inv_horizontal[k];
-      frame.depth_m[k] = depth;
+      const float depth = best * inv_horizontal[k];
+      depth_m[k] = depth;
       // Rounds like std::lround for these positive depths (x + 0.5 is exact below 2^22 mm).
-      frame.depth_mm[k] = depth >= min_depth && depth <= max_depth ? static_cast<uint16_t>(depth * 1000.0f + 0.5f) : 0;
-      frame.instance[k] = what;
+      depth_mm[k] = depth >= min_depth && depth <= max_depth ? static_cast<uint16_t>(depth * 1000.0f + 0.5f) : 0;
+      instance[k] = what;
       const double px = agent.x + best * ray.dx, py = agent.y + best * ray.dy;
       const float pz = eye + m * best;
       const float fog = 1.0f - 0.06f * (depth < 8.0f ? depth : 8.0f);  // std::min, as one instruction
@@ -418,7 +427,7 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
       }
     }
     uint8_t* out = frame.rgb.at(j, 0);
-    for (int i = 0; i < w; i += kShadeBlock) shade_block(row, static_cast<size_t>(i), std::min(kShadeBlock, w - i), out + 3 * i);
+    for (int i = 0; i < w; i += kShadeBlock) shade_block(row_surfaces, static_cast<size_t>(i), std::min(kShadeBlock, w - i), out + 3 * i);
   }
 }
 

@@ -77,11 +77,22 @@ struct RowSurfaces {
     base.assign(n, building::Rgb{0, 0, 0});
     textured.assign(n, 0);
   }
-  void set(int i, double tu, double tv, float s, float f, building::Rgb colour, bool with_texture) {
-    const size_t k = static_cast<size_t>(i);
-    u[k] = tu, v[k] = tv, shade[k] = s, fog[k] = f, base[k] = colour;
-    textured[k] = with_texture ? 1 : 0;
-  }
+
+  // Writes one pixel's fields through raw pointers, taken once per frame: a store of the
+  // colour's bytes may alias anything, so through the vectors the compiler would reload
+  // every data pointer after it, for every pixel.
+  struct Writer {
+    double *u, *v;
+    float *shade, *fog;
+    building::Rgb* base;
+    int32_t* textured;
+    void set(int i, double tu, double tv, float s, float f, building::Rgb colour, bool with_texture) const {
+      const size_t k = static_cast<size_t>(i);
+      u[k] = tu, v[k] = tv, shade[k] = s, fog[k] = f, textured[k] = with_texture ? 1 : 0;
+      base[k] = colour;
+    }
+  };
+  Writer writer() { return {u.data(), v.data(), shade.data(), fog.data(), base.data(), textured.data()}; }
 };
 
 // Colours of the pixels [start, start + count) of a row, count ≤ kShadeBlock, into `out`.
