@@ -89,10 +89,25 @@ uint64_t render_all(const building::Building& b, int width, int height) {
   return all.h;
 }
 
-TEST(RendererIdentity, BuildingHasStairsAndPoses) {
+// The poses show every kind of pixel, stair treads included.
+TEST(RendererIdentity, PosesShowEveryKindOfSurface) {
   const building::Building b = two_floor_building();
-  EXPECT_FALSE(b.stairs.empty());
-  EXPECT_GE(poses(b).size(), 36u);
+  ASSERT_FALSE(b.stairs.empty());
+  Renderer renderer(b, CameraParams{});
+  size_t stair = 0, object = 0, wall = 0, floor = 0, ceiling = 0;
+  for (const AgentState& a : poses(b)) {
+    const Frame f = renderer.render(a);
+    for (int32_t what : f.instance) {
+      stair += stair_at_pixel(what) >= 0, object += what >= 0, wall += what == kPixelWall;
+      floor += what == kPixelFloor, ceiling += what == kPixelCeiling;
+    }
+  }
+  std::printf("stair %zu object %zu wall %zu floor %zu ceiling %zu\n", stair, object, wall, floor, ceiling);
+  EXPECT_GT(stair, 10000u);
+  EXPECT_GT(object, 10000u);
+  EXPECT_GT(wall, 10000u);
+  EXPECT_GT(floor, 10000u);
+  EXPECT_GT(ceiling, 10000u);
 }
 
 TEST(RendererIdentity, FramesMatchThePerPixelRenderer640x480) {

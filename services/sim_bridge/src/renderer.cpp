@@ -18,7 +18,7 @@ using shading::kWallColour;
 using shading::remainder_below;
 using shading::RowSurfaces;
 using shading::shade_block;
-using shading::stair_shade;
+using shading::StairShading;
 
 double CameraParams::fx() const { return 0.5 * width / std::tan(0.5 * hfov_rad); }
 
@@ -202,6 +202,7 @@ struct Renderer::Scratch {
   std::vector<int> met;       // objects already tested by the current ray
   std::vector<building::Rgb> room_colours;  // by room index of the rendered floor; the last entry is "none"
   RowSurfaces row;                // the shading of one image row, between the two passes
+  std::vector<StairShading> stairs;  // by index of Building::stairs
 };
 
 Frame Renderer::render(const AgentState& agent) const {
@@ -359,6 +360,9 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   room_colours.clear();
   for (const std::string& room : floor.room_types) room_colours.push_back(building::room_colour(room));
   room_colours.push_back(building::room_colour("none"));  // indices beyond room_types
+  std::vector<StairShading>& stairs = scratch_->stairs;
+  stairs.clear();
+  for (const building::Stair& s : building_.stairs) stairs.emplace_back(building_, s);
 
   if (frame.rgb.width != w || frame.rgb.height != h || frame.rgb.channels != 3) frame.rgb = make_image(w, h, 3);
   // Every pixel of every output is written below (no clearing pass).
@@ -416,8 +420,7 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
         const float shade = (hit.face == Face::X ? 0.95f : 0.8f) * (pz < 0.08f ? 0.55f : 1.0f);  // skirting
         row.set(i, hit.span->u, pz, shade, fog, ray.wall, true);
       } else if (const int stair = stair_at_pixel(what); stair >= 0) {
-        const building::Stair& s = building_.stairs[static_cast<size_t>(stair)];
-        row.set(i, 0, 0, stair_shade(building_, floor, s, px, py, pz), fog, kStairColour, false);
+        row.set(i, 0, 0, stairs[static_cast<size_t>(stair)].shade(floor.elevation_m, px, py, pz), fog, kStairColour, false);
       } else {
         const Face face = hit.face;
         const bool flat = face == Face::Top || face == Face::Bottom;

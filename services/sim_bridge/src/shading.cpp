@@ -5,13 +5,33 @@
 
 namespace fsnav::sim::shading {
 
-float stair_shade(const building::Building& building, const building::Floor& floor, const building::Stair& stair, double x, double y, double z) {
-  const double z0 = building.floor(stair.lower_floor)->elevation_m, z1 = building.floor(stair.upper_floor)->elevation_m;
-  const double along_m = std::clamp(stair.along(x, y), 0.0, 1.0) * stair.length();
-  const double surface_z = z0 + along_m * (z1 - z0) / stair.length();
-  const bool on_surface = std::abs(z + floor.elevation_m - surface_z) < 0.02;
-  const bool nosing = std::fmod(along_m, 0.25) < 0.04;
-  return (on_surface ? (nosing ? 0.55f : 1.0f) : 0.7f) * texture(along_m, stair.lateral(x, y));
+namespace {
+// 0 for a missing floor: the renderer casts no ramp for such a stair, so it is never shaded.
+double elevation_of(const building::Building& building, int floor) {
+  const building::Floor* f = building.floor(floor);
+  return f ? f->elevation_m : 0.0;
+}
+}  // namespace
+
+StairShading::StairShading(const building::Building& building, const building::Stair& stair)
+    : bottom_x(stair.bottom_x),
+      bottom_y(stair.bottom_y),
+      axis_x(stair.top_x - stair.bottom_x),
+      axis_y(stair.top_y - stair.bottom_y),
+      length(stair.length()),
+      length_sq(length * length),
+      z0(elevation_of(building, stair.lower_floor)),
+      z1(elevation_of(building, stair.upper_floor)) {}
+
+float StairShading::shade(double floor_elevation_m, double x, double y, double z) const {
+  const double rx = x - bottom_x, ry = y - bottom_y;
+  const double along = (rx * axis_x + ry * axis_y) / length_sq;  // Stair::along
+  const double lateral = (-rx * axis_y + ry * axis_x) / length;  // Stair::lateral
+  const double along_m = std::clamp(along, 0.0, 1.0) * length;
+  const double surface_z = z0 + along_m * (z1 - z0) / length;
+  const bool on_surface = std::abs(z + floor_elevation_m - surface_z) < 0.02;
+  const bool nosing = remainder_below(along_m, 0.25, 0.04);  // along_m ≥ 0: std::fmod's outcome
+  return (on_surface ? (nosing ? 0.55f : 1.0f) : 0.7f) * texture(along_m, lateral);
 }
 
 void shade_block(const RowSurfaces& row, size_t start, int count, uint8_t* out) {

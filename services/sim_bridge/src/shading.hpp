@@ -52,9 +52,20 @@ inline bool remainder_below(double x, double period, double threshold) {
   return std::fmod(x, period) < threshold;
 }
 
-// Treads 0.25 m deep with a dark nosing on the sloped surface; the side faces darker.
-float stair_shade(const building::Building& building, const building::Floor& floor, const building::Stair& stair, double x,
-                  double y, double z);
+// Treads 0.25 m deep with a dark nosing on the sloped surface; the side faces darker. What
+// a stair's shading needs of the building, taken once per frame: Stair::along, lateral and
+// length each take a hypot and Building::floor a search, which per stair pixel added up.
+// The same expressions as those, so the same values.
+struct StairShading {
+  double bottom_x, bottom_y;
+  double axis_x, axis_y;  // top − bottom
+  double length, length_sq;
+  double z0, z1;  // elevations of the lower and upper floors
+
+  StairShading(const building::Building& building, const building::Stair& stair);
+  // The shade at (x, y, z), z relative to the floor at `floor_elevation_m`.
+  float shade(double floor_elevation_m, double x, double y, double z) const;
+};
 
 // A pixel's colour is base · shade · texture(u, v) · fog (texture 1 when not textured), in
 // that order of float products. The first pass over a row finds what each pixel shows and
