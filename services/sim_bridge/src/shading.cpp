@@ -52,12 +52,15 @@ void shade_block(const RowSurfaces& row, size_t start, int count, uint8_t* out) 
   const float* fog = row.fog.data() + start;
   for (int i = 0; i < n; ++i) light[i] = textured[i] ? light[i] : 1.0f;  // a select, apart from the products
   for (int i = 0; i < n; ++i) factor[i] = shade[i] * light[i] * fog[i];
-  const building::Rgb* base = row.base.data() + start;
-  for (int i = 0; i < count; ++i, out += 3) {  // interleaved bytes: scalar is cheaper here
-    out[0] = to_byte(base[i].r * factor[i]);
-    out[1] = to_byte(base[i].g * factor[i]);
-    out[2] = to_byte(base[i].b * factor[i]);
-  }
+  // Channel by channel, so that these vectorize too; only the interleaving is scalar.
+  const uint8_t* red = row.red.data() + start;
+  const uint8_t* green = row.green.data() + start;
+  const uint8_t* blue = row.blue.data() + start;
+  uint8_t r[n], g[n], b[n];
+  for (int i = 0; i < n; ++i) r[i] = to_byte(red[i] * factor[i]);
+  for (int i = 0; i < n; ++i) g[i] = to_byte(green[i] * factor[i]);
+  for (int i = 0; i < n; ++i) b[i] = to_byte(blue[i] * factor[i]);
+  for (int i = 0; i < count; ++i, out += 3) out[0] = r[i], out[1] = g[i], out[2] = b[i];
 }
 
 }  // namespace fsnav::sim::shading

@@ -78,14 +78,14 @@ constexpr int kShadeBlock = 16;
 struct RowSurfaces {
   std::vector<double> u, v;
   std::vector<float> shade, fog;
-  std::vector<building::Rgb> base;
-  std::vector<int32_t> textured;  // 1 or 0
+  std::vector<uint8_t> red, green, blue;  // the base colour, one array per channel
+  std::vector<int32_t> textured;        // 1 or 0
 
   void resize(int width) {
     const size_t n = static_cast<size_t>((width + kShadeBlock - 1) / kShadeBlock * kShadeBlock);
     for (auto* f : {&u, &v}) f->assign(n, 0.0);
     for (auto* f : {&shade, &fog}) f->assign(n, 1.0f);
-    base.assign(n, building::Rgb{0, 0, 0});
+    for (auto* f : {&red, &green, &blue}) f->assign(n, 0);
     textured.assign(n, 0);
   }
 
@@ -95,15 +95,15 @@ struct RowSurfaces {
   struct Writer {
     double *u, *v;
     float *shade, *fog;
-    building::Rgb* base;
+    uint8_t *red, *green, *blue;
     int32_t* textured;
     void set(int i, double tu, double tv, float s, float f, building::Rgb colour, bool with_texture) const {
       const size_t k = static_cast<size_t>(i);
       u[k] = tu, v[k] = tv, shade[k] = s, fog[k] = f, textured[k] = with_texture ? 1 : 0;
-      base[k] = colour;
+      red[k] = colour.r, green[k] = colour.g, blue[k] = colour.b;
     }
   };
-  Writer writer() { return {u.data(), v.data(), shade.data(), fog.data(), base.data(), textured.data()}; }
+  Writer writer() { return {u.data(), v.data(), shade.data(), fog.data(), red.data(), green.data(), blue.data(), textured.data()}; }
 };
 
 // Colours of the pixels [start, start + count) of a row, count ≤ kShadeBlock, into `out`.
