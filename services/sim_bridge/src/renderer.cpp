@@ -330,7 +330,7 @@ inline PixelHit first_hit(const RayHits& ray, float eye, float m, float wall_h) 
   // A wall below the floor can only be seen down through an opening: it is the stairwell, and
   // a detector sees the stairwell as the stair (a level camera's rays are shallower than a
   // 45° ramp, so from above they pass over the treads to the stairwell's walls).
-  if (hit.what == kPixelWall && eye + m * hit.s < 0) {
+  if (!ray.ramps.empty() && hit.what == kPixelWall && eye + m * hit.s < 0) {  // most rays cross no ramp
     for (const RampSpan& r : ray.ramps)
       if (is_opening(r) && r.s_in <= hit.s) hit.what = r.what, hit.span = nullptr;
   }
