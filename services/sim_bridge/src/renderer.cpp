@@ -18,7 +18,7 @@ using shading::kWallColour;
 using shading::remainder_below;
 using shading::RowSurfaces;
 using shading::shade_block;
-using shading::stair_shade;
+using shading::StairShading;
 
 double CameraParams::fx() const { return 0.5 * width / std::tan(0.5 * hfov_rad); }
 
@@ -202,6 +202,7 @@ struct Renderer::Scratch {
   std::vector<int> met;       // objects already tested by the current ray
   std::vector<building::Rgb> room_colours;  // by room index of the rendered floor; the last entry is "none"
   RowSurfaces row;                // the shading of one image row, between the two passes
+  std::vector<StairShading> stairs;  // by index of Building::stairs
 };
 
 Frame Renderer::render(const AgentState& agent) const {
@@ -329,7 +330,7 @@ inline PixelHit first_hit(const RayHits& ray, float eye, float m, float wall_h) 
   // A wall below the floor can only be seen down through an opening: it is the stairwell, and
   // a detector sees the stairwell as the stair (a level camera's rays are shallower than a
   // 45° ramp, so from above they pass over the treads to the stairwell's walls).
-  if (hit.what == kPixelWall && eye + m * hit.s < 0) {
+  if (!ray.ramps.empty() && hit.what == kPixelWall && eye + m * hit.s < 0) {  // most rays cross no ramp
     for (const RampSpan& r : ray.ramps)
       if (is_opening(r) && r.s_in <= hit.s) hit.what = r.what, hit.span = nullptr;
   }
@@ -359,6 +360,9 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   room_colours.clear();
   for (const std::string& room : floor.room_types) room_colours.push_back(building::room_colour(room));
   room_colours.push_back(building::room_colour("none"));  // indices beyond room_types
+  std::vector<StairShading>& stairs = scratch_->stairs;
+  stairs.clear();
+  for (const building::Stair& s : building_.stairs) stairs.emplace_back(building_, s);
 
   if (frame.rgb.width != w || frame.rgb.height != h || frame.rgb.channels != 3) frame.rgb = make_image(w, h, 3);
   // Every pixel of every output is written below (no clearing pass).
@@ -367,29 +371,38 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   frame.depth_m.resize(pixels);
   frame.instance.resize(pixels);
   const float min_depth = static_cast<float>(camera_.min_depth_m), max_depth = static_cast<float>(camera_.max_depth_m);
-  RowSurfaces& row = scratch_->row;
-  row.resize(w);
+  RowSurfaces& row_surfaces = scratch_->row;
+  row_surfaces.resize(w);
+  // Raw pointers, taken once (see RowSurfaces::Writer: the colour stores alias everything).
+  const RowSurfaces::Writer row = row_surfaces.writer();
+  const RayHits* const ray_hits = hits.data();
+  const int32_t* const ray_of = rays.ray.data();
+  const float* const slope = rays.slope.data();
+  const float* const inv_horizontal = rays.inv_horizontal.data();
+  uint16_t* const depth_mm = frame.depth_mm.data();
+  float* const depth_m = frame.depth_m.data();
+  int32_t* const instance = frame.instance.data();
   for (int j = 0; j < h; ++j) {
     const size_t row_start = static_cast<size_t>(j) * w;
     for (int i = 0; i < w; ++i) {
       const size_t k = row_start + i;
-      const RayHits& ray = hits[static_cast<size_t>(rays.ray[k])];
-      const float m = rays.slope[k];
+      const RayHits& ray = ray_hits[ray_of[k]];
+      const float m = slope[k];
       const PixelHit hit = first_hit(ray, eye, m, wall_h);
       const float best = hit.s;
       const int32_t what = hit.what;
       if (what == kPixelNothing || best > reach) {
-        frame.depth_mm[k] = 0;
-        frame.depth_m[k] = 0.0f;
-        frame.instance[k] = kPixelNothing;
+        depth_mm[k] = 0;
+        depth_m[k] = 0.0f;
+        instance[k] = kPixelNothing;
         row.set(i, 0, 0, 1.0f, 1.0f, kVoidColour, false);
         continue;
       }
-      const float depth = best * rays.inv_horizontal[k];
-      frame.depth_m[k] = depth;
+      const float depth = best * inv_horizontal[k];
+      depth_m[k] = depth;
       // Rounds like std::lround for these positive depths (x + 0.5 is exact below 2^22 mm).
-      frame.depth_mm[k] = depth >= min_depth && depth <= max_depth ? static_cast<uint16_t>(depth * 1000.0f + 0.5f) : 0;
-      frame.instance[k] = what;
+      depth_mm[k] = depth >= min_depth && depth <= max_depth ? static_cast<uint16_t>(depth * 1000.0f + 0.5f) : 0;
+      instance[k] = what;
       const double px = agent.x + best * ray.dx, py = agent.y + best * ray.dy;
       const float pz = eye + m * best;
       const float fog = 1.0f - 0.06f * (depth < 8.0f ? depth : 8.0f);  // std::min, as one instruction
@@ -407,8 +420,7 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
         const float shade = (hit.face == Face::X ? 0.95f : 0.8f) * (pz < 0.08f ? 0.55f : 1.0f);  // skirting
         row.set(i, hit.span->u, pz, shade, fog, ray.wall, true);
       } else if (const int stair = stair_at_pixel(what); stair >= 0) {
-        const building::Stair& s = building_.stairs[static_cast<size_t>(stair)];
-        row.set(i, 0, 0, stair_shade(building_, floor, s, px, py, pz), fog, kStairColour, false);
+        row.set(i, 0, 0, stairs[static_cast<size_t>(stair)].shade(floor.elevation_m, px, py, pz), fog, kStairColour, false);
       } else {
         const Face face = hit.face;
         const bool flat = face == Face::Top || face == Face::Bottom;
@@ -418,7 +430,7 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
       }
     }
     uint8_t* out = frame.rgb.at(j, 0);
-    for (int i = 0; i < w; i += kShadeBlock) shade_block(row, static_cast<size_t>(i), std::min(kShadeBlock, w - i), out + 3 * i);
+    for (int i = 0; i < w; i += kShadeBlock) shade_block(row_surfaces, static_cast<size_t>(i), std::min(kShadeBlock, w - i), out + 3 * i);
   }
 }
 

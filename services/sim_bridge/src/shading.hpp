@@ -52,9 +52,20 @@ inline bool remainder_below(double x, double period, double threshold) {
   return std::fmod(x, period) < threshold;
 }
 
-// Treads 0.25 m deep with a dark nosing on the sloped surface; the side faces darker.
-float stair_shade(const building::Building& building, const building::Floor& floor, const building::Stair& stair, double x,
-                  double y, double z);
+// Treads 0.25 m deep with a dark nosing on the sloped surface; the side faces darker. What
+// a stair's shading needs of the building, taken once per frame: Stair::along, lateral and
+// length each take a hypot and Building::floor a search, which per stair pixel added up.
+// The same expressions as those, so the same values.
+struct StairShading {
+  double bottom_x, bottom_y;
+  double axis_x, axis_y;  // top − bottom
+  double length, length_sq;
+  double z0, z1;  // elevations of the lower and upper floors
+
+  StairShading(const building::Building& building, const building::Stair& stair);
+  // The shade at (x, y, z), z relative to the floor at `floor_elevation_m`.
+  float shade(double floor_elevation_m, double x, double y, double z) const;
+};
 
 // A pixel's colour is base · shade · texture(u, v) · fog (texture 1 when not textured), in
 // that order of float products. The first pass over a row finds what each pixel shows and
@@ -67,21 +78,32 @@ constexpr int kShadeBlock = 16;
 struct RowSurfaces {
   std::vector<double> u, v;
   std::vector<float> shade, fog;
-  std::vector<building::Rgb> base;
-  std::vector<int32_t> textured;  // 1 or 0
+  std::vector<uint8_t> red, green, blue;  // the base colour, one array per channel
+  std::vector<int32_t> textured;        // 1 or 0
 
   void resize(int width) {
     const size_t n = static_cast<size_t>((width + kShadeBlock - 1) / kShadeBlock * kShadeBlock);
     for (auto* f : {&u, &v}) f->assign(n, 0.0);
     for (auto* f : {&shade, &fog}) f->assign(n, 1.0f);
-    base.assign(n, building::Rgb{0, 0, 0});
+    for (auto* f : {&red, &green, &blue}) f->assign(n, 0);
     textured.assign(n, 0);
   }
-  void set(int i, double tu, double tv, float s, float f, building::Rgb colour, bool with_texture) {
-    const size_t k = static_cast<size_t>(i);
-    u[k] = tu, v[k] = tv, shade[k] = s, fog[k] = f, base[k] = colour;
-    textured[k] = with_texture ? 1 : 0;
-  }
+
+  // Writes one pixel's fields through raw pointers, taken once per frame: a store of the
+  // colour's bytes may alias anything, so through the vectors the compiler would reload
+  // every data pointer after it, for every pixel.
+  struct Writer {
+    double *u, *v;
+    float *shade, *fog;
+    uint8_t *red, *green, *blue;
+    int32_t* textured;
+    void set(int i, double tu, double tv, float s, float f, building::Rgb colour, bool with_texture) const {
+      const size_t k = static_cast<size_t>(i);
+      u[k] = tu, v[k] = tv, shade[k] = s, fog[k] = f, textured[k] = with_texture ? 1 : 0;
+      red[k] = colour.r, green[k] = colour.g, blue[k] = colour.b;
+    }
+  };
+  Writer writer() { return {u.data(), v.data(), shade.data(), fog.data(), red.data(), green.data(), blue.data(), textured.data()}; }
 };
 
 // Colours of the pixels [start, start + count) of a row, count ≤ kShadeBlock, into `out`.
