@@ -1,4 +1,4 @@
 add_executable(bench_memory bench_memory.cpp)
-target_link_libraries(bench_memory PRIVATE fsnav_test_support fsnav_memory fsnav_warnings)
+target_link_libraries(bench_memory PRIVATE fsnav_test_support fsnav_memory_store fsnav_warnings)
 add_executable(bench_map3d bench_map3d.cpp)
-target_link_libraries(bench_map3d PRIVATE fsnav_test_support fsnav_memory fsnav_voxel_map fsnav_sim fsnav_warnings)
+target_link_libraries(bench_map3d PRIVATE fsnav_test_support fsnav_memory_store fsnav_voxel_map fsnav_sim_bridge fsnav_warnings)

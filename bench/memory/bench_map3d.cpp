@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "fsnav/sim/generator.hpp"
-#include "fsnav/sim/renderer.hpp"
+#include "fsnav/sim_bridge/generator.hpp"
+#include "fsnav/sim_bridge/renderer.hpp"
 #include "fsnav/voxel_map/voxel_map.hpp"
 #include "memory/memory_fixtures.hpp"
 
@@ -48,15 +48,15 @@ void print(const char* what, const Stats& s) {
 }
 
 struct View {
-  sim::AgentState agent;
+  sim_bridge::AgentState agent;
   std::vector<uint16_t> depth_mm;
 };
 
 std::vector<View> render_views(const building::Building& b, int width, int height, int count, uint64_t seed) {
-  sim::CameraParams camera;
+  sim_bridge::CameraParams camera;
   camera.width = width;
   camera.height = height;
-  const sim::Renderer renderer(b, camera);
+  const sim_bridge::Renderer renderer(b, camera);
   std::mt19937_64 rng(seed);
   std::vector<View> views;
   while (static_cast<int>(views.size()) < count) {
@@ -64,7 +64,7 @@ std::vector<View> render_views(const building::Building& b, int width, int heigh
     std::uniform_real_distribution<double> x(floor.grid.origin_x, floor.grid.origin_x + floor.cols() * floor.grid.resolution);
     std::uniform_real_distribution<double> y(floor.grid.origin_y, floor.grid.origin_y + floor.rows() * floor.grid.resolution);
     std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
-    sim::AgentState agent;
+    sim_bridge::AgentState agent;
     agent.floor = floor.index;
     agent.x = x(rng);
     agent.y = y(rng);
@@ -77,7 +77,7 @@ std::vector<View> render_views(const building::Building& b, int width, int heigh
 }
 
 voxel_map::DepthView depth_view(const View& v, int width, int height) {
-  sim::CameraParams camera;
+  sim_bridge::CameraParams camera;
   camera.width = width;
   camera.height = height;
   voxel_map::DepthView d;
@@ -92,14 +92,14 @@ voxel_map::DepthView depth_view(const View& v, int width, int height) {
   return d;
 }
 
-memory::KeyframeRecord keyframe_of(const View& v, memory::KeyframeId id, bool with_depth) {
-  memory::KeyframeRecord k = memory::fixtures::keyframe(id, v.agent.floor, v.agent.x, v.agent.y, v.agent.yaw);
+memory_store::KeyframeRecord keyframe_of(const View& v, memory_store::KeyframeId id, bool with_depth) {
+  memory_store::KeyframeRecord k = memory_store::fixtures::keyframe(id, v.agent.floor, v.agent.x, v.agent.y, v.agent.yaw);
   k.z = v.agent.z;
   if (with_depth) {
-    sim::CameraParams camera;
+    sim_bridge::CameraParams camera;
     camera.width = 80;
     camera.height = 60;
-    k.depth = memory::KeyframeDepth{80, 60, camera.fx(), camera.fx(), camera.cx(), camera.cy(), camera.height_m, 0.0,
+    k.depth = memory_store::KeyframeDepth{80, 60, camera.fx(), camera.fx(), camera.cx(), camera.cy(), camera.height_m, 0.0,
                                     v.depth_mm};
   }
   return k;
@@ -107,12 +107,12 @@ memory::KeyframeRecord keyframe_of(const View& v, memory::KeyframeId id, bool wi
 
 // CPU per CoordinateMemory::add_keyframe, with or without depth.
 Stats keyframe_writes(const std::vector<View>& views, bool with_depth) {
-  memory::MemoryConfig config = memory::fixtures::small_config();
+  memory_store::MemoryConfig config = memory_store::fixtures::small_config();
   config.keyframes.per_floor_capacity = static_cast<int>(views.size());
-  memory::CoordinateMemory memory(config);
+  memory_store::CoordinateMemory memory(config);
   std::vector<double> us;
   for (size_t i = 0; i < views.size(); ++i) {
-    memory::KeyframeRecord k = keyframe_of(views[i], static_cast<memory::KeyframeId>(i + 1), with_depth);
+    memory_store::KeyframeRecord k = keyframe_of(views[i], static_cast<memory_store::KeyframeId>(i + 1), with_depth);
     const double t0 = cpu_us();
     const auto rejected = memory.add_keyframe(std::move(k));
     us.push_back(cpu_us() - t0);
@@ -161,11 +161,11 @@ int main(int argc, char** argv) {
       count = std::max(1, std::atoi(argv[i]));
     }
   }
-  sim::GeneratorParams params;
+  sim_bridge::GeneratorParams params;
   params.name = "map3d";
   params.seed = 7;
   params.floors = 2;
-  const building::Building b = sim::generate_building(params);
+  const building::Building b = sim_bridge::generate_building(params);
   const std::vector<View> small = render_views(b, 80, 60, count, 5);
   const std::vector<View> large = render_views(b, 160, 120, count, 5);  // the same poses, 4x the pixels
 

@@ -17,7 +17,7 @@
 namespace {
 
 using namespace fsnav;
-using namespace fsnav::memory;
+using namespace fsnav::memory_store;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kSide = 100.0;

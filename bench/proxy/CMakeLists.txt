@@ -1,2 +1,2 @@
 add_executable(bench_proxy bench_proxy.cpp)
-target_link_libraries(bench_proxy PRIVATE fsnav_vlm_server fsnav_vlm_client fsnav_warnings)
+target_link_libraries(bench_proxy PRIVATE fsnav_vlm_proxy_server fsnav_vlm_client fsnav_warnings)

@@ -14,11 +14,12 @@
 
 #include <spdlog/spdlog.h>
 
-#include "fsnav/vlm/server.hpp"
-#include "fsnav/vlm/sim_backend.hpp"
+#include "fsnav/vlm_proxy/server.hpp"
+#include "fsnav/vlm_proxy/sim_backend.hpp"
 #include "fsnav/vlm_client/client.hpp"
 
 using namespace fsnav::vlm;
+using namespace fsnav::vlm_proxy;
 using fsnav::vlm_client::VlmClient;
 using Clock = std::chrono::steady_clock;
 

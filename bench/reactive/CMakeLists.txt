@@ -1,3 +1,3 @@
 add_executable(bench_reactive bench_reactive.cpp)
-target_link_libraries(bench_reactive PRIVATE fsnav_test_support fsnav_reactive fsnav_common fsnav_warnings)
+target_link_libraries(bench_reactive PRIVATE fsnav_test_support fsnav_reactive_base fsnav_common fsnav_warnings)
 target_compile_definitions(bench_reactive PRIVATE FSNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "fsnav/reactive/config.hpp"
-#include "fsnav/reactive/reactive_base.hpp"
+#include "fsnav/reactive_base/config.hpp"
+#include "fsnav/reactive_base/reactive_base.hpp"
 #include "reactive/synthetic_world.hpp"
 
-using namespace fsnav::reactive;
+using namespace fsnav::reactive_base;
 
 namespace {
 // CPU time of this thread: on a shared 2-core machine wall time mostly measures the neighbours.

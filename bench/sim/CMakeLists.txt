@@ -1,2 +1,2 @@
 add_executable(bench_sim bench_sim.cpp)
-target_link_libraries(bench_sim PRIVATE fsnav_sim fsnav_common benchmark::benchmark fsnav_warnings)
+target_link_libraries(bench_sim PRIVATE fsnav_sim_bridge fsnav_common benchmark::benchmark fsnav_warnings)

@@ -12,12 +12,12 @@
 #include "fsnav/common/dds/reader.hpp"
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/sim/running_episode.hpp"
-#include "fsnav/sim/episode_sampler.hpp"
-#include "fsnav/sim/generator.hpp"
-#include "fsnav/sim/service.hpp"
+#include "fsnav/sim_bridge/running_episode.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
+#include "fsnav/sim_bridge/generator.hpp"
+#include "fsnav/sim_bridge/service.hpp"
 
-using namespace fsnav::sim;
+using namespace fsnav::sim_bridge;
 namespace building = fsnav::building;
 
 namespace {

@@ -1,5 +1,5 @@
 # The deliberator's logic: skills, registry, knowledge graph and the four loops.
-add_library(fsnav_delib STATIC
+add_library(fsnav_deliberator STATIC
   src/skill.cpp
   src/builtin_skills.cpp
   src/skill_registry.cpp
@@ -12,8 +12,8 @@ add_library(fsnav_delib STATIC
   src/rescan_loop.cpp
   src/floor_loop.cpp
   src/deliberator_node.cpp)
-target_include_directories(fsnav_delib PUBLIC include PRIVATE src)
-target_link_libraries(fsnav_delib PUBLIC fsnav_slow PRIVATE fsnav_vlm_reply fsnav_warnings)
+target_include_directories(fsnav_deliberator PUBLIC include PRIVATE src)
+target_link_libraries(fsnav_deliberator PUBLIC fsnav_slow PRIVATE fsnav_vlm_reply fsnav_warnings)
 
 add_executable(deliberator main.cpp)
-target_link_libraries(deliberator PRIVATE fsnav_delib fsnav_vlm_client fsnav_common fsnav_warnings)
+target_link_libraries(deliberator PRIVATE fsnav_deliberator fsnav_vlm_client fsnav_common fsnav_warnings)

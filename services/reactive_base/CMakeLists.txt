@@ -1,6 +1,6 @@
 find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search segmentation)
 
-add_library(fsnav_reactive STATIC
+add_library(fsnav_reactive_base STATIC
   src/arbiter.cpp
   src/base_node.cpp
   src/config.cpp
@@ -32,16 +32,16 @@ add_library(fsnav_reactive STATIC
   src/triggers.cpp
   src/value_map.cpp
   src/view_scan.cpp)
-target_include_directories(fsnav_reactive PUBLIC include)
-target_link_libraries(fsnav_reactive
+target_include_directories(fsnav_reactive_base PUBLIC include)
+target_link_libraries(fsnav_reactive_base
   PUBLIC fsnav_common fsnav_episode_log Eigen3::Eigen
   PRIVATE fsnav_warnings OpenCV::core OpenCV::imgproc spdlog::spdlog)
 # PCL stays inside object_map.cpp. /usr/include must not become an -isystem path (it breaks
 # the C++ library's #include_next of math.h), so only PCL's own folders are added.
 set(pcl_include_dirs ${PCL_INCLUDE_DIRS})
 list(REMOVE_ITEM pcl_include_dirs /usr/include)
-target_include_directories(fsnav_reactive SYSTEM PRIVATE ${pcl_include_dirs})
-target_link_libraries(fsnav_reactive PRIVATE ${PCL_LIBRARIES})
+target_include_directories(fsnav_reactive_base SYSTEM PRIVATE ${pcl_include_dirs})
+target_link_libraries(fsnav_reactive_base PRIVATE ${PCL_LIBRARIES})
 
 add_executable(reactive_base main.cpp)
-target_link_libraries(reactive_base PRIVATE fsnav_reactive fsnav_common fsnav_warnings)
+target_link_libraries(reactive_base PRIVATE fsnav_reactive_base fsnav_common fsnav_warnings)

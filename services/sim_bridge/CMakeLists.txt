@@ -1,7 +1,7 @@
-# fsnav_sim: the simulated world (rendering, motion, scoring, perception, generator, oracle,
+# fsnav_sim_bridge: the simulated world (rendering, motion, scoring, perception, generator, oracle,
 # lock-step service) over the buildings of fsnav_building (libs/building). main.cpp only
 # wires it to the command line.
-add_library(fsnav_sim STATIC
+add_library(fsnav_sim_bridge STATIC
   src/cli.cpp
   src/episode_sampler.cpp
   src/episode_sets.cpp
@@ -16,9 +16,9 @@ add_library(fsnav_sim STATIC
   src/shading.cpp
   src/recall_audit.cpp
   src/service.cpp)
-target_include_directories(fsnav_sim PUBLIC include PRIVATE src)
-target_link_libraries(fsnav_sim PUBLIC fsnav_building fsnav_episodes fsnav_common nlohmann_json::nlohmann_json
+target_include_directories(fsnav_sim_bridge PUBLIC include PRIVATE src)
+target_link_libraries(fsnav_sim_bridge PUBLIC fsnav_building fsnav_episodes fsnav_common nlohmann_json::nlohmann_json
   PRIVATE fsnav_json_fields fsnav_warnings)
 
 add_executable(sim_bridge main.cpp)
-target_link_libraries(sim_bridge PRIVATE fsnav_sim fsnav_common fsnav_warnings)
+target_link_libraries(sim_bridge PRIVATE fsnav_sim_bridge fsnav_common fsnav_warnings)

@@ -4,18 +4,18 @@
 
 #include "fsnav/common/config.hpp"
 #include "fsnav/common/service.hpp"
-#include "fsnav/sim/cli.hpp"
-#include "fsnav/sim/service.hpp"
+#include "fsnav/sim_bridge/cli.hpp"
+#include "fsnav/sim_bridge/service.hpp"
 
 int main(int argc, char** argv) {
   const fsnav::ServiceUsage usage{
-      fsnav::sim::tool_flags(),
+      fsnav::sim_bridge::tool_flags(),
       "Without a tool flag it serves episodes over DDS (sim_bridge.yaml and perception.yaml of the --config-dir).",
-      fsnav::sim::run_tool};
+      fsnav::sim_bridge::run_tool};
   return fsnav::run_service("sim_bridge", usage, argc, argv, [](fsnav::ServiceNode& node) {
-    auto settings = fsnav::sim::load_sim_settings(fsnav::Config::load(node.config_path("sim_bridge.yaml")));
-    auto perception = fsnav::sim::load_perception_params(fsnav::Config::load(node.config_path("perception.yaml")));
-    fsnav::sim::SimService sim(node.participant(), std::move(settings), std::move(perception));
+    auto settings = fsnav::sim_bridge::load_sim_settings(fsnav::Config::load(node.config_path("sim_bridge.yaml")));
+    auto perception = fsnav::sim_bridge::load_perception_params(fsnav::Config::load(node.config_path("perception.yaml")));
+    fsnav::sim_bridge::SimService sim(node.participant(), std::move(settings), std::move(perception));
     node.run([&] { sim.poll(std::chrono::milliseconds(50)); });
   });
 }

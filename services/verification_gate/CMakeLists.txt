@@ -1,6 +1,6 @@
-add_library(fsnav_gate STATIC src/verification_gate.cpp)
-target_include_directories(fsnav_gate PUBLIC include)
-target_link_libraries(fsnav_gate PUBLIC fsnav_slow PRIVATE fsnav_vlm_reply fsnav_warnings)
+add_library(fsnav_verification_gate STATIC src/verification_gate.cpp)
+target_include_directories(fsnav_verification_gate PUBLIC include)
+target_link_libraries(fsnav_verification_gate PUBLIC fsnav_slow PRIVATE fsnav_vlm_reply fsnav_warnings)
 
 add_executable(verification_gate main.cpp)
-target_link_libraries(verification_gate PRIVATE fsnav_gate fsnav_vlm_client fsnav_common fsnav_warnings)
+target_link_libraries(verification_gate PRIVATE fsnav_verification_gate fsnav_vlm_client fsnav_common fsnav_warnings)

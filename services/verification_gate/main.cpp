@@ -8,7 +8,7 @@
 #include "fsnav/common/dds/waitset.hpp"
 #include "fsnav/common/service.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/gate/verification_gate.hpp"
+#include "fsnav/verification_gate/verification_gate.hpp"
 #include "fsnav/slow/vlm_port.hpp"
 
 namespace {
@@ -17,7 +17,7 @@ using namespace fsnav;
 
 constexpr std::chrono::milliseconds kSpecGrace{200};
 
-void follow_episode(dds::Reader<fsnav_msg_EpisodeSpec>& reader, gate::VerificationGate& gate) {
+void follow_episode(dds::Reader<fsnav_msg_EpisodeSpec>& reader, verification_gate::VerificationGate& gate) {
   auto specs = reader.take_all();
   const dds::Received<fsnav_msg_EpisodeSpec>* newest = nullptr;
   for (const auto& s : specs) {
@@ -29,10 +29,10 @@ void follow_episode(dds::Reader<fsnav_msg_EpisodeSpec>& reader, gate::Verificati
 }
 
 void serve(ServiceNode& node) {
-  gate::GateSettings settings = gate::load_gate_settings(Config::load(node.config_path("verification_gate.yaml")));
+  verification_gate::GateSettings settings = verification_gate::load_gate_settings(Config::load(node.config_path("verification_gate.yaml")));
   if (!node.options().vlm_address.empty()) settings.proxy_address = node.options().vlm_address;
   slow::VlmProxyPort model(settings.proxy_address);
-  gate::VerificationGate gate(settings, model);
+  verification_gate::VerificationGate gate(settings, model);
   dds::Reader<fsnav_msg_EpisodeSpec> episodes(node.participant(), topics::kEpisodeSpec);
   dds::Replier<fsnav_msg_GateRequest, fsnav_msg_GateReply> replier(node.participant(), topics::kGateRequest,
                                                                    topics::kGateReply);
@@ -44,7 +44,7 @@ void serve(ServiceNode& node) {
       // A request can overtake its episode's spec (another writer): give the spec a moment
       // so the call is charged to the episode's run; decide() copes if it never comes.
       if (!gate.follows_spec_of(request.data->episode_id) && episodes.wait(kSpecGrace)) follow_episode(episodes, gate);
-      const gate::GateDecision decision = gate.decide(*request.data);
+      const verification_gate::GateDecision decision = gate.decide(*request.data);
       dds::Sample<fsnav_msg_GateReply> reply;
       dds::assign(reply->episode_id, request.data->episode_id);
       reply->step = request.data->step;

@@ -1,5 +1,5 @@
 // vlm_proxy: the gRPC service in front of the VLM backends (DESIGN.md §1). Wires the
-// command line, the configuration, the sim's oracle over DDS and SIGHUP to the logic in fsnav_vlm.
+// command line, the configuration, the sim's oracle over DDS and SIGHUP to the logic in fsnav_vlm_proxy.
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -9,10 +9,10 @@
 
 #include "fsnav/common/clock.hpp"
 #include "fsnav/common/service.hpp"
-#include "fsnav/vlm/admin.hpp"
-#include "fsnav/vlm/oracle.hpp"
-#include "fsnav/vlm/proxy_settings.hpp"
-#include "fsnav/vlm/server.hpp"
+#include "fsnav/vlm_proxy/admin.hpp"
+#include "fsnav/vlm_proxy/oracle.hpp"
+#include "fsnav/vlm_proxy/proxy_settings.hpp"
+#include "fsnav/vlm_proxy/server.hpp"
 
 namespace {
 
@@ -26,7 +26,7 @@ bool sighup_within(std::chrono::milliseconds timeout) {
 }
 
 void serve(fsnav::ServiceNode& node) {
-  using namespace fsnav::vlm;
+  using namespace fsnav::vlm_proxy;
   const fsnav::CommandLine& flags = node.options().command_line;
   ProxySettings settings = ProxySettings::load(node.config_path("vlm_proxy.yaml"));
   if (!node.options().vlm_address.empty()) settings.listen = node.options().vlm_address;
@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
   const fsnav::ServiceUsage usage{
       {{"--listen", "HOST:PORT", "listen here, over the config and --vlm-address; port 0 picks one"},
        {"--port-file", "FILE", "write the bound port to FILE (for port 0)"},
-       {"--backend", "NAME", "the backend, over the config's", fsnav::vlm::kBackendNames}},
+       {"--backend", "NAME", "the backend, over the config's", fsnav::vlm_proxy::kBackendNames}},
       "Reads vlm_proxy.yaml of the --config-dir; SIGHUP reloads it."};
   return fsnav::run_service("vlm_proxy", usage, argc, argv, serve);
 }

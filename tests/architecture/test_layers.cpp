@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <regex>
@@ -163,6 +164,50 @@ std::vector<std::string> length_violations(const Tree& tree) {
   return out;
 }
 
+// One name per part (docs/architecture.md "Layers"): a folder X of libs/ or services/, and of
+// tools/ when it has headers, exports only the include root fsnav/X/, declares only namespaces
+// fsnav::X (and those nested in it), and its CMakeLists.txt's libraries are fsnav_X and
+// fsnav_X_<more>.
+std::vector<std::string> naming_violations(const Tree& tree) {
+  static const std::regex declared(R"(^\s*namespace\s+fsnav::([A-Za-z0-9_]+))");
+  static const std::regex library(R"(add_library\s*\(\s*([A-Za-z0-9_]+))");
+  std::vector<std::string> out;
+  for (const auto& [root, part] : tree.roots())
+    if (part.layer != "common" && root != part.name)
+      out.push_back(part.label() + ": exports the include root fsnav/" + root + "/ (its name is fsnav/" + part.name +
+                    "/)");
+  for (const auto& file : tree.sources()) {
+    const Part part = part_of(file);
+    if (part.layer != "libs" && part.layer != "services") continue;
+    std::ifstream in(tree.root() / file);
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+      std::smatch m;
+      if (std::regex_search(line, m, declared) && m[1].str() != part.name)
+        out.push_back(file.string() + ":" + std::to_string(number) + ": namespace fsnav::" + m[1].str() +
+                      " (the part's is fsnav::" + part.name + ")");
+    }
+  }
+  for (const char* layer : {"libs", "services"}) {
+    if (!fs::is_directory(tree.root() / layer)) continue;
+    for (const auto& folder : fs::directory_iterator(tree.root() / layer)) {
+      const fs::path lists = folder.path() / "CMakeLists.txt";
+      if (!folder.is_directory() || !fs::exists(lists)) continue;
+      const std::string name = folder.path().filename().string();
+      std::ifstream in(lists);
+      const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+      for (std::sregex_iterator it(text.begin(), text.end(), library), end; it != end; ++it) {
+        const std::string target = (*it)[1].str();
+        if (target != "fsnav_" + name && target.rfind("fsnav_" + name + "_", 0) != 0)
+          out.push_back(std::string(layer) + "/" + name + "/CMakeLists.txt: library " + target + " (the part's is fsnav_" +
+                        name + ")");
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 std::string listed(const std::vector<std::string>& lines) {
   std::string out;
   for (const auto& l : lines) out += "  " + l + "\n";
@@ -191,20 +236,12 @@ TEST(Layers, FindsTheIncludeRootOfEveryPart) {
   const Tree& tree = source_tree();
   EXPECT_GT(tree.sources().size(), 100u);
   EXPECT_TRUE(has_root(tree, "common", "common"));
-  for (const auto& [root, part] :
-       std::vector<std::pair<std::string, std::string>>{{"slow", "libs/slow"},
-                                                        {"vlm_client", "libs/vlm_client"},
-                                                        {"launch", "libs/launch"},
-                                                        {"spy", "tools/spy"},
-                                                        {"map", "tools/map"},
-                                                        {"delib", "services/deliberator"},
-                                                        {"gate", "services/verification_gate"},
-                                                        {"reactive", "services/reactive_base"},
-                                                        {"sim", "services/sim_bridge"},
-                                                        {"vlm", "services/vlm_proxy"},
-                                                        {"memory", "services/memory_store"},
-                                                        {"eval", "tools/eval"}})
-    EXPECT_TRUE(has_root(tree, root, part)) << "fsnav/" << root << "/ of " << part;
+  for (const auto& part : {"libs/slow", "libs/vlm_client", "libs/launch", "services/deliberator",
+                           "services/verification_gate", "services/reactive_base", "services/sim_bridge",
+                           "services/vlm_proxy", "services/memory_store", "tools/eval", "tools/spy", "tools/map"}) {
+    const std::string folder = fs::path(part).filename().string();
+    EXPECT_TRUE(has_root(tree, folder, part)) << "fsnav/" << folder << "/ of " << part;
+  }
   // Each include root belongs to one part.
   for (auto it = tree.roots().begin(); it != tree.roots().end(); it = tree.roots().upper_bound(it->first)) {
     const auto [first, last] = tree.roots().equal_range(it->first);
@@ -216,6 +253,12 @@ TEST(Layers, FindsTheIncludeRootOfEveryPart) {
 TEST(Layers, NoPartIncludesAHeaderItsLayerMayNot) {
   const auto violations = include_violations(source_tree());
   EXPECT_TRUE(violations.empty()) << violations.size() << " includes break docs/architecture.md \"Layers\":\n"
+                                  << listed(violations);
+}
+
+TEST(Layers, EveryPartHasOneName) {
+  const auto violations = naming_violations(source_tree());
+  EXPECT_TRUE(violations.empty()) << violations.size() << " names break docs/architecture.md's one naming scheme:\n"
                                   << listed(violations);
 }
 
@@ -264,6 +307,18 @@ TEST(Layers, NamesTheFileAndLineOfEachBreach) {
       "#include \"fsnav/u/u.hpp\" (of tools/u)",
   };
   EXPECT_EQ(includes, expected_includes) << listed(includes);
+
+  write(root / "services/b/CMakeLists.txt", "add_library(fsnav_b STATIC src/b.cpp)\nadd_library(fsnav_bee STATIC x.cpp)\n");
+  write(root / "services/b/include/fsnav/bee/old.hpp", "#pragma once\nnamespace fsnav::bee {}\n");
+  write(root / "services/a/src/ns.cpp", "namespace fsnav::a::detail {}\nnamespace fsnav::b {}\n");
+  const Tree named(root);
+  const std::vector<std::string> expected_names{
+      "services/a/src/ns.cpp:2: namespace fsnav::b (the part's is fsnav::a)",
+      "services/b/CMakeLists.txt: library fsnav_bee (the part's is fsnav_b)",
+      "services/b/include/fsnav/bee/old.hpp:2: namespace fsnav::bee (the part's is fsnav::b)",
+      "services/b: exports the include root fsnav/bee/ (its name is fsnav/b/)",
+  };
+  EXPECT_EQ(naming_violations(named), expected_names) << listed(naming_violations(named));
 
   const auto lengths = length_violations(tree);
   const std::vector<std::string> expected_lengths{

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "fsnav/delib/deliberator.hpp"
+#include "fsnav/deliberator/deliberator.hpp"
 #include "slow_fakes.hpp"
 
 using namespace fsnav;
-using namespace fsnav::delib;
+using namespace fsnav::deliberator;
 using fsnav::testing::FakeMemory;
 using fsnav::testing::json_reply;
 using fsnav::testing::prose_reply;

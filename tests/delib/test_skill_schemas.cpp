@@ -11,13 +11,13 @@
 #include <set>
 #include <sstream>
 
-#include "fsnav/delib/builtin_skills.hpp"
-#include "fsnav/delib/skill.hpp"
+#include "fsnav/deliberator/builtin_skills.hpp"
+#include "fsnav/deliberator/skill.hpp"
 #include "fsnav/vlm_reply/schemas.hpp"
 
 namespace fs = std::filesystem;
 using namespace fsnav;
-using namespace fsnav::delib;
+using namespace fsnav::deliberator;
 
 namespace {
 

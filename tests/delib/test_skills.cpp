@@ -6,14 +6,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "fsnav/delib/builtin_skills.hpp"
-#include "fsnav/delib/knowledge_graph.hpp"
-#include "fsnav/delib/settings.hpp"
-#include "fsnav/delib/skill_registry.hpp"
+#include "fsnav/deliberator/builtin_skills.hpp"
+#include "fsnav/deliberator/knowledge_graph.hpp"
+#include "fsnav/deliberator/settings.hpp"
+#include "fsnav/deliberator/skill_registry.hpp"
 
 namespace fs = std::filesystem;
 using namespace fsnav;
-using namespace fsnav::delib;
+using namespace fsnav::deliberator;
 
 namespace {
 

@@ -6,7 +6,7 @@ add_dependencies(test_deploy_k8s_job fsnav-eval fsnav_test_eval_fake_stack)
 
 # The compose deployment run for real under rootful podman (DDS domain 169): the image is
 # built from this build's binaries, so every binary deploy/stage-runtime copies comes first.
-fsnav_test(deploy compose_up LIBS fsnav_eval fsnav_sim nlohmann_json::nlohmann_json)
+fsnav_test(deploy compose_up LIBS fsnav_eval fsnav_sim_bridge nlohmann_json::nlohmann_json)
 add_dependencies(test_deploy_compose_up sim_bridge reactive_base memory_store verification_gate deliberator vlm_proxy
                  fsnav-eval fsnav-ctl fsnav-spy fsnav-launch fsnav-map)
 

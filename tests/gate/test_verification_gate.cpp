@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "delib/slow_fakes.hpp"
-#include "fsnav/gate/verification_gate.hpp"
+#include "fsnav/verification_gate/verification_gate.hpp"
 
 using namespace fsnav;
 using fsnav::testing::json_reply;
@@ -13,8 +13,8 @@ using fsnav::testing::ScriptedModel;
 
 namespace {
 
-gate::GateSettings settings(int cap = 10) {
-  gate::GateSettings s;
+verification_gate::GateSettings settings(int cap = 10) {
+  verification_gate::GateSettings s;
   s.cap_per_episode = cap;
   s.reject_min_confidence = 0.6;
   s.prompt = "Is the object a {{category}}?";
@@ -40,7 +40,7 @@ class Gate : public ::testing::Test {
  protected:
   void SetUp() override { gate_.start_episode({"ep-9", "run/full/ep-9"}); }
   ScriptedModel model_;
-  gate::VerificationGate gate_{settings(), model_};
+  verification_gate::VerificationGate gate_{settings(), model_};
 };
 
 TEST_F(Gate, AcceptsAConfirmedTargetAndAsksWithCropAndPosition) {
@@ -95,7 +95,7 @@ TEST_F(Gate, MalformedRequestsFailOpenWithoutACall) {
 
 TEST(GateCap, OwnCapFailsOpenAndResetsPerEpisode) {
   ScriptedModel model;
-  gate::VerificationGate gate(settings(2), model);
+  verification_gate::VerificationGate gate(settings(2), model);
   gate.start_episode({"ep-9", "k1"});
   for (int i = 0; i < 3; ++i) model.replies.push_back(json_reply(R"({"is_target":false,"confidence":0.9})"));
   EXPECT_EQ(gate.decide(*request()).verdict, fsnav_msg_GATE_REJECT);
@@ -110,7 +110,7 @@ TEST(GateCap, OwnCapFailsOpenAndResetsPerEpisode) {
 
 TEST(GateRunKey, ARequestAheadOfItsSpecIsChargedToItsOwnEpisode) {
   ScriptedModel model;
-  gate::VerificationGate gate(settings(), model);
+  verification_gate::VerificationGate gate(settings(), model);
   gate.start_episode({"ep-8", "run/full/ep-8"});
   for (int i = 0; i < 2; ++i) model.replies.push_back(json_reply(R"({"is_target":true,"confidence":0.9})"));
   EXPECT_EQ(gate.decide(*request()).verdict, fsnav_msg_GATE_ACCEPT);  // ep-9's request, ep-9's spec not seen yet
@@ -130,13 +130,13 @@ TEST(GateRunKey, ARequestAheadOfItsSpecIsChargedToItsOwnEpisode) {
 
 TEST(GateConfig, ShippedFileLoadsAndBadValuesStop) {
   const std::string path = std::string(FSNAV_SOURCE_DIR) + "/config/verification_gate.yaml";
-  const auto s = gate::load_gate_settings(Config::load(path));
+  const auto s = verification_gate::load_gate_settings(Config::load(path));
   EXPECT_EQ(s.cap_per_episode, 40);
-  EXPECT_THROW(gate::load_gate_settings(Config::parse("proxy_address: x\ncall_timeout_s: 1\ncap_per_episode: 5\n"
+  EXPECT_THROW(verification_gate::load_gate_settings(Config::parse("proxy_address: x\ncall_timeout_s: 1\ncap_per_episode: 5\n"
                                                       "reject_min_confidence: 1.5\nprompt: 'a {{category}}'",
                                                       "g.yaml")),
                ConfigError);
-  EXPECT_THROW(gate::load_gate_settings(Config::parse("proxy_address: x\ncall_timeout_s: 1\ncap_per_episode: 5\n"
+  EXPECT_THROW(verification_gate::load_gate_settings(Config::parse("proxy_address: x\ncall_timeout_s: 1\ncap_per_episode: 5\n"
                                                       "reject_min_confidence: 0.5\nprompt: 'no placeholder'",
                                                       "g.yaml")),
                ConfigError);

@@ -29,8 +29,8 @@
 #include "fsnav/common/image.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/sim/generator.hpp"
-#include "fsnav/sim/navigation.hpp"
+#include "fsnav/sim_bridge/generator.hpp"
+#include "fsnav/sim_bridge/navigation.hpp"
 #include "fsnav/slow/ports.hpp"
 #include "support/temp_dir.hpp"
 
@@ -62,13 +62,13 @@ struct World {
 };
 
 inline World make_world(const std::string& dir, int floors, uint64_t seed, double width_m = 14, double depth_m = 10) {
-  sim::GeneratorParams g;
+  sim_bridge::GeneratorParams g;
   g.name = "integ";
   g.seed = seed;
   g.floors = floors;
   g.width_m = width_m;
   g.depth_m = depth_m;
-  auto path = building::write_building(sim::generate_building(g), dir);
+  auto path = building::write_building(sim_bridge::generate_building(g), dir);
   if (!path) throw std::runtime_error(path.error());
   auto building = building::load_building(*path);
   if (!building) throw std::runtime_error(building.error());

@@ -4,13 +4,13 @@
 #include <gtest/gtest.h>
 
 #include "fsnav/common/config.hpp"
-#include "fsnav/reactive/config.hpp"
-#include "fsnav/reactive/reactive_base.hpp"
+#include "fsnav/reactive_base/config.hpp"
+#include "fsnav/reactive_base/reactive_base.hpp"
 
 namespace fsnav::integration {
 namespace {
 
-using namespace fsnav::reactive;
+using namespace fsnav::reactive_base;
 
 ReactiveBase make_base() {
   const ReactiveConfig config =

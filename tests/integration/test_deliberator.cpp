@@ -5,8 +5,8 @@
 // must answer each typed task from the oracle exactly.
 #include <csignal>
 
-#include "fsnav/sim/episode_sampler.hpp"
-#include "fsnav/sim/navigation.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
+#include "fsnav/sim_bridge/navigation.hpp"
 #include "fsnav/vlm_client/client.hpp"
 #include "slow_stack.hpp"
 
@@ -28,16 +28,16 @@ const std::string kIrrelevantRoom = "garage";
 // built in place: the goal field points at the building.
 struct Scene {
   Scene(const TempDir& dir, uint64_t seed) : world(make_world(dir.str(), 1, seed)) {
-    auto episodes = sim::sample_episodes(world.building, kGoals, 1, seed);
+    auto episodes = sim_bridge::sample_episodes(world.building, kGoals, 1, seed);
     if (episodes.empty()) throw std::runtime_error("no episode");
     episode = episodes[0];
-    field = sim::goal_field(world.building, episode.goal_category);
+    field = sim_bridge::goal_field(world.building, episode.goal_category);
   }
   Scene(const Scene&) = delete;
   Scene& operator=(const Scene&) = delete;
   World world;
   episodes::Episode episode;
-  sim::GoalField field;
+  sim_bridge::GoalField field;
 };
 
 // Navigable floor-0 points whose geodesic to the goal is in [low, high], each at least
@@ -69,7 +69,7 @@ Eigen::Vector3d view_of(const Scene& s, const Eigen::Vector2d& p) {
     const double yaw = k * std::numbers::pi / 4;
     const Eigen::Vector2d camera = p - Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
     if (floor.navigable_at(camera.x(), camera.y()) &&
-        sim::line_of_sight(s.world.building, floor, camera.x(), camera.y(), p.x(), p.y(), 0.2))
+        sim_bridge::line_of_sight(s.world.building, floor, camera.x(), camera.y(), p.x(), p.y(), 0.2))
       return {camera.x(), camera.y(), yaw};
   }
   throw std::runtime_error("no view 1 m from the frontier sees it");
@@ -301,15 +301,15 @@ struct FloorScene {
 
 FloorScene make_floor_scene(const TempDir& dir) {
   for (uint64_t seed = 1; seed <= 40; ++seed) {
-    sim::GeneratorParams g;
+    sim_bridge::GeneratorParams g;
     g.name = "integ";
     g.seed = seed;
     g.floors = 2;
     g.width_m = 14;
     g.depth_m = 10;
-    const building::Building b = sim::generate_building(g);
+    const building::Building b = sim_bridge::generate_building(g);
     for (const auto& goal : kGoals) {
-      const sim::GoalField field = sim::goal_field(b, goal);
+      const sim_bridge::GoalField field = sim_bridge::goal_field(b, goal);
       if (field.instances_with_view_points.empty()) continue;
       const bool upstairs_only = std::all_of(field.instances_with_view_points.begin(), field.instances_with_view_points.end(),
                                              [&](size_t i) { return b.objects[i].floor == 1; });

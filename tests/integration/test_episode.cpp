@@ -2,7 +2,7 @@
 // memory_store, verification_gate, deliberator and vlm_proxy with the sim backend. The
 // counters the base reports in the episode result must be the proxy's counters of the
 // same run key: every call the slow layer made was counted once, on the right budget.
-#include "fsnav/sim/episode_sampler.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
 #include "fsnav/vlm_client/client.hpp"
 #include "slow_stack.hpp"
 
@@ -15,7 +15,7 @@ TEST(EpisodeWithSimProxy, ResultCountersAreTheProxysCountersOfTheRun) {
   TempDir dir("episode");
   const World world = make_world(dir.str(), 2, 2, 24, 16);
   // The hardest of a few sampled episodes: far enough to need the slow layer.
-  const auto episodes = sim::sample_episodes(world.building, {"bed", "toilet", "sofa", "tv_monitor", "plant", "chair"}, 6, 2);
+  const auto episodes = sim_bridge::sample_episodes(world.building, {"bed", "toilet", "sofa", "tv_monitor", "plant", "chair"}, 6, 2);
   ASSERT_FALSE(episodes.empty());
   const episodes::Episode& e = *std::max_element(episodes.begin(), episodes.end(),
                                                   [](const auto& a, const auto& b) { return a.geodesic_m < b.geodesic_m; });

@@ -4,7 +4,7 @@
 // and a killed proxy makes the gate fail open.
 #include <csignal>
 
-#include "fsnav/sim/episode_sampler.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
 #include "fsnav/vlm_client/client.hpp"
 #include "slow_stack.hpp"
 
@@ -28,10 +28,10 @@ Eigen::Vector2d away_from(const building::Building& b, const std::string& catego
 TEST(GateWithSimProxy, VerdictsFromTheOracleAndFailOpenWithoutTheProxy) {
   TempDir dir("gate");
   const World world = make_world(dir.str(), 1, 3);
-  const auto episodes = sim::sample_episodes(world.building, {"bed", "toilet", "sofa", "tv_monitor", "plant", "chair"}, 1, 5);
+  const auto episodes = sim_bridge::sample_episodes(world.building, {"bed", "toilet", "sofa", "tv_monitor", "plant", "chair"}, 1, 5);
   ASSERT_EQ(episodes.size(), 1u);
   const episodes::Episode& e = episodes[0];
-  const sim::GoalField field = sim::goal_field(world.building, e.goal_category);
+  const sim_bridge::GoalField field = sim_bridge::goal_field(world.building, e.goal_category);
   ASSERT_FALSE(field.instances_with_view_points.empty());
   const building::ObjectBox& goal = world.building.objects[field.instances_with_view_points[0]];
   const Eigen::Vector2d elsewhere = away_from(world.building, e.goal_category, 2.0);

@@ -19,16 +19,16 @@
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/sim/episode_sampler.hpp"
-#include "fsnav/sim/generator.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
+#include "fsnav/sim_bridge/generator.hpp"
 #include "sim/sim_fixtures.hpp"
 
 namespace fsnav::integration {
 namespace {
 
 using namespace std::chrono_literals;
-using sim::testing::TempDir;
-using sim::testing::write_text;
+using sim_bridge::testing::TempDir;
+using sim_bridge::testing::write_text;
 
 constexpr int kMaxSteps = 500;  // the ObjectNav challenge cap
 constexpr uint64_t kEpisodeSeed = 3;
@@ -57,7 +57,7 @@ bool goal_in_another_room(const building::Building& b, const episodes::Episode& 
 }
 
 std::optional<episodes::Episode> episode_needing_exploration(const building::Building& b) {
-  for (const auto& e : sim::sample_episodes(b, building::hm3d_categories(), 20, kEpisodeSeed))
+  for (const auto& e : sim_bridge::sample_episodes(b, building::hm3d_categories(), 20, kEpisodeSeed))
     if (e.geodesic_m >= kMinGeodesicM && e.geodesic_m <= kMaxGeodesicM && goal_in_another_room(b, e)) return e;
   return std::nullopt;
 }
@@ -102,7 +102,7 @@ class GeneratedBuilding : public ::testing::TestWithParam<GeneratedCase> {};
 TEST_P(GeneratedBuilding, ReactiveOnlyFindsTheGoalInAnotherRoom) {
   const int domain = GetParam().domain;
   TempDir dir("generated");
-  const building::Building building = sim::testing::small_generated_building("e2e", GetParam().building_seed);
+  const building::Building building = sim_bridge::testing::small_generated_building("e2e", GetParam().building_seed);
   const auto episode = episode_needing_exploration(building);
   ASSERT_TRUE(episode) << "the sampler drew no episode with the goal in another room";
   auto path = building::write_building(building, dir.str());

@@ -22,8 +22,8 @@
 #include "fsnav/building/categories.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/episodes/episodes.hpp"
-#include "fsnav/sim/episode_sampler.hpp"
-#include "fsnav/sim/generator.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
+#include "fsnav/sim_bridge/generator.hpp"
 #include "sim/sim_fixtures.hpp"
 #include "support/shipped_config.hpp"
 
@@ -61,13 +61,13 @@ void write_configs(const fs::path& config, const fs::path& work) {
 // The first kEpisodes short episodes the sim's sampler draws in a small generated building,
 // as an fsnav-episodes/1 file; the building JSON goes to `buildings`.
 void write_episodes(const fs::path& buildings, const fs::path& episodes_file) {
-  const building::Building building = sim::testing::small_generated_building("repro", kBuildingSeed);
+  const building::Building building = sim_bridge::testing::small_generated_building("repro", kBuildingSeed);
   fs::create_directories(buildings);
   const auto written = building::write_building(building, buildings.string());
   ASSERT_TRUE(written) << written.error();
   std::ofstream out(episodes_file);
   size_t count = 0;
-  for (const auto& e : sim::sample_episodes(building, building::hm3d_categories(), 40, kEpisodeSeed)) {
+  for (const auto& e : sim_bridge::sample_episodes(building, building::hm3d_categories(), 40, kEpisodeSeed)) {
     if (count == kEpisodes) break;
     if (e.geodesic_m < kMinGeodesicM || e.geodesic_m > kMaxGeodesicM) continue;
     out << episodes::to_json_line(e) << "\n";

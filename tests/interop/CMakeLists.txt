@@ -46,7 +46,7 @@ if(NOT interop_missing)
 endif()
 
 # The real stack under fsnav-launch, fsnav-eval --attach, fsnav-spy list, and the Fast DDS reader.
-fsnav_test(interop fastdds_reader LIBS fsnav_eval fsnav_sim nlohmann_json::nlohmann_json LABELS multiprocess)
+fsnav_test(interop fastdds_reader LIBS fsnav_eval fsnav_sim_bridge nlohmann_json::nlohmann_json LABELS multiprocess)
 target_compile_definitions(test_interop_fastdds_reader PRIVATE
   FSNAV_FASTDDS_READER="${fastdds_reader}" FSNAV_INTEROP_MISSING="${interop_missing_text}")
 add_dependencies(test_interop_fastdds_reader fsnav-launch fsnav-eval fsnav-spy sim_bridge reactive_base memory_store

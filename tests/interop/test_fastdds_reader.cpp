@@ -26,7 +26,7 @@
 #include "fsnav/common/wait.hpp"
 #include "fsnav/eval/results_file.hpp"
 #include "fsnav/episodes/episodes.hpp"
-#include "fsnav/sim/episode_sampler.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
 #include "sim/sim_fixtures.hpp"
 #include "support/shipped_config.hpp"
 
@@ -116,12 +116,12 @@ class FastddsReader : public ::testing::Test {
 
   // The first short episodes the sim's sampler draws in a small generated building.
   void write_episodes() {
-    const auto building = fsnav::sim::testing::small_generated_building("interop", 4);
+    const auto building = fsnav::sim_bridge::testing::small_generated_building("interop", 4);
     const auto written = fsnav::building::write_building(building, (dir_ / "buildings").string());
     ASSERT_TRUE(written) << written.error();
     std::ofstream out(dir_ / "episodes.jsonl");
     size_t count = 0;
-    for (const auto& e : fsnav::sim::sample_episodes(building, fsnav::building::hm3d_categories(), 40, 3)) {
+    for (const auto& e : fsnav::sim_bridge::sample_episodes(building, fsnav::building::hm3d_categories(), 40, 3)) {
       if (count == kEpisodes) break;
       if (e.geodesic_m < 3.0 || e.geodesic_m > 8.0) continue;
       out << fsnav::episodes::to_json_line(e) << "\n";

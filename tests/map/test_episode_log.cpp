@@ -6,11 +6,11 @@
 #include <fstream>
 
 #include "reactive/synthetic_world.hpp"
-#include "fsnav/reactive/config.hpp"
-#include "fsnav/reactive/episode_recorder.hpp"
+#include "fsnav/reactive_base/config.hpp"
+#include "fsnav/reactive_base/episode_recorder.hpp"
 #include "sample_log.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 using namespace fsnav::episode_log;
@@ -218,4 +218,4 @@ TEST(EpisodeLogDir, ConfigKeyIsRequiredAndChecked) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -7,7 +7,7 @@
 #include "fsnav/common/topics.hpp"
 #include "memory_fixtures.hpp"
 
-namespace fsnav::memory::fixtures {
+namespace fsnav::memory_store::fixtures {
 
 inline dds::Sample<fsnav_msg_Keyframe> keyframe_sample(const std::string& episode, uint32_t id, int floor, double x,
                                                        double y, double yaw) {
@@ -89,4 +89,4 @@ inline dds::Sample<fsnav_msg_MemoryQuery> query_sample(const std::string& episod
   return q;
 }
 
-}  // namespace fsnav::memory::fixtures
+}  // namespace fsnav::memory_store::fixtures

@@ -5,10 +5,10 @@
 #include <vector>
 
 #include "fsnav/common/image.hpp"
-#include "fsnav/memory/coordinate_memory.hpp"
+#include "fsnav/memory_store/coordinate_memory.hpp"
 #include "voxel_map/wall_view.hpp"
 
-namespace fsnav::memory::fixtures {
+namespace fsnav::memory_store::fixtures {
 
 inline MemoryConfig small_config() {
   MemoryConfig c;
@@ -86,4 +86,4 @@ inline ObservationRecord observation(int floor, KeyframeId keyframe, std::vector
   return o;
 }
 
-}  // namespace fsnav::memory::fixtures
+}  // namespace fsnav::memory_store::fixtures

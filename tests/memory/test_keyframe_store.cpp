@@ -1,13 +1,13 @@
 // Keyframe store: per-floor eviction, view recall, montage layout, step context.
 #include <gtest/gtest.h>
 
-#include "fsnav/memory/montage.hpp"
+#include "fsnav/memory_store/montage.hpp"
 #include "memory_fixtures.hpp"
 
 namespace {
 
 using namespace fsnav;
-using namespace fsnav::memory;
+using namespace fsnav::memory_store;
 using fixtures::keyframe;
 
 MemoryConfig capacity(int per_floor) {

@@ -5,13 +5,13 @@
 #include <limits>
 
 #include "dds_builders.hpp"
-#include "fsnav/memory/memory_service.hpp"
+#include "fsnav/memory_store/memory_service.hpp"
 
 namespace {
 
 using namespace fsnav;
-using namespace fsnav::memory;
-using namespace fsnav::memory::fixtures;
+using namespace fsnav::memory_store;
+using namespace fsnav::memory_store::fixtures;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const std::string kEpisode = "ep-1";

@@ -6,14 +6,14 @@
 
 #include "dds_builders.hpp"
 #include "fsnav/episode_log/episode_log.hpp"
-#include "fsnav/memory/map_archive.hpp"
-#include "fsnav/memory/memory_service.hpp"
+#include "fsnav/memory_store/map_archive.hpp"
+#include "fsnav/memory_store/memory_service.hpp"
 #include "support/temp_dir.hpp"
 
 namespace {
 
 using namespace fsnav;
-using namespace fsnav::memory;
+using namespace fsnav::memory_store;
 
 TEST(MapArchive, SavesTheMapIntoTheEpisodesLogDirectory) {
   fsnav::testing::TempDir tmp;

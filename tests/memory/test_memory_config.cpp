@@ -2,12 +2,12 @@
 #include <gtest/gtest.h>
 
 #include "fsnav/common/image.hpp"
-#include "fsnav/memory/memory_config.hpp"
+#include "fsnav/memory_store/memory_config.hpp"
 
 namespace {
 
 using namespace fsnav;
-using namespace fsnav::memory;
+using namespace fsnav::memory_store;
 
 std::string error_of(const std::string& yaml) {
   try {

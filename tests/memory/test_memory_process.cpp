@@ -18,7 +18,7 @@ namespace {
 
 using namespace std::chrono_literals;
 using namespace fsnav;
-using namespace fsnav::memory::fixtures;
+using namespace fsnav::memory_store::fixtures;
 using Requester = dds::Requester<fsnav_msg_MemoryQuery, fsnav_msg_MemoryReply>;
 
 // One domain per test: CTest runs the tests of this file side by side under -j.

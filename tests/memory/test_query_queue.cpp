@@ -6,14 +6,14 @@
 #include <vector>
 
 #include "dds_builders.hpp"
-#include "fsnav/memory/query_queue.hpp"
+#include "fsnav/memory_store/query_queue.hpp"
 
 namespace {
 
 using namespace std::chrono_literals;
 using namespace fsnav;
-using namespace fsnav::memory;
-using namespace fsnav::memory::fixtures;
+using namespace fsnav::memory_store;
+using namespace fsnav::memory_store::fixtures;
 
 struct Sent {
   long step;

@@ -7,7 +7,7 @@
 namespace {
 
 using namespace fsnav;
-using namespace fsnav::memory;
+using namespace fsnav::memory_store;
 using fixtures::keyframe;
 using fixtures::observation;
 using fixtures::square;

@@ -6,7 +6,7 @@
 namespace {
 
 using namespace fsnav;
-using namespace fsnav::memory;
+using namespace fsnav::memory_store;
 using fixtures::observation;
 using fixtures::square;
 using fixtures::test_grid;

@@ -6,7 +6,7 @@
 namespace {
 
 using namespace fsnav;
-using namespace fsnav::memory;
+using namespace fsnav::memory_store;
 
 const double kHfov = 79.0 * M_PI / 180.0;
 

@@ -4,9 +4,9 @@
 #include <string>
 
 #include "fsnav/common/config.hpp"
-#include "fsnav/reactive/config.hpp"
+#include "fsnav/reactive_base/config.hpp"
 
-namespace fsnav::reactive::testing {
+namespace fsnav::reactive_base::testing {
 
 inline const ReactiveConfig& shipped_config() {
   static const ReactiveConfig shipped =
@@ -14,4 +14,4 @@ inline const ReactiveConfig& shipped_config() {
   return shipped;
 }
 
-}  // namespace fsnav::reactive::testing
+}  // namespace fsnav::reactive_base::testing

@@ -7,7 +7,7 @@
 #include "fsnav/common/topics.hpp"
 #include "synthetic_world.hpp"
 
-namespace fsnav::reactive::testing {
+namespace fsnav::reactive_base::testing {
 
 inline dds::Sample<fsnav_msg_Observation> observation_of(const std::string& episode_id, int step, const Pose3& pose,
                                                          const CameraModel& cam, const SyntheticWorld& world) {
@@ -33,4 +33,4 @@ inline dds::Sample<fsnav_msg_PerceptionFrame> frame_of(const std::string& episod
   return frame;
 }
 
-}  // namespace fsnav::reactive::testing
+}  // namespace fsnav::reactive_base::testing

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "fsnav/common/image.hpp"
-#include "fsnav/reactive/types.hpp"
+#include "fsnav/reactive_base/types.hpp"
 
-namespace fsnav::reactive::testing {
+namespace fsnav::reactive_base::testing {
 
 struct Box {
   double x0, y0, x1, y1, height;
@@ -223,4 +223,4 @@ inline std::vector<uint8_t> grey_jpeg(int width, int height) {
   return encode_jpeg(image);
 }
 
-}  // namespace fsnav::reactive::testing
+}  // namespace fsnav::reactive_base::testing

@@ -1,11 +1,11 @@
 #include <gtest/gtest.h>
 
-#include "fsnav/reactive/config.hpp"
-#include "fsnav/reactive/reactive_base.hpp"
-#include "fsnav/reactive/view_scan.hpp"
+#include "fsnav/reactive_base/config.hpp"
+#include "fsnav/reactive_base/reactive_base.hpp"
+#include "fsnav/reactive_base/view_scan.hpp"
 #include "synthetic_world.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 using testing::Box;
@@ -535,4 +535,4 @@ TEST(ReactiveConfigFile, WrongValueNamesKeyAndRange) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

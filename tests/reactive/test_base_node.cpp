@@ -15,11 +15,11 @@
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/topics.hpp"
 #include "fsnav/episode_log/episode_log.hpp"
-#include "fsnav/reactive/base_node.hpp"
+#include "fsnav/reactive_base/base_node.hpp"
 #include "step_samples.hpp"
 #include "synthetic_world.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 using namespace std::chrono_literals;
@@ -171,4 +171,4 @@ TEST(BaseNode, FinishingWritesTheRunningEpisodesLog) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -4,14 +4,14 @@
 
 #include <functional>
 
-#include "fsnav/reactive/config.hpp"
-#include "fsnav/reactive/floor_planes.hpp"
-#include "fsnav/reactive/floor_stall.hpp"
-#include "fsnav/reactive/reactive_base.hpp"
+#include "fsnav/reactive_base/config.hpp"
+#include "fsnav/reactive_base/floor_planes.hpp"
+#include "fsnav/reactive_base/floor_stall.hpp"
+#include "fsnav/reactive_base/reactive_base.hpp"
 #include "shipped_config.hpp"
 #include "synthetic_world.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 TEST(FloorPlanes, AClimbLeavesTheFloorOnlyWhenTheRobotIsLevelOnTheNextOne) {
@@ -131,4 +131,4 @@ TEST(FloorStall, AFloorStallsByGainOrByValueAfterAFullWindow) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

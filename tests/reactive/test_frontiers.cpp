@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "fsnav/reactive/frontiers.hpp"
+#include "fsnav/reactive_base/frontiers.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 // A 2 m × 2 m free room (rows/cols 40..80) walled on three sides, open to the east.
@@ -107,4 +107,4 @@ TEST(Frontiers, TheBestFrontierTradesValueForDistanceByTheWeight) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "fsnav/reactive/gate_ledger.hpp"
+#include "fsnav/reactive_base/gate_ledger.hpp"
 #include "synthetic_world.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 GateConfig ledger_config() {
@@ -100,4 +100,4 @@ TEST(GateLedger, AClearlyDifferentBoxAsksAgain) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

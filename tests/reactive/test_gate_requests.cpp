@@ -3,11 +3,11 @@
 // verdict are fused fail-open.
 #include <gtest/gtest.h>
 
-#include "fsnav/reactive/gate_requests.hpp"
+#include "fsnav/reactive_base/gate_requests.hpp"
 #include "shipped_config.hpp"
 #include "synthetic_world.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 struct Gate {
@@ -75,4 +75,4 @@ TEST(GateRequests, RequestsAreCappedPerStepAndUnansweredOnesFailOpen) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

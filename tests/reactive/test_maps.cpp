@@ -1,11 +1,11 @@
 #include <gtest/gtest.h>
 
-#include "fsnav/reactive/occupancy_map.hpp"
-#include "fsnav/reactive/value_map.hpp"
-#include "fsnav/reactive/view_scan.hpp"
+#include "fsnav/reactive_base/occupancy_map.hpp"
+#include "fsnav/reactive_base/value_map.hpp"
+#include "fsnav/reactive_base/view_scan.hpp"
 #include "synthetic_world.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 struct WallScene {
@@ -82,4 +82,4 @@ TEST(ValueMap, ViewsFuseOnlyWhereTheyReach) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

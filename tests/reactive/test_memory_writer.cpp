@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "fsnav/reactive/memory_writer.hpp"
+#include "fsnav/reactive_base/memory_writer.hpp"
 #include "shipped_config.hpp"
 #include "synthetic_world.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 using testing::shipped_config;
@@ -114,4 +114,4 @@ TEST(MemoryWriter, ADepthTooLargeForTheIdlGetsAWiderStrideAndAMismatchedOneNone)
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <tuple>
 
-#include "fsnav/reactive/detection.hpp"
-#include "fsnav/reactive/mask.hpp"
-#include "fsnav/reactive/object_map.hpp"
-#include "fsnav/reactive/view_scan.hpp"
+#include "fsnav/reactive_base/detection.hpp"
+#include "fsnav/reactive_base/mask.hpp"
+#include "fsnav/reactive_base/object_map.hpp"
+#include "fsnav/reactive_base/view_scan.hpp"
 #include "synthetic_world.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 
@@ -299,4 +299,4 @@ TEST(DetectionMask, AMaskTheErosionWouldEmptyIsUsedWhole) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,9 +1,9 @@
 // PathFollower: the path to a point is kept between steps and planned again only when needed.
 #include <gtest/gtest.h>
 
-#include "fsnav/reactive/path_follower.hpp"
+#include "fsnav/reactive_base/path_follower.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 OccupancyMap free_map() {
@@ -57,4 +57,4 @@ TEST(PathFollower, NoPathMeansNoAction) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "fsnav/reactive/planner.hpp"
+#include "fsnav/reactive_base/planner.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 OccupancyMap free_map(double agent_radius = 0.0) {
@@ -90,4 +90,4 @@ TEST(Follower, NeverAimsThroughAWall) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

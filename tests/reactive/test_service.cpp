@@ -64,8 +64,8 @@ class BaseUnderTest {
 
   // `detection`: a chair box in the frame (the base asks the gate about it when one is there).
   void send_step(int step, bool detection = false) {
-    auto obs = reactive::testing::observation_of(episode_id_, step, pose_, cam_, world_);
-    auto frame = reactive::testing::frame_of(episode_id_, step);
+    auto obs = reactive_base::testing::observation_of(episode_id_, step, pose_, cam_, world_);
+    auto frame = reactive_base::testing::frame_of(episode_id_, step);
     if (detection) {
       dds::resize_sequence(frame->detections, 1);
       auto& d = frame->detections._buffer[0];
@@ -95,7 +95,7 @@ class BaseUnderTest {
     return static_cast<int>(std::count(traces_seen_.begin(), traces_seen_.end(), step));
   }
 
-  void apply(reactive::ActionKind action) { world_.apply(action, pose_, collisions_); }
+  void apply(reactive_base::ActionKind action) { world_.apply(action, pose_, collisions_); }
   int stop() { return base_.stop(); }
 
  private:
@@ -115,10 +115,10 @@ class BaseUnderTest {
   dds::Reader<fsnav_msg_Action> actions_;
   dds::Reader<fsnav_msg_StepTrace> traces_;
   dds::Writer<fsnav_msg_Clock> clock_;
-  reactive::testing::SyntheticWorld world_;
+  reactive_base::testing::SyntheticWorld world_;
   std::string episode_id_ = "svc:0";
-  const reactive::CameraModel cam_ = reactive::testing::test_camera();
-  reactive::Pose3 pose_{4, 4, 0, 0};
+  const reactive_base::CameraModel cam_ = reactive_base::testing::test_camera();
+  reactive_base::Pose3 pose_{4, 4, 0, 0};
   uint64_t collisions_ = 0;
   std::vector<long> traces_seen_;
 };
@@ -134,7 +134,7 @@ TEST(ReactiveService, AnswersEachStepWithItsAction) {
     EXPECT_STREQ((*answer)->episode_id, "svc:0");
     EXPECT_EQ((*answer)->kind, fsnav_msg_ACTION_TURN_LEFT);  // the initial scan
     EXPECT_EQ((*answer)->stop_reason, fsnav_msg_STOP_NONE);
-    t.apply(reactive::ActionKind::TurnLeft);
+    t.apply(reactive_base::ActionKind::TurnLeft);
   }
   EXPECT_EQ(t.stop(), 0);
 }
@@ -152,7 +152,7 @@ TEST(ReactiveService, AStepSentAgainIsAnsweredAgainNotRunAgain) {
   auto again = t.action_for(0);
   ASSERT_TRUE(again) << "a step sent again got no answer";
   EXPECT_EQ((*again)->kind, (*first)->kind);
-  t.apply(reactive::ActionKind::TurnLeft);
+  t.apply(reactive_base::ActionKind::TurnLeft);
   t.send_step(1);
   ASSERT_TRUE(t.action_for(1)) << "no action for step 1";
   // Traces are best effort: wait for step 1's; step 0's (a second one too, if it ran twice) came before it.

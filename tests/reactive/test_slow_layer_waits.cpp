@@ -2,9 +2,9 @@
 // deliberator that gave no command counts as.
 #include <gtest/gtest.h>
 
-#include "fsnav/reactive/slow_layer_waits.hpp"
+#include "fsnav/reactive_base/slow_layer_waits.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 ServiceConfig waits() {
@@ -30,4 +30,4 @@ TEST(SlowLayerWaits, EachUnansweredRequestHasItsFallbackCause) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -2,10 +2,10 @@
 // and a failed stair failed on its own floor.
 #include <gtest/gtest.h>
 
-#include "fsnav/reactive/stair_controller.hpp"
+#include "fsnav/reactive_base/stair_controller.hpp"
 #include "shipped_config.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 // The robot on floor 0 at the origin, with passages (level point, heading) to the floors given.
@@ -64,4 +64,4 @@ TEST(StairController, AtThePassageItClimbsAlongThePassagesHeading) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

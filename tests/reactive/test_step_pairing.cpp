@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "fsnav/reactive/step_pairing.hpp"
+#include "fsnav/reactive_base/step_pairing.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 dds::Sample<fsnav_msg_Observation> observation(const std::string& episode, long step) {
@@ -150,4 +150,4 @@ TEST(StepPairing, ANewEpisodeForgetsTheOldOne) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,9 +1,9 @@
 // TargetSuppression: what the base keeps away from, per floor and until when.
 #include <gtest/gtest.h>
 
-#include "fsnav/reactive/target_suppression.hpp"
+#include "fsnav/reactive_base/target_suppression.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 TEST(TargetSuppression, ASuppressionHoldsOnItsFloorWithinItsRadiusUntilItsStep) {
@@ -46,4 +46,4 @@ TEST(TargetSuppression, ANewSuppressionDropsTheExpiredOnes) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "fsnav/reactive/trigger_audit.hpp"
+#include "fsnav/reactive_base/trigger_audit.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 TEST(TriggerAudit, HeadingsAreWordedInWholeTurnsRelativeToTheRobot) {
@@ -65,4 +65,4 @@ TEST(TriggerAudit, OnlyThisStepsUnresolvedTriggersAreResolved) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "fsnav/reactive/arbiter.hpp"
-#include "fsnav/reactive/triggers.hpp"
+#include "fsnav/reactive_base/arbiter.hpp"
+#include "fsnav/reactive_base/triggers.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 TriggerConfig config() {
@@ -108,4 +108,4 @@ TEST(Arbiter, PriorityOrder) {
 }
 
 }  // namespace
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -6,10 +6,10 @@
 
 #include "fsnav/building/building.hpp"
 #include "fsnav/common/image.hpp"
-#include "fsnav/sim/generator.hpp"
+#include "fsnav/sim_bridge/generator.hpp"
 #include "support/temp_dir.hpp"
 
-namespace fsnav::sim::testing {
+namespace fsnav::sim_bridge::testing {
 
 // The generator's smallest building: one 12 m × 8 m floor, a corridor with rooms on both sides.
 inline building::Building small_generated_building(const std::string& name, uint64_t seed) {
@@ -80,4 +80,4 @@ inline void write_grey_png(const std::string& path, int width, int height, uint8
   write_file(path, encode_png(image));
 }
 
-}  // namespace fsnav::sim::testing
+}  // namespace fsnav::sim_bridge::testing

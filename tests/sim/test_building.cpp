@@ -8,9 +8,9 @@
 #include "fsnav/building/building.hpp"
 #include "sim_fixtures.hpp"
 
-using namespace fsnav::sim;
+using namespace fsnav::sim_bridge;
 namespace building = fsnav::building;
-using namespace fsnav::sim::testing;
+using namespace fsnav::sim_bridge::testing;
 using nlohmann::json;
 
 namespace {

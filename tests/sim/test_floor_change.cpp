@@ -25,7 +25,7 @@
 
 using namespace std::chrono_literals;
 using namespace fsnav;
-using fsnav::sim::testing::TempDir;
+using fsnav::sim_bridge::testing::TempDir;
 
 namespace {
 
@@ -162,7 +162,7 @@ FloorEpisode run_episode(int domain, const building::Building& building, long st
   auto path = building::write_building(building, dir.str());
   EXPECT_TRUE(path) << path.error();
   if (!path) return episode;
-  sim::testing::write_text(dir.file("sim_bridge.yaml"), sim_config(dir.str()));
+  sim_bridge::testing::write_text(dir.file("sim_bridge.yaml"), sim_config(dir.str()));
   // Without detector false positives: a false goal STOP on the wrong floor is the gate's problem
   // (absent in reactive_only), not what these tests are about.
   auto perception = read_file(std::string(FSNAV_SOURCE_DIR) + "/config/perception.yaml");
@@ -173,7 +173,7 @@ FloorEpisode run_episode(int domain, const building::Building& building, long st
   const size_t fp_at = perception_yaml.find(fp_key);
   EXPECT_NE(fp_at, std::string::npos);
   perception_yaml.replace(fp_at, perception_yaml.find_first_of(" \n#", fp_at + fp_key.size()) - fp_at, fp_key + "0.0");
-  sim::testing::write_text(dir.file("perception.yaml"), perception_yaml);
+  sim_bridge::testing::write_text(dir.file("perception.yaml"), perception_yaml);
   copy_config(dir, "reactive_base.yaml");
 
   const std::vector<std::string> common{"--domain", std::to_string(domain), "--config-dir", dir.str(), "--log-level",

@@ -7,11 +7,11 @@
 
 #include "fsnav/building/categories.hpp"
 #include "fsnav/episodes/episodes.hpp"
-#include "fsnav/sim/episode_sampler.hpp"
-#include "fsnav/sim/navigation.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
+#include "fsnav/sim_bridge/navigation.hpp"
 
 namespace fs = std::filesystem;
-using namespace fsnav::sim;
+using namespace fsnav::sim_bridge;
 namespace building = fsnav::building;
 
 namespace {

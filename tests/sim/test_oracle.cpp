@@ -4,14 +4,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fsnav/sim/running_episode.hpp"
-#include "fsnav/sim/oracle.hpp"
-#include "fsnav/sim/renderer.hpp"
+#include "fsnav/sim_bridge/running_episode.hpp"
+#include "fsnav/sim_bridge/oracle.hpp"
+#include "fsnav/sim_bridge/renderer.hpp"
 #include "sim_fixtures.hpp"
 
-using namespace fsnav::sim;
+using namespace fsnav::sim_bridge;
 namespace building = fsnav::building;
-using namespace fsnav::sim::testing;
+using namespace fsnav::sim_bridge::testing;
 
 namespace {
 

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <iterator>
 
-#include "fsnav/sim/perception.hpp"
+#include "fsnav/sim_bridge/perception.hpp"
 #include "sim_fixtures.hpp"
 
-using namespace fsnav::sim;
+using namespace fsnav::sim_bridge;
 namespace building = fsnav::building;
 
 namespace {
@@ -25,7 +25,7 @@ struct Scene {
 };
 
 Scene one_object(const std::string& category) {
-  Scene s{fsnav::sim::testing::box_room(4.0, 4.0), {}};
+  Scene s{fsnav::sim_bridge::testing::box_room(4.0, 4.0), {}};
   s.building.objects.push_back({1, category, 0, 2.0, 2.0, 2.5, 2.5, 0.0, 0.5});
   s.frame.rgb = fsnav::make_image(640, 480);
   s.frame.depth_m.assign(640 * 480, 2.0f);

@@ -4,10 +4,10 @@
 
 #include "fsnav/common/dds/sample.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/sim/recall_audit.hpp"
+#include "fsnav/sim_bridge/recall_audit.hpp"
 #include "sim_fixtures.hpp"
 
-namespace fsnav::sim {
+namespace fsnav::sim_bridge {
 namespace {
 
 // A 6 × 3 m room with a wall at x = 2.95..3.05 m (a one-cell-thick wall of two 5 cm cells).
@@ -67,4 +67,4 @@ TEST(RecallAudit, AViewShowsAPointOnlyInsideItsFieldOfViewAndRange) {
 }
 
 }  // namespace
-}  // namespace fsnav::sim
+}  // namespace fsnav::sim_bridge

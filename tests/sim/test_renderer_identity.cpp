@@ -10,11 +10,11 @@
 #include <cstring>
 #include <vector>
 
-#include "fsnav/sim/episode_sampler.hpp"
-#include "fsnav/sim/generator.hpp"
-#include "fsnav/sim/renderer.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
+#include "fsnav/sim_bridge/generator.hpp"
+#include "fsnav/sim_bridge/renderer.hpp"
 
-namespace fsnav::sim {
+namespace fsnav::sim_bridge {
 namespace {
 
 struct Fnv {
@@ -125,4 +125,4 @@ TEST(RendererIdentity, FramesMatchThePerPixelRenderer320x240) {
 }
 
 }  // namespace
-}  // namespace fsnav::sim
+}  // namespace fsnav::sim_bridge

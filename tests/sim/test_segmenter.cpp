@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "fsnav/sim/perception.hpp"
-#include "fsnav/sim/segmenter.hpp"
+#include "fsnav/sim_bridge/perception.hpp"
+#include "fsnav/sim_bridge/segmenter.hpp"
 
-using namespace fsnav::sim;
+using namespace fsnav::sim_bridge;
 namespace building = fsnav::building;
 
 namespace {

@@ -14,13 +14,13 @@
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/sim/episode_sampler.hpp"
-#include "fsnav/sim/generator.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
+#include "fsnav/sim_bridge/generator.hpp"
 #include "sim_fixtures.hpp"
 
 using namespace std::chrono_literals;
 using namespace fsnav;
-using fsnav::sim::testing::TempDir;
+using fsnav::sim_bridge::testing::TempDir;
 
 namespace {
 
@@ -148,19 +148,19 @@ RunResult drive(Client& c, const episodes::Episode& e, const std::string& buildi
 
 TEST(SimService, ScriptedEpisodeOverDdsReplaysBitIdentically) {
   TempDir dir("service");
-  sim::GeneratorParams g;
+  sim_bridge::GeneratorParams g;
   g.name = "svc";
   g.seed = 5;
   g.width_m = 14;
   g.depth_m = 10;
-  auto path = building::write_building(sim::generate_building(g), dir.str());
+  auto path = building::write_building(sim_bridge::generate_building(g), dir.str());
   ASSERT_TRUE(path) << path.error();
   auto b = building::load_building(*path);
   ASSERT_TRUE(b) << b.error();
-  const auto episodes = sim::sample_episodes(*b, {"chair", "bed", "sofa", "plant", "toilet", "tv_monitor"}, 1, 3);
+  const auto episodes = sim_bridge::sample_episodes(*b, {"chair", "bed", "sofa", "plant", "toilet", "tv_monitor"}, 1, 3);
   ASSERT_EQ(episodes.size(), 1u);
   // A config dir with a small camera so the test stays fast.
-  sim::testing::write_text(dir.file("sim_bridge.yaml"),
+  sim_bridge::testing::write_text(dir.file("sim_bridge.yaml"),
                            "mode: fast\nactuation_s: 0.25\ncamera: {width: 160, height: 120, hfov_deg: 79, min_depth_m: 0.5, "
                            "max_depth_m: 5.0, height_m: 0.88}\nrgb_encoding: jpeg\njpeg_quality: 80\ncache_dir: " +
                                dir.str() + "\nrepublish_s: 0.5\n");

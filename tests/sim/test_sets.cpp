@@ -9,13 +9,13 @@
 
 #include "fsnav/building/categories.hpp"
 #include "fsnav/episodes/episodes.hpp"
-#include "fsnav/sim/episode_sampler.hpp"
-#include "fsnav/sim/episode_sets.hpp"
-#include "fsnav/sim/generator.hpp"
-#include "fsnav/sim/navigation.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
+#include "fsnav/sim_bridge/episode_sets.hpp"
+#include "fsnav/sim_bridge/generator.hpp"
+#include "fsnav/sim_bridge/navigation.hpp"
 #include "sim_fixtures.hpp"
 
-using namespace fsnav::sim;
+using namespace fsnav::sim_bridge;
 namespace building = fsnav::building;
 namespace episodes = fsnav::episodes;
 
@@ -46,7 +46,7 @@ void expect_all_reachable(const SetInfo& set) {
 }
 
 TEST(SimSets, Hm3dLikeEpisodesAreAllReachable) {
-  fsnav::sim::testing::TempDir cache("sets");
+  fsnav::sim_bridge::testing::TempDir cache("sets");
   auto set = make_builtin_set("hm3d-like", cache.str());
   ASSERT_TRUE(set) << set.error();
   EXPECT_EQ(set->building_paths.size(), 20u);
@@ -132,7 +132,7 @@ TEST(SimSets, MalformedCrossFloorShareIsRefusedNamingKeyAndValue) {
 }
 
 TEST(SimSets, ShareAboveTheMultiFloorEpisodesIsRefusedBeforeGenerating) {
-  fsnav::sim::testing::TempDir cache("sets-refused");
+  fsnav::sim_bridge::testing::TempDir cache("sets-refused");
   SetOptions options;
   options.cross_floor_share = 0.9;
   options.source = "sets.yaml";
@@ -165,7 +165,7 @@ TEST(SimSets, MalformedManifestIsRefusedNamingTheField) {
       {R"({"set": 7, "version": 4})", "field 'set' must be a non-empty string"},
   };
   for (const auto& [manifest, problem] : cases) {
-    fsnav::sim::testing::TempDir cache("sets-manifest");
+    fsnav::sim_bridge::testing::TempDir cache("sets-manifest");
     std::filesystem::create_directories(cache.str() + "/hm3d-like");
     std::ofstream(cache.str() + "/hm3d-like/set.json") << manifest;
     auto set = make_builtin_set("hm3d-like", cache.str());

@@ -4,13 +4,13 @@
 
 #include <cmath>
 
-#include "fsnav/sim/perception.hpp"
-#include "fsnav/sim/renderer.hpp"
+#include "fsnav/sim_bridge/perception.hpp"
+#include "fsnav/sim_bridge/renderer.hpp"
 #include "sim_fixtures.hpp"
 
-using namespace fsnav::sim;
+using namespace fsnav::sim_bridge;
 namespace building = fsnav::building;
-using namespace fsnav::sim::testing;
+using namespace fsnav::sim_bridge::testing;
 
 namespace {
 

@@ -4,15 +4,15 @@
 
 #include <cmath>
 
-#include "fsnav/sim/running_episode.hpp"
-#include "fsnav/sim/motion.hpp"
-#include "fsnav/sim/navigation.hpp"
-#include "fsnav/sim/renderer.hpp"
+#include "fsnav/sim_bridge/running_episode.hpp"
+#include "fsnav/sim_bridge/motion.hpp"
+#include "fsnav/sim_bridge/navigation.hpp"
+#include "fsnav/sim_bridge/renderer.hpp"
 #include "sim_fixtures.hpp"
 
-using namespace fsnav::sim;
+using namespace fsnav::sim_bridge;
 namespace building = fsnav::building;
-using namespace fsnav::sim::testing;
+using namespace fsnav::sim_bridge::testing;
 
 namespace {
 

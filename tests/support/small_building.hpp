@@ -13,8 +13,8 @@
 
 #include "fsnav/building/building.hpp"
 #include "fsnav/eval/episodes.hpp"
-#include "fsnav/sim/episode_sampler.hpp"
-#include "fsnav/sim/generator.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
+#include "fsnav/sim_bridge/generator.hpp"
 
 namespace fsnav::testing {
 
@@ -28,15 +28,15 @@ struct SmallBuilding {
 // the building cannot be written or holds no episode. Tests and benches share it.
 inline SmallBuilding make_small_building(const std::filesystem::path& buildings_dir, const std::string& name = "chaos",
                                          int episodes = 6) {
-  fsnav::sim::GeneratorParams params;
+  fsnav::sim_bridge::GeneratorParams params;
   params.name = name;
   params.seed = 11;
   params.width_m = 14;
   params.depth_m = 10;
-  const auto building = fsnav::sim::generate_building(params);
+  const auto building = fsnav::sim_bridge::generate_building(params);
   const auto written = fsnav::building::write_building(building, buildings_dir.string());
   if (!written) throw std::runtime_error(written.error());
-  auto sampled = fsnav::sim::sample_episodes(building, {"bed", "toilet", "sofa", "tv_monitor", "plant"}, episodes, 3);
+  auto sampled = fsnav::sim_bridge::sample_episodes(building, {"bed", "toilet", "sofa", "tv_monitor", "plant"}, episodes, 3);
   if (sampled.empty()) throw std::runtime_error("the generated building " + name + " has no episode");
   std::sort(sampled.begin(), sampled.end(), [](const auto& a, const auto& b) { return a.geodesic_m > b.geodesic_m; });
   SmallBuilding out;

@@ -3,17 +3,17 @@
 #include <atomic>
 #include <thread>
 
-#include "fsnav/vlm/backend.hpp"
+#include "fsnav/vlm_proxy/backend.hpp"
 
 namespace fsnav::test {
 
-class FakeBackend final : public vlm::Backend {
+class FakeBackend final : public vlm_proxy::Backend {
  public:
   explicit FakeBackend(std::string name, std::string text = R"({"is_target": true, "confidence": 0.9})")
       : name_(std::move(name)), text_(std::move(text)) {}
 
   const std::string& name() const override { return name_; }
-  vlm::BackendResult complete(const vlm::CompleteRequest&, const vlm::CallContext& context) override {
+  vlm_proxy::BackendResult complete(const vlm::CompleteRequest&, const vlm_proxy::CallContext& context) override {
     ++calls;
     if (hold.count() > 0) std::this_thread::sleep_for(hold);
     if (wait_for_cancel) {
@@ -23,13 +23,13 @@ class FakeBackend final : public vlm::Backend {
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
       }
       saw_cancel = context.is_cancelled();
-      return {vlm::BackendStatus::Cancelled, "", 0.0, "cancelled"};
+      return {vlm_proxy::BackendStatus::Cancelled, "", 0.0, "cancelled"};
     }
     last_seconds_left = context.seconds_left();
-    return {status.load(), text_, latency_s.load(), status == vlm::BackendStatus::Ok ? "" : "scripted failure"};
+    return {status.load(), text_, latency_s.load(), status == vlm_proxy::BackendStatus::Ok ? "" : "scripted failure"};
   }
 
-  std::atomic<vlm::BackendStatus> status{vlm::BackendStatus::Ok};
+  std::atomic<vlm_proxy::BackendStatus> status{vlm_proxy::BackendStatus::Ok};
   std::atomic<double> latency_s{1.0};
   std::atomic<int> calls{0};
   std::chrono::milliseconds hold{0};
@@ -54,7 +54,7 @@ inline vlm::CompleteRequest request(vlm::Purpose purpose, vlm::Task task, bool w
   return r;
 }
 
-inline vlm::CallContext seconds(double s) {
+inline vlm_proxy::CallContext seconds(double s) {
   return {std::chrono::steady_clock::now() +
               std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s)),
           {}};

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "fsnav/vlm/circuit_breaker.hpp"
+#include "fsnav/vlm_proxy/circuit_breaker.hpp"
 
-using namespace fsnav::vlm;
+using namespace fsnav::vlm_proxy;
 
 namespace {
 struct BreakerTest : ::testing::Test {

@@ -4,9 +4,10 @@
 #include <thread>
 #include <vector>
 
-#include "fsnav/vlm/budget.hpp"
+#include "fsnav/vlm_proxy/budget.hpp"
 
 using namespace fsnav::vlm;
+using namespace fsnav::vlm_proxy;
 
 namespace {
 

@@ -2,10 +2,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fsnav/vlm/openai_backend.hpp"
+#include "fsnav/vlm_proxy/openai_backend.hpp"
 #include "support/http_stub.hpp"
 
 using namespace fsnav::vlm;
+using namespace fsnav::vlm_proxy;
 using fsnav::test::HttpStub;
 using fsnav::test::StubReply;
 

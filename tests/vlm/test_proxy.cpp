@@ -5,12 +5,13 @@
 
 #include "support/temp_dir.hpp"
 #include "fake_backend.hpp"
-#include "fsnav/vlm/admin.hpp"
-#include "fsnav/vlm/proxy.hpp"
-#include "fsnav/vlm/proxy_settings.hpp"
-#include "fsnav/vlm/replay_backend.hpp"
+#include "fsnav/vlm_proxy/admin.hpp"
+#include "fsnav/vlm_proxy/proxy.hpp"
+#include "fsnav/vlm_proxy/proxy_settings.hpp"
+#include "fsnav/vlm_proxy/replay_backend.hpp"
 
 using namespace fsnav::vlm;
+using namespace fsnav::vlm_proxy;
 using fsnav::vlm_client::read_token_file;
 using fsnav::test::FakeBackend;
 using fsnav::test::request;

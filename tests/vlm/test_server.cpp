@@ -12,10 +12,11 @@
 #include "support/temp_dir.hpp"
 #include "fake_backend.hpp"
 #include "fsnav/common/wait.hpp"
-#include "fsnav/vlm/server.hpp"
+#include "fsnav/vlm_proxy/server.hpp"
 #include "fsnav/vlm_client/client.hpp"
 
 using namespace fsnav::vlm;
+using namespace fsnav::vlm_proxy;
 using fsnav::vlm_client::VlmAdminClient;
 using fsnav::vlm_client::VlmClient;
 using fsnav::test::FakeBackend;

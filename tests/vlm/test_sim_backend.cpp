@@ -3,10 +3,11 @@
 #include <map>
 #include <set>
 
-#include "fsnav/vlm/sim_backend.hpp"
+#include "fsnav/vlm_proxy/sim_backend.hpp"
 #include "fsnav/vlm_reply/parser.hpp"
 
 using namespace fsnav::vlm;
+using namespace fsnav::vlm_proxy;
 
 namespace {
 

@@ -2,14 +2,14 @@
 // invalid. Same loops, same caps, terser prompts; each one is parsed by the same loader.
 // The reply schemas are not written here: `{schema}` becomes the skill file's own, compiled in
 // from skills/<name>.md at build time (fsnav/vlm_reply/skill_schemas.hpp).
-#include "fsnav/delib/builtin_skills.hpp"
+#include "fsnav/deliberator/builtin_skills.hpp"
 
 #include <algorithm>
 #include <string_view>
 
 #include "fsnav/vlm_reply/skill_schemas.hpp"
 
-namespace fsnav::delib {
+namespace fsnav::deliberator {
 
 namespace {
 
@@ -113,4 +113,4 @@ const std::vector<BuiltinSkill>& builtin_skills() {
   return skills;
 }
 
-}  // namespace fsnav::delib
+}  // namespace fsnav::deliberator

@@ -1,10 +1,10 @@
-#include "fsnav/delib/deliberator.hpp"
+#include "fsnav/deliberator/deliberator.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include "loop_context.hpp"
 
-namespace fsnav::delib {
+namespace fsnav::deliberator {
 
 EpisodeSettings episode_settings(const fsnav_msg_EpisodeSpec& spec) {
   EpisodeSettings e;
@@ -93,4 +93,4 @@ Decision Deliberator::dispatch(const fsnav_msg_Trigger& trigger, const SkillSpec
   return run_floor_change(loop);
 }
 
-}  // namespace fsnav::delib
+}  // namespace fsnav::deliberator

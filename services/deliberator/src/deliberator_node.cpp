@@ -1,4 +1,4 @@
-#include "fsnav/delib/deliberator_node.hpp"
+#include "fsnav/deliberator/deliberator_node.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -8,12 +8,12 @@
 #include "fsnav/common/dds/request_reply.hpp"
 #include "fsnav/common/dds/waitset.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/delib/deliberator.hpp"
-#include "fsnav/delib/skill_registry.hpp"
+#include "fsnav/deliberator/deliberator.hpp"
+#include "fsnav/deliberator/skill_registry.hpp"
 #include "fsnav/slow/dds_memory_port.hpp"
 #include "fsnav/slow/vlm_port.hpp"
 
-namespace fsnav::delib {
+namespace fsnav::deliberator {
 
 namespace {
 
@@ -97,4 +97,4 @@ void DeliberatorNode::poll() {
   }
 }
 
-}  // namespace fsnav::delib
+}  // namespace fsnav::deliberator

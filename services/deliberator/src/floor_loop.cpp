@@ -12,7 +12,7 @@
 
 #include "loop_context.hpp"
 
-namespace fsnav::delib {
+namespace fsnav::deliberator {
 
 namespace {
 
@@ -108,4 +108,4 @@ Decision run_floor_change(const LoopContext& loop) {
   return decision;
 }
 
-}  // namespace fsnav::delib
+}  // namespace fsnav::deliberator

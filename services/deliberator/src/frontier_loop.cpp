@@ -11,7 +11,7 @@
 
 #include "loop_context.hpp"
 
-namespace fsnav::delib {
+namespace fsnav::deliberator {
 
 namespace {
 
@@ -219,4 +219,4 @@ Decision run_distant_frontier(const LoopContext& loop) {
                   fmt::format("no commitment within {} rounds", loop.skill.budget.rounds));
 }
 
-}  // namespace fsnav::delib
+}  // namespace fsnav::deliberator

@@ -1,8 +1,8 @@
-#include "fsnav/delib/knowledge_graph.hpp"
+#include "fsnav/deliberator/knowledge_graph.hpp"
 
 #include <algorithm>
 
-namespace fsnav::delib {
+namespace fsnav::deliberator {
 
 KnowledgeGraph KnowledgeGraph::load(const Config& config) {
   config.expect_only({"source", "affinity"});
@@ -32,4 +32,4 @@ std::vector<std::pair<std::string, double>> KnowledgeGraph::rooms_for(const std:
   return out;
 }
 
-}  // namespace fsnav::delib
+}  // namespace fsnav::deliberator

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-namespace fsnav::delib {
+namespace fsnav::deliberator {
 
 vlm::CompleteRequest LoopContext::request() const {
   vlm::CompleteRequest r;
@@ -93,4 +93,4 @@ std::vector<uint8_t> jpeg_of(const fsnav_msg_MemoryReply& reply) {
   return std::vector<uint8_t>(reply.jpeg._buffer, reply.jpeg._buffer + reply.jpeg._length);
 }
 
-}  // namespace fsnav::delib
+}  // namespace fsnav::deliberator

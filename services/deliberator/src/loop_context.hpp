@@ -5,9 +5,9 @@
 #include <optional>
 #include <string>
 
-#include "fsnav/delib/deliberator.hpp"
+#include "fsnav/deliberator/deliberator.hpp"
 
-namespace fsnav::delib {
+namespace fsnav::deliberator {
 
 struct LoopContext {
   const DeliberatorSettings& settings;
@@ -47,4 +47,4 @@ Decision run_distant_frontier(const LoopContext& loop);
 Decision run_rescan(const LoopContext& loop, int& rescans_on_floor);
 Decision run_floor_change(const LoopContext& loop);
 
-}  // namespace fsnav::delib
+}  // namespace fsnav::deliberator

@@ -9,7 +9,7 @@
 
 #include "loop_context.hpp"
 
-namespace fsnav::delib {
+namespace fsnav::deliberator {
 
 namespace {
 
@@ -97,4 +97,4 @@ Decision run_recovery(const LoopContext& loop, std::optional<StallState>& stall)
   return decision;
 }
 
-}  // namespace fsnav::delib
+}  // namespace fsnav::deliberator

@@ -6,7 +6,7 @@
 
 #include "loop_context.hpp"
 
-namespace fsnav::delib {
+namespace fsnav::deliberator {
 
 namespace {
 
@@ -78,4 +78,4 @@ Decision run_rescan(const LoopContext& loop, int& rescans_on_floor) {
   return decision;
 }
 
-}  // namespace fsnav::delib
+}  // namespace fsnav::deliberator

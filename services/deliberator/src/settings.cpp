@@ -1,8 +1,8 @@
-#include "fsnav/delib/settings.hpp"
+#include "fsnav/deliberator/settings.hpp"
 
 #include <filesystem>
 
-namespace fsnav::delib {
+namespace fsnav::deliberator {
 
 namespace {
 
@@ -49,4 +49,4 @@ DeliberatorSettings load_deliberator_settings(const Config& config, const std::s
   return s;
 }
 
-}  // namespace fsnav::delib
+}  // namespace fsnav::deliberator

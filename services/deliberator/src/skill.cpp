@@ -1,4 +1,4 @@
-#include "fsnav/delib/skill.hpp"
+#include "fsnav/deliberator/skill.hpp"
 
 #include <algorithm>
 #include <regex>
@@ -8,7 +8,7 @@
 #include "fsnav/common/config.hpp"
 #include "fsnav/vlm_reply/schema_check.hpp"
 
-namespace fsnav::delib {
+namespace fsnav::deliberator {
 
 namespace {
 
@@ -201,4 +201,4 @@ std::string fill_prompt(const std::string& templ, const std::map<std::string, st
   return out + templ.substr(pos);
 }
 
-}  // namespace fsnav::delib
+}  // namespace fsnav::deliberator

@@ -1,13 +1,13 @@
-#include "fsnav/delib/skill_registry.hpp"
+#include "fsnav/deliberator/skill_registry.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <fstream>
 #include <sstream>
 
-#include "fsnav/delib/builtin_skills.hpp"
+#include "fsnav/deliberator/builtin_skills.hpp"
 
-namespace fsnav::delib {
+namespace fsnav::deliberator {
 
 namespace {
 
@@ -86,4 +86,4 @@ size_t SkillRegistry::fallbacks_now() const {
   return n;
 }
 
-}  // namespace fsnav::delib
+}  // namespace fsnav::deliberator

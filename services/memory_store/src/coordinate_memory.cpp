@@ -1,12 +1,12 @@
 // Writes of the coordinate-anchored memory: validation and application.
-#include "fsnav/memory/coordinate_memory.hpp"
+#include "fsnav/memory_store/coordinate_memory.hpp"
 
 #include <cmath>
 #include <sstream>
 
 #include "fsnav/common/image.hpp"
 
-namespace fsnav::memory {
+namespace fsnav::memory_store {
 
 const char* to_string(RejectReason reason) {
   switch (reason) {
@@ -183,4 +183,4 @@ WriteOutcome CoordinateMemory::add_observation(const ObservationRecord& o) {
   return std::nullopt;
 }
 
-}  // namespace fsnav::memory
+}  // namespace fsnav::memory_store

@@ -1,6 +1,6 @@
-#include "fsnav/memory/keyframe_store.hpp"
+#include "fsnav/memory_store/keyframe_store.hpp"
 
-namespace fsnav::memory {
+namespace fsnav::memory_store {
 
 std::optional<KeyframeId> KeyframeStore::insert(KeyframeRecord keyframe) {
   std::optional<KeyframeId> evicted;
@@ -56,4 +56,4 @@ void KeyframeStore::clear() {
   order_.clear();
 }
 
-}  // namespace fsnav::memory
+}  // namespace fsnav::memory_store

@@ -1,4 +1,4 @@
-#include "fsnav/memory/map_archive.hpp"
+#include "fsnav/memory_store/map_archive.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -6,7 +6,7 @@
 
 #include "fsnav/episode_log/episode_log.hpp"
 
-namespace fsnav::memory {
+namespace fsnav::memory_store {
 
 Expected<std::string, std::string> MapArchive::save(const std::string& episode_id,
                                                     const voxel_map::VoxelMap& map) const {
@@ -27,4 +27,4 @@ Expected<std::string, std::string> MapArchive::save(const std::string& episode_i
   return file.string();
 }
 
-}  // namespace fsnav::memory
+}  // namespace fsnav::memory_store

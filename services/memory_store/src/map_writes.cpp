@@ -2,10 +2,10 @@
 // OcTree, and the occlusion check of recall (docs/memory.md "The 3-D map").
 #include <cmath>
 
-#include "fsnav/memory/coordinate_memory.hpp"
+#include "fsnav/memory_store/coordinate_memory.hpp"
 #include "spdlog/fmt/fmt.h"
 
-namespace fsnav::memory {
+namespace fsnav::memory_store {
 
 namespace {
 
@@ -70,4 +70,4 @@ bool CoordinateMemory::sees(const KeyframeRecord& k, double x, double y) const {
                             voxel_map::Point3{x, y, k.z + r.target_height_m}, r.occlusion_tolerance_m);
 }
 
-}  // namespace fsnav::memory
+}  // namespace fsnav::memory_store

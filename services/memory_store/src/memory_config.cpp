@@ -1,8 +1,8 @@
-#include "fsnav/memory/memory_config.hpp"
+#include "fsnav/memory_store/memory_config.hpp"
 
 #include <set>
 
-namespace fsnav::memory {
+namespace fsnav::memory_store {
 
 namespace {
 
@@ -118,4 +118,4 @@ MemoryConfig load_memory_config(const Config& config) {
   return out;
 }
 
-}  // namespace fsnav::memory
+}  // namespace fsnav::memory_store

@@ -1,4 +1,4 @@
-#include "fsnav/memory/memory_node.hpp"
+#include "fsnav/memory_store/memory_node.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -7,11 +7,11 @@
 #include "fsnav/common/dds/request_reply.hpp"
 #include "fsnav/common/dds/waitset.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/memory/map_archive.hpp"
-#include "fsnav/memory/memory_service.hpp"
-#include "fsnav/memory/query_queue.hpp"
+#include "fsnav/memory_store/map_archive.hpp"
+#include "fsnav/memory_store/memory_service.hpp"
+#include "fsnav/memory_store/query_queue.hpp"
 
-namespace fsnav::memory {
+namespace fsnav::memory_store {
 
 namespace {
 
@@ -129,4 +129,4 @@ void MemoryNode::poll() {
                             });
 }
 
-}  // namespace fsnav::memory
+}  // namespace fsnav::memory_store

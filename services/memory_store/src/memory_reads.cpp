@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "fsnav/common/image.hpp"
-#include "fsnav/memory/coordinate_memory.hpp"
-#include "fsnav/memory/montage.hpp"
+#include "fsnav/memory_store/coordinate_memory.hpp"
+#include "fsnav/memory_store/montage.hpp"
 #include "spdlog/fmt/fmt.h"
 
-namespace fsnav::memory {
+namespace fsnav::memory_store {
 
 const char* to_string(RecallRung rung) {
   switch (rung) {
@@ -242,4 +242,4 @@ StepContext CoordinateMemory::step_context(int floor, double x, double y) const 
   return out;
 }
 
-}  // namespace fsnav::memory
+}  // namespace fsnav::memory_store

@@ -1,4 +1,4 @@
-#include "fsnav/memory/memory_service.hpp"
+#include "fsnav/memory_store/memory_service.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -6,7 +6,7 @@
 #include "fsnav/common/dds/sample.hpp"
 #include "spdlog/fmt/fmt.h"
 
-namespace fsnav::memory {
+namespace fsnav::memory_store {
 
 namespace {
 
@@ -242,4 +242,4 @@ void MemoryService::answer(const fsnav_msg_MemoryQuery& query, fsnav_msg_MemoryR
   finish(QueryStatus::Invalid, fmt::format("unknown query kind {}", static_cast<int>(query.kind)));
 }
 
-}  // namespace fsnav::memory
+}  // namespace fsnav::memory_store

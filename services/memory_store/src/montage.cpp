@@ -1,10 +1,10 @@
-#include "fsnav/memory/montage.hpp"
+#include "fsnav/memory_store/montage.hpp"
 
 #include <algorithm>
 #include <array>
 #include <string>
 
-namespace fsnav::memory {
+namespace fsnav::memory_store {
 
 namespace {
 
@@ -92,4 +92,4 @@ Image compose_montage(const std::vector<Image>& tiles, const MontageSettings& se
   return montage;
 }
 
-}  // namespace fsnav::memory
+}  // namespace fsnav::memory_store

@@ -1,6 +1,6 @@
-#include "fsnav/memory/query_queue.hpp"
+#include "fsnav/memory_store/query_queue.hpp"
 
-namespace fsnav::memory {
+namespace fsnav::memory_store {
 
 void QueryQueue::push(dds::Sample<fsnav_msg_MemoryQuery> query, Clock::time_point now) {
   waiting_.push_back(Waiting{std::move(query), now + wait_});
@@ -20,4 +20,4 @@ void QueryQueue::answer_ready(Clock::time_point now, const Send& send) {
   }
 }
 
-}  // namespace fsnav::memory
+}  // namespace fsnav::memory_store

@@ -1,10 +1,10 @@
-#include "fsnav/memory/semantic_grid.hpp"
+#include "fsnav/memory_store/semantic_grid.hpp"
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
 
-namespace fsnav::memory {
+namespace fsnav::memory_store {
 
 namespace {
 
@@ -265,4 +265,4 @@ size_t SemanticGrid::approximate_bytes() const {
   return bytes;
 }
 
-}  // namespace fsnav::memory
+}  // namespace fsnav::memory_store

@@ -1,9 +1,9 @@
-#include "fsnav/memory/view_ranking.hpp"
+#include "fsnav/memory_store/view_ranking.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace fsnav::memory {
+namespace fsnav::memory_store {
 
 ViewScore score_view(const Pose2& view, double hfov_rad, double query_x, double query_y,
                      const RetrievalSettings& settings) {
@@ -38,4 +38,4 @@ std::vector<RankedView> rank_views(const std::vector<KeyframeId>& candidates, co
   return ranked;
 }
 
-}  // namespace fsnav::memory
+}  // namespace fsnav::memory_store

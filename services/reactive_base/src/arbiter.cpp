@@ -1,6 +1,6 @@
-#include "fsnav/reactive/arbiter.hpp"
+#include "fsnav/reactive_base/arbiter.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 Authority arbitrate(const ArbiterInputs& in) {
   if (in.macro_pending) return Authority::RecoveryMacro;
@@ -25,4 +25,4 @@ const char* to_string(Authority authority) {
   return "?";
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

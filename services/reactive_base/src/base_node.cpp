@@ -1,4 +1,4 @@
-#include "fsnav/reactive/base_node.hpp"
+#include "fsnav/reactive_base/base_node.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -6,10 +6,10 @@
 
 #include "fsnav/common/dds/request_reply.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/reactive/slow_layer_waits.hpp"
+#include "fsnav/reactive_base/slow_layer_waits.hpp"
 #include "messages.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 using Clock = std::chrono::steady_clock;
 
@@ -175,4 +175,4 @@ void BaseNode::deliberate(ReactiveBase& base, const TriggerEvent& t) {
   base.apply_command(t.kind, to_command(**command));
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

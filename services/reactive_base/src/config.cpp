@@ -1,6 +1,6 @@
-#include "fsnav/reactive/config.hpp"
+#include "fsnav/reactive_base/config.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 MapConfig load_map(const Config& c) {
@@ -176,4 +176,4 @@ ReactiveConfig load_reactive_config(const Config& config) {
   return r;
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,5 +1,5 @@
 // DecisionMaker: the arbiter and the motion of the source in authority.
-#include "fsnav/reactive/decision_maker.hpp"
+#include "fsnav/reactive_base/decision_maker.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -7,10 +7,10 @@
 #include <cmath>
 
 #include "fsnav/common/geometry.hpp"
-#include "fsnav/reactive/frontiers.hpp"
-#include "fsnav/reactive/planner.hpp"
+#include "fsnav/reactive_base/frontiers.hpp"
+#include "fsnav/reactive_base/planner.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 // A source that cannot act hands over to the next one; this many hand-overs end in a turn.
@@ -284,4 +284,4 @@ bool DecisionMaker::in_view(const ObjectInstance& instance) const {
   return std::abs(bearing) <= robot_.view_hfov_rad / 2 && d.norm() <= robot_.view_max_depth_m;
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

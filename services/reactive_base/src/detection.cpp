@@ -1,13 +1,13 @@
-#include "fsnav/reactive/detection.hpp"
+#include "fsnav/reactive_base/detection.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-#include "fsnav/reactive/mask.hpp"
-#include "fsnav/reactive/view_scan.hpp"
+#include "fsnav/reactive_base/mask.hpp"
+#include "fsnav/reactive_base/view_scan.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 // Boxes (and masks) are sampled on a grid of about this many pixels per side.
 constexpr int kSamplesPerSide = 12;
@@ -142,4 +142,4 @@ std::vector<Eigen::Vector3d> detection_points(const DetectionInput& detection, c
   return points;
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

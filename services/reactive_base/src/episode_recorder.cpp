@@ -1,9 +1,9 @@
-#include "fsnav/reactive/episode_recorder.hpp"
+#include "fsnav/reactive_base/episode_recorder.hpp"
 
 #include <algorithm>
 #include <set>
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 constexpr int kCropMarginCells = 20;       // 1 m of context around the explored area at 5 cm
@@ -181,4 +181,4 @@ episode_log::EpisodeLog EpisodeRecorder::finish(const ReactiveBase& base, const 
   return log;
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

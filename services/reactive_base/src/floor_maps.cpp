@@ -1,5 +1,5 @@
 // FloorMaps: the per-floor maps, the floor the robot is on, passages and collision marks.
-#include "fsnav/reactive/floor_maps.hpp"
+#include "fsnav/reactive_base/floor_maps.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -8,7 +8,7 @@
 
 #include "fsnav/common/geometry.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 // A blocked forward move that leaves the robot within this of where it was is a standstill.
@@ -195,4 +195,4 @@ std::set<int> FloorMaps::known_floors() const {
   return known;
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,9 +1,9 @@
-#include "fsnav/reactive/floor_planes.hpp"
+#include "fsnav/reactive_base/floor_planes.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 // A forward move shorter than this (blocked, or barely sliding) is no measure of the slope.
@@ -56,4 +56,4 @@ int FloorPlanes::open_plane(double z) {
   return label;
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

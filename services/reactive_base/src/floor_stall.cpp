@@ -1,8 +1,8 @@
-#include "fsnav/reactive/floor_stall.hpp"
+#include "fsnav/reactive_base/floor_stall.hpp"
 
 #include <algorithm>
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 FloorStallCause floor_stall_cause(const FloorState& f, const TriggerConfig& config, bool unvisited_floor_known) {
   if (f.frontiers.empty()) return FloorStallCause::NoFrontier;
@@ -34,4 +34,4 @@ const char* to_string(FloorStallCause cause) {
   return "?";
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,4 +1,4 @@
-#include "fsnav/reactive/frontiers.hpp"
+#include "fsnav/reactive_base/frontiers.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -7,7 +7,7 @@
 #include <deque>
 #include <limits>
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 bool touches_unknown(const OccupancyMap& map, const Cell& c) {
@@ -145,4 +145,4 @@ std::vector<Frontier>::const_iterator best_frontier(const std::vector<Frontier>&
   });
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

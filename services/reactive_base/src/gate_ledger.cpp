@@ -1,12 +1,12 @@
-#include "fsnav/reactive/gate_ledger.hpp"
+#include "fsnav/reactive_base/gate_ledger.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "fsnav/reactive/view_scan.hpp"
+#include "fsnav/reactive_base/view_scan.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 // Footprint points kept per request and per instance: enough to match a sofa seen from its end.
 constexpr size_t kFootprintPerRequest = 16;
@@ -86,4 +86,4 @@ bool GateLedger::settle(uint32_t candidate_id, GateOutcome outcome) {
   return false;
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,13 +1,13 @@
 // GateRequests: goal detections fused, dropped, held or asked about at the verification gate.
-#include "fsnav/reactive/gate_requests.hpp"
+#include "fsnav/reactive_base/gate_requests.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 
-#include "fsnav/reactive/rgb_input.hpp"
+#include "fsnav/reactive_base/rgb_input.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 void GateRequests::begin_frame() {
   rgb_.reset();
@@ -91,4 +91,4 @@ void GateRequests::fail_open_pending() {
   while (!pending_.empty()) resolve(pending_.begin()->first, GateOutcome::FailOpen);
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,8 +1,8 @@
-#include "fsnav/reactive/mask.hpp"
+#include "fsnav/reactive_base/mask.hpp"
 
 #include <algorithm>
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 std::string validate_mask(std::span<const uint32_t> runs, int width, int height) {
   if (runs.size() > kMaxMaskRuns) {
@@ -62,4 +62,4 @@ std::vector<uint8_t> erode_mask(const std::vector<uint8_t>& inside, int width, i
   return out;
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,5 +1,5 @@
 // MemoryWriter: the keyframe and semantic-observation policy of the base.
-#include "fsnav/reactive/memory_writer.hpp"
+#include "fsnav/reactive_base/memory_writer.hpp"
 
 #include <cmath>
 #include <set>
@@ -9,9 +9,9 @@
 
 #include "fsnav/common/geometry.hpp"
 #include "fsnav/common/image.hpp"
-#include "fsnav/reactive/rgb_input.hpp"
+#include "fsnav/reactive_base/rgb_input.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 KeyframeDepthWrite subsample_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, int stride) {
   KeyframeDepthWrite out;
@@ -91,4 +91,4 @@ void MemoryWriter::write_semantics(const StepInput& input, int floor, const Grid
   out.semantics.push_back(std::move(s));
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

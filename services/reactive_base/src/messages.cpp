@@ -4,9 +4,9 @@
 #include <type_traits>
 
 #include "fsnav/common/fallback_causes.hpp"
-#include "fsnav/reactive/mask.hpp"
+#include "fsnav/reactive_base/mask.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 // The library's enums follow the IDL's order; these checks keep it that way.
@@ -221,4 +221,4 @@ void fill_gate_request(fsnav_msg_GateRequest& out, const std::string& episode_id
   for (size_t i = 0; i < n; ++i) out.instance_points._buffer[i] = fsnav_msg_Point3f{c.points[i].x, c.points[i].y, c.points[i].z};
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

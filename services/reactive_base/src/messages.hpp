@@ -1,9 +1,9 @@
 #pragma once
 // Conversions between the IDL samples and the reactive library's plain types.
 #include "fsnav/common/topics.hpp"
-#include "fsnav/reactive/types.hpp"
+#include "fsnav/reactive_base/types.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 EpisodeContext to_context(const fsnav_msg_EpisodeSpec& spec);
 // The spans of the result point into `obs`, which must outlive it.
@@ -19,4 +19,4 @@ void fill_semantic(fsnav_msg_SemanticObservation& out, const std::string& episod
 void fill_gate_request(fsnav_msg_GateRequest& out, const std::string& episode_id, long step,
                        const GateCandidate& c);
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,8 +1,8 @@
-#include "fsnav/reactive/types.hpp"
+#include "fsnav/reactive_base/types.hpp"
 
 #include "fsnav/common/fallback_causes.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 const char* to_string(ActionKind kind) {
   switch (kind) {
@@ -55,4 +55,4 @@ const char* to_string(FallbackCause cause) {
   return index < msg::kFallbackCauseNames.size() ? msg::kFallbackCauseNames[index] : "?";
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,5 +1,5 @@
 // The one translation unit that includes PCL (it compiles slowly).
-#include "fsnav/reactive/object_map.hpp"
+#include "fsnav/reactive_base/object_map.hpp"
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -11,7 +11,7 @@
 #include <limits>
 #include <set>
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 // Each detection contributes at most this many points, so re-clustering stays cheap.
 constexpr size_t kPointsPerDetection = 16;
@@ -133,4 +133,4 @@ const ObjectInstance* ObjectMap::nearest_confirmed(double x, double y) const {
   return best;
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,8 +1,8 @@
-#include "fsnav/reactive/occupancy_map.hpp"
+#include "fsnav/reactive_base/occupancy_map.hpp"
 
 #include <cmath>
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 OccupancyMap::OccupancyMap(const GridTransform& transform, int rows, int cols, double agent_radius_m)
     : transform_(transform), state_(rows, cols, CellState::Unknown), inflation_(rows, cols, 0) {
@@ -62,4 +62,4 @@ void OccupancyMap::mark_footprint(double x, double y, double radius_m) {
   }
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

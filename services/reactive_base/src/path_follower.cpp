@@ -1,10 +1,10 @@
 // PathFollower: the kept A* path to a point, and the step's action along it.
-#include "fsnav/reactive/path_follower.hpp"
+#include "fsnav/reactive_base/path_follower.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 bool PathFollower::needs_replan(const OccupancyMap& map, const Eigen::Vector2d& goal, double goal_tolerance_m) const {
   if (!path_ || (path_goal_ - goal).norm() > goal_tolerance_m || robot_.step - path_step_ >= config_.replan_interval) {
@@ -30,4 +30,4 @@ std::optional<ActionKind> PathFollower::go_to(const OccupancyMap& map, const Eig
   return follow_path(*path_, map, pose.x, pose.y, pose.yaw, config_);
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

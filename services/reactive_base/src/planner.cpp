@@ -1,10 +1,10 @@
-#include "fsnav/reactive/planner.hpp"
+#include "fsnav/reactive_base/planner.hpp"
 
 #include <cmath>
 #include <limits>
 #include <queue>
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 double octile(int dr, int dc) {
@@ -145,4 +145,4 @@ ActionKind follow_path(const Path& path, const OccupancyMap& map, double x, doub
   return face(yaw, std::atan2(d.y(), d.x()), config.turn_threshold_rad);
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

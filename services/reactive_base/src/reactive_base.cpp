@@ -1,14 +1,14 @@
 // ReactiveBase: the coordinator of one episode's parts, in the order of a step.
-#include "fsnav/reactive/reactive_base.hpp"
+#include "fsnav/reactive_base/reactive_base.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "fsnav/reactive/detection.hpp"
+#include "fsnav/reactive_base/detection.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 namespace {
 
 // An instance's voxel counts as hidden when the depth at its pixel is this much in front of
@@ -161,4 +161,4 @@ Decision ReactiveBase::decide() {
   return d;
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,10 +1,10 @@
 // The step's colour image, decoded once for the gate's crops and the memory's keyframes.
-#include "fsnav/reactive/rgb_input.hpp"
+#include "fsnav/reactive_base/rgb_input.hpp"
 
 #include <algorithm>
 #include <string>
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 std::optional<Image> decode_rgb(const StepInput& input, std::vector<std::string>& errors) {
   if (input.rgb.empty()) return std::nullopt;
@@ -27,4 +27,4 @@ std::optional<Image> decode_rgb(const StepInput& input, std::vector<std::string>
   return std::move(decoded.value());
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,6 +1,6 @@
-#include "fsnav/reactive/slow_layer_waits.hpp"
+#include "fsnav/reactive_base/slow_layer_waits.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 std::chrono::milliseconds gate_wait(const ServiceConfig& config, bool fast_sim) {
   return std::chrono::milliseconds(fast_sim ? config.gate_timeout_fast_ms : config.gate_timeout_ms);
@@ -19,4 +19,4 @@ FallbackCause fallback_cause(dds::RequestError error) {
   return FallbackCause::Timeout;
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,15 +1,15 @@
 // StairController: the choice of stair and floor, and the stair FSM.
-#include "fsnav/reactive/stair_controller.hpp"
+#include "fsnav/reactive_base/stair_controller.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "fsnav/reactive/floor_stall.hpp"
-#include "fsnav/reactive/planner.hpp"
+#include "fsnav/reactive_base/floor_stall.hpp"
+#include "fsnav/reactive_base/planner.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 bool StairController::start(std::optional<int> wanted_floor) {
   const int here = maps_.index();
@@ -144,4 +144,4 @@ std::optional<int> StairController::base_floor_choice() const {
   return choice;
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

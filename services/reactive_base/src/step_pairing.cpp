@@ -1,9 +1,9 @@
-#include "fsnav/reactive/step_pairing.hpp"
+#include "fsnav/reactive_base/step_pairing.hpp"
 
 #include <iterator>
 #include <utility>
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 void StepPairing::start(const std::string& episode_id) {
   started_ = true;
@@ -43,4 +43,4 @@ std::optional<StepPairing::Step> StepPairing::next_ready() {
 
 void StepPairing::answered(dds::Sample<fsnav_msg_Action> action) { last_answered_ = std::move(action); }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,9 +1,9 @@
 // TargetSuppression: frontiers and regions the base keeps away from.
-#include "fsnav/reactive/target_suppression.hpp"
+#include "fsnav/reactive_base/target_suppression.hpp"
 
 #include <algorithm>
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 bool TargetSuppression::suppressed(const Eigen::Vector2d& p, int floor, long step) const {
   return std::any_of(suppressions_.begin(), suppressions_.end(), [&](const Suppression& s) {
@@ -28,4 +28,4 @@ bool TargetSuppression::lift_temporary(int floor, long step) {
          }) > 0;
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,5 +1,5 @@
 // TriggerAudit: the triggers' outcomes and the words both sides' answers are written in.
-#include "fsnav/reactive/trigger_audit.hpp"
+#include "fsnav/reactive_base/trigger_audit.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 
 #include "fsnav/common/geometry.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 std::string heading_words(double world_heading, double yaw) {
   // Relative to the robot, in whole turns of 30°: both the base and the model choose among those.
@@ -55,4 +55,4 @@ TriggerOutcome* TriggerAudit::unresolved(long step, std::optional<TriggerKind> k
   return nullptr;
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

@@ -1,5 +1,5 @@
 // TriggerManager: the detectors, tier 0 and escalation, and the answers to the step's triggers.
-#include "fsnav/reactive/trigger_manager.hpp"
+#include "fsnav/reactive_base/trigger_manager.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -8,10 +8,10 @@
 #include <cmath>
 #include <set>
 
-#include "fsnav/reactive/floor_stall.hpp"
-#include "fsnav/reactive/frontiers.hpp"
+#include "fsnav/reactive_base/floor_stall.hpp"
+#include "fsnav/reactive_base/frontiers.hpp"
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 TriggerManager::TriggerManager(const ReactiveConfig& config, const EpisodeContext& episode, const RobotState& robot,
                                SlowLayerCounters& counters, Parts parts)
@@ -229,4 +229,4 @@ void TriggerManager::apply_unanswered() {
   answered_ = raised_;  // handled once
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

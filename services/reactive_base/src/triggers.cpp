@@ -1,8 +1,8 @@
-#include "fsnav/reactive/triggers.hpp"
+#include "fsnav/reactive_base/triggers.hpp"
 
 #include <numeric>
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 bool ContactStallDetector::update(long step, uint64_t collisions, bool suspended) {
   const int contact = last_collisions_ && collisions > *last_collisions_ ? 1 : 0;
@@ -67,4 +67,4 @@ uint64_t RetriggerGate::total() const { return std::accumulate(counts_.begin(), 
 
 bool distant_frontier(double nearest_frontier_m, double far_distance_m) { return nearest_frontier_m > far_distance_m; }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

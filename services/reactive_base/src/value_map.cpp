@@ -1,8 +1,8 @@
-#include "fsnav/reactive/value_map.hpp"
+#include "fsnav/reactive_base/value_map.hpp"
 
 #include <cmath>
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 double cone_confidence(double bearing_rad, double hfov_rad) {
   const double c = std::cos(bearing_rad * (M_PI / 2) / (hfov_rad / 2));
@@ -42,4 +42,4 @@ double ValueMap::mean_around(double x, double y, double radius_m) const {
   return count ? sum / count : 0.0;
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

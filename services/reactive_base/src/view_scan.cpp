@@ -1,10 +1,10 @@
-#include "fsnav/reactive/view_scan.hpp"
+#include "fsnav/reactive_base/view_scan.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace fsnav::reactive {
+namespace fsnav::reactive_base {
 
 std::string validate_view(const CameraModel& camera, size_t depth_values) {
   if (camera.width <= 0 || camera.height <= 0) return "camera size must be positive";
@@ -183,4 +183,4 @@ std::vector<VisibleCell> visible_cells(const ViewScan& scan, const GridTransform
   return out;
 }
 
-}  // namespace fsnav::reactive
+}  // namespace fsnav::reactive_base

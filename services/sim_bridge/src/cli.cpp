@@ -1,4 +1,4 @@
-#include "fsnav/sim/cli.hpp"
+#include "fsnav/sim_bridge/cli.hpp"
 
 #include <cstdio>
 #include <iostream>
@@ -7,13 +7,13 @@
 #include "fsnav/building/building.hpp"
 #include "fsnav/common/image.hpp"
 #include "fsnav/episodes/episodes.hpp"
-#include "fsnav/sim/episode_sampler.hpp"
-#include "fsnav/sim/episode_sets.hpp"
-#include "fsnav/sim/motion.hpp"
-#include "fsnav/sim/navigation.hpp"
-#include "fsnav/sim/renderer.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
+#include "fsnav/sim_bridge/episode_sets.hpp"
+#include "fsnav/sim_bridge/motion.hpp"
+#include "fsnav/sim_bridge/navigation.hpp"
+#include "fsnav/sim_bridge/renderer.hpp"
 
-namespace fsnav::sim {
+namespace fsnav::sim_bridge {
 
 namespace {
 
@@ -212,4 +212,4 @@ std::optional<int> run_tool(const CommandLine& args) {
   }
 }
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::sim_bridge

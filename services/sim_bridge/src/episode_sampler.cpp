@@ -1,15 +1,15 @@
 // The seeded episode samplers: fsnav's stratified one (difficulty bins, a cross-floor quota)
 // and SemExp's for Gibson.
-#include "fsnav/sim/episode_sampler.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 
-#include "fsnav/sim/navigation.hpp"
-#include "fsnav/sim/rng.hpp"
+#include "fsnav/sim_bridge/navigation.hpp"
+#include "fsnav/sim_bridge/rng.hpp"
 
-namespace fsnav::sim {
+namespace fsnav::sim_bridge {
 
 bool goal_only_on_other_floors(const building::Building& building, const std::string& category, int floor) {
   bool anywhere = false;
@@ -210,4 +210,4 @@ std::vector<episodes::Episode> sample_semexp_episodes(const building::Building& 
   }
   return out;
 }
-}  // namespace fsnav::sim
+}  // namespace fsnav::sim_bridge

@@ -1,6 +1,6 @@
 // The built-in benchmark sets, generated on demand into a cache folder, and the difficulty
 // statistics of an episode list.
-#include "fsnav/sim/episode_sets.hpp"
+#include "fsnav/sim_bridge/episode_sets.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,11 +11,11 @@
 
 #include "fsnav/building/categories.hpp"
 #include "fsnav/json_fields/json_fields.hpp"
-#include "fsnav/sim/episode_sampler.hpp"
-#include "fsnav/sim/generator.hpp"
-#include "fsnav/sim/rng.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
+#include "fsnav/sim_bridge/generator.hpp"
+#include "fsnav/sim_bridge/rng.hpp"
 
-namespace fsnav::sim {
+namespace fsnav::sim_bridge {
 
 using nlohmann::json;
 
@@ -295,4 +295,4 @@ Expected<SetInfo, std::string> make_builtin_set(const std::string& name, const s
   return info;
 }
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::sim_bridge

@@ -1,4 +1,4 @@
-#include "fsnav/sim/generator.hpp"
+#include "fsnav/sim_bridge/generator.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "fsnav/building/categories.hpp"
-#include "fsnav/sim/rng.hpp"
+#include "fsnav/sim_bridge/rng.hpp"
 
-namespace fsnav::sim {
+namespace fsnav::sim_bridge {
 
 namespace {
 
@@ -418,4 +418,4 @@ building::Building generate_building(const GeneratorParams& params) {
   return b;
 }
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::sim_bridge

@@ -1,11 +1,11 @@
-#include "fsnav/sim/motion.hpp"
+#include "fsnav/sim_bridge/motion.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "fsnav/common/geometry.hpp"
 
-namespace fsnav::sim {
+namespace fsnav::sim_bridge {
 
 const char* to_string(Action action) {
   switch (action) {
@@ -97,4 +97,4 @@ StepOutcome Motion::apply(AgentState& state, Action action) const {
   return outcome;
 }
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::sim_bridge

@@ -1,10 +1,10 @@
-#include "fsnav/sim/navigation.hpp"
+#include "fsnav/sim_bridge/navigation.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <queue>
 
-namespace fsnav::sim {
+namespace fsnav::sim_bridge {
 
 namespace {
 size_t position_of(const building::Building& b, int floor_index) {
@@ -267,4 +267,4 @@ bool GoalField::reachable_from(int floor, double x, double y) const {
   return std::isfinite(distance.at_world(floor, x, y));
 }
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::sim_bridge

@@ -1,4 +1,4 @@
-#include "fsnav/sim/oracle.hpp"
+#include "fsnav/sim_bridge/oracle.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <queue>
 #include <set>
 
-namespace fsnav::sim {
+namespace fsnav::sim_bridge {
 
 namespace {
 
@@ -211,4 +211,4 @@ OracleAnswer answer_oracle(const Episode& episode, const OracleQuestion& q) {
   return error("unknown oracle kind");
 }
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::sim_bridge

@@ -1,4 +1,4 @@
-#include "fsnav/sim/perception.hpp"
+#include "fsnav/sim_bridge/perception.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "fsnav/building/categories.hpp"
 
-namespace fsnav::sim {
+namespace fsnav::sim_bridge {
 
 double ComputeParams::frame_ms() const {
   double sum = 0;
@@ -287,4 +287,4 @@ PerceptionOutput Perception::run(const Frame& frame, const building::Building& b
   return out;
 }
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::sim_bridge

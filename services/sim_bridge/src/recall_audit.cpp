@@ -1,11 +1,11 @@
-#include "fsnav/sim/recall_audit.hpp"
+#include "fsnav/sim_bridge/recall_audit.hpp"
 
 #include <cmath>
 
 #include "fsnav/common/geometry.hpp"
-#include "fsnav/sim/navigation.hpp"
+#include "fsnav/sim_bridge/navigation.hpp"
 
-namespace fsnav::sim {
+namespace fsnav::sim_bridge {
 
 void RecallAudit::start(const std::string& episode_id) {
   episode_id_ = episode_id;
@@ -44,4 +44,4 @@ bool RecallAudit::shows(const building::Building& building, int floor, double x,
   return line_of_sight(building, *f, x, y, px, py, kSightTargetSlackM);
 }
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::sim_bridge

@@ -1,4 +1,4 @@
-#include "fsnav/sim/renderer.hpp"
+#include "fsnav/sim_bridge/renderer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "fsnav/building/categories.hpp"
 #include "shading.hpp"
 
-namespace fsnav::sim {
+namespace fsnav::sim_bridge {
 
 using shading::floor_to_int;
 using shading::kCeilingColour;
@@ -434,4 +434,4 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   }
 }
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::sim_bridge

@@ -1,4 +1,4 @@
-#include "fsnav/sim/running_episode.hpp"
+#include "fsnav/sim_bridge/running_episode.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "fsnav/episodes/episodes.hpp"
 
-namespace fsnav::sim {
+namespace fsnav::sim_bridge {
 namespace {
 // Separates the segmenter's random stream from the episode's (any odd constant would do).
 constexpr uint64_t kSegmenterStream = 0x6d61736b5f726e67ull;  // "mask_rng"
@@ -160,4 +160,4 @@ EpisodeScore Episode::score() const {
   return s;
 }
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::sim_bridge

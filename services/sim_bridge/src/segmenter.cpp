@@ -1,12 +1,12 @@
-#include "fsnav/sim/segmenter.hpp"
+#include "fsnav/sim_bridge/segmenter.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
-#include "fsnav/sim/perception.hpp"
+#include "fsnav/sim_bridge/perception.hpp"
 
-namespace fsnav::sim {
+namespace fsnav::sim_bridge {
 
 SegmenterParams load_segmenter_params(const Config& s) {
   s.expect_only({"boundary_sd_px", "boundary_sd_fraction", "leak_probability", "leak_max_px", "thin_part_px",
@@ -173,4 +173,4 @@ std::vector<uint32_t> Segmenter::segment(const Frame& frame, const SimDetection&
   return runs;
 }
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::sim_bridge

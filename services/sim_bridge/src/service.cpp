@@ -1,4 +1,4 @@
-#include "fsnav/sim/service.hpp"
+#include "fsnav/sim_bridge/service.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -13,9 +13,9 @@
 #include "fsnav/common/dds/writer.hpp"
 #include "fsnav/common/image.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/sim/oracle.hpp"
+#include "fsnav/sim_bridge/oracle.hpp"
 
-namespace fsnav::sim {
+namespace fsnav::sim_bridge {
 
 SimSettings load_sim_settings(const Config& config) {
   config.expect_only({"mode", "actuation_s", "camera", "rgb_encoding", "jpeg_quality", "cache_dir", "republish_s"});
@@ -349,4 +349,4 @@ void SimService::on_oracle() {
   }
 }
 
-}  // namespace fsnav::sim
+}  // namespace fsnav::sim_bridge

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace fsnav::sim::shading {
+namespace fsnav::sim_bridge::shading {
 
 namespace {
 // 0 for a missing floor: the renderer casts no ramp for such a stair, so it is never shaded.
@@ -63,4 +63,4 @@ void shade_block(const RowSurfaces& row, size_t start, int count, uint8_t* out) 
   for (int i = 0; i < count; ++i, out += 3) out[0] = r[i], out[1] = g[i], out[2] = b[i];
 }
 
-}  // namespace fsnav::sim::shading
+}  // namespace fsnav::sim_bridge::shading

@@ -10,7 +10,7 @@
 #include "fsnav/building/building.hpp"
 #include "fsnav/building/categories.hpp"
 
-namespace fsnav::sim::shading {
+namespace fsnav::sim_bridge::shading {
 
 constexpr building::Rgb kWallColour{205, 200, 190}, kCeilingColour{232, 232, 228}, kVoidColour{20, 20, 24};
 
@@ -109,4 +109,4 @@ struct RowSurfaces {
 // Colours of the pixels [start, start + count) of a row, count ≤ kShadeBlock, into `out`.
 void shade_block(const RowSurfaces& row, size_t start, int count, uint8_t* out);
 
-}  // namespace fsnav::sim::shading
+}  // namespace fsnav::sim_bridge::shading

@@ -1,4 +1,4 @@
-#include "fsnav/gate/verification_gate.hpp"
+#include "fsnav/verification_gate/verification_gate.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -8,7 +8,7 @@
 #include "fsnav/slow/model_call.hpp"
 #include "fsnav/vlm_reply/schemas.hpp"
 
-namespace fsnav::gate {
+namespace fsnav::verification_gate {
 
 GateSettings load_gate_settings(const Config& config) {
   config.expect_only({"proxy_address", "call_timeout_s", "cap_per_episode", "reject_min_confidence", "prompt"});
@@ -133,4 +133,4 @@ GateDecision VerificationGate::ask_model(const fsnav_msg_GateRequest& request) {
                                            : fmt::format("doubtful rejection (confidence {:.2f}) does not veto", confidence)};
 }
 
-}  // namespace fsnav::gate
+}  // namespace fsnav::verification_gate

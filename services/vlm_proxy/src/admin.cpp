@@ -1,10 +1,10 @@
-#include "fsnav/vlm/admin.hpp"
+#include "fsnav/vlm_proxy/admin.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_proxy {
 
 ProxyAdmin::ProxyAdmin(VlmProxy& proxy, ProxySettings settings, BackendDeps deps)
     : proxy_(proxy), settings_(std::move(settings)), deps_(std::move(deps)),
@@ -51,4 +51,4 @@ bool ProxyAdmin::token_ok(const std::string& token) const {
   return diff == 0;
 }
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_proxy

@@ -1,12 +1,12 @@
-#include "fsnav/vlm/backend_factory.hpp"
+#include "fsnav/vlm_proxy/backend_factory.hpp"
 
 #include <filesystem>
 
-#include "fsnav/vlm/openai_backend.hpp"
-#include "fsnav/vlm/replay_backend.hpp"
-#include "fsnav/vlm/sim_backend.hpp"
+#include "fsnav/vlm_proxy/openai_backend.hpp"
+#include "fsnav/vlm_proxy/replay_backend.hpp"
+#include "fsnav/vlm_proxy/sim_backend.hpp"
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_proxy {
 
 std::shared_ptr<Backend> make_backend(const std::string& name, const Config& settings, const BackendDeps& deps) {
   if (name == "sim") {
@@ -23,4 +23,4 @@ std::shared_ptr<Backend> make_backend(const std::string& name, const Config& set
   throw ConfigError("unknown backend '" + name + "' (allowed: sim, openai, replay)");
 }
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_proxy

@@ -1,6 +1,6 @@
-#include "fsnav/vlm/circuit_breaker.hpp"
+#include "fsnav/vlm_proxy/circuit_breaker.hpp"
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_proxy {
 
 std::string_view to_string(BreakerState state) {
   switch (state) {
@@ -59,4 +59,4 @@ int CircuitBreaker::consecutive_failures() const {
   return consecutive_failures_;
 }
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_proxy

@@ -2,9 +2,9 @@
 
 #include "fsnav/common/dds/request_reply.hpp"
 #include "fsnav/common/topics.hpp"
-#include "fsnav/vlm/oracle.hpp"
+#include "fsnav/vlm_proxy/oracle.hpp"
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_proxy {
 
 struct DdsOracle::Impl {
   Impl(const dds::Participant& participant, const std::string& name)
@@ -51,4 +51,4 @@ Expected<nlohmann::json, std::string> DdsOracle::ask(const OracleQuestion& quest
   return answer;
 }
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_proxy

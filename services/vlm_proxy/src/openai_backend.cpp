@@ -1,4 +1,4 @@
-#include "fsnav/vlm/openai_backend.hpp"
+#include "fsnav/vlm_proxy/openai_backend.hpp"
 
 #include <curl/curl.h>
 
@@ -11,7 +11,7 @@
 #include "fsnav/common/base64.hpp"
 #include "fsnav/vlm_reply/schemas.hpp"
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_proxy {
 
 namespace {
 
@@ -162,7 +162,7 @@ HttpOutcome interpret_http_reply(long http_status, const std::string& body, doub
 
 OpenAiBackend::OpenAiBackend(OpenAiSettings settings) : settings_(std::move(settings)) { init_curl_once(); }
 
-std::string OpenAiBackend::request_body(const CompleteRequest& request) const {
+std::string OpenAiBackend::request_body(const vlm::CompleteRequest& request) const {
   nlohmann::json content = nlohmann::json::array();
   for (const auto& part : request.parts()) {
     if (part.has_image()) {
@@ -191,7 +191,7 @@ std::string OpenAiBackend::request_body(const CompleteRequest& request) const {
   return body.dump();
 }
 
-BackendResult OpenAiBackend::complete(const CompleteRequest& request, const CallContext& context) {
+BackendResult OpenAiBackend::complete(const vlm::CompleteRequest& request, const CallContext& context) {
   const auto started = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
   const std::string body = request_body(request);
@@ -222,4 +222,4 @@ BackendResult OpenAiBackend::complete(const CompleteRequest& request, const Call
   }
 }
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_proxy

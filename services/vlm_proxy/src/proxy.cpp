@@ -1,4 +1,4 @@
-#include "fsnav/vlm/proxy.hpp"
+#include "fsnav/vlm_proxy/proxy.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -7,18 +7,18 @@
 #include "fsnav/vlm_reply/parser.hpp"
 #include "fsnav/vlm_reply/schemas.hpp"
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_proxy {
 
 namespace {
 
-std::optional<std::string> invalid(const CompleteRequest& r) {
+std::optional<std::string> invalid(const vlm::CompleteRequest& r) {
   if (r.run_id().empty()) return "run_id is empty";
   if (r.decision_id().empty()) return "decision_id is empty";
-  if (r.purpose() == PURPOSE_UNSPECIFIED || !Purpose_IsValid(r.purpose())) return "purpose is unspecified";
-  if (r.task() == TASK_UNSPECIFIED || !Task_IsValid(r.task())) return "task is unspecified";
+  if (r.purpose() == vlm::PURPOSE_UNSPECIFIED || !vlm::Purpose_IsValid(r.purpose())) return "purpose is unspecified";
+  if (r.task() == vlm::TASK_UNSPECIFIED || !vlm::Task_IsValid(r.task())) return "task is unspecified";
   if (r.parts().empty()) return "the request has no parts";
   for (const auto& part : r.parts()) {
-    if (part.content_case() == Part::CONTENT_NOT_SET) return "a part has neither text nor image";
+    if (part.content_case() == vlm::Part::CONTENT_NOT_SET) return "a part has neither text nor image";
     if (part.has_image() && part.image().jpeg().empty()) return "an image part has no JPEG bytes";
   }
   return std::nullopt;
@@ -59,32 +59,32 @@ std::string VlmProxy::swap(std::shared_ptr<Backend> backend) {
   return previous;
 }
 
-CompleteReply VlmProxy::refuse(const CompleteRequest& request, Refusal refusal, std::string message) {
-  CompleteReply reply;
+vlm::CompleteReply VlmProxy::refuse(const vlm::CompleteRequest& request, vlm::Refusal refusal, std::string message) {
+  vlm::CompleteReply reply;
   reply.set_refusal(refusal);
   reply.set_message(std::move(message));
   *reply.mutable_counters() = ledger_.counters(request.run_id());
   {
     std::lock_guard lock(stats_mutex_);
-    ++refusals_[Refusal_Name(refusal)];
+    ++refusals_[vlm::Refusal_Name(refusal)];
   }
   spdlog::debug("refused run {} decision {}: {} ({})", request.run_id(), request.decision_id(),
-                Refusal_Name(refusal), reply.message());
+                vlm::Refusal_Name(refusal), reply.message());
   return reply;
 }
 
-CompleteReply VlmProxy::complete(const CompleteRequest& request, const CallContext& context) {
-  if (auto problem = invalid(request)) return refuse(request, REFUSAL_INVALID_REQUEST, *problem);
+vlm::CompleteReply VlmProxy::complete(const vlm::CompleteRequest& request, const CallContext& context) {
+  if (auto problem = invalid(request)) return refuse(request, vlm::REFUSAL_INVALID_REQUEST, *problem);
   const Active current = active();
   CircuitBreaker& breaker = *current.breaker;
   if (!breaker.try_acquire()) {
-    return refuse(request, REFUSAL_BREAKER_OPEN, "the circuit breaker of backend " + current.backend->name() + " is open");
+    return refuse(request, vlm::REFUSAL_BREAKER_OPEN, "the circuit breaker of backend " + current.backend->name() + " is open");
   }
   const bool images = image_bearing(request);
-  const Refusal budget = ledger_.admit(request.run_id(), request.purpose(), images);
-  if (budget != REFUSAL_NONE) {
+  const vlm::Refusal budget = ledger_.admit(request.run_id(), request.purpose(), images);
+  if (budget != vlm::REFUSAL_NONE) {
     breaker.on_abandon();
-    return refuse(request, budget, budget == REFUSAL_WATCHDOG ? "the watchdog disabled model calls for this run"
+    return refuse(request, budget, budget == vlm::REFUSAL_WATCHDOG ? "the watchdog disabled model calls for this run"
                                                               : "the run's budget for this purpose is spent");
   }
   {
@@ -97,7 +97,7 @@ CompleteReply VlmProxy::complete(const CompleteRequest& request, const CallConte
   bounded.deadline = earlier(context.deadline, ledger_.decision_time_left(request.run_id(), request.decision_id()));
   const BackendResult result = current.backend->complete(request, bounded);
 
-  CompleteReply reply;
+  vlm::CompleteReply reply;
   reply.set_backend(current.backend->name());
   reply.set_latency_s(result.latency_s);
   finish(request, result, breaker, reply);
@@ -114,10 +114,10 @@ CompleteReply VlmProxy::complete(const CompleteRequest& request, const CallConte
   return reply;
 }
 
-void VlmProxy::finish(const CompleteRequest& request, const BackendResult& result, CircuitBreaker& breaker,
-                      CompleteReply& reply) {
+void VlmProxy::finish(const vlm::CompleteRequest& request, const BackendResult& result, CircuitBreaker& breaker,
+                      vlm::CompleteReply& reply) {
   const BreakerState before = breaker.state();
-  Refusal refusal = REFUSAL_NONE;
+  vlm::Refusal refusal = vlm::REFUSAL_NONE;
   switch (result.status) {
     case BackendStatus::Ok:
       // A reply that does not parse is the model's fault, not an outage: the breaker closes.
@@ -125,29 +125,29 @@ void VlmProxy::finish(const CompleteRequest& request, const BackendResult& resul
       break;
     case BackendStatus::Error:
       breaker.on_failure();
-      refusal = REFUSAL_BACKEND_ERROR;
+      refusal = vlm::REFUSAL_BACKEND_ERROR;
       break;
     case BackendStatus::Timeout:
       breaker.on_failure();
-      refusal = REFUSAL_TIMEOUT;
+      refusal = vlm::REFUSAL_TIMEOUT;
       break;
     case BackendStatus::Cancelled:
       breaker.on_abandon();
-      refusal = REFUSAL_TIMEOUT;
+      refusal = vlm::REFUSAL_TIMEOUT;
       break;
     case BackendStatus::Rejected:
       breaker.on_abandon();
-      refusal = REFUSAL_INVALID_REQUEST;
+      refusal = vlm::REFUSAL_INVALID_REQUEST;
       break;
   }
   if (breaker.state() != before) {
     spdlog::info("breaker of backend {}: {} -> {}", reply.backend(), to_string(before), to_string(breaker.state()));
   }
-  if (refusal != REFUSAL_NONE) {
+  if (refusal != vlm::REFUSAL_NONE) {
     reply.set_refusal(refusal);
     reply.set_message(result.message);
     std::lock_guard lock(stats_mutex_);
-    ++refusals_[Refusal_Name(refusal)];
+    ++refusals_[vlm::Refusal_Name(refusal)];
     return;
   }
   reply.set_text(result.text);
@@ -164,8 +164,8 @@ void VlmProxy::finish(const CompleteRequest& request, const BackendResult& resul
   reply.set_parsed(true);
 }
 
-StatsReply VlmProxy::stats() const {
-  StatsReply out;
+vlm::StatsReply VlmProxy::stats() const {
+  vlm::StatsReply out;
   {
     std::lock_guard lock(active_mutex_);
     out.set_backend(active_.backend->name());
@@ -184,4 +184,4 @@ StatsReply VlmProxy::stats() const {
   return out;
 }
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_proxy

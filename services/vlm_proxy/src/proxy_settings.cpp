@@ -1,11 +1,11 @@
-#include "fsnav/vlm/proxy_settings.hpp"
+#include "fsnav/vlm_proxy/proxy_settings.hpp"
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_proxy {
 
 namespace {
 
@@ -146,9 +146,9 @@ OpenAiSettings OpenAiSettings::from_config(const Config& c, const std::string& b
   return s;
 }
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_proxy
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_proxy {
 
 bool ensure_token_file(const std::string& path) {
   if (std::filesystem::exists(path)) return false;
@@ -168,4 +168,4 @@ bool ensure_token_file(const std::string& path) {
   return true;
 }
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_proxy

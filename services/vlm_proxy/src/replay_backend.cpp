@@ -1,4 +1,4 @@
-#include "fsnav/vlm/replay_backend.hpp"
+#include "fsnav/vlm_proxy/replay_backend.hpp"
 
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -6,7 +6,7 @@
 
 #include "fsnav/vlm_reply/schemas.hpp"
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_proxy {
 
 ReplayBackend::ReplayBackend(const std::string& log_path) {
   std::ifstream in(log_path);
@@ -27,7 +27,7 @@ ReplayBackend::ReplayBackend(const std::string& log_path) {
   }
 }
 
-BackendResult ReplayBackend::complete(const CompleteRequest& request, const CallContext&) {
+BackendResult ReplayBackend::complete(const vlm::CompleteRequest& request, const CallContext&) {
   const Key key{request.run_id(), request.decision_id(), std::string(vlm_reply::task_name(request.task()))};
   std::lock_guard lock(mutex_);
   auto found = replies_.find(key);
@@ -48,7 +48,7 @@ size_t ReplayBackend::remaining() const {
   return n;
 }
 
-void CallRecorder::record(const CompleteRequest& request, const BackendResult& result) {
+void CallRecorder::record(const vlm::CompleteRequest& request, const BackendResult& result) {
   if (result.status != BackendStatus::Ok) return;  // replay reproduces answers, not outages
   const nlohmann::json line = {{"run_id", request.run_id()},
                                {"decision_id", request.decision_id()},
@@ -60,4 +60,4 @@ void CallRecorder::record(const CompleteRequest& request, const BackendResult& r
   out << line.dump() << '\n';
 }
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_proxy

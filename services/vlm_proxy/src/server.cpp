@@ -1,4 +1,4 @@
-#include "fsnav/vlm/server.hpp"
+#include "fsnav/vlm_proxy/server.hpp"
 
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
@@ -8,7 +8,7 @@
 
 #include "vlm.grpc.pb.h"
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_proxy {
 
 namespace {
 
@@ -23,17 +23,17 @@ SteadyTime steady_deadline(const grpc::ServerContext& context, double default_de
   return std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(deadline - now);
 }
 
-class VlmService final : public Vlm::Service {
+class VlmService final : public vlm::Vlm::Service {
  public:
   VlmService(VlmProxy& proxy, double default_deadline_s) : proxy_(proxy), default_deadline_s_(default_deadline_s) {}
 
-  grpc::Status Complete(grpc::ServerContext* context, const CompleteRequest* request, CompleteReply* reply) override {
+  grpc::Status Complete(grpc::ServerContext* context, const vlm::CompleteRequest* request, vlm::CompleteReply* reply) override {
     CallContext call{steady_deadline(*context, default_deadline_s_), [context] { return context->IsCancelled(); }};
     *reply = proxy_.complete(*request, call);
     return grpc::Status::OK;
   }
 
-  grpc::Status RunCounters(grpc::ServerContext*, const RunRequest* request, Counters* reply) override {
+  grpc::Status RunCounters(grpc::ServerContext*, const vlm::RunRequest* request, vlm::Counters* reply) override {
     *reply = proxy_.run_counters(request->run_id());
     return grpc::Status::OK;
   }
@@ -43,23 +43,23 @@ class VlmService final : public Vlm::Service {
   double default_deadline_s_;
 };
 
-class AdminService final : public VlmAdmin::Service {
+class AdminService final : public vlm::VlmAdmin::Service {
  public:
   AdminService(VlmProxy& proxy, ProxyAdmin& admin) : proxy_(proxy), admin_(admin) {}
 
-  grpc::Status Stats(grpc::ServerContext*, const StatsRequest* request, StatsReply* reply) override {
+  grpc::Status Stats(grpc::ServerContext*, const vlm::StatsRequest* request, vlm::StatsReply* reply) override {
     if (!admin_.token_ok(request->token())) return denied("Stats");
     *reply = proxy_.stats();
     return grpc::Status::OK;
   }
 
-  grpc::Status SetBackend(grpc::ServerContext*, const SetBackendRequest* request, AdminReply* reply) override {
+  grpc::Status SetBackend(grpc::ServerContext*, const vlm::SetBackendRequest* request, vlm::AdminReply* reply) override {
     if (!admin_.token_ok(request->token())) return denied("SetBackend");
     fill(admin_.set_backend(request->backend(), request->config_path()), *reply);
     return grpc::Status::OK;
   }
 
-  grpc::Status Reload(grpc::ServerContext*, const ReloadRequest* request, AdminReply* reply) override {
+  grpc::Status Reload(grpc::ServerContext*, const vlm::ReloadRequest* request, vlm::AdminReply* reply) override {
     if (!admin_.token_ok(request->token())) return denied("Reload");
     fill(admin_.reload(), *reply);
     return grpc::Status::OK;
@@ -70,7 +70,7 @@ class AdminService final : public VlmAdmin::Service {
     spdlog::warn("admin {} refused: wrong token", rpc);
     return {grpc::StatusCode::PERMISSION_DENIED, "wrong admin token"};
   }
-  static void fill(const AdminOutcome& outcome, AdminReply& reply) {
+  static void fill(const AdminOutcome& outcome, vlm::AdminReply& reply) {
     reply.set_ok(outcome.ok);
     reply.set_message(outcome.message);
     reply.set_backend(outcome.backend);
@@ -120,4 +120,4 @@ void VlmServer::shutdown() {
   }
 }
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_proxy

@@ -1,4 +1,4 @@
-#include "fsnav/vlm/sim_backend.hpp"
+#include "fsnav/vlm_proxy/sim_backend.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -7,7 +7,7 @@
 #include <numbers>
 #include <thread>
 
-namespace fsnav::vlm {
+namespace fsnav::vlm_proxy {
 
 namespace {
 
@@ -42,7 +42,7 @@ double wrap_pi(double angle) {
 
 double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 
-using Candidate = TaskContext::Candidate;
+using Candidate = vlm::TaskContext::Candidate;
 
 // The number at the end of a label ("view 3" → 3), else the position (1-based).
 int view_number(const std::string& label, int position) {
@@ -61,7 +61,7 @@ struct RescanView {
 
 // A montage is one image whose tiles' poses travel in TaskContext.candidates ("view N");
 // separate images carry their own poses.
-std::vector<RescanView> rescan_views(const CompleteRequest& request) {
+std::vector<RescanView> rescan_views(const vlm::CompleteRequest& request) {
   std::vector<RescanView> views;
   for (const auto& tile : request.context().candidates()) {
     const int position = static_cast<int>(views.size()) + 1;
@@ -81,7 +81,7 @@ std::vector<RescanView> rescan_views(const CompleteRequest& request) {
 constexpr double kOpenClearanceM = 1.0;
 
 // The heading of the first image (the view an escape question shows), else `fallback`.
-double first_image_yaw(const CompleteRequest& request, double fallback) {
+double first_image_yaw(const vlm::CompleteRequest& request, double fallback) {
   for (const auto& part : request.parts())
     if (part.has_image()) return part.image().yaw();
   return fallback;
@@ -117,7 +117,7 @@ bool SimBackend::goal_relevant(const std::string& goal, const std::string& descr
                      [&](const std::string& term) { return text.find(term) != std::string::npos; });
 }
 
-Expected<nlohmann::json, std::string> SimBackend::ask(OracleQuestion question, const CompleteRequest& request,
+Expected<nlohmann::json, std::string> SimBackend::ask(OracleQuestion question, const vlm::CompleteRequest& request,
                                                       const CallContext& context) const {
   question.episode_id = request.context().episode_id();
   question.step = request.context().step();
@@ -129,7 +129,7 @@ Expected<nlohmann::json, std::string> SimBackend::ask(OracleQuestion question, c
 
 double SimBackend::half_fov() const { return settings_.view_hfov_deg * std::numbers::pi / 360.0; }
 
-Expected<std::vector<bool>, std::string> SimBackend::candidates_shown(const CompleteRequest& request,
+Expected<std::vector<bool>, std::string> SimBackend::candidates_shown(const vlm::CompleteRequest& request,
                                                                       const CallContext& context) const {
   const auto& cands = request.context().candidates();
   std::vector<bool> shown(static_cast<size_t>(cands.size()), false);
@@ -163,7 +163,7 @@ Expected<std::vector<bool>, std::string> SimBackend::candidates_shown(const Comp
   return shown;
 }
 
-SimBackend::Answer SimBackend::frontier_choice(const CompleteRequest& request, std::mt19937_64& rng,
+SimBackend::Answer SimBackend::frontier_choice(const vlm::CompleteRequest& request, std::mt19937_64& rng,
                                                const CallContext& context) const {
   const auto& ctx = request.context();
   const auto& cands = ctx.candidates();
@@ -228,7 +228,7 @@ SimBackend::Answer SimBackend::frontier_choice(const CompleteRequest& request, s
                                                        : "nothing better is visible");
 }
 
-SimBackend::Answer SimBackend::verify(const CompleteRequest& request, std::mt19937_64& rng,
+SimBackend::Answer SimBackend::verify(const vlm::CompleteRequest& request, std::mt19937_64& rng,
                                       const CallContext& context) const {
   const auto& ctx = request.context();
   OracleQuestion q{fsnav_msg_ORACLE_IS_GOAL_INSTANCE, "", 0, ctx.floor(), ctx.robot_x(), ctx.robot_y(), 0.0, 0.0, 0.0,
@@ -248,7 +248,7 @@ SimBackend::Answer SimBackend::verify(const CompleteRequest& request, std::mt199
   return {{{"is_target", correct ? truth : !truth}, {"confidence", std::round(confidence * 100) / 100}}, "", ""};
 }
 
-SimBackend::Answer SimBackend::escape_heading(const CompleteRequest& request, std::mt19937_64& rng,
+SimBackend::Answer SimBackend::escape_heading(const vlm::CompleteRequest& request, std::mt19937_64& rng,
                                               const CallContext& context) const {
   const auto& ctx = request.context();
   OracleQuestion q{fsnav_msg_ORACLE_FREE_HEADINGS, "", 0, ctx.floor(), ctx.robot_x(), ctx.robot_y(), ctx.robot_yaw(),
@@ -289,7 +289,7 @@ SimBackend::Answer SimBackend::escape_heading(const CompleteRequest& request, st
           ""};
 }
 
-SimBackend::Answer SimBackend::rescan(const CompleteRequest& request, std::mt19937_64& rng,
+SimBackend::Answer SimBackend::rescan(const vlm::CompleteRequest& request, std::mt19937_64& rng,
                                       const CallContext& context) const {
   if (image_count(request) == 0) return {{{"found", false}, {"reason", "no views were given"}}, "", ""};
   const std::vector<RescanView> views = rescan_views(request);
@@ -325,7 +325,7 @@ int SimBackend::floor_evidence(const std::string& goal, const std::string& summa
 // when its summary reads better for the goal than every other option's, by chance when it
 // ties with the best, and with the complement when another reads better (the evidence
 // misleads). A wrong answer is the best-reading wrong option.
-SimBackend::Answer SimBackend::floor_change(const CompleteRequest& request, std::mt19937_64& rng,
+SimBackend::Answer SimBackend::floor_change(const vlm::CompleteRequest& request, std::mt19937_64& rng,
                                             const CallContext& context) const {
   const auto& ctx = request.context();
   OracleQuestion q{fsnav_msg_ORACLE_GOAL_FLOOR, "", 0, ctx.floor(), 0.0, 0.0, 0.0, 0.0, 0.0, ctx.goal_category(), {}};
@@ -366,22 +366,22 @@ SimBackend::Answer SimBackend::floor_change(const CompleteRequest& request, std:
   return reply(options[wrong[pick(rng, wrong.size())]]);
 }
 
-SimBackend::Answer SimBackend::answer(const CompleteRequest& request, std::mt19937_64& rng,
+SimBackend::Answer SimBackend::answer(const vlm::CompleteRequest& request, std::mt19937_64& rng,
                                       const CallContext& context) const {
   switch (request.task()) {
-    case TASK_FRONTIER_CHOICE: return frontier_choice(request, rng, context);
-    case TASK_VERIFY: return verify(request, rng, context);
-    case TASK_ESCAPE_HEADING: return escape_heading(request, rng, context);
-    case TASK_RESCAN: return rescan(request, rng, context);
-    case TASK_FLOOR_CHANGE: return floor_change(request, rng, context);
+    case vlm::TASK_FRONTIER_CHOICE: return frontier_choice(request, rng, context);
+    case vlm::TASK_VERIFY: return verify(request, rng, context);
+    case vlm::TASK_ESCAPE_HEADING: return escape_heading(request, rng, context);
+    case vlm::TASK_RESCAN: return rescan(request, rng, context);
+    case vlm::TASK_FLOOR_CHANGE: return floor_change(request, rng, context);
     default: return {nullptr, kNothingToAnswer, ""};
   }
 }
 
-BackendResult SimBackend::complete(const CompleteRequest& request, const CallContext& context) {
+BackendResult SimBackend::complete(const vlm::CompleteRequest& request, const CallContext& context) {
   // Seeded by the question without its run id: a run id names one evaluation run (its time
   // and pid), and the same episode must get the same answers in every run and shard.
-  CompleteRequest question = request;
+  vlm::CompleteRequest question = request;
   question.clear_run_id();
   std::mt19937_64 rng(fnv1a(1469598103934665603ull ^ settings_.seed, question.SerializeAsString()));
   BackendResult result;
@@ -431,4 +431,4 @@ BackendResult SimBackend::complete(const CompleteRequest& request, const CallCon
   return result;
 }
 
-}  // namespace fsnav::vlm
+}  // namespace fsnav::vlm_proxy

@@ -6,7 +6,7 @@
 //   value.f<F>.png          16-bit: 0 never seen, else 1 + round(value·65534), value in [0, 1]
 //   rooms.f<F>.png          8-bit, one pixel per semantic block: 0 none, i = room_types[i-1]
 //   map3d.bt                memory_store's 3-D map of the episode (an OctoMap OcTree, .bt), written
-//                           by memory_store beside the base's files (fsnav/memory/map_archive.hpp)
+//                           by memory_store beside the base's files (fsnav/memory_store/map_archive.hpp)
 // Grid row r is y (cell (r, c) as in DESIGN.md §5), so the PNGs are upside down when viewed.
 // Maps are cropped to the explored area, so each floor records its own grid transform.
 #include <cstdint>

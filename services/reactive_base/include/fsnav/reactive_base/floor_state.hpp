@@ -1,0 +1,85 @@
+#pragma once
+// Everything the base keeps per floor: maps, frontiers and the floor's exploration record.
+#include <deque>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "fsnav/reactive_base/config.hpp"
+#include "fsnav/reactive_base/frontiers.hpp"
+#include "fsnav/reactive_base/object_map.hpp"
+#include "fsnav/reactive_base/occupancy_map.hpp"
+#include "fsnav/reactive_base/value_map.hpp"
+
+namespace fsnav::reactive_base {
+
+// A stair landmark whose points rise above this height (above the floor) leads up.
+inline constexpr double kStairUpHeight = 0.2;
+
+struct StairLandmark {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  bool leads_up = true;
+  bool failed = false;  // an attempt to use it did not change the floor
+  int to_floor = 0;     // the floor it leads to
+  // A passage the robot took: the heading that walks onto the stair from `position` (the
+  // level point next to it). A stair only seen has none: the FSM heads for its points.
+  std::optional<double> heading;
+  // A stair down only seen: where the robot stood when it saw it (ObjectInstance::seen_from).
+  std::optional<Eigen::Vector2d> seen_from;
+};
+
+// Why a floor stalled (docs/reactive_base.md, "Floors").
+enum class FloorStallCause {
+  None,
+  NoFrontier,  // nothing left to explore
+  NoGain,      // the last window of steps uncovered less than one small room
+  NoValue,     // a window of steps on the floor, and no frontier's value above the no-cue level
+};
+
+struct FloorState {
+  FloorState(int index, const GridTransform& transform, int cells, const ReactiveConfig& config)
+      : index(index),
+        occupancy(transform, cells, cells, config.map.agent_radius_m),
+        values(transform, cells, cells),
+        goals(config.objects),
+        stairs_seen(config.objects),
+        tracker(config.frontiers.match_radius_m),
+        scan_remaining(config.behaviour.scan_turns) {}
+
+  int index;
+  OccupancyMap occupancy;
+  ValueMap values;
+  ObjectMap goals;        // goal-category instances (gate-accepted or fail-open)
+  ObjectMap stairs_seen;  // stair detections, clustered like objects
+  std::vector<StairLandmark> passages;  // stairs the robot came by or left by, both ends known
+  FrontierTracker tracker;
+  std::vector<Frontier> frontiers;
+  std::deque<double> explored_history;  // explored m² per step, for the floor-stall test
+  int scan_remaining;
+  int rescans = 0;
+  bool exhausted = false;  // no frontier left and nothing recovered it
+  // The cause of the floor's last stall. A floor left for lack of a cue still had area coming
+  // and is worth coming back to; one that stalled by its gain or its frontiers gave up.
+  FloorStallCause last_stall = FloorStallCause::None;
+
+  // Passages first, then the stairs seen: one whose points rise above `floor_z_threshold`
+  // leads to the floor above, any other to the floor below.
+  std::vector<StairLandmark> stairs(double floor_z_threshold) const {
+    std::vector<StairLandmark> out = passages;
+    for (const ObjectInstance& s : stairs_seen.instances()) {
+      const bool up = s.centroid.z() > floor_z_threshold;
+      out.push_back(StairLandmark{s.centroid.head<2>(), up, false, up ? index + 1 : index - 1, std::nullopt,
+                                  up ? std::nullopt : s.seen_from});
+    }
+    return out;
+  }
+};
+
+// A floor map centred on (x, y), `size_m` on a side.
+inline std::unique_ptr<FloorState> make_floor(int index, double x, double y, const ReactiveConfig& config) {
+  const int cells = static_cast<int>(config.map.size_m / config.map.resolution_m);
+  const GridTransform transform{x - config.map.size_m / 2, y - config.map.size_m / 2, config.map.resolution_m};
+  return std::make_unique<FloorState>(index, transform, cells, config);
+}
+
+}  // namespace fsnav::reactive_base

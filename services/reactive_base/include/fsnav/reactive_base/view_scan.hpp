@@ -1,0 +1,83 @@
+#pragma once
+// Back-projection of one depth frame: obstacle points in the height band and, per bearing
+// bin, how far the view reaches (occlusion), then the grid cells the view actually saw.
+#include <Eigen/Core>
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "fsnav/common/expected.hpp"
+#include "fsnav/common/geometry.hpp"
+#include "fsnav/reactive_base/config.hpp"
+#include "fsnav/reactive_base/types.hpp"
+
+namespace fsnav::reactive_base {
+
+// Checks the camera intrinsics and the depth buffer size; empty when valid.
+std::string validate_view(const CameraModel& camera, size_t depth_values);
+
+// A pixel with depth `depth_m` as a world point; z is the height above the floor.
+Eigen::Vector3d back_project(const CameraModel& camera, const Pose3& pose, double u, double v, double depth_m);
+
+// back_project for many pixels of one view: the tilt's and the heading's sine and cosine once
+// (a step back-projects some 20 000 depth samples), the same arithmetic, so the same points.
+class BackProjection {
+ public:
+  BackProjection(const CameraModel& camera, const Pose3& pose);
+  Eigen::Vector3d operator()(double u, double v, double depth_m) const;
+
+ private:
+  const CameraModel& camera_;
+  const Pose3& pose_;
+  double cos_tilt_, sin_tilt_, cos_yaw_, sin_yaw_;
+};
+
+// Where a world point (z above the floor) lands in the image: its pixel and its planar depth.
+struct ImagePoint {
+  double u = 0, v = 0, depth_m = 0;
+};
+// The inverse of back_project; nullopt behind the camera.
+std::optional<ImagePoint> project(const CameraModel& camera, const Pose3& pose, const Eigen::Vector3d& point);
+
+// True when `point` is in a clear view of this frame: inside the image (5 % from its edges),
+// between the camera's minimum depth and `max_range_m`, and no surface of the depth image more
+// than `occlusion_tolerance_m` in front of it (what stands there instead, or nothing, is seen).
+bool in_clear_view(const CameraModel& camera, const Pose3& pose, std::span<const uint16_t> depth_mm,
+                   const Eigen::Vector3d& point, double max_range_m, double occlusion_tolerance_m);
+
+struct ViewScan {
+  double x = 0;  // camera position and heading
+  double y = 0;
+  double yaw = 0;
+  double hfov_rad = 0;
+  double max_range_m = 0;
+  // Bins follow the sampled image columns (uniform in tan(bearing), like the pixels), so
+  // every bin receives depth samples.
+  double cx = 0;
+  double fx = 0;
+  int stride = 1;
+  std::vector<float> reach_m;                 // per bearing bin: free up to here, occluded beyond
+  std::vector<Eigen::Vector2d> obstacle_xy;   // points in the obstacle height band
+
+  int bins() const { return static_cast<int>(reach_m.size()); }
+  // Bin of a bearing relative to the heading, or -1 outside the field of view.
+  int bin_of(double relative_bearing) const;
+};
+
+// Depth in millimetres (0 = no return) seen from `pose`. The caller validated the view.
+ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, const Pose3& pose,
+                    const MapConfig& config);
+
+struct VisibleCell {
+  Cell cell;
+  float range_m = 0;
+  float bearing_rad = 0;  // from the optical axis
+  bool free = false;      // in front of the reached surface (the surface cell itself is not free)
+};
+
+// Cells of a rows×cols grid inside the view cone and not occluded.
+std::vector<VisibleCell> visible_cells(const ViewScan& scan, const GridTransform& transform, int rows, int cols);
+
+}  // namespace fsnav::reactive_base

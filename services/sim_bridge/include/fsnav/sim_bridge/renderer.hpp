@@ -1,0 +1,77 @@
+#pragma once
+// Pinhole RGB-D by ray casting (DESIGN.md §5): for each horizontal direction a 2-D march
+// through the floor grid collects the walls and object boxes it meets (boxes exactly, by
+// slab intersection) and the stair ramps it crosses, then each pixel tests its own slope
+// against that list. A ramp is a sloped ground surface: on its lower floor it rises out of
+// the floor (a solid wedge), on its upper floor it descends into an opening in the floor.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "fsnav/building/building.hpp"
+#include "fsnav/building/categories.hpp"
+#include "fsnav/common/image.hpp"
+#include "fsnav/sim_bridge/motion.hpp"
+
+namespace fsnav::sim_bridge {
+
+struct CameraParams {
+  int width = 640;
+  int height = 480;
+  double hfov_rad = 79.0 * M_PI / 180.0;
+  double min_depth_m = 0.5;
+  double max_depth_m = 5.0;
+  double height_m = 0.88;
+
+  double fx() const;  // square pixels: fy == fx
+  double cx() const { return 0.5 * width; }
+  double cy() const { return 0.5 * height; }
+};
+
+// What a pixel shows, for the ground-truth instance image (internal to the sim).
+inline constexpr int32_t kPixelWall = -1;
+inline constexpr int32_t kPixelFloor = -2;
+inline constexpr int32_t kPixelCeiling = -3;
+inline constexpr int32_t kPixelNothing = -4;  // beyond the march range
+// Stair ramp k of Building::stairs shows as kPixelStairs - k (the ramp surface and its faces).
+inline constexpr int32_t kPixelStairs = -16;
+inline int stair_at_pixel(int32_t what) { return what <= kPixelStairs ? kPixelStairs - what : -1; }
+
+struct Frame {
+  Image rgb;
+  std::vector<uint16_t> depth_mm;  // planar depth along the optical axis, 0 = outside [min, max]
+  std::vector<float> depth_m;      // the same, unclipped (0 when nothing was hit)
+  std::vector<int32_t> instance;   // object index into Building::objects, or kPixel* (stairs: stair_at_pixel)
+  std::vector<Cell> seen_cells;    // floor cells crossed by the view within max depth
+  int width() const { return rgb.width; }
+  int height() const { return rgb.height; }
+};
+
+class Renderer {
+ public:
+  Renderer(const building::Building& building, CameraParams camera);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Not reentrant: one renderer renders one frame at a time (it reuses its buffers).
+  void render(const AgentState& agent, Frame& frame) const;
+  Frame render(const AgentState& agent) const;
+  const CameraParams& camera() const { return camera_; }
+
+ private:
+  struct PixelRays;
+  struct Scratch;
+  const PixelRays& rays_for_tilt(double tilt) const;
+  // One 2-D march per horizontal ray: the walls, boxes and ramps it meets, the cells it sees.
+  void march_rays(const AgentState& agent, const building::Floor& floor, const PixelRays& rays, Frame& frame) const;
+
+  const building::Building& building_;
+  CameraParams camera_;
+  std::vector<building::Rgb> object_colours_;  // by object index
+  mutable std::map<long, std::unique_ptr<PixelRays>> rays_by_tilt_;  // cache, keyed by tilt in µrad
+  mutable std::unique_ptr<Scratch> scratch_;
+};
+
+}  // namespace fsnav::sim_bridge
