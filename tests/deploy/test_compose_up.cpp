@@ -35,6 +35,12 @@ using fsnav::testing::edit_config;
 using fsnav::testing::read_text;
 
 constexpr int kDomain = 169;
+// The episodes run `full` without the memory's occlusion check (issue 18): with the check, a
+// recall in this small building often comes back empty and ends the deliberation before its
+// model call, so a crash or kill "mid-deliberation" would land between deliberations and the
+// record would show it only if a later trigger came. The arm keeps every model call this
+// test kills or swaps under; what the test checks is the containers' life, not recall.
+constexpr const char* kArm = "no_occlusion_check";
 const std::string kImageTag = "ctest";
 
 long cause_count(const fsnav::eval::EpisodeRecord& record, const std::string& cause) {
@@ -140,7 +146,7 @@ class ComposeUp : public ::testing::Test {
   // Blocks until the base publishes a deliberation trigger in the episode run as
   // full/<episode_id>[/...] (earlier episodes' triggers are passed over).
   bool wait_for_trigger(const std::string& episode_id, std::chrono::milliseconds timeout) {
-    const std::string id = "full/" + episode_id;
+    const std::string id = std::string(kArm) + "/" + episode_id;
     return wait_until(
         [&] {
           if (!triggers_->wait(50ms)) return false;
@@ -168,7 +174,7 @@ class ComposeUp : public ::testing::Test {
     fsnav::testing::write_episodes_file(dir_ / (name + ".jsonl"), {episodes_.at(index)});
     return fsnav::Process({fsnav::sibling_executable("fsnav-eval"),
                            {"run", "--attach", std::to_string(kDomain), "--buildings", (dir_ / "buildings").string(),
-                            "--episodes", (dir_ / (name + ".jsonl")).string(), "--arms", "full", "--out",
+                            "--episodes", (dir_ / (name + ".jsonl")).string(), "--arms", kArm, "--out",
                             (dir_ / name).string(), "--config-dir", (dir_ / "config").string(), "--timeout-s", "240"},
                            {},
                            (dir_ / (name + ".log")).string(),
