@@ -21,13 +21,19 @@ octomap::point3d point(const Point3& p) {
   return octomap::point3d(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
 }
 
+// The camera's orientation, its sines and cosines taken once per view, not once per pixel.
+struct CameraBasis {
+  explicit CameraBasis(const DepthView& view)
+      : cos_tilt(std::cos(view.tilt_rad)), sin_tilt(std::sin(view.tilt_rad)),
+        cos_yaw(std::cos(view.yaw)), sin_yaw(std::sin(view.yaw)) {}
+  double cos_tilt, sin_tilt, cos_yaw, sin_yaw;
+};
+
 // The world direction of pixel (u, v) scaled to planar depth 1 (camera z = 1).
-Point3 pixel_ray(const DepthView& view, double u, double v) {
+Point3 pixel_ray(const DepthView& view, const CameraBasis& b, double u, double v) {
   const double cam_x = (u - view.cx) / view.fx, cam_y = (v - view.cy) / view.fy;
-  const double c = std::cos(view.tilt_rad), s = std::sin(view.tilt_rad);
-  const double forward = c + cam_y * s, up = s - cam_y * c, left = -cam_x;
-  const double cy = std::cos(view.yaw), sy = std::sin(view.yaw);
-  return {forward * cy - left * sy, forward * sy + left * cy, up};
+  const double forward = b.cos_tilt + cam_y * b.sin_tilt, up = b.sin_tilt - cam_y * b.cos_tilt, left = -cam_x;
+  return {forward * b.cos_yaw - left * b.sin_yaw, forward * b.sin_yaw + left * b.cos_yaw, up};
 }
 
 }  // namespace
@@ -45,10 +51,11 @@ void VoxelMap::insert(const DepthView& view) {
   // No return: the ray is free up to the range, so its end lies beyond it (insertPointCloud
   // then inserts free voxels only, as for any ray longer than max_range_m).
   const double beyond = settings_.max_range_m + settings_.resolution_m;
+  const CameraBasis basis(view);
   for (int v = 0; v < view.height; ++v) {
     for (int u = 0; u < view.width; ++u) {
       const uint16_t mm = view.depth_mm[static_cast<size_t>(v) * view.width + u];
-      const Point3 ray = pixel_ray(view, u, v);
+      const Point3 ray = pixel_ray(view, basis, u, v);
       const double planar = mm > 0 ? mm * 0.001 : beyond / std::sqrt(ray.x * ray.x + ray.y * ray.y + ray.z * ray.z);
       cloud.push_back(static_cast<float>(o.x + ray.x * planar), static_cast<float>(o.y + ray.y * planar),
                       static_cast<float>(o.z + ray.z * planar));
