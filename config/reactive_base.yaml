@@ -76,7 +76,13 @@ floors:                       # floors from the pose's z, never from the sim's f
                               # floor (stairs rise 0.6-0.9 per m, the sim's ramps 1.0; floors and accessible ramps <= 0.125)
 stairs:
   categories: [stairs]        # detection categories that mark a staircase
-  approach_radius_m: 0.6
+  approach_radius_m: 0.6       # a stair seen without an axis: the climb starts this near its points
+  # A seen stair's axis: the ramp fitted to its points (docs/reactive_base.md, "Stairs").
+  foot_clearance_m: 0.5        # its entry: this far out from the foot (up) or the head (down), on level floor
+  axis_min_points: 8           # voxels of its points, at least
+  axis_max_residual_m: 0.25    # RMS of the points about the fitted ramp, at most
+  axis_min_rise_m: 0.3         # z spread of the points, at least
+  axis_max_edge_gap_m: 0.75    # the point nearest the floor's level: at most this far above or below it
   climb_max_steps: 40
   approach_max_steps: 120
   merge_radius_m: 1.0

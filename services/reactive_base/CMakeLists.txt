@@ -10,6 +10,7 @@ add_library(fsnav_reactive_base STATIC
   src/floor_maps.cpp
   src/floor_planes.cpp
   src/floor_stall.cpp
+  src/floor_state.cpp
   src/frontiers.cpp
   src/gate_ledger.cpp
   src/gate_requests.cpp
@@ -24,6 +25,7 @@ add_library(fsnav_reactive_base STATIC
   src/reactive_base.cpp
   src/rgb_input.cpp
   src/slow_layer_waits.cpp
+  src/stair_axis.cpp
   src/stair_controller.cpp
   src/step_pairing.cpp
   src/target_suppression.cpp

@@ -6,8 +6,9 @@
 //     the floor, its points below the floor);
 //   - a floor with frontiers left: the ground floor has a hall behind glass, seen, never reached;
 //     the floor stalls by its gain and the base takes the stairs to the TV upstairs;
-//   - a floor left and returned to: three floors, from the middle one, the TV on the ground floor.
-//     The middle floor's stair up is the one the robot takes first; the top floor has nothing,
+//   - a floor left and returned to: three floors, from the middle one (started by the foot of
+//     its stair up, facing away), the TV on the ground floor. The middle floor's stair up is the
+//     one the robot takes first; the top floor has nothing,
 //     so it comes back down by the passage it came up by and goes on down.
 #include <gtest/gtest.h>
 
@@ -265,7 +266,7 @@ TEST(SimFloorChange, ReactiveBaseDescendsToAGoalOnlyDownstairs) {
 
 TEST(SimFloorChange, AFloorLeftIsReturnedToWhenTheFloorAboveHasNothing) {
   const FloorEpisode e =
-      run_episode(187, stacked_halls(3, {kSouthRamp, kNorthRamp}, 0), 1, fsnav_msg_OdomPose{2.5, 2.6, 3.0, 0}, 500);
+      run_episode(187, stacked_halls(3, {kSouthRamp, kNorthRamp}, 0), 1, fsnav_msg_OdomPose{2.5, 2.6, 3.0, M_PI}, 500);
   ASSERT_TRUE(e.result) << "no result; " << describe(e);
   EXPECT_EQ(e.floors, (std::vector<long>{1, 2, 1, 0})) << describe(e);
   EXPECT_TRUE(e.result->success) << describe(e);

@@ -108,10 +108,16 @@ FloorConfig load_floors(const Config& c) {
 }
 
 StairConfig load_stairs(const Config& c) {
-  c.expect_only({"categories", "approach_radius_m", "climb_max_steps", "approach_max_steps", "merge_radius_m"});
+  c.expect_only({"categories", "approach_radius_m", "foot_clearance_m", "axis_min_points", "axis_max_residual_m",
+                 "axis_min_rise_m", "axis_max_edge_gap_m", "climb_max_steps", "approach_max_steps", "merge_radius_m"});
   StairConfig s;
   s.categories = c.get_string_list("categories");
   s.approach_radius_m = c.get_double("approach_radius_m", 0.1, 5.0);
+  s.foot_clearance_m = c.get_double("foot_clearance_m", 0.0, 3.0);
+  s.axis.min_points = c.get_int32("axis_min_points", 3, 100000);
+  s.axis.max_residual_m = c.get_double("axis_max_residual_m", 0.01, 2.0);
+  s.axis.min_rise_m = c.get_double("axis_min_rise_m", 0.0, 5.0);
+  s.axis.max_edge_gap_m = c.get_double("axis_max_edge_gap_m", 0.0, 5.0);
   s.climb_max_steps = c.get_int32("climb_max_steps", 1, 1000);
   s.approach_max_steps = c.get_int32("approach_max_steps", 1, 10000);
   s.merge_radius_m = c.get_double("merge_radius_m", 0.05, 10.0);

@@ -64,6 +64,12 @@ bool ObjectMap::confirms(int support, int views) const {
   return support >= config_.min_support && support >= config_.min_detection_ratio * views;
 }
 
+std::vector<Eigen::Vector3d> ObjectMap::voxel_means(size_t index) const {
+  std::vector<Eigen::Vector3d> out;
+  for (size_t v : voxels_of_instance_.at(index)) out.push_back(voxels_[v].sum / static_cast<double>(voxels_[v].points));
+  return out;
+}
+
 void ObjectMap::recluster() {
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   cloud->reserve(voxels_.size());

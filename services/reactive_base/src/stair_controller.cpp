@@ -32,12 +32,14 @@ bool StairController::start(std::optional<int> wanted_floor) {
     }
   }
   if (!best) return false;
-  // A passage is approached to its level point, close enough that its heading walks onto the stair.
+  // A stair with a heading (a passage, or a seen stair's axis) is approached to its level
+  // point, close enough that the heading walks onto the stair.
   const double radius = best->heading ? config_.behaviour.forward_m : config_.stairs.approach_radius_m;
   run_ = StairRun{StairPhase::Approach, best->position, here, 0, robot_.step, best->heading, radius, best->seen_from};
   path_.reset();
   spdlog::info("step {}: stairs at ({:.2f}, {:.2f}) toward floor {}{}", robot_.step, best->position.x(),
-               best->position.y(), best->to_floor, best->heading ? " (a passage taken before)" : "");
+               best->position.y(), best->to_floor,
+               best->heading ? fmt::format(" (entered heading {:.2f} rad)", *best->heading) : std::string(" (by its points)"));
   return true;
 }
 

@@ -6,6 +6,7 @@
 
 #include "fsnav/common/config.hpp"
 #include "fsnav/episode_log/log_dir.hpp"
+#include "fsnav/reactive_base/stair_axis.hpp"
 
 namespace fsnav::reactive_base {
 
@@ -88,7 +89,9 @@ struct FloorConfig {
 
 struct StairConfig {
   std::vector<std::string> categories{"stairs"};
-  double approach_radius_m = 0.6;
+  double approach_radius_m = 0.6;  // a stair seen without an axis: how near its points the climb starts
+  double foot_clearance_m = 0.5;   // a stair with an axis: its entry lies this far out from its foot (or head)
+  StairAxisLimits axis;
   int climb_max_steps = 40;
   int approach_max_steps = 120;
   double merge_radius_m = 1.0;

@@ -21,10 +21,11 @@ struct StairLandmark {
   bool leads_up = true;
   bool failed = false;  // an attempt to use it did not change the floor
   int to_floor = 0;     // the floor it leads to
-  // A passage the robot took: the heading that walks onto the stair from `position` (the
-  // level point next to it). A stair only seen has none: the FSM heads for its points.
+  // The heading that walks onto the stair from `position`, a level point next to it: for a
+  // passage the robot took, the way it went; for a stair only seen, its fitted axis
+  // (stair_axis.hpp). A seen stair whose points give no axis has none: the FSM heads for its points.
   std::optional<double> heading;
-  // A stair down only seen: where the robot stood when it saw it (ObjectInstance::seen_from).
+  // A stair down only seen, without an axis: where the robot stood when it saw it (ObjectInstance::seen_from).
   std::optional<Eigen::Vector2d> seen_from;
 };
 
@@ -44,7 +45,8 @@ struct FloorState {
         goals(config.objects),
         stairs_seen(config.objects),
         tracker(config.frontiers.match_radius_m),
-        scan_remaining(config.behaviour.scan_turns) {}
+        scan_remaining(config.behaviour.scan_turns),
+        stair_config_(config.stairs) {}
 
   int index;
   OccupancyMap occupancy;
@@ -63,16 +65,13 @@ struct FloorState {
   FloorStallCause last_stall = FloorStallCause::None;
 
   // Passages first, then the stairs seen: one whose points rise above `floor_z_threshold`
-  // leads to the floor above, any other to the floor below.
-  std::vector<StairLandmark> stairs(double floor_z_threshold) const {
-    std::vector<StairLandmark> out = passages;
-    for (const ObjectInstance& s : stairs_seen.instances()) {
-      const bool up = s.centroid.z() > floor_z_threshold;
-      out.push_back(StairLandmark{s.centroid.head<2>(), up, false, up ? index + 1 : index - 1, std::nullopt,
-                                  up ? std::nullopt : s.seen_from});
-    }
-    return out;
-  }
+  // leads to the floor above, any other to the floor below. A seen stair whose points fit a
+  // ramp is entered at its foot (up) or its head (down), along its axis.
+  std::vector<StairLandmark> stairs(double floor_z_threshold) const;
+
+ private:
+  StairLandmark seen_stair(size_t instance, double floor_z_threshold) const;
+  StairConfig stair_config_;
 };
 
 // A floor map centred on (x, y), `size_m` on a side.

@@ -43,6 +43,8 @@ class ObjectMap {
   // or a false detection that fell on it twice) is not confirmed.
   void count_views(const std::function<bool(const Eigen::Vector3d&)>& in_clear_view);
   const std::vector<ObjectInstance>& instances() const { return instances_; }
+  // The mean point of each voxel of instance `index` (world frame, z above the floor).
+  std::vector<Eigen::Vector3d> voxel_means(size_t index) const;
   // The confirmed instance nearest to (x, y), or nullptr.
   const ObjectInstance* nearest_confirmed(double x, double y) const;
   size_t point_count() const { return points_fused_; }
