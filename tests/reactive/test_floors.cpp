@@ -8,6 +8,7 @@
 #include "fsnav/reactive_base/floor_planes.hpp"
 #include "fsnav/reactive_base/floor_stall.hpp"
 #include "fsnav/reactive_base/reactive_base.hpp"
+#include "fsnav/reactive_base/trigger_manager.hpp"
 #include "shipped_config.hpp"
 #include "synthetic_world.hpp"
 
@@ -128,6 +129,42 @@ TEST(FloorStall, AFloorStallsByGainOrByValueAfterAFullWindow) {
   floor->frontiers = {dull};
   floor->explored_history.back() = 100.0;
   EXPECT_EQ(floor_stall_cause(*floor, off, true), FloorStallCause::None) << "the value rule turned off";
+}
+
+// The slow layer's chosen frontier (a persistent target) is pursued without new frontier
+// questions, but it does not hold the robot on a floor that has stalled: the floor is judged
+// at every step all the same, and the floor stall is raised.
+TEST(FloorStall, IsRaisedWhileTheSlowLayersChosenFrontierIsPursued) {
+  const ReactiveConfig& config = testing::shipped_config();
+  EpisodeContext episode;
+  episode.goal_category = "bed";
+  RobotState robot;
+  robot.pose = Pose3{0, 0, 0, 0};
+  robot.have_pose = true;
+  SlowLayerCounters counters;
+  TargetSuppression suppression;
+  FloorMaps maps(config, robot);
+  PathFollower path(config.planner, robot);
+  StairController stairs(config, robot, maps, path);
+  DecisionMaker decision(config, robot, maps, stairs, path, suppression);
+  MemoryWriter memory(config.memory, episode.goal_category, robot);
+  TriggerManager triggers(config, episode, robot, counters, TriggerManager::Parts{maps, stairs, decision, memory});
+  maps.update_floor(ActionKind::TurnLeft);
+  maps.here().scan_remaining = 0;
+  maps.here().passages.push_back(StairLandmark{Eigen::Vector2d(4, 0), true, false, 1, 0.0, std::nullopt});
+  // No frontier left on this floor, and a stair to one not visited.
+  DeliberatorCommand command;
+  command.kind = CommandKind::PersistentTarget;
+  command.target_x = 3.0;
+  command.validity_steps = 40;
+  decision.follow(command);
+  ASSERT_TRUE(decision.persistent_valid());
+  robot.step = 20;
+  triggers.begin_step();
+  PerceptionOutput out;
+  triggers.detect(StepInput{}, out);
+  ASSERT_EQ(out.triggers.size(), 1u) << "the floor stall, and no frontier question";
+  EXPECT_EQ(out.triggers[0].kind, TriggerKind::FloorStall);
 }
 
 }  // namespace

@@ -56,8 +56,11 @@ void TriggerManager::detect_stalls(const StepInput& input, PerceptionOutput& out
 void TriggerManager::detect_exploration_triggers(PerceptionOutput& out) {
   FloorState& f = parts_.maps.here();
   if (parts_.decision.macro_pending() || parts_.stairs.active() || f.scan_remaining > 0) return;
-  if (parts_.decision.goal_known() || parts_.decision.persistent_valid()) return;
-  detect_frontier_triggers(f, out);
+  if (parts_.decision.goal_known()) return;
+  // A frontier the slow layer chose is pursued without a new frontier question, but the floor
+  // is still judged: a chosen frontier on a floor without the goal otherwise held the robot
+  // there past every stall window (docs/reactive_base.md, "When each floor rule fires").
+  if (!parts_.decision.persistent_valid()) detect_frontier_triggers(f, out);
   detect_floor_stall(f, out);
 }
 

@@ -4,8 +4,9 @@
 //     a replan; no call). A second stall within `behaviour.escalation_window` steps, or no net
 //     displacement `triggers.displacement_window` steps after tier 0, escalates: a trigger for
 //     the slow layer when the re-trigger gap allows, the base's own recovery otherwise.
-//   - A distant frontier at a frontier choice, frontier exhaustion (rescan) and a floor stall
-//     are raised while the base explores (no macro, stairs, scan, known goal or target).
+//   - A distant frontier at a frontier choice and frontier exhaustion (rescan) are raised while
+//     the base explores (no macro, stairs, scan, known goal or target); a floor stall also while
+//     it pursues the slow layer's chosen frontier (the target).
 // It keeps the step's raised and answered triggers, applies the base's own answer to those the
 // slow layer did not decide, and the audit's record of every trigger (TriggerAudit).
 #include <Eigen/Core>
