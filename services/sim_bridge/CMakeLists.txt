@@ -3,6 +3,7 @@
 # wires it to the command line.
 add_library(fsnav_sim_bridge STATIC
   src/cli.cpp
+  src/column_segments.cpp
   src/episode_sampler.cpp
   src/episode_sets.cpp
   src/motion.cpp

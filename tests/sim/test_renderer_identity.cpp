@@ -5,6 +5,7 @@
 // change to what a pixel shows, however small, fails here.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -40,13 +41,7 @@ uint64_t frame_hash(const Frame& f) {
 }
 
 building::Building two_floor_building() {
-  GeneratorParams g;
-  g.name = "identity";
-  g.seed = 23;
-  g.floors = 2;
-  g.width_m = 14;
-  g.depth_m = 10;
-  return generate_building(g);
+  return generate_building({.name = "identity", .seed = 23, .floors = 2, .width_m = 14, .depth_m = 10});
 }
 
 // Sampled starts, each turned and tilted; then each stair seen from its foot and its head.
@@ -108,6 +103,51 @@ TEST(RendererIdentity, PosesShowEveryKindOfSurface) {
   EXPECT_GT(wall, 10000u);
   EXPECT_GT(floor, 10000u);
   EXPECT_GT(ceiling, 10000u);
+}
+
+// A cluttered building seen level (as the stack's camera always is) and tilted, each start
+// turned towards the nearest objects: the box faces, tops and edges that the column
+// segments resolve (column_segments.hpp), with walls behind them. Its hash is from the
+// per-pixel first pass of main c089869.
+building::Building cluttered_building() {
+  return generate_building({.name = "identity-clutter", .seed = 41, .width_m = 16, .depth_m = 12, .clutter_per_room_max = 6});
+}
+
+std::vector<AgentState> object_poses(const building::Building& b) {
+  std::vector<AgentState> out;
+  for (const auto& e : sample_episodes(b, {"chair", "bed", "sofa", "toilet"}, 8, 9)) {
+    std::vector<const building::ObjectBox*> near;
+    for (const building::ObjectBox& o : b.objects)
+      if (o.floor == e.floor) near.push_back(&o);
+    const auto distance = [&](const building::ObjectBox* o) { return std::hypot(o->centre_x() - e.start_x, o->centre_y() - e.start_y); };
+    std::sort(near.begin(), near.end(), [&](auto* p, auto* q) { return distance(p) < distance(q); });
+    for (size_t k = 0; k < std::min<size_t>(3, near.size()); ++k)
+      for (double tilt : {0.0, -0.52}) {
+        AgentState a;
+        a.floor = e.floor, a.x = e.start_x, a.y = e.start_y, a.tilt = tilt;
+        a.yaw = std::atan2(near[k]->centre_y() - e.start_y, near[k]->centre_x() - e.start_x);
+        out.push_back(a);
+      }
+  }
+  return out;
+}
+
+TEST(RendererIdentity, FramesMatchThePerPixelRendererAmongObjects) {
+  const building::Building b = cluttered_building();
+  CameraParams camera;
+  Renderer renderer(b, camera);
+  Frame frame;
+  Fnv all;
+  size_t object = 0;
+  for (const AgentState& a : object_poses(b)) {
+    renderer.render(a, frame);
+    for (int32_t what : frame.instance) object += what >= 0;
+    const uint64_t h = frame_hash(frame);
+    all.add(&h, sizeof h);
+  }
+  std::printf("object pixels %zu hash %016llx\n", object, static_cast<unsigned long long>(all.h));
+  EXPECT_GT(object, 500000u);
+  EXPECT_EQ(all.h, 0x37891752021b48acull);  // main c089869, before the column segments
 }
 
 TEST(RendererIdentity, FramesMatchThePerPixelRenderer640x480) {

@@ -4,11 +4,18 @@
 #include <cmath>
 #include <span>
 
+#include "column_segments.hpp"
 #include "fsnav/building/categories.hpp"
+#include "ray_hits.hpp"
 #include "shading.hpp"
 
 namespace fsnav::sim_bridge {
 
+using raycast::Face;
+using raycast::PixelHit;
+using raycast::RampSpan;
+using raycast::RayHits;
+using raycast::Span;
 using shading::floor_to_int;
 using shading::kCeilingColour;
 using shading::kShadeBlock;
@@ -31,35 +38,10 @@ struct Renderer::PixelRays {
   std::vector<int32_t> ray;
   std::vector<float> slope;
   std::vector<float> inv_horizontal;
+  raycast::ColumnRuns runs;  // the columns' stretches along one ray (column_segments.hpp)
 };
 
 namespace {
-
-enum class Face : uint8_t { X, Y, Top, Bottom };
-
-struct Span {
-  float s_in, s_out;  // horizontal distances along the ray
-  float z0, z1;       // relative to the floor
-  int32_t object;     // kPixelWall for the terminating wall
-  Face face;
-  float u;  // texture coordinate along the face where the ray enters
-};
-
-// A stair ramp crossed by a ray: ground height h(s) = a + b·s over [s_in, s_out], relative
-// to the rendered floor (≥ 0 on the ramp's lower floor, ≤ 0 on its upper floor).
-struct RampSpan {
-  float s_in, s_out;
-  float a, b;
-  int32_t what;  // kPixelStairs - stair index
-};
-
-struct RayHits {
-  std::vector<Span> spans;  // objects, then at most one wall (last)
-  std::vector<RampSpan> ramps;
-  Cell last_free{-1, -1};
-  double dx = 1, dy = 0;  // horizontal direction
-  building::Rgb wall{0, 0, 0};      // colour of the wall the ray ends at
-};
 
 // Horizontal reach that can still give depth ≤ max at the image corners.
 constexpr double kReachFactor = 1.6;
@@ -112,29 +94,6 @@ bool cross_ramp(double ox, double oy, double dx, double dy, const FloorRamp& r, 
   out = {static_cast<float>(t0), static_cast<float>(t1), static_cast<float>(r.h_bottom + per_m * u0),
          static_cast<float>(per_m * du), r.what};
   return true;
-}
-
-// Where the pixel ray z(s) = eye + m·s first meets a ramp's solid (wedge above the floor, or
-// the ground around and under an opening), or −1.
-float hit_ramp(const RampSpan& r, float eye, float m) {
-  const float z_in = eye + m * r.s_in;
-  if (z_in < r.a + r.b * r.s_in) return r.s_in;  // the face where the ray enters
-  if (m < r.b) {
-    const float s = (r.a - eye) / (m - r.b);  // down onto the sloped surface
-    if (s <= r.s_out) return s;
-  }
-  if (eye + m * r.s_out < 0) return r.s_out;  // under the floor at the far edge of an opening
-  return -1;
-}
-
-// A descending ramp on the rendered floor: the opening it goes down through.
-bool is_opening(const RampSpan& r) { return r.a + r.b * r.s_in <= 1e-4f && r.a + r.b * r.s_out <= 1e-4f; }
-
-// The floor plane is missing over an opening.
-bool over_opening(const RayHits& ray, float s) {
-  for (const RampSpan& r : ray.ramps)
-    if (is_opening(r) && s >= r.s_in && s <= r.s_out) return true;
-  return false;
 }
 
 // 2-D slab test of a ray (origin o, direction d) against a box; false when missed.
@@ -191,6 +150,7 @@ const Renderer::PixelRays& Renderer::rays_for_tilt(double tilt) const {
   rays->ray.resize(angle.size());
   for (size_t k = 0; k < angle.size(); ++k)
     rays->ray[k] = static_cast<int32_t>(std::lround((angle[k] + rays->max_angle) / (2 * rays->max_angle) * (rays->ray_count - 1)));
+  rays->runs = raycast::ColumnRuns::of(rays->ray.data(), rays->slope.data(), w, h);
   slot = std::move(rays);
   return *slot;
 }
@@ -203,6 +163,8 @@ struct Renderer::Scratch {
   std::vector<building::Rgb> room_colours;  // by room index of the rendered floor; the last entry is "none"
   RowSurfaces row;                // the shading of one image row, between the two passes
   std::vector<StairShading> stairs;  // by index of Building::stairs
+  raycast::ColumnSegments segments;  // what each column's pixels can meet, by stretches of rows
+  std::vector<const raycast::Segment*> segment_of_column;  // the current row's, column by column
 };
 
 Frame Renderer::render(const AgentState& agent) const {
@@ -291,62 +253,6 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
   }
 }
 
-namespace {
-
-// What a pixel's ray meets first: the horizontal distance, what it is, and for walls and
-// objects the span and the face.
-struct PixelHit {
-  float s = 1e30f;
-  int32_t what = kPixelNothing;
-  const Span* span = nullptr;
-  Face face = Face::X;
-};
-
-inline PixelHit first_hit(const RayHits& ray, float eye, float m, float wall_h) {
-  PixelHit hit;
-  for (const Span& sp : ray.spans) {
-    if (sp.s_in >= hit.s) continue;
-    const float z_in = eye + m * sp.s_in;
-    float s_hit = -1;
-    Face f = sp.face;
-    if (z_in >= sp.z0 && z_in <= sp.z1) {
-      s_hit = sp.s_in;
-    } else if (sp.object != kPixelWall) {
-      if (z_in > sp.z1 && m < 0) {
-        const float st = (sp.z1 - eye) / m;
-        if (st <= sp.s_out) s_hit = st, f = Face::Top;
-      } else if (z_in < sp.z0 && m > 0) {
-        const float sb = (sp.z0 - eye) / m;
-        if (sb <= sp.s_out) s_hit = sb, f = Face::Bottom;
-      }
-    }
-    if (s_hit >= 0 && s_hit < hit.s) hit.s = s_hit, hit.span = &sp, hit.face = f;
-  }
-  if (hit.span) hit.what = hit.span->object;
-  for (const RampSpan& r : ray.ramps) {
-    const float s_hit = hit_ramp(r, eye, m);
-    if (s_hit >= 0 && s_hit < hit.s) hit.s = s_hit, hit.what = r.what;
-  }
-  // A wall below the floor can only be seen down through an opening: it is the stairwell, and
-  // a detector sees the stairwell as the stair (a level camera's rays are shallower than a
-  // 45° ramp, so from above they pass over the treads to the stairwell's walls).
-  if (!ray.ramps.empty() && hit.what == kPixelWall && eye + m * hit.s < 0) {  // most rays cross no ramp
-    for (const RampSpan& r : ray.ramps)
-      if (is_opening(r) && r.s_in <= hit.s) hit.what = r.what, hit.span = nullptr;
-  }
-  // Floor or ceiling before the first hit?
-  if (m < 0) {
-    const float sf = eye / -m;
-    if (sf > 0 && sf < hit.s && (ray.ramps.empty() || !over_opening(ray, sf))) hit.s = sf, hit.what = kPixelFloor;
-  } else if (m > 0) {
-    const float sc = (wall_h - eye) / m;
-    if (sc < hit.s) hit.s = sc, hit.what = kPixelCeiling;
-  }
-  return hit;
-}
-
-}  // namespace
-
 void Renderer::render(const AgentState& agent, Frame& frame) const {
   const building::Floor& floor = *building_.floor(agent.floor);
   const PixelRays& rays = rays_for_tilt(agent.tilt);
@@ -356,6 +262,11 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   const double reach = camera_.max_depth_m * kReachFactor;
   march_rays(agent, floor, rays, frame);
   const std::vector<RayHits>& hits = scratch_->hits;
+  const raycast::ColumnSegments& segments = scratch_->segments;
+  scratch_->segments.build(rays.runs, hits, rays.slope.data(), w, eye, wall_h);
+  std::vector<const raycast::Segment*>& segment_of_column = scratch_->segment_of_column;
+  segment_of_column.resize(static_cast<size_t>(w));
+  for (int i = 0; i < w; ++i) segment_of_column[static_cast<size_t>(i)] = segments.column(i);
   std::vector<building::Rgb>& room_colours = scratch_->room_colours;
   room_colours.clear();
   for (const std::string& room : floor.room_types) room_colours.push_back(building::room_colour(room));
@@ -388,7 +299,9 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
       const size_t k = row_start + i;
       const RayHits& ray = ray_hits[ray_of[k]];
       const float m = slope[k];
-      const PixelHit hit = first_hit(ray, eye, m, wall_h);
+      const raycast::Segment*& segment = segment_of_column[static_cast<size_t>(i)];
+      if (j > segment->last_row) ++segment;
+      const PixelHit hit = raycast::segment_hit(segments, *segment, ray, eye, m, wall_h);
       const float best = hit.s;
       const int32_t what = hit.what;
       if (what == kPixelNothing || best > reach) {

@@ -2,7 +2,8 @@
 // Pinhole RGB-D by ray casting (DESIGN.md §5): for each horizontal direction a 2-D march
 // through the floor grid collects the walls and object boxes it meets (boxes exactly, by
 // slab intersection) and the stair ramps it crosses, then each pixel tests its own slope
-// against that list. A ramp is a sloped ground surface: on its lower floor it rises out of
+// against that list (down a level camera's columns those tests are resolved by stretches of
+// rows: src/column_segments.hpp). A ramp is a sloped ground surface: on its lower floor it rises out of
 // the floor (a solid wedge), on its upper floor it descends into an opening in the floor.
 #include <cstdint>
 #include <map>

@@ -1,0 +1,137 @@
+#include "column_segments.hpp"
+
+#include <algorithm>
+
+namespace fsnav::sim_bridge::raycast {
+
+namespace {
+// Shorter runs are tested pixel by pixel: a span's bisections would cost more than its tests.
+constexpr int kMinRun = 8;
+
+// The first row of [first, last] of `column` where `holds` (false above it, true from it
+// down), or last + 1. Down a run the slope m never increases, so neither does eye + m·s for
+// s ≥ 0, nor c / m for c < 0 and m < 0, nor c / m for c > 0 and m > 0: every predicate
+// below is a threshold in m, and a bisection finds it.
+template <class Predicate>
+int first_where(int first, int last, const float* slope, int width, int column, Predicate holds) {
+  int lo = first, hi = last + 1;
+  while (lo < hi) {
+    const int mid = lo + (hi - lo) / 2;
+    if (holds(slope[static_cast<size_t>(mid) * width + column]))
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  return lo;
+}
+}  // namespace
+
+ColumnRuns ColumnRuns::of(const int32_t* ray, const float* slope, int width, int height) {
+  ColumnRuns out;
+  out.first_of_column.reserve(static_cast<size_t>(width) + 1);
+  for (int i = 0; i < width; ++i) {
+    out.first_of_column.push_back(static_cast<int32_t>(out.runs.size()));
+    auto at = [&](int j) { return static_cast<size_t>(j) * width + i; };
+    for (int j = 0; j < height; ++j) {
+      const int first = j;
+      while (j + 1 < height && ray[at(j + 1)] == ray[at(first)] && slope[at(j + 1)] <= slope[at(j)]) ++j;
+      const bool long_run = j - first + 1 >= kMinRun;
+      const bool after_short = out.runs.size() > static_cast<size_t>(out.first_of_column.back()) && out.runs.back().ray < 0;
+      if (long_run)
+        out.runs.push_back({first, j, ray[at(first)]});
+      else if (after_short)
+        out.runs.back().last_row = j;
+      else
+        out.runs.push_back({first, j, -1});
+    }
+  }
+  out.first_of_column.push_back(static_cast<int32_t>(out.runs.size()));
+  return out;
+}
+
+void ColumnSegments::build(const ColumnRuns& runs, const std::vector<RayHits>& hits, const float* slope, int width, float eye,
+                           float wall_h) {
+  segments_.clear();
+  candidates_.clear();
+  first_of_column_.resize(static_cast<size_t>(width));
+  for (int i = 0; i < width; ++i) {
+    first_of_column_[static_cast<size_t>(i)] = static_cast<int32_t>(segments_.size());
+    for (int32_t r = runs.first_of_column[static_cast<size_t>(i)]; r < runs.first_of_column[static_cast<size_t>(i) + 1]; ++r) {
+      const ColumnRun& run = runs.runs[static_cast<size_t>(r)];
+      const bool in_column = segments_.size() > static_cast<size_t>(first_of_column_[static_cast<size_t>(i)]);
+      if (run.ray < 0 || !hits[static_cast<size_t>(run.ray)].ramps.empty())
+        add_generic(run.last_row, in_column && segments_.back().kind == SegmentKind::Generic);
+      else
+        add_run(run, hits[static_cast<size_t>(run.ray)], slope, width, i, eye, wall_h);
+    }
+  }
+}
+
+void ColumnSegments::add_generic(int last_row, bool continues_generic) {
+  if (continues_generic)
+    segments_.back().last_row = last_row;
+  else
+    segments_.push_back({last_row, SegmentKind::Generic, 0, 0, {}});
+}
+
+void ColumnSegments::add_run(const ColumnRun& run, const RayHits& ray, const float* slope, int width, int column, float eye,
+                             float wall_h) {
+  const int r0 = run.first_row, r1 = run.last_row;
+  auto where = [&](auto holds) { return first_where(r0, r1, slope, width, column, holds); };
+  intervals_.clear();
+  for (const Span& sp : ray.spans) {
+    // As first_hit: the height where the ray enters, and where it comes down to the top or
+    // up to the bottom (z1 < eye when it is above the top going down, z0 > eye below going up).
+    const int inside = where([&](float m) { return eye + m * sp.s_in <= sp.z1; });
+    const int below = where([&](float m) { return eye + m * sp.s_in < sp.z0; });
+    const bool box = sp.object != kPixelWall;
+    if (box) {
+      const int onto_top = where([&](float m) { return m < 0 && (sp.z1 - eye) / m <= sp.s_out; });
+      if (onto_top < inside) intervals_.push_back({onto_top, inside - 1, {&sp, Contact::Top}});
+    }
+    if (inside < below) intervals_.push_back({inside, below - 1, {&sp, Contact::Enter}});
+    if (box) {
+      const int past_bottom = where([&](float m) { return !(m > 0 && (sp.z0 - eye) / m <= sp.s_out); });
+      if (below < past_bottom) intervals_.push_back({below, past_bottom - 1, {&sp, Contact::Bottom}});
+    }
+  }
+  cuts_.assign({r0, r1 + 1});
+  for (const Interval& iv : intervals_) cuts_.push_back(iv.first), cuts_.push_back(iv.last + 1);
+  std::sort(cuts_.begin(), cuts_.end());
+  cuts_.erase(std::unique(cuts_.begin(), cuts_.end()), cuts_.end());
+  for (size_t c = 0; c + 1 < cuts_.size(); ++c) {
+    const int first = cuts_[c];
+    const auto begin = static_cast<int32_t>(candidates_.size());
+    for (const Interval& iv : intervals_)
+      if (iv.first <= first && first <= iv.last) candidates_.push_back(iv.candidate);
+    const auto count = static_cast<int32_t>(candidates_.size()) - begin;
+    const int last = cuts_[c + 1] - 1;
+    if (count == 0) {
+      add_resolved(first, last, slope, width, column, eye, wall_h, PixelHit{});
+    } else if (count == 1 && candidates_.back().contact == Contact::Enter) {
+      const Span& sp = *candidates_.back().span;
+      add_resolved(first, last, slope, width, column, eye, wall_h, PixelHit{sp.s_in, sp.object, &sp, sp.face});
+    } else {
+      segments_.push_back({last, SegmentKind::Candidates, begin, count, {}});
+    }
+  }
+}
+
+// Rows where every pixel meets `span_hit` unless the floor or the ceiling comes first: as
+// floor_or_ceiling with hit.s fixed, the ceiling above (m > 0 and (wall_h − eye)/m < s) and
+// the floor below (m < 0 and eye/−m in (0, s)), each a threshold in m.
+void ColumnSegments::add_resolved(int first, int last, const float* slope, int width, int column, float eye, float wall_h,
+                                  const PixelHit& span_hit) {
+  const float s = span_hit.s;
+  const int below_ceiling = first_where(first, last, slope, width, column, [&](float m) { return !(m > 0 && (wall_h - eye) / m < s); });
+  const int floor_from = first_where(first, last, slope, width, column, [&](float m) {
+    if (!(m < 0)) return false;
+    const float sf = eye / -m;
+    return sf > 0 && sf < s;
+  });
+  if (below_ceiling > first) segments_.push_back({below_ceiling - 1, SegmentKind::Ceiling, 0, 0, {}});
+  if (floor_from > below_ceiling) segments_.push_back({floor_from - 1, SegmentKind::Fixed, 0, 0, span_hit});
+  if (last >= floor_from) segments_.push_back({last, SegmentKind::Floor, 0, 0, {}});
+}
+
+}  // namespace fsnav::sim_bridge::raycast
