@@ -7,26 +7,26 @@ namespace fsnav::sim_bridge::raycast {
 namespace {
 // Shorter runs are tested pixel by pixel: a span's bisections would cost more than its tests.
 constexpr int kMinRun = 8;
+}  // namespace
 
 // The first row of [first, last] of `column` where `holds` (false above it, true from it
 // down), or last + 1. Down a run the slope m never increases, so neither does eye + m·s for
 // s ≥ 0, nor c / m for c < 0 and m < 0, nor c / m for c > 0 and m > 0: every predicate
 // below is a threshold in m, and a bisection finds it.
 template <class Predicate>
-int first_where(int first, int last, const float* slope, int width, int column, Predicate holds) {
+int ColumnSegments::first_where(int first, int last, int column, Predicate holds) const {
   int lo = first, hi = last + 1;
   while (lo < hi) {
     const int mid = lo + (hi - lo) / 2;
-    if (holds(slope[static_cast<size_t>(mid) * width + column]))
+    if (holds(frame_.slope[static_cast<size_t>(mid) * frame_.width + column]))
       hi = mid;
     else
       lo = mid + 1;
   }
   return lo;
 }
-}  // namespace
 
-ColumnRuns ColumnRuns::of(const int32_t* ray, const float* slope, int width, int height) {
+ColumnRuns ColumnRuns::of(const int32_t* ray, const float* slope, const float* inv_horizontal, int width, int height) {
   ColumnRuns out;
   out.first_of_column.reserve(static_cast<size_t>(width) + 1);
   for (int i = 0; i < width; ++i) {
@@ -37,20 +37,23 @@ ColumnRuns ColumnRuns::of(const int32_t* ray, const float* slope, int width, int
       while (j + 1 < height && ray[at(j + 1)] == ray[at(first)] && slope[at(j + 1)] <= slope[at(j)]) ++j;
       const bool long_run = j - first + 1 >= kMinRun;
       const bool after_short = out.runs.size() > static_cast<size_t>(out.first_of_column.back()) && out.runs.back().ray < 0;
+      bool level = true;
+      for (int r = first + 1; r <= j; ++r) level = level && inv_horizontal[at(r)] == inv_horizontal[at(first)];
       if (long_run)
-        out.runs.push_back({first, j, ray[at(first)]});
+        out.runs.push_back({first, j, ray[at(first)], level});
       else if (after_short)
         out.runs.back().last_row = j;
       else
-        out.runs.push_back({first, j, -1});
+        out.runs.push_back({first, j, -1, false});
     }
   }
   out.first_of_column.push_back(static_cast<int32_t>(out.runs.size()));
   return out;
 }
 
-void ColumnSegments::build(const ColumnRuns& runs, const std::vector<RayHits>& hits, const float* slope, int width, float eye,
-                           float wall_h) {
+void ColumnSegments::build(const ColumnRuns& runs, const std::vector<RayHits>& hits, const FrameRays& frame) {
+  frame_ = frame;
+  const int width = frame.width;
   segments_.clear();
   candidates_.clear();
   first_of_column_.resize(static_cast<size_t>(width));
@@ -62,7 +65,7 @@ void ColumnSegments::build(const ColumnRuns& runs, const std::vector<RayHits>& h
       if (run.ray < 0 || !hits[static_cast<size_t>(run.ray)].ramps.empty())
         add_generic(run.last_row, in_column && segments_.back().kind == SegmentKind::Generic);
       else
-        add_run(run, hits[static_cast<size_t>(run.ray)], slope, width, i, eye, wall_h);
+        add_run(run, hits[static_cast<size_t>(run.ray)], i);
     }
   }
 }
@@ -71,13 +74,13 @@ void ColumnSegments::add_generic(int last_row, bool continues_generic) {
   if (continues_generic)
     segments_.back().last_row = last_row;
   else
-    segments_.push_back({last_row, SegmentKind::Generic, 0, 0, {}});
+    segments_.push_back({last_row, SegmentKind::Generic, false, 0, 0, {}, {}});
 }
 
-void ColumnSegments::add_run(const ColumnRun& run, const RayHits& ray, const float* slope, int width, int column, float eye,
-                             float wall_h) {
+void ColumnSegments::add_run(const ColumnRun& run, const RayHits& ray, int column) {
   const int r0 = run.first_row, r1 = run.last_row;
-  auto where = [&](auto holds) { return first_where(r0, r1, slope, width, column, holds); };
+  const float eye = frame_.eye;
+  auto where = [&](auto holds) { return first_where(r0, r1, column, holds); };
   intervals_.clear();
   for (const Span& sp : ray.spans) {
     // As first_hit: the height where the ray enters, and where it comes down to the top or
@@ -107,12 +110,12 @@ void ColumnSegments::add_run(const ColumnRun& run, const RayHits& ray, const flo
     const auto count = static_cast<int32_t>(candidates_.size()) - begin;
     const int last = cuts_[c + 1] - 1;
     if (count == 0) {
-      add_resolved(first, last, slope, width, column, eye, wall_h, PixelHit{});
+      add_resolved(first, last, run, column, PixelHit{});
     } else if (count == 1 && candidates_.back().contact == Contact::Enter) {
       const Span& sp = *candidates_.back().span;
-      add_resolved(first, last, slope, width, column, eye, wall_h, PixelHit{sp.s_in, sp.object, &sp, sp.face});
+      add_resolved(first, last, run, column, PixelHit{sp.s_in, sp.object, &sp, sp.face});
     } else {
-      segments_.push_back({last, SegmentKind::Candidates, begin, count, {}});
+      segments_.push_back({last, SegmentKind::Candidates, false, begin, count, {}, {}});
     }
   }
 }
@@ -120,18 +123,24 @@ void ColumnSegments::add_run(const ColumnRun& run, const RayHits& ray, const flo
 // Rows where every pixel meets `span_hit` unless the floor or the ceiling comes first: as
 // floor_or_ceiling with hit.s fixed, the ceiling above (m > 0 and (wall_h − eye)/m < s) and
 // the floor below (m < 0 and eye/−m in (0, s)), each a threshold in m.
-void ColumnSegments::add_resolved(int first, int last, const float* slope, int width, int column, float eye, float wall_h,
-                                  const PixelHit& span_hit) {
-  const float s = span_hit.s;
-  const int below_ceiling = first_where(first, last, slope, width, column, [&](float m) { return !(m > 0 && (wall_h - eye) / m < s); });
-  const int floor_from = first_where(first, last, slope, width, column, [&](float m) {
+void ColumnSegments::add_resolved(int first, int last, const ColumnRun& run, int column, const PixelHit& span_hit) {
+  const float s = span_hit.s, eye = frame_.eye, wall_h = frame_.wall_h;
+  const int below_ceiling = first_where(first, last, column, [&](float m) { return !(m > 0 && (wall_h - eye) / m < s); });
+  const int floor_from = first_where(first, last, column, [&](float m) {
     if (!(m < 0)) return false;
     const float sf = eye / -m;
     return sf > 0 && sf < s;
   });
-  if (below_ceiling > first) segments_.push_back({below_ceiling - 1, SegmentKind::Ceiling, 0, 0, {}});
-  if (floor_from > below_ceiling) segments_.push_back({floor_from - 1, SegmentKind::Fixed, 0, 0, span_hit});
-  if (last >= floor_from) segments_.push_back({last, SegmentKind::Floor, 0, 0, {}});
+  if (below_ceiling > first) segments_.push_back({below_ceiling - 1, SegmentKind::Ceiling, false, 0, 0, {}, {}});
+  if (floor_from > below_ceiling) {
+    // Down a level column every pixel's depth is s × the same 1/|horizontal part|.
+    const bool same_depth = run.level && span_hit.what != kPixelNothing;
+    const PixelDepth depth = same_depth ? PixelDepth(s * frame_.inv_horizontal[static_cast<size_t>(below_ceiling) * frame_.width + column],
+                                                     frame_.min_depth, frame_.max_depth)
+                                        : PixelDepth();
+    segments_.push_back({floor_from - 1, SegmentKind::Fixed, same_depth, 0, 0, span_hit, depth});
+  }
+  if (last >= floor_from) segments_.push_back({last, SegmentKind::Floor, false, 0, 0, {}, {}});
 }
 
 }  // namespace fsnav::sim_bridge::raycast

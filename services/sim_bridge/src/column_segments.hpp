@@ -18,6 +18,7 @@ namespace fsnav::sim_bridge::raycast {
 struct ColumnRun {
   int first_row, last_row;
   int32_t ray;  // -1 for a stretch of short runs
+  bool level;   // every row's 1/|horizontal part| is the same (a level camera's columns)
 };
 
 // The runs of every column for one tilt (cached with the tilt's pixel rays).
@@ -25,8 +26,8 @@ struct ColumnRuns {
   std::vector<ColumnRun> runs;           // column by column, top to bottom
   std::vector<int32_t> first_of_column;  // index into runs; width + 1 entries
 
-  // `ray` and `slope` are the per-pixel rays and slopes, row-major width × height.
-  static ColumnRuns of(const int32_t* ray, const float* slope, int width, int height);
+  // The per-pixel rays, slopes and 1/|horizontal part|, row-major width × height.
+  static ColumnRuns of(const int32_t* ray, const float* slope, const float* inv_horizontal, int width, int height);
 };
 
 // How a pixel's ray meets a span on a segment's rows: where it enters (the span's face), or
@@ -43,27 +44,58 @@ struct Candidate {
 // whole segment: one span's face (`fixed`), the floor, the ceiling.
 enum class SegmentKind : uint8_t { Generic, Candidates, Fixed, Floor, Ceiling };
 
+// A pixel's planar depth, as the depth images hold it, and the fog it gives.
+struct PixelDepth {
+  float m = 0;     // depth_m
+  uint16_t mm = 0;  // depth_mm: 0 outside [min, max]
+  float fog = 1;
+
+  PixelDepth() = default;
+  PixelDepth(float depth, float min_depth, float max_depth)
+      : m(depth),
+        // Rounds like std::lround for these positive depths (x + 0.5 is exact below 2^22 mm).
+        mm(depth >= min_depth && depth <= max_depth ? static_cast<uint16_t>(depth * 1000.0f + 0.5f) : 0),
+        fog(1.0f - 0.06f * (depth < 8.0f ? depth : 8.0f)) {}  // std::min, as one instruction
+};
+
 // Rows of one column, up to last_row, whose pixels find what they meet the same way.
 struct Segment {
   int last_row;
   SegmentKind kind;
+  bool same_depth;  // kind Fixed down a level column: every pixel's depth is `depth`
   int32_t first_candidate;
   int32_t candidate_count;
   PixelHit fixed;  // kind Fixed
+  PixelDepth depth;
+};
+
+// What the segments are built from: the frame's per-pixel slopes and 1/|horizontal part|
+// (row-major, `width` wide), the eye's height and the ceiling's above the floor, and the
+// depth range of the depth image.
+struct FrameRays {
+  const float* slope;
+  const float* inv_horizontal;
+  int width;
+  float eye, wall_h;
+  float min_depth, max_depth;
 };
 
 class ColumnSegments {
  public:
   // The segments of every column for one frame: `hits` by ray, `slope` as in ColumnRuns::of.
-  void build(const ColumnRuns& runs, const std::vector<RayHits>& hits, const float* slope, int width, float eye, float wall_h);
+  void build(const ColumnRuns& runs, const std::vector<RayHits>& hits, const FrameRays& frame);
   // The first segment of column i; the next ones follow it in memory.
   const Segment* column(int i) const { return &segments_[static_cast<size_t>(first_of_column_[static_cast<size_t>(i)])]; }
   const Candidate* candidates(const Segment& s) const { return candidates_.data() + s.first_candidate; }
 
  private:
-  void add_run(const ColumnRun& run, const RayHits& ray, const float* slope, int width, int column, float eye, float wall_h);
+  void add_run(const ColumnRun& run, const RayHits& ray, int column);
   void add_generic(int last_row, bool continues_generic);
-  void add_resolved(int first, int last, const float* slope, int width, int column, float eye, float wall_h, const PixelHit& span_hit);
+  void add_resolved(int first, int last, const ColumnRun& run, int column, const PixelHit& span_hit);
+  template <class Predicate>
+  int first_where(int first, int last, int column, Predicate holds) const;
+
+  FrameRays frame_{};  // of the frame being built
 
   std::vector<Segment> segments_;
   std::vector<int32_t> first_of_column_;

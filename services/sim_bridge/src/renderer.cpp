@@ -150,7 +150,7 @@ const Renderer::PixelRays& Renderer::rays_for_tilt(double tilt) const {
   rays->ray.resize(angle.size());
   for (size_t k = 0; k < angle.size(); ++k)
     rays->ray[k] = static_cast<int32_t>(std::lround((angle[k] + rays->max_angle) / (2 * rays->max_angle) * (rays->ray_count - 1)));
-  rays->runs = raycast::ColumnRuns::of(rays->ray.data(), rays->slope.data(), w, h);
+  rays->runs = raycast::ColumnRuns::of(rays->ray.data(), rays->slope.data(), rays->inv_horizontal.data(), w, h);
   slot = std::move(rays);
   return *slot;
 }
@@ -263,7 +263,8 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   march_rays(agent, floor, rays, frame);
   const std::vector<RayHits>& hits = scratch_->hits;
   const raycast::ColumnSegments& segments = scratch_->segments;
-  scratch_->segments.build(rays.runs, hits, rays.slope.data(), w, eye, wall_h);
+  const float min_depth = static_cast<float>(camera_.min_depth_m), max_depth = static_cast<float>(camera_.max_depth_m);
+  scratch_->segments.build(rays.runs, hits, {rays.slope.data(), rays.inv_horizontal.data(), w, eye, wall_h, min_depth, max_depth});
   std::vector<const raycast::Segment*>& segment_of_column = scratch_->segment_of_column;
   segment_of_column.resize(static_cast<size_t>(w));
   for (int i = 0; i < w; ++i) segment_of_column[static_cast<size_t>(i)] = segments.column(i);
@@ -281,7 +282,6 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   frame.depth_mm.resize(pixels);
   frame.depth_m.resize(pixels);
   frame.instance.resize(pixels);
-  const float min_depth = static_cast<float>(camera_.min_depth_m), max_depth = static_cast<float>(camera_.max_depth_m);
   RowSurfaces& row_surfaces = scratch_->row;
   row_surfaces.resize(w);
   // Raw pointers, taken once (see RowSurfaces::Writer: the colour stores alias everything).
@@ -311,14 +311,14 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
         row.set(i, 0, 0, 1.0f, 1.0f, kVoidColour, false);
         continue;
       }
-      const float depth = best * inv_horizontal[k];
-      depth_m[k] = depth;
-      // Rounds like std::lround for these positive depths (x + 0.5 is exact below 2^22 mm).
-      depth_mm[k] = depth >= min_depth && depth <= max_depth ? static_cast<uint16_t>(depth * 1000.0f + 0.5f) : 0;
+      const raycast::PixelDepth depth =
+          segment->same_depth ? segment->depth : raycast::PixelDepth(best * inv_horizontal[k], min_depth, max_depth);
+      depth_m[k] = depth.m;
+      depth_mm[k] = depth.mm;
       instance[k] = what;
       const double px = agent.x + best * ray.dx, py = agent.y + best * ray.dy;
       const float pz = eye + m * best;
-      const float fog = 1.0f - 0.06f * (depth < 8.0f ? depth : 8.0f);  // std::min, as one instruction
+      const float fog = depth.fog;
       if (what == kPixelFloor) {
         // As GridTransform::world_to_cell, with the integer floor that needs no library call.
         const int cell_row = floor_to_int((py - floor.grid.origin_y) / floor.grid.resolution);

@@ -1,7 +1,9 @@
 #include "shading.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
 
 namespace fsnav::sim_bridge::shading {
 
@@ -52,15 +54,19 @@ void shade_block(const RowSurfaces& row, size_t start, int count, uint8_t* out) 
   const float* fog = row.fog.data() + start;
   for (int i = 0; i < n; ++i) light[i] = textured[i] ? light[i] : 1.0f;  // a select, apart from the products
   for (int i = 0; i < n; ++i) factor[i] = shade[i] * light[i] * fog[i];
-  // Channel by channel, so that these vectorize too; only the interleaving is scalar.
+  // Each pixel's three bytes in the low bytes of a word (vector lanes too), then one 4-byte
+  // store per pixel: its fourth byte, 0, is overwritten by the next pixel's store, and the
+  // block's last pixel stores only its three.
+  static_assert(std::endian::native == std::endian::little, "the word's low byte is the first in memory");
   const uint8_t* red = row.red.data() + start;
   const uint8_t* green = row.green.data() + start;
   const uint8_t* blue = row.blue.data() + start;
-  uint8_t r[n], g[n], b[n];
-  for (int i = 0; i < n; ++i) r[i] = to_byte(red[i] * factor[i]);
-  for (int i = 0; i < n; ++i) g[i] = to_byte(green[i] * factor[i]);
-  for (int i = 0; i < n; ++i) b[i] = to_byte(blue[i] * factor[i]);
-  for (int i = 0; i < count; ++i, out += 3) out[0] = r[i], out[1] = g[i], out[2] = b[i];
+  uint32_t rgb[n];
+  for (int i = 0; i < n; ++i)
+    rgb[i] = uint32_t{to_byte(red[i] * factor[i])} | uint32_t{to_byte(green[i] * factor[i])} << 8 |
+             uint32_t{to_byte(blue[i] * factor[i])} << 16;
+  for (int i = 0; i + 1 < count; ++i) std::memcpy(out + 3 * i, &rgb[i], 4);
+  std::memcpy(out + 3 * (count - 1), &rgb[count - 1], 3);
 }
 
 }  // namespace fsnav::sim_bridge::shading
