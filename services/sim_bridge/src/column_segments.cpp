@@ -109,11 +109,12 @@ void ColumnSegments::add_run(const ColumnRun& run, const RayHits& ray, int colum
       if (iv.first <= first && first <= iv.last) candidates_.push_back(iv.candidate);
     const auto count = static_cast<int32_t>(candidates_.size()) - begin;
     const int last = cuts_[c + 1] - 1;
+    // One face to enter: candidates_hit takes it whatever the slope (its distance is within [0, 1e30)).
+    const Span* only_face = count == 1 && candidates_.back().contact == Contact::Enter ? candidates_.back().span : nullptr;
     if (count == 0) {
       add_resolved(first, last, run, column, PixelHit{});
-    } else if (count == 1 && candidates_.back().contact == Contact::Enter) {
-      const Span& sp = *candidates_.back().span;
-      add_resolved(first, last, run, column, PixelHit{sp.s_in, sp.object, &sp, sp.face});
+    } else if (only_face && only_face->s_in >= 0 && only_face->s_in < PixelHit{}.s) {
+      add_resolved(first, last, run, column, PixelHit{only_face->s_in, only_face->object, only_face, only_face->face});
     } else {
       segments_.push_back({last, SegmentKind::Candidates, false, begin, count, {}, {}});
     }

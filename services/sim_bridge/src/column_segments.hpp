@@ -132,13 +132,11 @@ inline PixelHit candidates_hit(const RayHits& ray, const Candidate* c, int count
 // first_hit for a pixel of segment `s` (ray and slope m as first_hit's).
 [[gnu::always_inline]] inline PixelHit segment_hit(const ColumnSegments& segments, const Segment& s, const RayHits& ray, float eye, float m,
                                                    float wall_h) {
-  switch (s.kind) {
-    case SegmentKind::Fixed: return s.fixed;
-    case SegmentKind::Floor: return {eye / -m, kPixelFloor, nullptr, Face::X};
-    case SegmentKind::Ceiling: return {(wall_h - eye) / m, kPixelCeiling, nullptr, Face::X};
-    case SegmentKind::Candidates: return candidates_hit(ray, segments.candidates(s), s.candidate_count, eye, m, wall_h);
-    case SegmentKind::Generic: break;
-  }
+  // Most common first (a level frame's walls), as tests: a switch compiles to an indirect jump.
+  if (s.kind == SegmentKind::Fixed) return s.fixed;
+  if (s.kind == SegmentKind::Floor) return {eye / -m, kPixelFloor, nullptr, Face::X};
+  if (s.kind == SegmentKind::Ceiling) return {(wall_h - eye) / m, kPixelCeiling, nullptr, Face::X};
+  if (s.kind == SegmentKind::Candidates) return candidates_hit(ray, segments.candidates(s), s.candidate_count, eye, m, wall_h);
   return first_hit(ray, eye, m, wall_h);
 }
 
