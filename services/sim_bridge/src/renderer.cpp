@@ -316,9 +316,14 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
       depth_m[k] = depth.m;
       depth_mm[k] = depth.mm;
       instance[k] = what;
-      const double px = agent.x + best * ray.dx, py = agent.y + best * ray.dy;
       const float pz = eye + m * best;
       const float fog = depth.fog;
+      if (what == kPixelWall) {  // the most common, and the one that needs no (px, py)
+        const float shade = (hit.face == Face::X ? 0.95f : 0.8f) * (pz < 0.08f ? 0.55f : 1.0f);  // skirting
+        row.set(i, hit.span->u, pz, shade, fog, ray.wall, true);
+        continue;
+      }
+      const double px = agent.x + best * ray.dx, py = agent.y + best * ray.dy;
       if (what == kPixelFloor) {
         // As GridTransform::world_to_cell, with the integer floor that needs no library call.
         const int cell_row = floor_to_int((py - floor.grid.origin_y) / floor.grid.resolution);
@@ -329,9 +334,6 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
         row.set(i, px * 0.5, py * 4.0, seam ? 0.6f : 0.75f, fog, room_colours[std::min<size_t>(room, room_colours.size() - 1)], true);
       } else if (what == kPixelCeiling) {
         row.set(i, px, py, 1.0f, fog, kCeilingColour, true);
-      } else if (what == kPixelWall) {
-        const float shade = (hit.face == Face::X ? 0.95f : 0.8f) * (pz < 0.08f ? 0.55f : 1.0f);  // skirting
-        row.set(i, hit.span->u, pz, shade, fog, ray.wall, true);
       } else if (const int stair = stair_at_pixel(what); stair >= 0) {
         row.set(i, 0, 0, stairs[static_cast<size_t>(stair)].shade(floor.elevation_m, px, py, pz), fog, kStairColour, false);
       } else {
