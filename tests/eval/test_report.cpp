@@ -206,6 +206,17 @@ TEST(EvalReport, MapRendererHookIsCalledForMissingMaps) {
   EXPECT_NE(read_text(files.markdown).find("[map](maps/full/E14.png)"), std::string::npos);
 }
 
+// A renderer that fails says how: its exit status and the program, in the report's warnings.
+TEST(EvalReport, AFailingMapRendererIsNamedWithItsExitStatus) {
+  TempDir dir;
+  ReportOptions options = one_map_per_class();
+  options.map_command = {"/bin/sh", "-c", "exit 3"};
+  const ReportFiles files = write_report(records(), catalog(), dir.path().string(), options);
+  ASSERT_FALSE(files.warnings.empty());
+  EXPECT_NE(files.warnings.front().find("map renderer failed for "), std::string::npos) << files.warnings.front();
+  EXPECT_NE(files.warnings.front().find("exit status 3 (/bin/sh)"), std::string::npos) << files.warnings.front();
+}
+
 TEST(EvalReport, The3dViewAndItsBtAreRenderedAndLinkedBesideTheMap) {
   TempDir dir;
   ReportOptions options = one_map_per_class();

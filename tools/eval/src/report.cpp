@@ -282,7 +282,12 @@ void render_map(const ReportOptions& options, const std::vector<std::string>& co
   try {
     Process process(spec);
     const auto status = process.wait(std::chrono::seconds(60));
-    if (!status || *status != 0) warnings.push_back("map renderer failed for " + r.key());
+    if (!status) {
+      warnings.push_back("map renderer failed for " + r.key() + ": still running after 60 s (" + spec.program + ")");
+    } else if (*status != 0) {
+      warnings.push_back("map renderer failed for " + r.key() + ": exit status " + std::to_string(*status) + " (" +
+                         spec.program + ")");
+    }
   } catch (const std::exception& e) {
     warnings.push_back("map renderer cannot run: " + std::string(e.what()));
   }
