@@ -34,10 +34,25 @@ TEST(VoxelMap, UnknownSpaceDoesNotBlock) {
   EXPECT_TRUE(map.line_of_sight({0, 0, 1}, {0, 4, 1}, 0.3)) << "sideways, never seen";
 }
 
-TEST(VoxelMap, NoReturnMarksFreeSpaceOnly) {
-  const VoxelMap map = wall_map(0.0);  // nothing within range
+TEST(VoxelMap, ADepthOfZeroInsertsNothing) {
+  const VoxelMap map = wall_map(0.0);  // no return at any pixel: too far, or too near, the camera cannot tell
   EXPECT_TRUE(map.occupied_voxels().empty());
-  EXPECT_GT(map.known_volume_m3(0.0, 2.0), 1.0) << "the view cone up to 5 m is free";
+  EXPECT_DOUBLE_EQ(map.known_volume_m3(-10.0, 10.0), 0.0) << "a zero is no information, not free space";
+}
+
+// The sim's renderer (and an RGB-D camera) writes 0 below its 0.5 m near limit too: keyframes
+// taken 0.3 m from a wall see zeros there, and must neither free the wall nor the room behind it.
+TEST(VoxelMap, ZerosCloseToAWallLeaveTheWallAndItsFarSideAlone) {
+  VoxelMap map = wall_map();  // the wall at x = 2.05, seen once from 2 m
+  const double known = map.known_volume_m3(-10.0, 10.0);
+  const size_t occupied = map.occupied_voxels().size();
+  static const testing::WallDepth wall;
+  static const std::vector<uint16_t> zeros = wall.at(0.0);
+  for (int k = 0; k < 3; ++k) map.insert(wall.view(Point3{1.75, 0, 1}, zeros));  // the robot stands at the wall
+  EXPECT_DOUBLE_EQ(map.known_volume_m3(-10.0, 10.0), known) << "nothing became known behind the wall";
+  EXPECT_EQ(map.occupied_voxels().size(), occupied) << "the wall's voxels stay occupied";
+  EXPECT_FALSE(map.line_of_sight({1.75, 0, 1}, {3.5, 0, 0.8}, 0.3)) << "the wall still blocks the room behind it";
+  EXPECT_FALSE(map.line_of_sight({0, 0, 1}, {3.5, 0, 0.5}, 0.3));
 }
 
 TEST(VoxelMap, KnownVolumeCountsTheHeightBand) {

@@ -16,7 +16,7 @@ struct WallDepth {
   double fx() const { return (width / 2.0) / std::tan(hfov_rad / 2); }
   double cx() const { return width / 2.0; }
   double cy() const { return height / 2.0; }
-  // Every pixel `distance_m` away (0: no return anywhere).
+  // Every pixel `distance_m` away (0: no return anywhere, which inserts nothing).
   std::vector<uint16_t> at(double distance_m) const {
     return std::vector<uint16_t>(static_cast<size_t>(width) * height, static_cast<uint16_t>(std::lround(distance_m * 1000)));
   }

@@ -48,15 +48,17 @@ void VoxelMap::insert(const DepthView& view) {
   octomap::Pointcloud cloud;
   cloud.reserve(view.depth_mm.size());
   const Point3& o = view.camera;
-  // No return: the ray is free up to the range, so its end lies beyond it (insertPointCloud
-  // then inserts free voxels only, as for any ray longer than max_range_m).
-  const double beyond = settings_.max_range_m + settings_.resolution_m;
   const CameraBasis basis(view);
   for (int v = 0; v < view.height; ++v) {
     for (int u = 0; u < view.width; ++u) {
       const uint16_t mm = view.depth_mm[static_cast<size_t>(v) * view.width + u];
+      // 0 is "no information", not "free to the range": the sim's renderer, like an RGB-D
+      // camera, writes 0 both beyond its far limit and below its near limit (0.5 m). A free ray
+      // for the near case would carve through the wall the camera stands at and free the
+      // voxels behind it, so a zero pixel inserts nothing.
+      if (mm == 0) continue;
       const Point3 ray = pixel_ray(view, basis, u, v);
-      const double planar = mm > 0 ? mm * 0.001 : beyond / std::sqrt(ray.x * ray.x + ray.y * ray.y + ray.z * ray.z);
+      const double planar = mm * 0.001;
       cloud.push_back(static_cast<float>(o.x + ray.x * planar), static_cast<float>(o.y + ray.y * planar),
                       static_cast<float>(o.z + ray.z * planar));
     }

@@ -30,12 +30,12 @@ struct DepthView {
   int width = 0;
   int height = 0;
   double fx = 0, fy = 0, cx = 0, cy = 0;
-  std::span<const uint16_t> depth_mm;  // row-major, width·height values, 0 = no return
+  std::span<const uint16_t> depth_mm;  // row-major, width·height values, 0 = no return (too near or too far)
 };
 
 struct MapSettings {
   double resolution_m = 0.1;  // voxel edge
-  double max_range_m = 5.0;   // a ray is inserted up to here; a longer one (or no return) marks free space only
+  double max_range_m = 5.0;   // a ray is inserted up to here; a longer one marks free space only
 };
 
 // An occupied voxel (for drawing): its centre and edge.
@@ -53,7 +53,8 @@ class VoxelMap {
 
   // Ray-cast insertion of every pixel from the camera (OcTree::insertPointCloud with the
   // camera as origin and max_range_m): the voxels a ray crosses become more likely free, the
-  // voxel it ends in more likely occupied. A pixel without return is a free ray of max_range_m.
+  // voxel it ends in more likely occupied; a ray longer than max_range_m marks free space only.
+  // A pixel of 0 (no return: too far or too near, the camera cannot tell which) inserts nothing.
   // The caller checked the view (size, finite intrinsics).
   void insert(const DepthView& view);
 
