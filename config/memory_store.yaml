@@ -35,6 +35,7 @@ map3d:
   max_depth_m: 10.0             # a keyframe depth value above 10 m is malformed (0 = no return)
   max_depth_width: 80           # a keyframe's depth is at most 80×60 (the IDL holds 4800 values)
   max_depth_height: 60
+  min_stair_opening_m2: 0.2     # a patch seen free through a floor's plane is a stair opening from 0.2 m² (5 voxels)
 episode_log:
   dir: episodes                 # each episode's 3-D map as <dir>/<episode>/map3d.bt, beside the reactive base's log of it
                                 # (the same key there); relative: under --log-dir (off without one); empty: off

@@ -17,10 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "fsnav/sim_bridge/generator.hpp"
-#include "fsnav/sim_bridge/renderer.hpp"
 #include "fsnav/voxel_map/voxel_map.hpp"
-#include "memory/memory_fixtures.hpp"
+#include "memory/rendered_views.hpp"
 
 namespace {
 
@@ -47,63 +45,10 @@ void print(const char* what, const Stats& s) {
   std::printf("  %-46s median %9.1f us  p99 %9.1f us  mean %9.1f us\n", what, s.median, s.p99, s.mean);
 }
 
-struct View {
-  sim_bridge::AgentState agent;
-  std::vector<uint16_t> depth_mm;
-};
-
-std::vector<View> render_views(const building::Building& b, int width, int height, int count, uint64_t seed) {
-  sim_bridge::CameraParams camera;
-  camera.width = width;
-  camera.height = height;
-  const sim_bridge::Renderer renderer(b, camera);
-  std::mt19937_64 rng(seed);
-  std::vector<View> views;
-  while (static_cast<int>(views.size()) < count) {
-    const building::Floor& floor = b.floors[rng() % b.floors.size()];
-    std::uniform_real_distribution<double> x(floor.grid.origin_x, floor.grid.origin_x + floor.cols() * floor.grid.resolution);
-    std::uniform_real_distribution<double> y(floor.grid.origin_y, floor.grid.origin_y + floor.rows() * floor.grid.resolution);
-    std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
-    sim_bridge::AgentState agent;
-    agent.floor = floor.index;
-    agent.x = x(rng);
-    agent.y = y(rng);
-    agent.z = floor.elevation_m;
-    agent.yaw = yaw(rng);
-    if (!floor.navigable_at(agent.x, agent.y)) continue;
-    views.push_back(View{agent, renderer.render(agent).depth_mm});
-  }
-  return views;
-}
-
-voxel_map::DepthView depth_view(const View& v, int width, int height) {
-  sim_bridge::CameraParams camera;
-  camera.width = width;
-  camera.height = height;
-  voxel_map::DepthView d;
-  d.camera = voxel_map::Point3{v.agent.x, v.agent.y, v.agent.z + camera.height_m};
-  d.yaw = v.agent.yaw;
-  d.width = width;
-  d.height = height;
-  d.fx = d.fy = camera.fx();
-  d.cx = camera.cx();
-  d.cy = camera.cy();
-  d.depth_mm = v.depth_mm;
-  return d;
-}
-
-memory_store::KeyframeRecord keyframe_of(const View& v, memory_store::KeyframeId id, bool with_depth) {
-  memory_store::KeyframeRecord k = memory_store::fixtures::keyframe(id, v.agent.floor, v.agent.x, v.agent.y, v.agent.yaw);
-  k.z = v.agent.z;
-  if (with_depth) {
-    sim_bridge::CameraParams camera;
-    camera.width = 80;
-    camera.height = 60;
-    k.depth = memory_store::KeyframeDepth{80, 60, camera.fx(), camera.fx(), camera.cx(), camera.cy(), camera.height_m, 0.0,
-                                    v.depth_mm};
-  }
-  return k;
-}
+using View = testing::RenderedView;
+using testing::depth_view;
+using testing::keyframe_of;
+using testing::render_views;
 
 // CPU per CoordinateMemory::add_keyframe, with or without depth.
 Stats keyframe_writes(const std::vector<View>& views, bool with_depth) {

@@ -1,5 +1,5 @@
 // fsnav-map --3d: the perspective view of an episode's map3d.bt, and a .bt that is not a whole
-// OcTree refused with its reason. OctoMap's own bt2vrml reads a 2-floor map we write.
+// OcTree refused with its reason. OctoMap's own bt2vrml reads the map of a 2-floor episode.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -10,6 +10,7 @@
 #include "fsnav/map/render3d.hpp"
 #include "fsnav/common/process.hpp"
 #include "sample_log.hpp"
+#include "memory/rendered_views.hpp"
 #include "support/find_program.hpp"
 #include "voxel_map/wall_view.hpp"
 
@@ -103,17 +104,30 @@ TEST(Map3dFloors, TheTrajectoryGivesEachFloorItsMedianHeight) {
   EXPECT_DOUBLE_EQ(floors[1].second, 3.0);
 }
 
-// OctoMap's own tools read what we write: bt2vrml (octomap-tools) converts a 2-floor map.
-TEST(Map3dInterop, Bt2vrmlReadsATwoFloorMap) {
+// OctoMap's own tools read what we write: bt2vrml (octomap-tools, which scripts/setup installs:
+// not skipped) converts the map the memory builds of a 2-floor episode, the simulator's 2-floor
+// building seen from both floors and down its stairwell.
+TEST(Map3dInterop, Bt2vrmlReadsTheMapOfATwoFloorEpisode) {
   const std::string bt2vrml = fsnav::testing::find_program("bt2vrml");
-  if (bt2vrml.empty()) GTEST_SKIP() << "bt2vrml (octomap-tools) is not installed: scripts/setup installs it";
+  ASSERT_FALSE(bt2vrml.empty()) << "bt2vrml (octomap-tools) is not on PATH: scripts/setup installs it";
+  sim_bridge::GeneratorParams params;
+  params.name = "bt2vrml";
+  params.seed = 7;
+  params.floors = 2;
+  const building::Building b = sim_bridge::generate_building(params);
+  std::vector<fsnav::testing::RenderedView> views = fsnav::testing::render_views(b, 80, 60, 60, 3);
+  for (auto& v : fsnav::testing::views_over_stair(b, b.stairs.at(0), 80, 60)) views.push_back(std::move(v));
+  memory_store::MemoryConfig config = memory_store::fixtures::small_config();  // the shipped 0.2 m voxels
+  memory_store::CoordinateMemory memory(config);
+  for (size_t i = 0; i < views.size(); ++i) {
+    const auto id = static_cast<memory_store::KeyframeId>(i + 1);
+    ASSERT_FALSE(memory.add_keyframe(fsnav::testing::keyframe_of(views[i], id, true)));
+  }
+  ASSERT_EQ(memory.floor_summaries(-1).floors.size(), 2u);
+  ASSERT_GT(memory.map().known_volume_m3(b.floors[1].elevation_m, 100.0), 1.0) << "the upper floor is in the map";
   fsnav::testing::TempDir tmp;
-  voxel_map::VoxelMap map(voxel_map::MapSettings{0.1, 5.0});
-  add_floor(map, 0);
-  add_floor(map, 1);
-  ASSERT_GT(map.known_volume_m3(2.5, 5.5), 1.0) << "the upper floor is in the map";
-  const std::string bt = tmp.file("two_floors.bt");
-  std::ofstream(bt, std::ios::binary) << map.to_bt();
+  const std::string bt = tmp.file("map3d.bt");
+  std::ofstream(bt, std::ios::binary) << memory.map().to_bt();
   fsnav::Process convert(fsnav::ProcessSpec{bt2vrml, {bt}, {}, tmp.file("bt2vrml.log"), tmp.file("bt2vrml.log")});
   const auto status = convert.wait(std::chrono::seconds(30));
   ASSERT_TRUE(status.has_value());

@@ -55,6 +55,9 @@ TEST(MemoryConfig, TheMapAndTheOcclusionCheckAreValidated) {
   EXPECT_NE(e.find("map3d.max_depth_m"), std::string::npos) << e;
   e = error_of(shipped_with("max_depth_width: 80", "max_depth_width: 160"));
   EXPECT_NE(e.find("4800"), std::string::npos) << e;
+  EXPECT_DOUBLE_EQ(c.map3d.min_stair_opening_m2, 0.2);
+  e = error_of(shipped_with("min_stair_opening_m2: 0.2", "min_stair_opening_m2: -1"));
+  EXPECT_NE(e.find("map3d.min_stair_opening_m2"), std::string::npos) << e;
   e = error_of(shipped_with("occlusion_check: true", "occlusion_check: maybe"));
   EXPECT_NE(e.find("retrieval.occlusion_check"), std::string::npos) << e;
   e = error_of(shipped_with("occlusion_tolerance_m: 0.3", "occlusion_tolerance_m: 5"));

@@ -86,6 +86,19 @@ TEST_F(Service, FloorSummaryListsRoomsObjectsAndArea) {
   EXPECT_NEAR(floor.explored_m2, 8.0f, 1e-4);
 }
 
+TEST_F(Service, FloorSummaryCarriesTheFloorsPlaneAndVolumeFromTheMap) {
+  auto k = keyframe_sample("ep-1", 3, 0, 0.5, 5.0, 0.0);
+  set_depth(*k, 20, 15, std::vector<uint16_t>(20 * 15, 2000));
+  ASSERT_FALSE(service.on_keyframe(*k));
+  const FloorSummary expected = service.memory().floor_summaries(-1).floors.at(0);
+  ASSERT_GT(expected.explored_m3, 0.0);
+  const auto reply = ask(query_sample("ep-1", fsnav_msg_MEMORY_FLOOR_SUMMARY, -1));
+  ASSERT_EQ(reply->floors._length, 1u);
+  EXPECT_FLOAT_EQ(reply->floors._buffer[0].explored_m3, static_cast<float>(expected.explored_m3));
+  EXPECT_FLOAT_EQ(reply->floors._buffer[0].plane_z, static_cast<float>(expected.plane_z));
+  EXPECT_EQ(reply->floors._buffer[0].stair_openings._length, expected.stair_openings.size());
+}
+
 TEST_F(Service, StepContextIsText) {
   const auto reply = ask(query_sample("ep-1", fsnav_msg_MEMORY_STEP_CONTEXT, 0, 0.5, 5.0));
   EXPECT_EQ(reply->status, fsnav_msg_STATUS_OK);

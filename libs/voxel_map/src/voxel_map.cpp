@@ -4,6 +4,8 @@
 #include <octomap/OcTree.h>
 
 #include <cmath>
+#include <set>
+#include <utility>
 #include <sstream>
 
 #include "fsnav/voxel_map/bt_check.hpp"
@@ -91,6 +93,67 @@ std::vector<Voxel> VoxelMap::occupied_voxels() const {
   std::vector<Voxel> out;
   for (auto it = tree_->octree.begin_leafs(), end = tree_->octree.end_leafs(); it != end; ++it) {
     if (tree_->octree.isNodeOccupied(*it)) out.push_back(Voxel{{it.getX(), it.getY(), it.getZ()}, it.getSize()});
+  }
+  return out;
+}
+
+namespace {
+
+using ColumnKey = std::pair<octomap::key_type, octomap::key_type>;
+
+// Flood fill of 8-connected columns from `seed`, removing them from `open`.
+std::vector<ColumnKey> take_patch(std::set<ColumnKey>& open, ColumnKey seed) {
+  std::vector<ColumnKey> patch{seed}, todo{seed};
+  open.erase(seed);
+  while (!todo.empty()) {
+    const ColumnKey c = todo.back();
+    todo.pop_back();
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        const ColumnKey n{static_cast<octomap::key_type>(c.first + dx), static_cast<octomap::key_type>(c.second + dy)};
+        if (open.erase(n) == 0) continue;
+        patch.push_back(n);
+        todo.push_back(n);
+      }
+    }
+  }
+  return patch;
+}
+
+}  // namespace
+
+std::vector<PlaneOpening> VoxelMap::openings_in_plane(double plane_z, double min_area_m2) const {
+  const octomap::OcTree& t = tree_->octree;
+  if (t.size() == 0) return {};
+  const double res = t.getResolution();
+  double x0, y0, z0, x1, y1, z1;
+  t.getMetricMin(x0, y0, z0);
+  t.getMetricMax(x1, y1, z1);
+  const octomap::key_type layers[] = {t.coordToKey(plane_z - 1.5 * res), t.coordToKey(plane_z - 0.5 * res),
+                                      t.coordToKey(plane_z + 0.5 * res)};
+  std::set<ColumnKey> open;
+  for (octomap::key_type kx = t.coordToKey(x0), kx_end = t.coordToKey(x1); kx <= kx_end; ++kx) {
+    for (octomap::key_type ky = t.coordToKey(y0), ky_end = t.coordToKey(y1); ky <= ky_end; ++ky) {
+      bool free_through = true;
+      for (octomap::key_type kz : layers) {
+        const octomap::OcTreeNode* node = t.search(octomap::OcTreeKey(kx, ky, kz));
+        free_through = free_through && node && !t.isNodeOccupied(node);
+      }
+      if (free_through) open.insert({kx, ky});
+    }
+  }
+  std::vector<PlaneOpening> out;
+  while (!open.empty()) {
+    const std::vector<ColumnKey> patch = take_patch(open, *open.begin());
+    PlaneOpening o;
+    o.area_m2 = static_cast<double>(patch.size()) * res * res;
+    if (o.area_m2 < min_area_m2) continue;
+    for (const ColumnKey& c : patch) {
+      o.centre.x += t.keyToCoord(c.first) / static_cast<double>(patch.size());
+      o.centre.y += t.keyToCoord(c.second) / static_cast<double>(patch.size());
+    }
+    o.centre.z = plane_z;
+    out.push_back(o);
   }
   return out;
 }

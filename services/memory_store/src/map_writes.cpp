@@ -1,6 +1,10 @@
 // The 3-D map's side of the coordinate memory: keyframe depth checked, inserted into the
-// OcTree, and the occlusion check of recall (docs/memory.md "The 3-D map").
+// OcTree, the occlusion check of recall and the floors' 3-D summaries (docs/memory.md "The
+// 3-D map", "Floors in 3-D").
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 
 #include "fsnav/memory_store/coordinate_memory.hpp"
 #include "spdlog/fmt/fmt.h"
@@ -12,6 +16,29 @@ namespace {
 Rejection malformed(std::string detail) { return Rejection{RejectReason::MalformedDepth, "depth: " + std::move(detail)}; }
 
 bool finite_positive(double v) { return std::isfinite(v) && v > 0; }
+
+// The median pose z of each floor's keyframes: the base keys floors by the robot's height, and
+// the median keeps a keyframe taken on the stairs from moving its floor's plane.
+std::map<int, double> floor_planes(const KeyframeStore& store) {
+  std::map<int, double> planes;
+  for (int floor : store.floors()) {
+    std::vector<double> z;
+    for (const KeyframeRecord* k : store.on_floor(floor)) z.push_back(k->z);
+    if (z.empty()) continue;
+    std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2), z.end());
+    planes[floor] = z[z.size() / 2];
+  }
+  return planes;
+}
+
+// The lowest plane above `z`, or +inf.
+double plane_above(const std::map<int, double>& planes, double z) {
+  double above = std::numeric_limits<double>::infinity();
+  for (const auto& [floor, plane] : planes) {
+    if (plane > z) above = std::min(above, plane);
+  }
+  return above;
+}
 
 }  // namespace
 
@@ -68,6 +95,23 @@ bool CoordinateMemory::sees(const KeyframeRecord& k, double x, double y) const {
   const double camera_height = k.depth.empty() ? r.target_height_m : k.depth.camera_height_m;
   return map_.line_of_sight(voxel_map::Point3{k.pose.x, k.pose.y, k.z + camera_height},
                             voxel_map::Point3{x, y, k.z + r.target_height_m}, r.occlusion_tolerance_m);
+}
+
+// Each floor's band of the map runs from its plane to the plane above (the top floor's is open
+// upward), both lowered by one voxel so the voxel holding a floor's own surface is that
+// floor's, whichever side of a voxel boundary the plane falls on.
+void CoordinateMemory::add_3d_view(std::vector<FloorSummary>& floors) const {
+  const std::map<int, double> planes = floor_planes(store_);
+  const double voxel = map_.resolution_m();
+  for (FloorSummary& summary : floors) {
+    const auto plane = planes.find(summary.floor);
+    if (plane == planes.end()) continue;
+    summary.plane_z = plane->second;
+    summary.explored_m3 = map_.known_volume_m3(plane->second - voxel, plane_above(planes, plane->second) - voxel);
+    for (const auto& o : map_.openings_in_plane(plane->second, config_.map3d.min_stair_opening_m2)) {
+      summary.stair_openings.push_back(StairOpening{o.centre.x, o.centre.y, o.area_m2});
+    }
+  }
 }
 
 }  // namespace fsnav::memory_store

@@ -74,13 +74,15 @@ RetrievalSettings retrieval_settings(const Config& c) {
 }
 
 Map3dSettings map3d_settings(const Config& c) {
-  c.expect_only({"resolution_m", "max_range_m", "max_depth_m", "max_depth_width", "max_depth_height"});
+  c.expect_only({"resolution_m", "max_range_m", "max_depth_m", "max_depth_width", "max_depth_height",
+                  "min_stair_opening_m2"});
   Map3dSettings m;
   m.resolution_m = c.get_double("resolution_m", 0.01, 1.0);
   m.max_range_m = c.get_double("max_range_m", 0.5, 50.0);
   m.max_depth_m = c.get_double("max_depth_m", 0.5, 65.0);  // depth travels as uint16 millimetres
   m.max_depth_width = c.get_int32("max_depth_width", 1, 4800);
   m.max_depth_height = c.get_int32("max_depth_height", 1, 4800);
+  m.min_stair_opening_m2 = c.get_double("min_stair_opening_m2", 0.0, 100.0);
   constexpr long kIdlDepthValues = 4800;  // idl KeyframeDepth.depth_mm
   if (static_cast<long>(m.max_depth_width) * m.max_depth_height > kIdlDepthValues) {
     throw ConfigError(c.source() + ": keys '" + c.prefix() + ".max_depth_width' x 'max_depth_height' = " +

@@ -193,6 +193,7 @@ FloorSummaries CoordinateMemory::floor_summaries(int floor) const {
     }
     out.floors.push_back(std::move(summary));
   }
+  add_3d_view(out.floors);
   if (out.floors.empty()) {
     out.status = QueryStatus::Empty;
     out.message = "no floor seen yet in this episode";

@@ -102,6 +102,14 @@ void fill_floors(fsnav_msg_MemoryReply& reply, const std::vector<FloorSummary>& 
     fill_instances(out.confirmed_objects, in.confirmed_objects, 64);
     out.explored_m2 = static_cast<float>(in.explored_m2);
     out.frontier_count = 0;  // frontiers are the reactive base's; it fills them into FloorInfo itself
+    out.plane_z = static_cast<float>(in.plane_z);
+    out.explored_m3 = static_cast<float>(in.explored_m3);
+    dds::resize_sequence(out.stair_openings, std::min<size_t>(in.stair_openings.size(), 8));
+    for (uint32_t o = 0; o < out.stair_openings._length; ++o) {
+      const StairOpening& opening = in.stair_openings[o];
+      out.stair_openings._buffer[o] = fsnav_msg_StairOpening{static_cast<float>(opening.x), static_cast<float>(opening.y),
+                                                             static_cast<float>(opening.area_m2)};
+    }
   }
 }
 

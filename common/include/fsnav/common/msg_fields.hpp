@@ -86,8 +86,12 @@ template <class F> void visit(fsnav_msg_InstanceSummary& a, fsnav_msg_InstanceSu
 template <class F> void visit(fsnav_msg_KeyframeRef& a, fsnav_msg_KeyframeRef& b, F& f) {
   FIELD(keyframe_id); FIELD(score); FIELD(pose); FIELD(step); FIELD(room_type);
 }
+template <class F> void visit(fsnav_msg_StairOpening& a, fsnav_msg_StairOpening& b, F& f) {
+  FIELD(x); FIELD(y); FIELD(area_m2);
+}
 template <class F> void visit(fsnav_msg_FloorSummary& a, fsnav_msg_FloorSummary& b, F& f) {
   FIELD(floor); FIELD(rooms_seen); FIELD(confirmed_objects); FIELD(explored_m2); FIELD(frontier_count);
+  FIELD(plane_z); FIELD(explored_m3); FIELD(stair_openings);
 }
 template <class F> void visit(fsnav_msg_MemoryReply& a, fsnav_msg_MemoryReply& b, F& f) {
   FIELD(request_id); FIELD(requester); FIELD(episode_id); FIELD(step); FIELD(status); FIELD(message); FIELD(rung);

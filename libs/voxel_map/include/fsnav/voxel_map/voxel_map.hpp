@@ -44,6 +44,13 @@ struct Voxel {
   double size_m = 0;
 };
 
+// A hole in a horizontal plane (a stairwell seen in a floor): a connected patch of columns
+// where the map is known free through the plane (docs/memory.md "Floors in 3-D").
+struct PlaneOpening {
+  Point3 centre;  // mean of its columns' centres, z = the plane
+  double area_m2 = 0;
+};
+
 class VoxelMap {
  public:
   explicit VoxelMap(MapSettings settings);
@@ -66,6 +73,12 @@ class VoxelMap {
   // Known (free or occupied) leaf volume whose voxel centres lie in [z_min, z_max), m³.
   double known_volume_m3(double z_min, double z_max) const;
   std::vector<Voxel> occupied_voxels() const;
+  // The openings of the plane z = plane_z: 8-connected patches of voxel columns whose three
+  // voxels nearest the plane (centres within 1.5 voxels below to 0.5 above it, so they cover
+  // the plane wherever it falls in a voxel) are all known free: free space a camera saw through
+  // the plane. A floor is occupied there and the space under it unseen, so it never counts.
+  // Patches smaller than min_area_m2 are dropped; in order of their first column (x, then y).
+  std::vector<PlaneOpening> openings_in_plane(double plane_z, double min_area_m2) const;
 
   double resolution_m() const;
   size_t node_count() const;

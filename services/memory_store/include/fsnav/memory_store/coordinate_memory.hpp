@@ -2,6 +2,7 @@
 // The coordinate-anchored memory of one episode: the semantic grid (abstract tier) and the
 // keyframe store (literal tier), their validated writes, and every read the deliberator uses.
 // Single-threaded: the service calls it from its one DDS dispatch loop.
+#include <map>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -66,12 +67,23 @@ struct Montage {
   std::vector<KeyframeId> tiles;  // keyframe of tile 1, 2, ...
 };
 
+// A hole in a floor's plane the 3-D map saw through: a stairwell down from that floor.
+struct StairOpening {
+  double x = 0;
+  double y = 0;
+  double area_m2 = 0;  // the part of it seen through
+};
+
 struct FloorSummary {
   int floor = 0;
   std::vector<std::string> rooms_seen;  // most cells first
   std::vector<Instance> confirmed_objects;
   double explored_m2 = 0;
   size_t keyframes = 0;
+  // From the 3-D map (docs/memory.md "Floors in 3-D"); 0 and none for a floor without keyframes.
+  double plane_z = 0;      // the floor's height: the median pose z of its keyframes
+  double explored_m3 = 0;  // known voxels from this floor's plane up to the plane above
+  std::vector<StairOpening> stair_openings;
 };
 
 struct FloorSummaries {
@@ -130,6 +142,7 @@ class CoordinateMemory {
   WriteOutcome validate_depth(const KeyframeDepth& depth) const;
   void insert_depth(KeyframeRecord& keyframe);
   WriteOutcome validate_sightings(const std::vector<Sighting>& sightings, const char* field) const;
+  void add_3d_view(std::vector<FloorSummary>& floors) const;
   bool floor_seen(int floor) const;
   bool floor_in_range(int floor) const;
   std::string floor_problem(int floor) const;

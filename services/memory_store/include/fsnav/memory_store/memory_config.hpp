@@ -54,6 +54,7 @@ struct Map3dSettings {
   double max_depth_m = 10.0;   // a depth value above this is malformed (0 = no return)
   int max_depth_width = 80;    // a keyframe's depth image is at most this size (the IDL holds 4800 values)
   int max_depth_height = 60;
+  double min_stair_opening_m2 = 0.2;  // a hole seen through a floor's plane counts as a stair opening from this size
 };
 
 struct MontageSettings {
