@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "memory/memory_fixtures.hpp"
 #include "memory/rendered_views.hpp"
@@ -17,7 +16,7 @@ constexpr double kCameraUp = 0.88;  // the keyframes' camera above their floor
 constexpr double kCeiling = 2.5;    // above the floor, as in the sim's buildings
 
 // What a level camera kCameraUp above a floor sees, in its own frame (x forward): the floor,
-// the ceiling 2.5 m up, a wall `wall_m` ahead, and optionally a stairwell, a hole in the floor over x in
+// the ceiling, a wall `wall_m` ahead, and optionally a stairwell: a hole in the floor over x in
 // [hole_x0, hole_x1), |y| < hole_half_width, walled at hole_x1 and floored `well_depth_m` below.
 struct Scene {
   double wall_m = 4.0;
@@ -60,8 +59,10 @@ KeyframeRecord downstairs_keyframe(KeyframeId id, double x, double y, double yaw
 
 const FloorSummary& floor_of(const FloorSummaries& s, int floor) {
   const auto it = std::find_if(s.floors.begin(), s.floors.end(), [&](const FloorSummary& f) { return f.floor == floor; });
-  EXPECT_NE(it, s.floors.end()) << "floor " << floor;
-  return *it;
+  static const FloorSummary missing;
+  if (it != s.floors.end()) return *it;
+  ADD_FAILURE() << "no summary of floor " << floor;
+  return missing;
 }
 
 TEST(Floors3d, EachFloorHasItsOwnVolumeAndTheUpperOneItsStairOpening) {
