@@ -5,8 +5,8 @@
 
 #include <cmath>
 #include <set>
-#include <utility>
 #include <sstream>
+#include <utility>
 
 #include "fsnav/voxel_map/bt_check.hpp"
 
