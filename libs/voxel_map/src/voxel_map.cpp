@@ -4,7 +4,9 @@
 #include <octomap/OcTree.h>
 
 #include <cmath>
+#include <set>
 #include <sstream>
+#include <utility>
 
 #include "fsnav/voxel_map/bt_check.hpp"
 
@@ -48,15 +50,17 @@ void VoxelMap::insert(const DepthView& view) {
   octomap::Pointcloud cloud;
   cloud.reserve(view.depth_mm.size());
   const Point3& o = view.camera;
-  // No return: the ray is free up to the range, so its end lies beyond it (insertPointCloud
-  // then inserts free voxels only, as for any ray longer than max_range_m).
-  const double beyond = settings_.max_range_m + settings_.resolution_m;
   const CameraBasis basis(view);
   for (int v = 0; v < view.height; ++v) {
     for (int u = 0; u < view.width; ++u) {
       const uint16_t mm = view.depth_mm[static_cast<size_t>(v) * view.width + u];
+      // 0 is "no information", not "free to the range": the sim's renderer, like an RGB-D
+      // camera, writes 0 both beyond its far limit and below its near limit (0.5 m). A free ray
+      // for the near case would carve through the wall the camera stands at and free the
+      // voxels behind it, so a zero pixel inserts nothing.
+      if (mm == 0) continue;
       const Point3 ray = pixel_ray(view, basis, u, v);
-      const double planar = mm > 0 ? mm * 0.001 : beyond / std::sqrt(ray.x * ray.x + ray.y * ray.y + ray.z * ray.z);
+      const double planar = mm * 0.001;
       cloud.push_back(static_cast<float>(o.x + ray.x * planar), static_cast<float>(o.y + ray.y * planar),
                       static_cast<float>(o.z + ray.z * planar));
     }
@@ -89,6 +93,67 @@ std::vector<Voxel> VoxelMap::occupied_voxels() const {
   std::vector<Voxel> out;
   for (auto it = tree_->octree.begin_leafs(), end = tree_->octree.end_leafs(); it != end; ++it) {
     if (tree_->octree.isNodeOccupied(*it)) out.push_back(Voxel{{it.getX(), it.getY(), it.getZ()}, it.getSize()});
+  }
+  return out;
+}
+
+namespace {
+
+using ColumnKey = std::pair<octomap::key_type, octomap::key_type>;
+
+// Flood fill of 8-connected columns from `seed`, removing them from `open`.
+std::vector<ColumnKey> take_patch(std::set<ColumnKey>& open, ColumnKey seed) {
+  std::vector<ColumnKey> patch{seed}, todo{seed};
+  open.erase(seed);
+  while (!todo.empty()) {
+    const ColumnKey c = todo.back();
+    todo.pop_back();
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        const ColumnKey n{static_cast<octomap::key_type>(c.first + dx), static_cast<octomap::key_type>(c.second + dy)};
+        if (open.erase(n) == 0) continue;
+        patch.push_back(n);
+        todo.push_back(n);
+      }
+    }
+  }
+  return patch;
+}
+
+}  // namespace
+
+std::vector<PlaneOpening> VoxelMap::openings_in_plane(double plane_z, double min_area_m2) const {
+  const octomap::OcTree& t = tree_->octree;
+  if (t.size() == 0) return {};
+  const double res = t.getResolution();
+  double x0, y0, z0, x1, y1, z1;
+  t.getMetricMin(x0, y0, z0);
+  t.getMetricMax(x1, y1, z1);
+  const octomap::key_type layers[] = {t.coordToKey(plane_z - 1.5 * res), t.coordToKey(plane_z - 0.5 * res),
+                                      t.coordToKey(plane_z + 0.5 * res)};
+  std::set<ColumnKey> open;
+  for (octomap::key_type kx = t.coordToKey(x0), kx_end = t.coordToKey(x1); kx <= kx_end; ++kx) {
+    for (octomap::key_type ky = t.coordToKey(y0), ky_end = t.coordToKey(y1); ky <= ky_end; ++ky) {
+      bool free_through = true;
+      for (octomap::key_type kz : layers) {
+        const octomap::OcTreeNode* node = t.search(octomap::OcTreeKey(kx, ky, kz));
+        free_through = free_through && node && !t.isNodeOccupied(node);
+      }
+      if (free_through) open.insert({kx, ky});
+    }
+  }
+  std::vector<PlaneOpening> out;
+  while (!open.empty()) {
+    const std::vector<ColumnKey> patch = take_patch(open, *open.begin());
+    PlaneOpening o;
+    o.area_m2 = static_cast<double>(patch.size()) * res * res;
+    if (o.area_m2 < min_area_m2) continue;
+    for (const ColumnKey& c : patch) {
+      o.centre.x += t.keyToCoord(c.first) / static_cast<double>(patch.size());
+      o.centre.y += t.keyToCoord(c.second) / static_cast<double>(patch.size());
+    }
+    o.centre.z = plane_z;
+    out.push_back(o);
   }
   return out;
 }

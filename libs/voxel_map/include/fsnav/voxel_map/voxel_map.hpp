@@ -30,18 +30,25 @@ struct DepthView {
   int width = 0;
   int height = 0;
   double fx = 0, fy = 0, cx = 0, cy = 0;
-  std::span<const uint16_t> depth_mm;  // row-major, width·height values, 0 = no return
+  std::span<const uint16_t> depth_mm;  // row-major, width·height values, 0 = no return (too near or too far)
 };
 
 struct MapSettings {
   double resolution_m = 0.1;  // voxel edge
-  double max_range_m = 5.0;   // a ray is inserted up to here; a longer one (or no return) marks free space only
+  double max_range_m = 5.0;   // a ray is inserted up to here; a longer one marks free space only
 };
 
 // An occupied voxel (for drawing): its centre and edge.
 struct Voxel {
   Point3 centre;
   double size_m = 0;
+};
+
+// A hole in a horizontal plane (a stairwell seen in a floor): a connected patch of columns
+// where the map is known free through the plane (docs/memory.md "Floors in 3-D").
+struct PlaneOpening {
+  Point3 centre;  // mean of its columns' centres, z = the plane
+  double area_m2 = 0;
 };
 
 class VoxelMap {
@@ -53,7 +60,8 @@ class VoxelMap {
 
   // Ray-cast insertion of every pixel from the camera (OcTree::insertPointCloud with the
   // camera as origin and max_range_m): the voxels a ray crosses become more likely free, the
-  // voxel it ends in more likely occupied. A pixel without return is a free ray of max_range_m.
+  // voxel it ends in more likely occupied; a ray longer than max_range_m marks free space only.
+  // A pixel of 0 (no return: too far or too near, the camera cannot tell which) inserts nothing.
   // The caller checked the view (size, finite intrinsics).
   void insert(const DepthView& view);
 
@@ -65,6 +73,12 @@ class VoxelMap {
   // Known (free or occupied) leaf volume whose voxel centres lie in [z_min, z_max), m³.
   double known_volume_m3(double z_min, double z_max) const;
   std::vector<Voxel> occupied_voxels() const;
+  // The openings of the plane z = plane_z: 8-connected patches of voxel columns whose three
+  // voxels nearest the plane (centres within 1.5 voxels below to 0.5 above it, so they cover
+  // the plane wherever it falls in a voxel) are all known free: free space a camera saw through
+  // the plane. A floor is occupied there and the space under it unseen, so it never counts.
+  // Patches smaller than min_area_m2 are dropped; in order of their first column (x, then y).
+  std::vector<PlaneOpening> openings_in_plane(double plane_z, double min_area_m2) const;
 
   double resolution_m() const;
   size_t node_count() const;
