@@ -78,7 +78,7 @@ stairs:
   categories: [stairs]        # detection categories that mark a staircase
   approach_radius_m: 0.6       # a stair seen without an axis: the climb starts this near its points
   # A seen stair's axis: the ramp fitted to its points (docs/reactive_base.md, "Stairs").
-  foot_clearance_m: 0.5        # its entry: this far out from the foot (up) or the head (down), on level floor
+  foot_clearance_m: 0.5        # a stair up's entry: this far out from its foot, on level floor
   axis_min_points: 8           # voxels of its points, at least
   axis_max_residual_m: 0.25    # RMS of the points about the fitted ramp, at most
   axis_min_rise_m: 0.3         # z spread of the points, at least

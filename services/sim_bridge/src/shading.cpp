@@ -36,10 +36,15 @@ float StairShading::shade(double floor_elevation_m, double x, double y, double z
   return (on_surface ? (nosing ? 0.55f : 1.0f) : 0.7f) * texture(along_m, lateral);
 }
 
-// Also built for AVX2 (chosen at load time): twice the lanes, and the hash's 32-bit products in one
-// instruction each. The same IEEE operations lane by lane (AVX2 brings no fused multiply-add), so
-// the same bytes.
-[[gnu::target_clones("avx2", "default")]] void shade_block(const RowSurfaces& row, size_t start, int count, uint8_t* out) {
+// On x86-64 also built for AVX2 (chosen at load time): twice the lanes, and the hash's 32-bit
+// products in one instruction each. The same IEEE operations lane by lane (AVX2 brings no fused
+// multiply-add), so the same bytes. "avx2" names no target elsewhere (aarch64: a compile error).
+#if defined(__x86_64__)
+#define FSNAV_SHADE_BLOCK_CLONES [[gnu::target_clones("avx2", "default")]]
+#else
+#define FSNAV_SHADE_BLOCK_CLONES
+#endif
+FSNAV_SHADE_BLOCK_CLONES void shade_block(const RowSurfaces& row, size_t start, int count, uint8_t* out) {
   constexpr int n = kShadeBlock;
   const double* u = row.u.data() + start;
   const double* v = row.v.data() + start;

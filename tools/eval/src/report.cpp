@@ -282,11 +282,9 @@ void render_map(const ReportOptions& options, const std::vector<std::string>& co
   try {
     Process process(spec);
     const auto status = process.wait(std::chrono::seconds(60));
-    if (!status) {
-      warnings.push_back("map renderer failed for " + r.key() + ": still running after 60 s (" + spec.program + ")");
-    } else if (*status != 0) {
-      warnings.push_back("map renderer failed for " + r.key() + ": exit status " + std::to_string(*status) + " (" +
-                         spec.program + ")");
+    if (!status || *status != 0) {
+      const std::string why = status ? "exit status " + std::to_string(*status) : "still running after 60 s";
+      warnings.push_back("map renderer failed for " + r.key() + ": " + why + " (" + spec.program + ")");
     }
   } catch (const std::exception& e) {
     warnings.push_back("map renderer cannot run: " + std::string(e.what()));

@@ -90,7 +90,7 @@ struct FloorConfig {
 struct StairConfig {
   std::vector<std::string> categories{"stairs"};
   double approach_radius_m = 0.6;  // a stair seen without an axis: how near its points the climb starts
-  double foot_clearance_m = 0.5;   // a stair with an axis: its entry lies this far out from its foot (or head)
+  double foot_clearance_m = 0.5;   // a stair up with an axis: its entry lies this far out from its foot
   StairAxisLimits axis;
   int climb_max_steps = 40;
   int approach_max_steps = 120;

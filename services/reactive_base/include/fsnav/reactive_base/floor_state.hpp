@@ -25,7 +25,7 @@ struct StairLandmark {
   // passage the robot took, the way it went; for a stair only seen, its fitted axis
   // (stair_axis.hpp). A seen stair whose points give no axis has none: the FSM heads for its points.
   std::optional<double> heading;
-  // A stair down only seen, without an axis: where the robot stood when it saw it (ObjectInstance::seen_from).
+  // A stair down only seen: where the robot stood when it saw it (ObjectInstance::seen_from).
   std::optional<Eigen::Vector2d> seen_from;
 };
 
@@ -65,8 +65,8 @@ struct FloorState {
   FloorStallCause last_stall = FloorStallCause::None;
 
   // Passages first, then the stairs seen: one whose points rise above `floor_z_threshold`
-  // leads to the floor above, any other to the floor below. A seen stair whose points fit a
-  // ramp is entered at its foot (up) or its head (down), along its axis.
+  // leads to the floor above, any other to the floor below. A seen stair up whose points fit a
+  // ramp is entered at its foot, along its axis (a stair down keeps its approach by seen_from).
   std::vector<StairLandmark> stairs(double floor_z_threshold) const;
 
  private:
