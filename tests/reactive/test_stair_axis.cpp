@@ -73,7 +73,7 @@ TEST(StairAxis, ASeenStairIsEnteredAlongItsAxis) {
   for (size_t row = 0; row + 9 <= points.size(); row += 9) {
     floor.stairs_seen.add_detection({points.begin() + row, points.begin() + row + 9}, 0.9f, Eigen::Vector2d(2.0, 7.0));
   }
-  const auto stairs = floor.stairs(kStairUpHeight);
+  const auto stairs = floor.stairs();
   ASSERT_EQ(stairs.size(), 1u);
   EXPECT_TRUE(stairs[0].leads_up);
   ASSERT_TRUE(stairs[0].heading);
@@ -86,7 +86,7 @@ TEST(StairAxis, ASeenStairIsEnteredAlongItsAxis) {
   for (double x = 0; x < 0.5; x += 0.1)
     for (double y = 0; y < 0.5; y += 0.1) blob.emplace_back(3 + x, 3 + y, 0.6);
   other.stairs_seen.add_detection(blob, 0.9f);
-  const auto seen = other.stairs(kStairUpHeight);
+  const auto seen = other.stairs();
   ASSERT_EQ(seen.size(), 1u);
   EXPECT_FALSE(seen[0].heading) << "no ramp in its points";
   EXPECT_NEAR(seen[0].position.x(), 3.2, 0.1) << "its points' centroid";

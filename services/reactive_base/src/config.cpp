@@ -108,10 +108,11 @@ FloorConfig load_floors(const Config& c) {
 }
 
 StairConfig load_stairs(const Config& c) {
-  c.expect_only({"categories", "approach_radius_m", "foot_clearance_m", "axis_min_points", "axis_max_residual_m",
+  c.expect_only({"categories", "direction_min_height_m", "approach_radius_m", "foot_clearance_m", "axis_min_points", "axis_max_residual_m",
                  "axis_min_rise_m", "axis_max_edge_gap_m", "climb_max_steps", "approach_max_steps", "merge_radius_m"});
   StairConfig s;
   s.categories = c.get_string_list("categories");
+  s.direction_min_height_m = c.get_double("direction_min_height_m", 0.05, 2.0);
   s.approach_radius_m = c.get_double("approach_radius_m", 0.1, 5.0);
   s.foot_clearance_m = c.get_double("foot_clearance_m", 0.0, 3.0);
   s.axis.min_points = c.get_int32("axis_min_points", 3, 100000);

@@ -156,13 +156,13 @@ std::vector<FloorSummary> FloorMaps::floor_summaries() const {
                                 static_cast<uint32_t>(f->frontiers.size()), f->exhausted};
   }
   for (const auto& [index, f] : floors_) {
-    for (const StairLandmark& s : f->stairs(kStairUpHeight)) {
+    for (const StairLandmark& s : f->stairs()) {
       if (!known.count(s.to_floor)) known[s.to_floor] = FloorSummary{s.to_floor, 0, 0, false, false};
     }
   }
   // The entry to each other floor from here: the nearest known stair on this floor that leads there.
   const Pose3& pose = robot_.pose;
-  for (const StairLandmark& s : here().stairs(kStairUpHeight)) {
+  for (const StairLandmark& s : here().stairs()) {
     FloorSummary& there = known[s.to_floor];
     const double d = (s.position - robot_.position()).norm();
     if (!there.has_entry || d < std::hypot(there.entry_x - pose.x, there.entry_y - pose.y)) {
@@ -190,7 +190,7 @@ std::set<int> FloorMaps::known_floors() const {
   std::set<int> known;
   for (const auto& [index, f] : floors_) {
     known.insert(index);
-    for (const StairLandmark& s : f->stairs(kStairUpHeight)) known.insert(s.to_floor);
+    for (const StairLandmark& s : f->stairs()) known.insert(s.to_floor);
   }
   return known;
 }

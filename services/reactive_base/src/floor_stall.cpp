@@ -15,9 +15,13 @@ FloorStallCause floor_stall_cause(const FloorState& f, const TriggerConfig& conf
   if (!unvisited_floor_known) return FloorStallCause::None;
   // Frontiers left and area still coming, but none of them shows a cue of the goal: a large
   // floor would otherwise hold the robot until the step limit.
-  const bool any_cue = std::any_of(f.frontiers.begin(), f.frontiers.end(),
-                                   [&](const Frontier& fr) { return fr.value >= config.floor_stall_value_below; });
-  return any_cue ? FloorStallCause::None : FloorStallCause::NoValue;
+  return shows_cue(f, config) ? FloorStallCause::None : FloorStallCause::NoValue;
+}
+
+bool shows_cue(const FloorState& f, const TriggerConfig& config) {
+  if (config.floor_stall_value_below <= 0) return false;  // the value rule is off: no frontier reads as a cue
+  return std::any_of(f.frontiers.begin(), f.frontiers.end(),
+                     [&](const Frontier& fr) { return fr.value >= config.floor_stall_value_below; });
 }
 
 bool gave_up(FloorStallCause cause) {

@@ -15,7 +15,7 @@ bool StairController::start(std::optional<int> wanted_floor) {
   const int here = maps_.index();
   const StairLandmark* best = nullptr;
   double best_distance = INFINITY;
-  const auto landmarks = maps_.here().stairs(kStairUpHeight);
+  const auto landmarks = maps_.here().stairs();
   for (const StairLandmark& s : landmarks) {
     const int destination = s.to_floor;
     // A floor with no stair from here to it is reached by way of the floors between: a stair
@@ -48,7 +48,7 @@ bool StairController::worth_visiting(int index, std::set<int>& seen) const {
   if (!there || !there->exhausted) return true;  // not visited, or something left there
   seen.insert(index);
   // An exhausted floor is worth passing through to one that is not.
-  for (const StairLandmark& s : there->stairs(kStairUpHeight)) {
+  for (const StairLandmark& s : there->stairs()) {
     if (!seen.count(s.to_floor) && worth_visiting(s.to_floor, seen)) return true;
   }
   return false;
@@ -114,7 +114,7 @@ std::optional<int> StairController::floor_rank(int index, std::set<int>& seen) c
   if (!there->exhausted && !gave_up(there->last_stall)) return 1;      // left while area still came
   seen.insert(index);
   std::optional<int> best;
-  for (const StairLandmark& s : there->stairs(kStairUpHeight)) {
+  for (const StairLandmark& s : there->stairs()) {
     if (seen.count(s.to_floor)) continue;
     const auto rank = floor_rank(s.to_floor, seen);
     if (rank && (!best || *rank < *best)) best = rank;
@@ -126,12 +126,16 @@ std::optional<int> StairController::base_floor_choice() const {
   if (active()) return std::nullopt;
   const FloorState& f = maps_.here();
   // Going back is worth its stairs only when this floor gave up; a floor left for lack of a
-  // cue while this one also lacks one would only trade places.
-  const bool may_return = gave_up(f.last_stall);
+  // cue while this one also lacks one would only trade places. A floor that stalls by its gain
+  // while a frontier still shows a cue is kept: the floors it would return to were left for
+  // showing none, and a robot that had climbed to the goal's floor went back down from it
+  // (docs/reactive_base.md, "When each floor rule fires").
+  const bool may_return = f.last_stall == FloorStallCause::NoFrontier ||
+                          (f.last_stall == FloorStallCause::NoGain && !shows_cue(f, config_.triggers));
   std::optional<int> choice;
   int best_rank = 0;
   double best_distance = INFINITY;
-  for (const StairLandmark& s : f.stairs(kStairUpHeight)) {
+  for (const StairLandmark& s : f.stairs()) {
     if (stair_failed(s.position)) continue;
     std::set<int> seen{maps_.index()};
     const auto rank = floor_rank(s.to_floor, seen);

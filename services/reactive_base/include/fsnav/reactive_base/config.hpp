@@ -89,6 +89,7 @@ struct FloorConfig {
 
 struct StairConfig {
   std::vector<std::string> categories{"stairs"};
+  double direction_min_height_m = 0.3;  // a seen stair's points this far above (below) the floor: it leads up (down)
   double approach_radius_m = 0.6;  // a stair seen without an axis: how near its points the climb starts
   double foot_clearance_m = 0.5;   // a stair up with an axis: its entry lies this far out from its foot
   StairAxisLimits axis;

@@ -13,6 +13,10 @@ namespace fsnav::reactive_base {
 // seen, none is known to be better, so only the gain and the frontiers decide.
 FloorStallCause floor_stall_cause(const FloorState& f, const TriggerConfig& config, bool unvisited_floor_known);
 
+// Some frontier of `f` has a value at the no-cue level (`floor_stall_value_below`) or above; never
+// while the value rule is off.
+bool shows_cue(const FloorState& f, const TriggerConfig& config);
+
 // A stall by gain or frontiers: the floor gave up, and nothing draws the robot back to it.
 bool gave_up(FloorStallCause cause);
 

@@ -13,9 +13,6 @@
 
 namespace fsnav::reactive_base {
 
-// A stair landmark whose points rise above this height (above the floor) leads up.
-inline constexpr double kStairUpHeight = 0.2;
-
 struct StairLandmark {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   bool leads_up = true;
@@ -64,13 +61,18 @@ struct FloorState {
   // and is worth coming back to; one that stalled by its gain or its frontiers gave up.
   FloorStallCause last_stall = FloorStallCause::None;
 
-  // Passages first, then the stairs seen: one whose points rise above `floor_z_threshold`
-  // leads to the floor above, any other to the floor below. A seen stair up whose points fit a
-  // ramp is entered at its foot, along its axis (a stair down keeps its approach by seen_from).
-  std::vector<StairLandmark> stairs(double floor_z_threshold) const;
+  // Passages first, then the stairs seen whose direction is known (leads_up). A seen stair up
+  // whose points fit a ramp is entered at its foot, along its axis (a stair down keeps its
+  // approach by seen_from).
+  std::vector<StairLandmark> stairs() const;
 
  private:
-  StairLandmark seen_stair(size_t instance, double floor_z_threshold) const;
+  // A seen stair leads up when some of its points rise `stairs.direction_min_height_m` above
+  // the floor and none fall as far below it, down the other way; with both, by its centroid.
+  // With all its points at the floor's level it has no direction yet, and is no landmark: the
+  // first points of a flight up are its foot, and a run taken "down" there failed the stair.
+  std::optional<bool> leads_up(size_t instance) const;
+  std::optional<StairLandmark> seen_stair(size_t instance) const;
   StairConfig stair_config_;
 };
 
