@@ -35,6 +35,39 @@ TEST(StairController, AFloorStallTakesTheNearestStairToAFloorNotVisited) {
   EXPECT_EQ(f.stairs.base_floor_choice(), std::nullopt) << "no floor choice while on a run";
 }
 
+// A floor the robot climbed to that stalls by its gain keeps the robot while one of its
+// frontiers still shows a cue: the floor below was left for showing none. Without a cue left,
+// or with nothing left to explore, the base goes back down (hm3d-like cross-floor: 43 of 79
+// robots that reached the goal's floor before step 400 went back down from it and failed).
+TEST(StairController, AFloorWithACueLeftIsNotLeftForAFloorLeftWithout) {
+  Floors f({{Eigen::Vector2d(4, 0), 1}});
+  f.maps.here().last_stall = FloorStallCause::NoValue;  // floor 0: left for lack of a cue
+  f.robot.step = 200;
+  f.robot.pose = Pose3{4, 0, 3.0, 0};
+  EXPECT_FALSE(f.maps.update_floor(ActionKind::MoveForward)) << "on the stair";
+  f.robot.pose = Pose3{4.25, 0, 3.0, 0};
+  ASSERT_TRUE(f.maps.update_floor(ActionKind::MoveForward)) << "level at the top";
+  ASSERT_EQ(f.maps.index(), 1);
+  FloorState& upstairs = f.maps.here();
+  ASSERT_FALSE(upstairs.passages.empty()) << "the stair it came by leads back";
+  const double no_cue = testing::shipped_config().triggers.floor_stall_value_below;
+  ASSERT_GT(no_cue, 0) << "the value rule is on as shipped";
+  Frontier cue, dull;
+  cue.value = no_cue + 0.2;
+  dull.value = no_cue - 0.05;
+  upstairs.frontiers = {dull, cue};
+  upstairs.last_stall = FloorStallCause::NoGain;
+  EXPECT_EQ(f.stairs.base_floor_choice(), std::nullopt) << "a cue is left here: stay";
+  upstairs.frontiers = {dull};
+  EXPECT_EQ(f.stairs.base_floor_choice(), 0) << "no cue here either: back to the floor with area left";
+  upstairs.frontiers.clear();
+  upstairs.last_stall = FloorStallCause::NoFrontier;
+  EXPECT_EQ(f.stairs.base_floor_choice(), 0) << "nothing left here";
+  upstairs.frontiers = {cue};
+  upstairs.last_stall = FloorStallCause::NoValue;
+  EXPECT_EQ(f.stairs.base_floor_choice(), std::nullopt) << "left for lack of a cue: trading places";
+}
+
 TEST(StairController, AStairToNoWantedFloorIsNotTaken) {
   Floors f({{Eigen::Vector2d(4, 0), 1}});
   EXPECT_FALSE(f.stairs.start(-1)) << "the only stair leads up";
