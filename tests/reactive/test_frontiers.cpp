@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "fsnav/reactive_base/frontiers.hpp"
+#include "shipped_config.hpp"
 
 namespace fsnav::reactive_base {
 namespace {
@@ -91,19 +92,46 @@ Frontier frontier_at(uint32_t id, double value, double distance_m) {
   return f;
 }
 
+FrontierConfig ranking(double distance_weight_per_m, double cue_min_value = 0.0) {
+  FrontierConfig c;
+  c.distance_weight_per_m = distance_weight_per_m;
+  c.cue_min_value = cue_min_value;
+  return c;
+}
+
 // With no weight the choice is VLFM's argmax of value; a weight trades value for distance, so
 // a value gap within the no-cue noise no longer sends the robot across the building.
 TEST(Frontiers, TheBestFrontierTradesValueForDistanceByTheWeight) {
   const std::vector<Frontier> frontiers = {frontier_at(1, 0.15, 2.0), frontier_at(2, 0.17, 12.0)};
-  EXPECT_EQ(best_frontier(frontiers, 0.0)->id, 2u) << "argmax of value";
-  EXPECT_EQ(best_frontier(frontiers, 0.01)->id, 1u) << "0.02 of value is worth less than 10 m at 0.01/m";
-  EXPECT_DOUBLE_EQ(frontier_utility(frontiers[1], 0.01), 0.17 - 0.12);
+  EXPECT_EQ(best_frontier(frontiers, ranking(0.0))->id, 2u) << "argmax of value";
+  EXPECT_EQ(best_frontier(frontiers, ranking(0.01))->id, 1u) << "0.02 of value is worth less than 10 m at 0.01/m";
+  EXPECT_DOUBLE_EQ(frontier_utility(frontiers[1], ranking(0.01)), 0.17 - 0.12);
   const std::vector<Frontier> cue = {frontier_at(1, 0.12, 2.0), frontier_at(2, 0.25, 12.0)};
-  EXPECT_EQ(best_frontier(cue, 0.01)->id, 2u) << "a real cue is still worth the walk";
+  EXPECT_EQ(best_frontier(cue, ranking(0.01))->id, 2u) << "a real cue is still worth the walk";
   const std::vector<Frontier> tie = {frontier_at(1, 0.2, 5.0), frontier_at(2, 0.2, 3.0)};
-  EXPECT_EQ(best_frontier(tie, 0.0)->id, 2u) << "equal utility: the nearer one";
+  EXPECT_EQ(best_frontier(tie, ranking(0.0))->id, 2u) << "equal utility: the nearer one";
   const std::vector<Frontier> none;
-  EXPECT_TRUE(best_frontier(none, 0.01) == none.end());
+  EXPECT_TRUE(best_frontier(none, ranking(0.01)) == none.end());
+}
+
+// Below the cue level a value is the image-text score's noise: those frontiers rank by their
+// distance alone, so the robot finishes what is near instead of crossing the floor after a
+// noise gap. A stairwell's entrance 2 m away, at 0.12, lost to noise at 0.15-0.19 5-7 m off for
+// 400 steps (hm3d-like cross-floor hm3d-b14:69, an upstairs start that never found the stair).
+TEST(Frontiers, ValuesBelowTheCueLevelRankByDistanceAlone) {
+  const std::vector<Frontier> noise = {frontier_at(1, 0.12, 2.0), frontier_at(2, 0.17, 6.0), frontier_at(3, 0.14, 4.0)};
+  EXPECT_EQ(best_frontier(noise, ranking(0.01))->id, 2u) << "without the level the noise decides";
+  EXPECT_EQ(best_frontier(noise, ranking(0.01, 0.18))->id, 1u) << "no cue anywhere: the nearest";
+  EXPECT_DOUBLE_EQ(frontier_utility(noise[0], ranking(0.01, 0.18)), 0.18 - 0.02);
+  const std::vector<Frontier> cue = {frontier_at(1, 0.12, 2.0), frontier_at(2, 0.30, 8.0)};
+  EXPECT_EQ(best_frontier(cue, ranking(0.01, 0.18))->id, 2u) << "a cue 0.12 above the level is worth 6 m more";
+  const std::vector<Frontier> far_cue = {frontier_at(1, 0.12, 2.0), frontier_at(2, 0.22, 12.0)};
+  EXPECT_EQ(best_frontier(far_cue, ranking(0.01, 0.18))->id, 1u) << "a weak cue 10 m farther is not";
+}
+
+TEST(Frontiers, TheCueLevelIsValidatedAtStart) {
+  const std::string error = testing::refusal_with("cue_min_value: 0.18", "cue_min_value: 1.5");
+  EXPECT_NE(error.find("frontiers.cue_min_value"), std::string::npos) << "accepted a level of 1.5: " << error;
 }
 
 }  // namespace

@@ -3,8 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <random>
 
 #include "fsnav/reactive_base/floor_state.hpp"
@@ -93,17 +91,8 @@ TEST(StairAxis, ASeenStairIsEnteredAlongItsAxis) {
 }
 
 TEST(StairAxis, TheAxisLimitsAreValidatedAtStart) {
-  std::ifstream in(std::string(FSNAV_SOURCE_DIR) + "/config/reactive_base.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string shipped = "axis_max_residual_m: 0.25";
-  ASSERT_NE(text.find(shipped), std::string::npos);
-  text.replace(text.find(shipped), shipped.size(), "axis_max_residual_m: 0");
-  try {
-    load_reactive_config(Config::parse(text, "reactive_base.yaml"));
-    FAIL() << "accepted a residual of 0";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("stairs.axis_max_residual_m"), std::string::npos) << e.what();
-  }
+  const std::string error = testing::refusal_with("axis_max_residual_m: 0.25", "axis_max_residual_m: 0");
+  EXPECT_NE(error.find("stairs.axis_max_residual_m"), std::string::npos) << "accepted a residual of 0: " << error;
 }
 
 }  // namespace

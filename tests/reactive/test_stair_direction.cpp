@@ -67,5 +67,10 @@ TEST(StairDirection, PointsAboveAndBelowAreDecidedByTheirBulk) {
   EXPECT_FALSE(stairs[0].leads_up);
 }
 
+TEST(StairDirection, TheHeightIsValidatedAtStart) {
+  const std::string error = testing::refusal_with("direction_min_height_m: 0.3", "direction_min_height_m: 0");
+  EXPECT_NE(error.find("stairs.direction_min_height_m"), std::string::npos) << "accepted a height of 0: " << error;
+}
+
 }  // namespace
 }  // namespace fsnav::reactive_base

@@ -155,10 +155,10 @@ std::optional<ActionKind> DecisionMaker::act_frontier(Eigen::Vector2d& target) {
   // Keep following the current frontier if it still exists and is not reached.
   const Frontier* current = followed_frontier();
   for (size_t attempt = 0; attempt < 3 && !candidates.empty(); ++attempt) {
-    const double weight = config_.frontiers.distance_weight_per_m;
-    auto best = best_frontier(candidates, weight);
+    const FrontierConfig& ranking = config_.frontiers;
+    auto best = best_frontier(candidates, ranking);
     const Frontier* chosen = &*best;
-    if (current && frontier_utility(*best, weight) <= frontier_utility(*current, weight) + config_.frontiers.switch_margin) {
+    if (current && frontier_utility(*best, ranking) <= frontier_utility(*current, ranking) + ranking.switch_margin) {
       chosen = current;
     }
     if (auto a = go_to(chosen->waypoint, config_.frontiers.reached_radius_m / 2)) {

@@ -132,14 +132,13 @@ void FrontierTracker::track(std::vector<Frontier>& frontiers, uint32_t keyframe_
   previous_ = frontiers;
 }
 
-double frontier_utility(const Frontier& frontier, double distance_weight_per_m) {
-  return frontier.value - distance_weight_per_m * frontier.distance_m;
+double frontier_utility(const Frontier& frontier, const FrontierConfig& config) {
+  return std::max(frontier.value, config.cue_min_value) - config.distance_weight_per_m * frontier.distance_m;
 }
 
-std::vector<Frontier>::const_iterator best_frontier(const std::vector<Frontier>& frontiers,
-                                                    double distance_weight_per_m) {
+std::vector<Frontier>::const_iterator best_frontier(const std::vector<Frontier>& frontiers, const FrontierConfig& config) {
   return std::max_element(frontiers.begin(), frontiers.end(), [&](const Frontier& a, const Frontier& b) {
-    const double ua = frontier_utility(a, distance_weight_per_m), ub = frontier_utility(b, distance_weight_per_m);
+    const double ua = frontier_utility(a, config), ub = frontier_utility(b, config);
     if (std::abs(ua - ub) > 1e-6) return ua < ub;
     return a.distance_m > b.distance_m;
   });

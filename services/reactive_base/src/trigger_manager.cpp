@@ -162,7 +162,7 @@ void TriggerManager::describe_base_choice(TriggerOutcome& outcome) const {
   switch (outcome.kind) {
     case TriggerKind::DistantFrontier: {
       const auto& frontiers = parts_.maps.here().frontiers;
-      const auto best = best_frontier(frontiers, config_.frontiers.distance_weight_per_m);
+      const auto best = best_frontier(frontiers, config_.frontiers);
       outcome.base_choice = best == frontiers.end() ? "no target" : fmt::format("frontier {}", best->id);
       if (best != frontiers.end()) outcome.base_value = best->value;
       return;

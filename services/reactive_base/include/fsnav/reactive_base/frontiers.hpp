@@ -33,13 +33,14 @@ std::vector<Frontier> extract_frontiers(const OccupancyMap& map, int min_size_ce
                                         FrontierCells cells = FrontierCells::OutsideInflation);
 
 // What a frontier is worth to the reactive base: its value less `distance_weight_per_m` for
-// each metre to it. With weight 0 it is VLFM's argmax of value.
-double frontier_utility(const Frontier& frontier, double distance_weight_per_m);
+// each metre to it. A value below `cue_min_value` counts as that level: below it a value is the
+// image-text score's noise about a view without a cue, and frontiers without a cue rank by
+// their distance alone. With weight 0 and no cue level it is VLFM's argmax of value.
+double frontier_utility(const Frontier& frontier, const FrontierConfig& config);
 
 // The reactive base's own choice: the highest utility; among equal utilities, the nearer
 // one. end() when there is none.
-std::vector<Frontier>::const_iterator best_frontier(const std::vector<Frontier>& frontiers,
-                                                    double distance_weight_per_m);
+std::vector<Frontier>::const_iterator best_frontier(const std::vector<Frontier>& frontiers, const FrontierConfig& config);
 
 class FrontierTracker {
  public:
