@@ -30,6 +30,7 @@ find_package(gRPC CONFIG REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(OpenCVParts REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(libjpeg-turbo REQUIRED)  # its TurboJPEG API: common/jpeg_encoder
 find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)

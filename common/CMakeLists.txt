@@ -4,6 +4,7 @@ add_library(fsnav_common STATIC
   src/config.cpp
   src/domain_claim.cpp
   src/image.cpp
+  src/jpeg_encoder.cpp
   src/log.cpp
   src/process.cpp
   src/service.cpp
@@ -17,4 +18,4 @@ add_library(fsnav_common STATIC
 target_include_directories(fsnav_common PUBLIC include)
 target_link_libraries(fsnav_common
   PUBLIC fsnav_msgs CycloneDDS::ddsc Eigen3::Eigen spdlog::spdlog yaml-cpp
-  PRIVATE fsnav_warnings OpenCV::core OpenCV::imgproc OpenCV::imgcodecs)
+  PRIVATE fsnav_warnings OpenCV::core OpenCV::imgproc OpenCV::imgcodecs libjpeg-turbo::turbojpeg)

@@ -1,8 +1,13 @@
 // bench_sim: render + perception frames/s at 640×480 and 320×240 in a generated building,
 // steps/s of a scripted Episode in process (observe + apply: the per-step cost a stack pays
 // the sim, without DDS and JPEG), and steps/s of a scripted episode through the lock-step
-// SimService over DDS (sim alone, fast mode, in-process client on its own domain 59).
+// SimService over DDS (sim alone, fast mode, in-process client on its own domain 59); and
+// the JPEG encode of a rendered frame, through TurboJPEG (what the sim does) and, as the
+// baseline, through OpenCV's imencode with its colour-order conversion (what it did).
 #include <benchmark/benchmark.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <chrono>
 #include <iterator>
@@ -11,6 +16,7 @@
 
 #include "fsnav/common/dds/reader.hpp"
 #include "fsnav/common/dds/writer.hpp"
+#include "fsnav/common/jpeg_encoder.hpp"
 #include "fsnav/common/topics.hpp"
 #include "fsnav/sim_bridge/running_episode.hpp"
 #include "fsnav/sim_bridge/episode_sampler.hpp"
@@ -96,6 +102,36 @@ void BM_EpisodeStep(benchmark::State& state) {
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_EpisodeStep)->Args({640, 480})->Args({320, 240})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A level frame from the first sampled start, at the sim's quality (config/sim_bridge.yaml).
+fsnav::Image bench_frame(const benchmark::State& state) {
+  Renderer renderer(bench_building(), camera_of(state));
+  const auto e = sample_episodes(bench_building(), {"chair", "bed", "sofa"}, 1, 1).front();
+  AgentState a;
+  a.floor = e.floor, a.x = e.start_x, a.y = e.start_y, a.yaw = e.start_yaw;
+  return renderer.render(a).rgb;
+}
+constexpr int kSimJpegQuality = 80;
+
+void BM_JpegTurbo(benchmark::State& state) {
+  const fsnav::Image frame = bench_frame(state);
+  fsnav::JpegEncoder encoder;
+  for (auto _ : state) benchmark::DoNotOptimize(encoder.encode(frame, kSimJpegQuality).data());
+}
+BENCHMARK(BM_JpegTurbo)->Args({640, 480})->Unit(benchmark::kMillisecond);
+
+void BM_JpegOpenCv(benchmark::State& state) {
+  const fsnav::Image frame = bench_frame(state);
+  const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<uint8_t*>(frame.pixels.data()));
+  for (auto _ : state) {
+    cv::Mat bgr;
+    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+    std::vector<uint8_t> out;
+    cv::imencode(".jpg", bgr, out, {cv::IMWRITE_JPEG_QUALITY, kSimJpegQuality});
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_JpegOpenCv)->Args({640, 480})->Unit(benchmark::kMillisecond);
 
 void BM_ScriptedEpisodeOverDds(benchmark::State& state) {
   using namespace std::chrono_literals;

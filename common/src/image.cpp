@@ -6,6 +6,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "fsnav/common/jpeg_encoder.hpp"
+
 namespace fsnav {
 
 namespace {
@@ -41,9 +43,9 @@ Image make_image(int width, int height, int channels) {
 }
 
 std::vector<uint8_t> encode_jpeg(const Image& image, int quality) {
-  std::vector<uint8_t> out;
-  cv::imencode(".jpg", to_bgr(image), out, {cv::IMWRITE_JPEG_QUALITY, quality});
-  return out;
+  JpegEncoder encoder;
+  const std::span<const uint8_t> bytes = encoder.encode(image, quality);
+  return {bytes.begin(), bytes.end()};
 }
 
 std::vector<uint8_t> encode_png(const Image& image) {

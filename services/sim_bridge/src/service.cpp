@@ -11,7 +11,7 @@
 #include "fsnav/common/dds/request_reply.hpp"
 #include "fsnav/common/dds/waitset.hpp"
 #include "fsnav/common/dds/writer.hpp"
-#include "fsnav/common/image.hpp"
+#include "fsnav/common/jpeg_encoder.hpp"
 #include "fsnav/common/topics.hpp"
 #include "fsnav/sim_bridge/oracle.hpp"
 
@@ -62,6 +62,7 @@ struct SimService::Io {
   // The memory's recalls, read for RecallAudit only (the sim is not their addressee).
   dds::Reader<fsnav_msg_MemoryQuery> memory_queries;
   dds::Reader<fsnav_msg_MemoryReply> memory_replies;
+  JpegEncoder jpeg;  // one for every step: its handle and output buffer are reused
   fsnav_msg_EpisodeCounters last_counters{};
   // The current step as published, for re-sending it unchanged.
   std::optional<dds::Sample<fsnav_msg_Observation>> last_observation;
@@ -199,7 +200,8 @@ void SimService::publish_step() {
                                      static_cast<float>(camera_above_floor), static_cast<float>(a.tilt)};
   if (settings_.rgb_jpeg) {
     obs->rgb_encoding = fsnav_msg_IMAGE_JPEG;
-    dds::assign_sequence(obs->rgb, encode_jpeg(view.frame.rgb, settings_.jpeg_quality));
+    const std::span<const uint8_t> jpeg = io_->jpeg.encode(view.frame.rgb, settings_.jpeg_quality);
+    dds::assign_sequence(obs->rgb, jpeg.data(), jpeg.size());
   } else {
     obs->rgb_encoding = fsnav_msg_IMAGE_RGB8;
     dds::assign_sequence(obs->rgb, view.frame.rgb.pixels);

@@ -21,6 +21,7 @@ struct Image {
 
 Image make_image(int width, int height, int channels = 3);
 
+// Through a JpegEncoder made for the call (jpeg_encoder.hpp; keep one to encode many frames).
 std::vector<uint8_t> encode_jpeg(const Image& image, int quality = 85);
 std::vector<uint8_t> encode_png(const Image& image);
 // 16-bit single-channel PNG (depth in millimetres).

@@ -1,0 +1,110 @@
+// The JPEG bytes of the TurboJPEG encoder (common/jpeg_encoder.hpp) against OpenCV's
+// cv::imencode, the encoder it replaced, on what the stack encodes: the sim's rendered
+// frames (quality 80, config/sim_bridge.yaml), the base's keyframe thumbnails and gate crops
+// (odd sizes, quality 85), and grey images. Same bytes, so the sim VLM backend, which seeds
+// its answers from whole requests (images included), and every decoder see nothing change.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <vector>
+
+#include "fsnav/common/image.hpp"
+#include "fsnav/common/jpeg_encoder.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
+#include "fsnav/sim_bridge/generator.hpp"
+#include "fsnav/sim_bridge/renderer.hpp"
+
+namespace fsnav::sim_bridge {
+namespace {
+
+// encode_jpeg as it was: RGB to OpenCV's BGR, then imencode.
+std::vector<uint8_t> opencv_jpeg(const Image& image, int quality) {
+  cv::Mat mat(image.height, image.width, CV_8UC(image.channels), const_cast<uint8_t*>(image.pixels.data()));
+  cv::Mat bgr;
+  if (image.channels == 3)
+    cv::cvtColor(mat, bgr, cv::COLOR_RGB2BGR);
+  else
+    bgr = mat;
+  std::vector<uint8_t> out;
+  cv::imencode(".jpg", bgr, out, {cv::IMWRITE_JPEG_QUALITY, quality});
+  return out;
+}
+
+std::vector<uint8_t> bytes_of(std::span<const uint8_t> s) { return {s.begin(), s.end()}; }
+
+// Rendered frames of sampled starts, level (as the stack's camera) and tilted.
+std::vector<Image> rendered_frames(int width, int height) {
+  const building::Building b = generate_building({.name = "jpeg", .seed = 29, .width_m = 14, .depth_m = 10, .clutter_per_room_max = 4});
+  CameraParams camera;
+  camera.width = width, camera.height = height;
+  Renderer renderer(b, camera);
+  std::vector<Image> out;
+  for (const auto& e : sample_episodes(b, {"chair", "bed", "sofa", "toilet"}, 5, 3))
+    for (double tilt : {0.0, -0.52}) {
+      AgentState a;
+      a.floor = e.floor, a.x = e.start_x, a.y = e.start_y, a.yaw = e.start_yaw, a.tilt = tilt;
+      out.push_back(renderer.render(a).rgb);
+    }
+  return out;
+}
+
+TEST(JpegIdentity, RenderedFramesGiveOpenCvsBytes) {
+  JpegEncoder encoder;  // one encoder for all frames, as the sim keeps one
+  for (const auto& [w, h] : {std::pair{640, 480}, std::pair{320, 240}}) {
+    const std::vector<Image> frames = rendered_frames(w, h);
+    ASSERT_EQ(frames.size(), 10u);
+    for (const Image& f : frames) {
+      for (int quality : {80, 85}) {
+        const std::vector<uint8_t> expected = opencv_jpeg(f, quality);
+        ASSERT_GT(expected.size(), 1000u);
+        EXPECT_EQ(bytes_of(encoder.encode(f, quality)), expected) << w << "x" << h << " quality " << quality;
+        EXPECT_EQ(encode_jpeg(f, quality), expected);
+      }
+    }
+  }
+}
+
+// What the base encodes from a decoded frame: thumbnails (resized) and crops of any size,
+// odd widths and heights included (partial MCUs of the 4:2:0 blocks).
+TEST(JpegIdentity, ThumbnailsCropsAndGreyGiveOpenCvsBytes) {
+  const std::vector<Image> frames = rendered_frames(640, 480);
+  JpegEncoder encoder;
+  for (const Image& f : {resize(frames[0], 160, 120), crop(frames[1], 101, 57, 138, 80), crop(frames[2], 0, 0, 1, 1),
+                         crop(frames[3], 300, 200, 417, 391)}) {
+    EXPECT_EQ(bytes_of(encoder.encode(f, 85)), opencv_jpeg(f, 85)) << f.width << "x" << f.height;
+  }
+  Image grey = make_image(77, 45, 1);
+  for (size_t i = 0; i < grey.pixels.size(); ++i) grey.pixels[i] = static_cast<uint8_t>((i * 37) ^ (i >> 3));
+  EXPECT_EQ(bytes_of(encoder.encode(grey, 80)), opencv_jpeg(grey, 80));
+}
+
+TEST(JpegIdentity, DecodesToTheSamePixelsAsBefore) {
+  const Image f = rendered_frames(320, 240)[0];
+  JpegEncoder encoder;
+  const auto decoded = decode_image(bytes_of(encoder.encode(f, 80)));
+  const auto before = decode_image(opencv_jpeg(f, 80));
+  ASSERT_TRUE(decoded && before);
+  EXPECT_EQ(decoded->pixels, before->pixels);
+}
+
+// Malformed input: a clear error, and the encoder still works afterwards.
+TEST(JpegIdentity, RejectsWhatItCannotEncode) {
+  JpegEncoder encoder;
+  EXPECT_THROW(encoder.encode(Image{}, 80), std::invalid_argument);
+  EXPECT_THROW(encoder.encode(make_image(8, 8, 4), 80), std::invalid_argument);
+  EXPECT_THROW(encoder.encode(make_image(8, 8, 2), 80), std::invalid_argument);
+  EXPECT_THROW(encoder.encode(make_image(8, 8, 3), 0), std::invalid_argument);
+  EXPECT_THROW(encoder.encode(make_image(8, 8, 3), 101), std::invalid_argument);
+  try {
+    encoder.encode(make_image(8, 8, 4), 80);
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("4 channels"), std::string::npos) << e.what();
+  }
+  const Image ok = make_image(16, 16, 3);
+  EXPECT_EQ(bytes_of(encoder.encode(ok, 80)), opencv_jpeg(ok, 80));
+}
+
+}  // namespace
+}  // namespace fsnav::sim_bridge
