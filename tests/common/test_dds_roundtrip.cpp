@@ -1,6 +1,10 @@
 // Every IDL type survives a write/take, field by field: in one process and through a second process.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
+#include "fsnav/common/dds/borrowed_sequence.hpp"
 #include "fsnav/common/dds/reader.hpp"
 #include "fsnav/common/dds/writer.hpp"
 #include "msg_visit.hpp"
@@ -70,3 +74,38 @@ TEST(RoundTrip, FillerTouchesEveryField) {
 }
 
 }  // namespace
+
+// A sample whose sequences borrow the caller's buffers (dds::borrow_sequence, as the sim
+// sends its frames): it arrives intact through another process, and dropping the sample
+// leaves the buffers to their owner (freeing them too would abort on the vectors' own free).
+TEST(RoundTripBorrowed, SequencesArriveAndStayTheOwners) {
+  std::vector<uint16_t> depth(640 * 480);
+  for (size_t i = 0; i < depth.size(); ++i) depth[i] = static_cast<uint16_t>(i * 7);
+  std::vector<uint8_t> rgb(50000);
+  for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = static_cast<uint8_t>(i ^ (i >> 8));
+  fsnav::Process peer = fsnav_test::start_peer(12, "echo");
+  fsnav::dds::Participant participant(12, "test");
+  fsnav::dds::Writer<fsnav_msg_Observation> writer(participant, fsnav_test::echo_topic<fsnav_msg_Observation>("to"));
+  fsnav::dds::Reader<fsnav_msg_Observation> reader(participant, fsnav_test::echo_topic<fsnav_msg_Observation>("from"));
+  ASSERT_TRUE(writer.wait_for_readers(1, 10000ms)) << "peer did not match";
+  ASSERT_TRUE(reader.wait_for_writers(1, 10000ms)) << "peer did not match";
+  std::vector<fsnav::dds::Received<fsnav_msg_Observation>> received;
+  {
+    fsnav::dds::Sample<fsnav_msg_Observation> sent;
+    fsnav::dds::assign_sequence(sent->depth_mm, std::vector<uint16_t>{1, 2, 3});  // replaced: freed, not leaked
+    fsnav::dds::borrow_sequence(sent->depth_mm, depth.data(), depth.size());
+    fsnav::dds::borrow_sequence(sent->rgb, rgb.data(), rgb.size());
+    EXPECT_EQ(sent->depth_mm._buffer, depth.data());
+    for (int attempt = 0; attempt < 20 && received.empty(); ++attempt) {
+      writer.write(sent);
+      if (reader.wait(500ms)) received = reader.take(1);
+    }
+  }
+  ASSERT_FALSE(received.empty()) << "no sample came back";
+  const fsnav_msg_Observation& got = *received[0].data;
+  ASSERT_EQ(got.depth_mm._length, depth.size());
+  ASSERT_EQ(got.rgb._length, rgb.size());
+  EXPECT_TRUE(std::equal(depth.begin(), depth.end(), got.depth_mm._buffer));
+  EXPECT_TRUE(std::equal(rgb.begin(), rgb.end(), got.rgb._buffer));
+  EXPECT_EQ(depth[12345], static_cast<uint16_t>(12345 * 7));  // the owner's data, untouched
+}

@@ -7,6 +7,7 @@
 #include <optional>
 #include <thread>
 
+#include "fsnav/common/dds/borrowed_sequence.hpp"
 #include "fsnav/common/dds/reader.hpp"
 #include "fsnav/common/dds/request_reply.hpp"
 #include "fsnav/common/dds/waitset.hpp"
@@ -64,9 +65,15 @@ struct SimService::Io {
   dds::Reader<fsnav_msg_MemoryReply> memory_replies;
   JpegEncoder jpeg;  // one for every step: its handle and output buffer are reused
   fsnav_msg_EpisodeCounters last_counters{};
-  // The current step as published, for re-sending it unchanged.
+  // The current step as published, for re-sending it unchanged. The observation borrows its
+  // images (the episode's frame, `jpeg`'s buffer: see publish_step), so it is dropped with
+  // the episode.
   std::optional<dds::Sample<fsnav_msg_Observation>> last_observation;
   std::optional<dds::Sample<fsnav_msg_PerceptionFrame>> last_frame;
+  void forget_step() {
+    last_observation.reset();
+    last_frame.reset();
+  }
 };
 
 SimService::SimService(dds::Participant& participant, SimSettings settings, PerceptionParams perception)
@@ -134,6 +141,7 @@ void SimService::on_spec() {
     const std::string run_and_id = std::string(spec.run_id) + "/" + id;  // a later run may replay an episode id
     if (done_.count(run_and_id)) continue;
     if (episode_) spdlog::warn("episode {} abandoned at step {}: spec for {} arrived", episode_->setup().episode_id, episode_->step(), id);
+    io_->forget_step();
     episode_.reset();
     std::string error;
     const building::Building* building = building_for(spec.building, error);
@@ -198,15 +206,18 @@ void SimService::publish_step() {
                                      static_cast<float>(cam.cy()), static_cast<float>(cam.hfov_rad),
                                      static_cast<float>(cam.min_depth_m), static_cast<float>(cam.max_depth_m),
                                      static_cast<float>(camera_above_floor), static_cast<float>(a.tilt)};
+  // The images are borrowed, not copied (about 680 KB a step, and dds_alloc zeroes what it
+  // allocates): the frame and the encoder's buffer stay unchanged until the next observe(),
+  // and the sample is written now or re-sent by republish_step before then.
   if (settings_.rgb_jpeg) {
     obs->rgb_encoding = fsnav_msg_IMAGE_JPEG;
     const std::span<const uint8_t> jpeg = io_->jpeg.encode(view.frame.rgb, settings_.jpeg_quality);
-    dds::assign_sequence(obs->rgb, jpeg.data(), jpeg.size());
+    dds::borrow_sequence(obs->rgb, jpeg.data(), jpeg.size());
   } else {
     obs->rgb_encoding = fsnav_msg_IMAGE_RGB8;
-    dds::assign_sequence(obs->rgb, view.frame.rgb.pixels);
+    dds::borrow_sequence(obs->rgb, view.frame.rgb.pixels.data(), view.frame.rgb.pixels.size());
   }
-  dds::assign_sequence(obs->depth_mm, view.frame.depth_mm);
+  dds::borrow_sequence(obs->depth_mm, view.frame.depth_mm.data(), view.frame.depth_mm.size());
   dds::Sample<fsnav_msg_PerceptionFrame> frame;
   dds::assign(frame->episode_id, id);
   frame->step = episode_->step();
@@ -242,6 +253,7 @@ void SimService::publish_step() {
 // The same samples again, not a new observe(): that would draw the perception noise of the
 // step a second time and shift the episode's random stream by how often wall time ran out.
 void SimService::republish_step() {
+  if (!io_->last_observation || !io_->last_frame) return;
   publish_clock();
   io_->perception.write(*io_->last_frame);
   io_->observations.write(*io_->last_observation);
@@ -319,6 +331,7 @@ void SimService::finish() {
       episode_->setup().episode_id, score.success, to_string(episode_->setup().success_rule), score.spl, score.steps,
       score.path_length_m, score.geodesic_m, score.dts_m, score.goal_distance_m, to_string(score.failure),
       ignored_actions_);
+  io_->forget_step();
   episode_.reset();
 }
 
