@@ -31,17 +31,34 @@ TYPED_TEST_SUITE(RoundTrip, AllMessages);
 // writer may not know our reader yet when ours already sees it, and a volatile sample
 // written before that is never delivered. Every copy is identical, so any one will do.
 template <class T>
-void expect_round_trip(fsnav::dds::Writer<T>& writer, fsnav::dds::Reader<T>& reader) {
-  fsnav::dds::Sample<T> sent;
-  fsnav_test::fill(*sent);
+std::vector<fsnav::dds::Received<T>> write_until_back(fsnav::dds::Writer<T>& writer, fsnav::dds::Reader<T>& reader,
+                                                      const fsnav::dds::Sample<T>& sent) {
   std::vector<fsnav::dds::Received<T>> received;
   for (int attempt = 0; attempt < 20 && received.empty(); ++attempt) {
     writer.write(sent);
     if (reader.wait(500ms)) received = reader.take(1);
   }
+  return received;
+}
+
+template <class T>
+void expect_round_trip(fsnav::dds::Writer<T>& writer, fsnav::dds::Reader<T>& reader) {
+  fsnav::dds::Sample<T> sent;
+  fsnav_test::fill(*sent);
+  auto received = write_until_back(writer, reader, sent);
   ASSERT_FALSE(received.empty()) << "no sample came back";
   fsnav_test::expect_equal(*sent, *received[0].data);
 }
+
+// A writer to and a reader from an echo peer in another process (domain 12).
+template <class T>
+struct EchoLink {
+  fsnav::Process peer = fsnav_test::start_peer(12, "echo");
+  fsnav::dds::Participant participant{12, "test"};
+  fsnav::dds::Writer<T> writer{participant, fsnav_test::echo_topic<T>("to")};
+  fsnav::dds::Reader<T> reader{participant, fsnav_test::echo_topic<T>("from")};
+  bool matched() { return writer.wait_for_readers(1, 10000ms) && reader.wait_for_writers(1, 10000ms); }
+};
 
 TYPED_TEST(RoundTrip, InOneProcess) {
   using T = TypeParam;
@@ -53,14 +70,9 @@ TYPED_TEST(RoundTrip, InOneProcess) {
 }
 
 TYPED_TEST(RoundTrip, ThroughAnotherProcess) {
-  using T = TypeParam;
-  fsnav::Process peer = fsnav_test::start_peer(12, "echo");
-  fsnav::dds::Participant participant(12, "test");
-  fsnav::dds::Writer<T> writer(participant, fsnav_test::echo_topic<T>("to"));
-  fsnav::dds::Reader<T> reader(participant, fsnav_test::echo_topic<T>("from"));
-  ASSERT_TRUE(writer.wait_for_readers(1, 10000ms)) << "peer did not match";
-  ASSERT_TRUE(reader.wait_for_writers(1, 10000ms)) << "peer did not match";
-  expect_round_trip(writer, reader);
+  EchoLink<TypeParam> link;
+  ASSERT_TRUE(link.matched()) << "peer did not match";
+  expect_round_trip(link.writer, link.reader);
 }
 
 TEST(RoundTrip, FillerTouchesEveryField) {
@@ -73,8 +85,6 @@ TEST(RoundTrip, FillerTouchesEveryField) {
   EXPECT_NE(filled->camera.tilt_rad, 0.0f);
 }
 
-}  // namespace
-
 // A sample whose sequences borrow the caller's buffers (dds::borrow_sequence, as the sim
 // sends its frames): it arrives intact through another process, and dropping the sample
 // leaves the buffers to their owner (freeing them too would abort on the vectors' own free).
@@ -83,12 +93,8 @@ TEST(RoundTripBorrowed, SequencesArriveAndStayTheOwners) {
   for (size_t i = 0; i < depth.size(); ++i) depth[i] = static_cast<uint16_t>(i * 7);
   std::vector<uint8_t> rgb(50000);
   for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = static_cast<uint8_t>(i ^ (i >> 8));
-  fsnav::Process peer = fsnav_test::start_peer(12, "echo");
-  fsnav::dds::Participant participant(12, "test");
-  fsnav::dds::Writer<fsnav_msg_Observation> writer(participant, fsnav_test::echo_topic<fsnav_msg_Observation>("to"));
-  fsnav::dds::Reader<fsnav_msg_Observation> reader(participant, fsnav_test::echo_topic<fsnav_msg_Observation>("from"));
-  ASSERT_TRUE(writer.wait_for_readers(1, 10000ms)) << "peer did not match";
-  ASSERT_TRUE(reader.wait_for_writers(1, 10000ms)) << "peer did not match";
+  EchoLink<fsnav_msg_Observation> link;
+  ASSERT_TRUE(link.matched()) << "peer did not match";
   std::vector<fsnav::dds::Received<fsnav_msg_Observation>> received;
   {
     fsnav::dds::Sample<fsnav_msg_Observation> sent;
@@ -96,10 +102,7 @@ TEST(RoundTripBorrowed, SequencesArriveAndStayTheOwners) {
     fsnav::dds::borrow_sequence(sent->depth_mm, depth.data(), depth.size());
     fsnav::dds::borrow_sequence(sent->rgb, rgb.data(), rgb.size());
     EXPECT_EQ(sent->depth_mm._buffer, depth.data());
-    for (int attempt = 0; attempt < 20 && received.empty(); ++attempt) {
-      writer.write(sent);
-      if (reader.wait(500ms)) received = reader.take(1);
-    }
+    received = write_until_back(link.writer, link.reader, sent);
   }
   ASSERT_FALSE(received.empty()) << "no sample came back";
   const fsnav_msg_Observation& got = *received[0].data;
@@ -109,3 +112,5 @@ TEST(RoundTripBorrowed, SequencesArriveAndStayTheOwners) {
   EXPECT_TRUE(std::equal(rgb.begin(), rgb.end(), got.rgb._buffer));
   EXPECT_EQ(depth[12345], static_cast<uint16_t>(12345 * 7));  // the owner's data, untouched
 }
+
+}  // namespace

@@ -36,11 +36,14 @@ float StairShading::shade(double floor_elevation_m, double x, double y, double z
   return (on_surface ? (nosing ? 0.55f : 1.0f) : 0.7f) * texture(along_m, lateral);
 }
 
-// On x86-64 also built for AVX2 (chosen at load time): twice the lanes, and the hash's 32-bit
-// products in one instruction each. The same IEEE operations lane by lane (AVX2 brings no fused
-// multiply-add), so the same bytes. "avx2" names no target elsewhere (aarch64: a compile error).
+// On x86-64 also built for AVX2 and AVX-512F (the best the CPU has is chosen at load time):
+// two and four times the lanes, and the hash's 32-bit products in one instruction each. The
+// same IEEE operations lane by lane (neither target brings fused multiply-add, and the
+// block's arithmetic has no product followed by a sum to fuse), so the same bytes;
+// test_renderer_identity runs whichever clone its machine picks. These names are no targets
+// elsewhere (aarch64: a compile error).
 #if defined(__x86_64__)
-#define FSNAV_SHADE_BLOCK_CLONES [[gnu::target_clones("avx2", "default")]]
+#define FSNAV_SHADE_BLOCK_CLONES [[gnu::target_clones("avx512f", "avx2", "default")]]
 #else
 #define FSNAV_SHADE_BLOCK_CLONES
 #endif

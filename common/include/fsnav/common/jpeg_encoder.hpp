@@ -6,7 +6,9 @@
 // (what encode_jpeg used before): both end in the same libjpeg-turbo with jpeg_set_defaults,
 // jpeg_set_quality(q, force_baseline), 4:2:0 chroma subsampling for colour, the accurate
 // integer (islow) DCT and no Huffman optimisation. tests/common/test_jpeg_encoder.cpp compares
-// the two encoders' bytes on rendered frames.
+// the two encoders' bytes on rendered frames. (TurboJPEG itself reads TJ_OPTIMIZE,
+// TJ_ARITHMETIC, TJ_RESTART and TJ_PROGRESSIVE from the environment, which would change the
+// bytes; nothing of ours sets them.)
 #include <cstdint>
 #include <span>
 #include <vector>
