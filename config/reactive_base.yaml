@@ -30,8 +30,9 @@ frontiers:
   switch_margin: 0.05         # hysteresis against flip-flopping between frontiers
   distance_weight_per_m: 0.01 # utility = value - 0.01 per metre: a value gap within the no-cue noise (1 SD, 0.03) is
                               # worth 3 m of travel, a real cue (0.1 over the no-cue level) 10 m (docs/reactive_base.md)
-  cue_min_value: 0.18         # a value below 0.18 (two noise SDs over the no-cue score 0.12) counts as 0.18: frontiers
-                              # without a cue rank by distance alone, not by the noise (docs/reactive_base.md); 0: off
+  cue_min_value: 0            # off. 0.18 (two noise SDs over the no-cue score 0.12): a lower value counts as 0.18, so
+                              # frontiers without a cue rank by distance alone. Measured in session 14: reactive_only
+                              # gains across floors, full loses (docs/reactive_base.md "Below the cue level")
   match_radius_m: 1.0         # frontiers this close across steps are the same frontier
   reached_radius_m: 0.5
 planner:
