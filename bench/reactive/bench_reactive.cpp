@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -23,6 +24,16 @@ double thread_cpu_ms() {
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
+
+// FNV-1a over bytes: the run's actions and final maps in one line, so that two builds' runs can
+// be compared (a speed change must leave them bit for bit the same).
+struct Fnv1a {
+  uint64_t h = 1469598103934665603ull;
+  void add(const void* data, size_t n) {
+    const auto* b = static_cast<const uint8_t*>(data);
+    for (size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  }
+};
 
 void print_stats(const char* label, std::vector<double> ms) {
   std::sort(ms.begin(), ms.end());
@@ -56,6 +67,7 @@ int main(int argc, char** argv) {
   std::vector<double> wall_ms, cpu_ms;
   std::vector<uint16_t> depth;
   int taken = 0;
+  Fnv1a actions;
   for (int step = 0; step < steps; ++step) {
     const StepInput in = world.step_input(camera, pose, step, collisions, rgb, depth);
     const auto t0 = std::chrono::steady_clock::now();
@@ -64,11 +76,26 @@ int main(int argc, char** argv) {
     cpu_ms.push_back(thread_cpu_ms() - c0);
     wall_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     ++taken;
+    actions.add(&d.action, sizeof d.action);
     if (d.action == ActionKind::Stop) break;
     world.apply(d.action, pose, collisions);
   }
   std::printf("bench_reactive: %d steps at %dx%d, depth stride %d, explored %.1f m^2\n", taken, camera.width,
               camera.height, config.map.depth_stride, base.current_floor().occupancy.explored_m2());
+  const FloorState& floor = base.current_floor();
+  Fnv1a maps;
+  const auto& states = floor.occupancy.states();
+  maps.add(states.data(), static_cast<size_t>(states.rows()) * states.cols() * sizeof(*states.data()));
+  const auto& values = floor.values.cells();
+  maps.add(values.data(), static_cast<size_t>(values.rows()) * values.cols() * sizeof(*values.data()));
+  for (const Frontier& f : floor.frontiers) {
+    maps.add(&f.id, sizeof f.id);
+    maps.add(&f.waypoint_cell, sizeof f.waypoint_cell);
+    maps.add(&f.size_cells, sizeof f.size_cells);
+    maps.add(&f.value, sizeof f.value);
+  }
+  std::printf("  actions %016llx  maps %016llx\n", static_cast<unsigned long long>(actions.h),
+              static_cast<unsigned long long>(maps.h));
   print_stats("per-step cpu ", cpu_ms);
   print_stats("per-step wall", wall_ms);
   std::vector<size_t> order(cpu_ms.size());

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+
 #include "fsnav/reactive_base/occupancy_map.hpp"
 #include "fsnav/reactive_base/value_map.hpp"
 #include "fsnav/reactive_base/view_scan.hpp"
@@ -50,6 +53,52 @@ TEST(ViewScan, RejectsDepthOfTheWrongSizeAndBadIntrinsics) {
   cam = testing::test_camera();
   cam.max_depth_m = 0.1;
   EXPECT_NE(validate_view(cam, 160 * 120).find("depth range"), std::string::npos);
+}
+
+// clear_bin_of answers without atan2 and tan; wherever it answers, it must be bin_of's bin of
+// the direction's bearing. Random directions, and directions on the bins' and the field of
+// view's edges, where it must defer (kUndecided) rather than guess.
+TEST(ViewScan, ClearBinOfIsBinOfTheBearingOrDefers) {
+  const CameraModel camera = testing::test_camera(640, 480);
+  MapConfig config;
+  config.depth_stride = 4;
+  const std::vector<uint16_t> depth(static_cast<size_t>(camera.width) * camera.height, 0);
+  const ViewScan scan = scan_depth(camera, depth, Pose3{0, 0, 0, 0.3}, config);
+  int answered = 0, deferred = 0;
+  const auto check = [&](double forward, double left) {
+    const int clear = scan.clear_bin_of(forward, left);
+    if (clear == ViewScan::kUndecided) {
+      ++deferred;
+      return;
+    }
+    ++answered;
+    ASSERT_EQ(clear, scan.bin_of(std::atan2(left, forward))) << "forward " << forward << " left " << left;
+  };
+  uint64_t state = 12345;
+  const auto uniform = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  for (int i = 0; i < 200000; ++i) {
+    const double bearing = (uniform() * 2 - 1) * M_PI, range = 0.05 + 10 * uniform();
+    check(range * std::cos(bearing), range * std::sin(bearing));
+  }
+  EXPECT_GT(answered, 60000);
+  const int random_deferred = deferred;
+  // Each bin edge (column k·stride) and both edges of the field of view, exactly and a hair off.
+  for (int k = 0; k <= scan.bins(); ++k) {
+    const double tangent = (scan.cx - k * scan.stride) / scan.fx;
+    for (const double nudge : {-1e-13, 0.0, 1e-13}) check(2.0, 2.0 * (tangent + nudge));
+  }
+  for (const double side : {-1.0, 1.0}) {
+    for (const double nudge : {-1e-12, 0.0, 1e-12}) {
+      const double edge = side * (camera.hfov_rad / 2 + nudge);
+      check(std::cos(edge), std::sin(edge));
+    }
+  }
+  EXPECT_GT(deferred - random_deferred, scan.bins());
+  check(0.0, 0.0);
+  check(-1.0, 0.0);
 }
 
 TEST(ValueMap, ConeConfidenceFollowsTheFormula) {

@@ -77,6 +77,22 @@ int ViewScan::bin_of(double relative_bearing) const {
   return std::clamp(static_cast<int>(std::floor(u / stride)), 0, bins() - 1);
 }
 
+int ViewScan::clear_bin_of(double forward, double left) const {
+  // atan2 and tan are within an ulp or two, so bin_of's column differs from cx − fx·left/forward
+  // by some 1e-12 px and its bearing from atan(left/forward) by some 1e-15 rad: margins of
+  // 1e-6 px and 1e-9 (relative, on the tangent) leave no rounding able to cross an edge.
+  constexpr double kColumnMargin = 1e-6, kEdgeMargin = 1e-9;
+  if (!(forward > 0)) return kUndecided;
+  const double tangent = left / forward;
+  const double off_axis = std::abs(tangent);
+  if (off_axis > tan_half_fov * (1 + kEdgeMargin)) return -1;
+  if (off_axis >= tan_half_fov * (1 - kEdgeMargin)) return kUndecided;
+  const double column = (cx - fx * tangent) / stride;
+  const double below = std::floor(column);
+  if (column - below < kColumnMargin || below + 1 - column < kColumnMargin) return kUndecided;
+  return std::clamp(static_cast<int>(below), 0, bins() - 1);
+}
+
 ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, const Pose3& pose,
                     const MapConfig& config) {
   const int stride = config.depth_stride;
@@ -89,6 +105,7 @@ ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_m
   scan.cx = camera.cx;
   scan.fx = camera.fx;
   scan.stride = stride;
+  scan.tan_half_fov = std::tan(camera.hfov_rad / 2);
   const int bins = std::max(1, camera.width / stride);
   std::vector<float> farthest_return(bins, 0.0f);
   std::vector<float> nearest_obstacle(bins, std::numeric_limits<float>::infinity());
@@ -106,9 +123,10 @@ ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_m
       const double dx = p.x() - pose.x, dy = p.y() - pose.y;
       const double forward = dx * cos_yaw + dy * sin_yaw;
       const double left = -dx * sin_yaw + dy * cos_yaw;
-      const double range = std::hypot(forward, left);
-      const int bin = scan.bin_of(std::atan2(left, forward));
+      int bin = scan.clear_bin_of(forward, left);
+      if (bin == ViewScan::kUndecided) bin = scan.bin_of(std::atan2(left, forward));
       if (bin < 0) continue;
+      const double range = std::hypot(forward, left);
       farthest_return[bin] = std::max(farthest_return[bin], static_cast<float>(range));
       if (p.z() >= config.obstacle_min_height_m && p.z() <= config.obstacle_max_height_m) {
         nearest_obstacle[bin] = std::min(nearest_obstacle[bin], static_cast<float>(range));
@@ -121,20 +139,22 @@ ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_m
 }
 
 namespace {
-// Whether a direction lies outside the view cone by more than a margin, without atan2: most
-// of the cone's bounding box is outside it, and those cells need no bearing. The margin
-// (1 mrad) dwarfs the rounding of both tests, so a cell it rejects bin_of rejects too.
-class ConeTest {
+// A cell's direction in the heading's frame, and whether it lies outside the view cone by more
+// than a margin, without atan2: most of the cone's bounding box is outside it, and those cells
+// need no bearing. The margin (1 mrad) dwarfs the rounding of both tests, so a cell it rejects
+// bin_of rejects too.
+class HeadingFrame {
  public:
-  ConeTest(double yaw, double half_fov)
+  HeadingFrame(double yaw, double half_fov)
       : cos_yaw_(std::cos(yaw)),
         sin_yaw_(std::sin(yaw)),
         usable_(half_fov + 2 * kMarginRad < M_PI / 2),
         tan_edge_(usable_ ? std::tan(half_fov + kMarginRad) : 0) {}
-  bool surely_outside(double dx, double dy) const {
+  double forward(double dx, double dy) const { return dx * cos_yaw_ + dy * sin_yaw_; }
+  double left(double dx, double dy) const { return -dx * sin_yaw_ + dy * cos_yaw_; }
+  bool surely_outside(double dx, double dy, double forward, double left) const {
     if (!usable_ || (dx == 0 && dy == 0)) return false;  // atan2(0, 0) is 0: the heading's own cell
-    const double forward = dx * cos_yaw_ + dy * sin_yaw_, lateral = -dx * sin_yaw_ + dy * cos_yaw_;
-    return forward <= 0 || std::abs(lateral) > forward * tan_edge_;
+    return forward <= 0 || std::abs(left) > forward * tan_edge_;
   }
 
  private:
@@ -165,19 +185,25 @@ std::vector<VisibleCell> visible_cells(const ViewScan& scan, const GridTransform
   const int c0 = std::max(0, lo.col), c1 = std::min(cols - 1, hi.col);
   const float half_cell = static_cast<float>(transform.resolution / 2);
   out.reserve(static_cast<size_t>(std::max(0, r1 - r0 + 1)) * std::max(0, c1 - c0 + 1) / 2);
-  const ConeTest cone(scan.yaw, scan.hfov_rad / 2);
+  const HeadingFrame heading(scan.yaw, scan.hfov_rad / 2);
+  const auto bearing_of = [&](double cx, double cy) { return wrap_angle(std::atan2(cy, cx) - scan.yaw); };
   for (int r = r0; r <= r1; ++r) {
     const double cy = transform.origin_y + (r + 0.5) * transform.resolution - scan.y;
     for (int c = c0; c <= c1; ++c) {
       const double cx = transform.origin_x + (c + 0.5) * transform.resolution - scan.x;
+      const double forward = heading.forward(cx, cy), left = heading.left(cx, cy);
+      if (heading.surely_outside(cx, cy, forward, left)) continue;
       const float range = static_cast<float>(std::hypot(cx, cy));
-      if (range > reach || cone.surely_outside(cx, cy)) continue;
-      const double bearing = wrap_angle(std::atan2(cy, cx) - scan.yaw);
-      const int bin = scan.bin_of(bearing);
+      if (range > reach) continue;
+      // The bearing (an atan2) only for the cells that are kept or near a bin's edge.
+      std::optional<double> bearing;
+      int bin = scan.clear_bin_of(forward, left);
+      if (bin == ViewScan::kUndecided) bin = scan.bin_of(*(bearing = bearing_of(cx, cy)));
       if (bin < 0) continue;
       const float bin_reach = scan.reach_m[bin];
       if (range > bin_reach + half_cell) continue;  // occluded or beyond what the view reached
-      out.push_back(VisibleCell{Cell{r, c}, range, static_cast<float>(bearing), range < bin_reach - half_cell});
+      if (!bearing) bearing = bearing_of(cx, cy);
+      out.push_back(VisibleCell{Cell{r, c}, range, static_cast<float>(*bearing), range < bin_reach - half_cell});
     }
   }
   return out;

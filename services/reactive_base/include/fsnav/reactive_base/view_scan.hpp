@@ -58,12 +58,19 @@ struct ViewScan {
   double cx = 0;
   double fx = 0;
   int stride = 1;
+  double tan_half_fov = 0;  // tan(hfov_rad / 2), for clear_bin_of
   std::vector<float> reach_m;                 // per bearing bin: free up to here, occluded beyond
   std::vector<Eigen::Vector2d> obstacle_xy;   // points in the obstacle height band
 
   int bins() const { return static_cast<int>(reach_m.size()); }
   // Bin of a bearing relative to the heading, or -1 outside the field of view.
   int bin_of(double relative_bearing) const;
+  // bin_of for a direction in the heading's frame (`forward`, `left` of the heading) without
+  // atan2 and tan: the bearing's tangent is left/forward. Where that lies within a margin of
+  // a bin's edge or of the field of view's (far wider than the rounding of atan2, tan and the
+  // heading's subtraction) the answer is kUndecided, and the caller takes bin_of of its bearing.
+  static constexpr int kUndecided = -2;
+  int clear_bin_of(double forward, double left) const;
 };
 
 // Depth in millimetres (0 = no return) seen from `pose`. The caller validated the view.
