@@ -1,5 +1,6 @@
 fsnav_test(reactive maps LIBS fsnav_reactive_base)
 fsnav_test(reactive frontiers LIBS fsnav_reactive_base)
+fsnav_test(reactive frontier_identity LIBS fsnav_reactive_base OpenCV::core OpenCV::imgproc)
 fsnav_test(reactive planner LIBS fsnav_reactive_base)
 fsnav_test(reactive triggers LIBS fsnav_reactive_base)
 fsnav_test(reactive objects LIBS fsnav_reactive_base)

@@ -5,7 +5,10 @@
 namespace fsnav::reactive_base {
 
 OccupancyMap::OccupancyMap(const GridTransform& transform, int rows, int cols, double agent_radius_m)
-    : transform_(transform), state_(rows, cols, CellState::Unknown), inflation_(rows, cols, 0) {
+    : transform_(transform),
+      state_(rows, cols, CellState::Unknown),
+      inflation_(rows, cols, 0),
+      candidate_slot_(rows, cols, 0) {
   const double radius_cells = agent_radius_m / transform.resolution;
   const int reach = static_cast<int>(std::ceil(radius_cells));
   for (int dr = -reach; dr <= reach; ++dr) {
@@ -32,6 +35,33 @@ void OccupancyMap::set_state(const Cell& c, CellState s) {
   if (current == CellState::Obstacle) stamp_inflation(c, -1);
   if (s == CellState::Obstacle) stamp_inflation(c, +1);
   current = s;
+  // A candidate depends on its own state and on its 4-neighbours' being unknown.
+  update_candidate(c);
+  for (const Cell& n : {Cell{c.row - 1, c.col}, Cell{c.row + 1, c.col}, Cell{c.row, c.col - 1}, Cell{c.row, c.col + 1}})
+    if (state_.contains(n)) update_candidate(n);
+}
+
+bool OccupancyMap::touches_unknown(const Cell& c) const {
+  for (const Cell& n : {Cell{c.row - 1, c.col}, Cell{c.row + 1, c.col}, Cell{c.row, c.col - 1}, Cell{c.row, c.col + 1}})
+    if (state_.contains(n) && state_[n] == CellState::Unknown) return true;
+  return false;
+}
+
+void OccupancyMap::update_candidate(const Cell& c) {
+  int32_t& slot = candidate_slot_[c];
+  const bool candidate = state_[c] == CellState::Free && touches_unknown(c);
+  if (candidate == (slot > 0)) return;
+  if (candidate) {
+    candidates_.push_back(c);
+    slot = static_cast<int32_t>(candidates_.size());
+    return;
+  }
+  // Swap-remove: the last candidate takes this one's place.
+  const Cell last = candidates_.back();
+  candidates_[static_cast<size_t>(slot - 1)] = last;
+  candidate_slot_[last] = slot;
+  candidates_.pop_back();
+  slot = 0;
 }
 
 void OccupancyMap::mark_obstacle(const Cell& cell) {

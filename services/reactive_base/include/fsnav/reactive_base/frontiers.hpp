@@ -1,6 +1,6 @@
 #pragma once
-// Frontiers: connected runs of explored free cells that touch unknown space (OpenCV
-// connected components), at least a minimum size, each with a waypoint at the arc-length
+// Frontiers: connected runs of explored free cells that touch unknown space (8-connected
+// runs, kept cell by cell as the map changes), at least a minimum size, each with a waypoint at the arc-length
 // midpoint of the run. A tracker keeps ids and discovery keyframes across steps.
 #include <Eigen/Core>
 
