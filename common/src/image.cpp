@@ -59,21 +59,42 @@ std::vector<uint8_t> encode_png16(const std::vector<uint16_t>& values, int width
   return out;
 }
 
-Expected<Image, std::string> decode_image(const uint8_t* data, size_t size) {
+namespace {
+// A JPEG or PNG as an 8-bit BGR (or grey) Mat; an error names the problem.
+Expected<cv::Mat, std::string> decode_bgr(const uint8_t* data, size_t size) {
   if (data == nullptr || size == 0) return unexpected(std::string("empty image buffer"));
   const cv::Mat buffer(1, static_cast<int>(size), CV_8UC1, const_cast<uint8_t*>(data));
   cv::Mat decoded = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
   if (decoded.empty()) return unexpected(std::string("not a decodable JPEG or PNG image"));
   if (decoded.depth() != CV_8U) return unexpected(std::string("not an 8-bit image"));
   if (decoded.channels() == 4) cv::cvtColor(decoded, decoded, cv::COLOR_BGRA2BGR);
-  if (decoded.channels() == 3) cv::cvtColor(decoded, decoded, cv::COLOR_BGR2RGB);
-  return from_mat(decoded);
+  return decoded;
 }
 
-Image resize(const Image& image, int width, int height) {
+cv::Mat resized(const cv::Mat& image, int width, int height) {
   cv::Mat out;
-  cv::resize(as_mat(image), out, cv::Size(width, height), 0, 0, cv::INTER_AREA);
-  return from_mat(out);
+  cv::resize(image, out, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+  return out;
+}
+}  // namespace
+
+Expected<Image, std::string> decode_image(const uint8_t* data, size_t size) {
+  auto decoded = decode_bgr(data, size);
+  if (!decoded) return unexpected(decoded.error());
+  cv::Mat& image = decoded.value();
+  if (image.channels() == 3) cv::cvtColor(image, image, cv::COLOR_BGR2RGB);
+  return from_mat(image);
+}
+
+Image resize(const Image& image, int width, int height) { return from_mat(resized(as_mat(image), width, height)); }
+
+Expected<std::vector<uint8_t>, std::string> jpeg_thumbnail(const uint8_t* data, size_t size, int width, int height,
+                                                           int quality) {
+  auto decoded = decode_bgr(data, size);
+  if (!decoded) return unexpected(decoded.error());
+  std::vector<uint8_t> out;
+  cv::imencode(".jpg", resized(decoded.value(), width, height), out, {cv::IMWRITE_JPEG_QUALITY, quality});
+  return out;
 }
 
 Image crop(const Image& image, int x0, int y0, int x1, int y1) {

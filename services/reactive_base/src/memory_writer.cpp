@@ -52,14 +52,14 @@ bool MemoryWriter::keyframe_due() const {
 void MemoryWriter::write_keyframe(const StepInput& input, int floor, const std::vector<ObjectSighting>& context,
                                   PerceptionOutput& out) {
   std::vector<std::string> errors;
-  if (auto rgb = decode_rgb(input, errors)) {
+  if (auto thumbnail = thumbnail_jpeg(input, config_.thumbnail_width, config_.thumbnail_height, errors)) {
     KeyframeWrite k;
     k.keyframe_id = ++keyframe_id_;
     k.step = robot_.step;
     k.floor = floor;
     k.pose = robot_.pose;
     k.hfov_rad = static_cast<float>(input.camera.hfov_rad);
-    k.jpeg = encode_jpeg(resize(*rgb, config_.thumbnail_width, config_.thumbnail_height));
+    k.jpeg = std::move(*thumbnail);
     k.visible_objects = context;
     k.depth = subsample_depth(input.camera, input.depth_mm, config_.depth_stride);
     last_keyframe_pose_ = robot_.pose;

@@ -27,4 +27,19 @@ std::optional<Image> decode_rgb(const StepInput& input, std::vector<std::string>
   return std::move(decoded.value());
 }
 
+std::optional<std::vector<uint8_t>> thumbnail_jpeg(const StepInput& input, int width, int height,
+                                                   std::vector<std::string>& errors) {
+  if (input.rgb.empty() || input.rgb_encoding == RgbEncoding::Rgb8) {
+    auto rgb = decode_rgb(input, errors);
+    if (!rgb) return std::nullopt;
+    return encode_jpeg(resize(*rgb, width, height));
+  }
+  auto thumbnail = jpeg_thumbnail(input.rgb.data(), input.rgb.size(), width, height);
+  if (!thumbnail) {
+    errors.push_back("rgb jpeg: " + thumbnail.error());
+    return std::nullopt;
+  }
+  return std::move(thumbnail.value());
+}
+
 }  // namespace fsnav::reactive_base

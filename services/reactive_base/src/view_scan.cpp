@@ -78,19 +78,23 @@ int ViewScan::bin_of(double relative_bearing) const {
 }
 
 int ViewScan::clear_bin_of(double forward, double left) const {
-  // atan2 and tan are within an ulp or two, so bin_of's column differs from cx − fx·left/forward
-  // by some 1e-12 px and its bearing from atan(left/forward) by some 1e-15 rad: margins of
-  // 1e-6 px and 1e-9 (relative, on the tangent) leave no rounding able to cross an edge.
+  // atan2 and tan are within an ulp or two, and so are bin_cx and bin_fx, so bin_of's column
+  // differs from (cx − fx·left/forward)/stride by some 1e-12 bins and its bearing from
+  // atan(left/forward) by some 1e-15 rad: margins of 1e-6 bins and 1e-9 (relative, on the
+  // tangent) leave no rounding able to cross an edge.
   constexpr double kColumnMargin = 1e-6, kEdgeMargin = 1e-9;
   if (!(forward > 0)) return kUndecided;
   const double tangent = left / forward;
   const double off_axis = std::abs(tangent);
   if (off_axis > tan_half_fov * (1 + kEdgeMargin)) return -1;
   if (off_axis >= tan_half_fov * (1 - kEdgeMargin)) return kUndecided;
-  const double column = (cx - fx * tangent) / stride;
-  const double below = std::floor(column);
+  const double column = bin_cx - bin_fx * tangent;
+  // A column below the margin (the image's first bin edge, or left of it) is left to bin_of;
+  // above it, truncation is floor.
+  if (!(column > kColumnMargin)) return kUndecided;
+  const int below = static_cast<int>(column);
   if (column - below < kColumnMargin || below + 1 - column < kColumnMargin) return kUndecided;
-  return std::clamp(static_cast<int>(below), 0, bins() - 1);
+  return std::min(below, bins() - 1);
 }
 
 ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, const Pose3& pose,
@@ -106,6 +110,8 @@ ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_m
   scan.fx = camera.fx;
   scan.stride = stride;
   scan.tan_half_fov = std::tan(camera.hfov_rad / 2);
+  scan.bin_cx = camera.cx / stride;
+  scan.bin_fx = camera.fx / stride;
   const int bins = std::max(1, camera.width / stride);
   std::vector<float> farthest_return(bins, 0.0f);
   std::vector<float> nearest_obstacle(bins, std::numeric_limits<float>::infinity());

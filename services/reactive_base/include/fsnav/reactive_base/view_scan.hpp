@@ -58,7 +58,10 @@ struct ViewScan {
   double cx = 0;
   double fx = 0;
   int stride = 1;
-  double tan_half_fov = 0;  // tan(hfov_rad / 2), for clear_bin_of
+  // For clear_bin_of: tan(hfov_rad / 2), and cx and fx in bins (÷ stride).
+  double tan_half_fov = 0;
+  double bin_cx = 0;
+  double bin_fx = 0;
   std::vector<float> reach_m;                 // per bearing bin: free up to here, occluded beyond
   std::vector<Eigen::Vector2d> obstacle_xy;   // points in the obstacle height band
 
