@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "fsnav/reactive_base/occupancy_map.hpp"
 #include "fsnav/reactive_base/value_map.hpp"
@@ -99,6 +101,95 @@ TEST(ViewScan, ClearBinOfIsBinOfTheBearingOrDefers) {
   EXPECT_GT(deferred - random_deferred, scan.bins());
   check(0.0, 0.0);
   check(-1.0, 0.0);
+}
+
+// The view's bins, reaches, obstacle points and visible cells are those of the direct
+// computation (a hypot, an atan2 and bin_of's tan for every depth sample and every cell of the
+// cone's box), the reference below, over poses of a furnished room at 640×480.
+struct ReferenceView {
+  std::vector<float> reach_m;
+  std::vector<VisibleCell> visible;
+};
+
+ReferenceView reference_view(const CameraModel& camera, const std::vector<uint16_t>& depth_mm, const Pose3& pose,
+                             const MapConfig& config, const ViewScan& scan, const GridTransform& t, int rows, int cols) {
+  const int stride = config.depth_stride, bins = std::max(1, camera.width / stride);
+  std::vector<float> farthest(bins, 0.0f), nearest(bins, std::numeric_limits<float>::infinity());
+  const double cos_yaw = std::cos(pose.yaw), sin_yaw = std::sin(pose.yaw);
+  for (int v = stride / 2; v < camera.height; v += stride)
+    for (int u = stride / 2; u < camera.width; u += stride) {
+      const uint16_t mm = depth_mm[static_cast<size_t>(v) * camera.width + u];
+      const double d = mm * 0.001;
+      if (mm == 0 || d < camera.min_depth_m || d > camera.max_depth_m) continue;
+      const Eigen::Vector3d p = back_project(camera, pose, u, v, d);
+      const double dx = p.x() - pose.x, dy = p.y() - pose.y;
+      const double forward = dx * cos_yaw + dy * sin_yaw, left = -dx * sin_yaw + dy * cos_yaw;
+      const int bin = scan.bin_of(std::atan2(left, forward));
+      if (bin < 0) continue;
+      const auto range = static_cast<float>(std::hypot(forward, left));
+      farthest[bin] = std::max(farthest[bin], range);
+      if (p.z() >= config.obstacle_min_height_m && p.z() <= config.obstacle_max_height_m)
+        nearest[bin] = std::min(nearest[bin], range);
+    }
+  ReferenceView out;
+  for (int b = 0; b < bins; ++b) out.reach_m.push_back(std::min(farthest[b], nearest[b]));
+  const float max_reach = *std::max_element(out.reach_m.begin(), out.reach_m.end());
+  const double reach = std::min<double>(max_reach, scan.max_range_m) + t.resolution;
+  const auto half_cell = static_cast<float>(t.resolution / 2);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      const double cx = t.origin_x + (c + 0.5) * t.resolution - pose.x, cy = t.origin_y + (r + 0.5) * t.resolution - pose.y;
+      const auto range = static_cast<float>(std::hypot(cx, cy));
+      if (range > reach) continue;
+      const double bearing = wrap_angle(std::atan2(cy, cx) - pose.yaw);
+      const int bin = scan.bin_of(bearing);
+      if (bin < 0 || range > out.reach_m[bin] + half_cell) continue;
+      out.visible.push_back(VisibleCell{Cell{r, c}, range, static_cast<float>(bearing), range < out.reach_m[bin] - half_cell});
+    }
+  return out;
+}
+
+TEST(ViewScan, SameViewAsTheDirectComputation) {
+  testing::SyntheticWorld world{8.0};
+  world.add_box(testing::Box{0, 4.0, 3.0, 4.1, 2.5});
+  world.add_box(testing::Box{5.0, 0, 5.1, 3.0, 2.5});
+  world.add_box(testing::Box{2.0, 1.0, 2.6, 1.5, 0.7});  // a table
+  world.add_box(testing::Box{6.0, 5.0, 6.4, 5.4, 0.4});  // below the obstacle band's top
+  const CameraModel camera = testing::test_camera(640, 480);
+  MapConfig config;
+  config.depth_stride = 4;
+  const GridTransform transform{0, 0, 0.05};
+  int cells = 0;
+  for (int k = 0; k < 24; ++k) {
+    const Pose3 pose{1.0 + 0.25 * (k % 13), 0.7 + 0.3 * (k % 7), 0, -3.0 + 0.27 * k};
+    const auto depth = world.render_depth(camera, pose);
+    const ViewScan scan = scan_depth(camera, depth, pose, config);
+    const std::vector<VisibleCell> visible = visible_cells(scan, transform, 160, 160);
+    const ReferenceView want = reference_view(camera, depth, pose, config, scan, transform, 160, 160);
+    ASSERT_EQ(scan.reach_m, want.reach_m) << "pose " << k;
+    ASSERT_EQ(visible.size(), want.visible.size()) << "pose " << k;
+    for (size_t i = 0; i < visible.size(); ++i) {
+      const VisibleCell &a = visible[i], &b = want.visible[i];
+      ASSERT_TRUE(a.cell == b.cell && a.range_m == b.range_m && a.bearing_rad == b.bearing_rad && a.free == b.free)
+          << "pose " << k << " cell " << i;
+    }
+    cells += static_cast<int>(visible.size());
+  }
+  EXPECT_GT(cells, 10000);
+  // Random depth, where a bin's farthest return and nearest obstacle move sample by sample
+  // (half of the frames with no obstacle band, so that the reach is the farthest return).
+  uint32_t state = 5;
+  for (int k = 0; k < 6; ++k) {
+    if (k == 3) config.obstacle_min_height_m = config.obstacle_max_height_m = 100;
+    std::vector<uint16_t> depth(static_cast<size_t>(camera.width) * camera.height);
+    for (uint16_t& mm : depth) {
+      state = state * 1664525u + 1013904223u;
+      mm = static_cast<uint16_t>(400 + (state >> 8) % 4700);
+    }
+    const Pose3 pose{4.0, 4.0, 0, 0.4 * k};
+    const ViewScan scan = scan_depth(camera, depth, pose, config);
+    ASSERT_EQ(scan.reach_m, reference_view(camera, depth, pose, config, scan, transform, 160, 160).reach_m) << k;
+  }
 }
 
 TEST(ValueMap, ConeConfidenceFollowsTheFormula) {

@@ -273,6 +273,32 @@ TEST(DetectionMask, ErosionDropsTheMasksEdgeButNotTheBoxBorder) {
   EXPECT_EQ(std::count(gone.begin(), gone.end(), uint8_t{1}), 0);
 }
 
+// Erosion against its definition, pixel by pixel, on random masks of many shapes and radii.
+TEST(DetectionMask, ErosionIsTheClippedSquaresMinimum) {
+  uint32_t state = 99;
+  const auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return state >> 8;
+  };
+  for (int trial = 0; trial < 300; ++trial) {
+    const int width = 1 + static_cast<int>(next() % 40), height = 1 + static_cast<int>(next() % 40);
+    const int px = static_cast<int>(next() % 6);
+    const uint32_t holes = 1 + next() % 12;  // one pixel in `holes` is outside
+    std::vector<uint8_t> inside(static_cast<size_t>(width) * height);
+    for (uint8_t& p : inside) p = next() % holes != 0;
+    const std::vector<uint8_t> eroded = erode_mask(inside, width, height, px);
+    for (int r = 0; r < height; ++r)
+      for (int c = 0; c < width; ++c) {
+        bool all = true;
+        for (int rr = std::max(0, r - px); rr <= std::min(height - 1, r + px); ++rr)
+          for (int cc = std::max(0, c - px); cc <= std::min(width - 1, c + px); ++cc)
+            all = all && inside[static_cast<size_t>(rr) * width + cc];
+        ASSERT_EQ(eroded[static_cast<size_t>(r) * width + c], all ? 1 : 0)
+            << width << "x" << height << " px " << px << " at " << r << "," << c;
+      }
+  }
+}
+
 // The segmenter's boundary error lets a strip of what stands in front into the mask. That strip
 // is not the object: only the object's surface becomes points.
 TEST(DetectionMask, AStripOfTheOccluderInTheMaskIsNotTheObject) {

@@ -37,28 +37,36 @@ std::vector<uint8_t> decode_mask(std::span<const uint32_t> runs, int width, int 
   return inside;
 }
 
-namespace {
-// One pass of a separable erosion, over each of `lines` lines of `length` pixels: a pixel stays
-// when every pixel of its line within `px` of it is inside (a prefix count of outside pixels
-// answers that per pixel). `at(line, k)` is the index of the k-th pixel of a line.
-template <class Index>
-void erode_lines(const std::vector<uint8_t>& in, std::vector<uint8_t>& out, int lines, int length, int px, Index&& at) {
-  std::vector<int> outside_before(static_cast<size_t>(length) + 1);
-  for (int l = 0; l < lines; ++l) {
-    for (int k = 0; k < length; ++k) outside_before[static_cast<size_t>(k) + 1] = outside_before[static_cast<size_t>(k)] + !in[at(l, k)];
-    for (int k = 0; k < length; ++k) {
-      const int lo = std::max(0, k - px), hi = std::min(length, k + px + 1);
-      out[at(l, k)] = outside_before[static_cast<size_t>(hi)] == outside_before[static_cast<size_t>(lo)];
-    }
-  }
-}
-}  // namespace
-
 std::vector<uint8_t> erode_mask(const std::vector<uint8_t>& inside, int width, int height, int px) {
   if (px <= 0) return inside;
+  // Separable: along the rows, then down the columns. Each pass slides a window of 2 px + 1
+  // pixels (clipped to the box) and counts the outside pixels in it; a pixel stays when the
+  // count is 0. The column pass moves all columns' windows down a row at a time, so both
+  // passes read the mask row by row.
   std::vector<uint8_t> rows(inside.size()), out(inside.size());
-  erode_lines(inside, rows, height, width, px, [&](int r, int c) { return static_cast<size_t>(r) * width + c; });
-  erode_lines(rows, out, width, height, px, [&](int c, int r) { return static_cast<size_t>(r) * width + c; });
+  for (int r = 0; r < height; ++r) {
+    const uint8_t* in = inside.data() + static_cast<size_t>(r) * width;
+    uint8_t* eroded = rows.data() + static_cast<size_t>(r) * width;
+    int outside = 0;
+    for (int k = 0; k < std::min(width, px + 1); ++k) outside += !in[k];
+    for (int k = 0; k < width; ++k) {
+      eroded[k] = outside == 0;
+      if (k + px + 1 < width) outside += !in[k + px + 1];
+      if (k - px >= 0) outside -= !in[k - px];
+    }
+  }
+  std::vector<int> outside(static_cast<size_t>(width), 0);
+  const auto slide = [&](int r, int delta) {
+    const uint8_t* row = rows.data() + static_cast<size_t>(r) * width;
+    for (int c = 0; c < width; ++c) outside[static_cast<size_t>(c)] += delta * !row[c];
+  };
+  for (int r = 0; r < std::min(height, px + 1); ++r) slide(r, +1);
+  for (int r = 0; r < height; ++r) {
+    uint8_t* eroded = out.data() + static_cast<size_t>(r) * width;
+    for (int c = 0; c < width; ++c) eroded[c] = outside[static_cast<size_t>(c)] == 0;
+    if (r + px + 1 < height) slide(r + px + 1, +1);
+    if (r - px >= 0) slide(r - px, -1);
+  }
   return out;
 }
 

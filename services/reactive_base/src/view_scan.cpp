@@ -97,6 +97,16 @@ int ViewScan::clear_bin_of(double forward, double left) const {
   return std::min(below, bins() - 1);
 }
 
+namespace {
+// Whether a length, given by its square, surely rounds (float(hypot)) to at most / at least a
+// threshold, without the hypot. The relative margin on the squares (1e-9) is far above the
+// rounding of the squares and of hypot (about an ulp of a double) and far below a float's
+// step, so where it decides, float(hypot) falls on the same side; elsewhere the caller takes
+// the hypot. Most of a view's lengths are decided, and need no hypot.
+bool surely_shorter(double squared, double threshold) { return squared < threshold * threshold * (1 - 1e-9); }
+bool surely_longer(double squared, double threshold) { return squared > threshold * threshold * (1 + 1e-9); }
+}  // namespace
+
 ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, const Pose3& pose,
                     const MapConfig& config) {
   const int stride = config.depth_stride;
@@ -132,12 +142,17 @@ ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_m
       int bin = scan.clear_bin_of(forward, left);
       if (bin == ViewScan::kUndecided) bin = scan.bin_of(std::atan2(left, forward));
       if (bin < 0) continue;
-      const double range = std::hypot(forward, left);
-      farthest_return[bin] = std::max(farthest_return[bin], static_cast<float>(range));
-      if (p.z() >= config.obstacle_min_height_m && p.z() <= config.obstacle_max_height_m) {
-        nearest_obstacle[bin] = std::min(nearest_obstacle[bin], static_cast<float>(range));
-        scan.obstacle_xy.emplace_back(p.x(), p.y());
+      // The range (a hypot) only when it may move the bin's farthest return or nearest obstacle.
+      const double squared = forward * forward + left * left;
+      const bool obstacle = p.z() >= config.obstacle_min_height_m && p.z() <= config.obstacle_max_height_m;
+      const bool farther = !surely_shorter(squared, farthest_return[bin]);
+      const bool nearer = obstacle && !surely_longer(squared, nearest_obstacle[bin]);
+      if (farther || nearer) {
+        const float range = static_cast<float>(std::hypot(forward, left));
+        farthest_return[bin] = std::max(farthest_return[bin], range);
+        if (obstacle) nearest_obstacle[bin] = std::min(nearest_obstacle[bin], range);
       }
+      if (obstacle) scan.obstacle_xy.emplace_back(p.x(), p.y());
     }
   }
   for (int b = 0; b < bins; ++b) scan.reach_m[b] = std::min(farthest_return[b], nearest_obstacle[b]);
@@ -199,17 +214,25 @@ std::vector<VisibleCell> visible_cells(const ViewScan& scan, const GridTransform
       const double cx = transform.origin_x + (c + 0.5) * transform.resolution - scan.x;
       const double forward = heading.forward(cx, cy), left = heading.left(cx, cy);
       if (heading.surely_outside(cx, cy, forward, left)) continue;
-      const float range = static_cast<float>(std::hypot(cx, cy));
-      if (range > reach) continue;
-      // The bearing (an atan2) only for the cells that are kept or near a bin's edge.
+      // The range (a hypot) and the bearing (an atan2) only for the cells that are kept or
+      // near an edge: a range surely beyond a threshold (the same as float(hypot) beyond it)
+      // rejects the cell.
+      const double squared = cx * cx + cy * cy;
+      if (surely_longer(squared, reach)) continue;
+      std::optional<float> range;
+      const auto range_of = [&] { return static_cast<float>(std::hypot(cx, cy)); };
+      if (!surely_shorter(squared, reach) && *(range = range_of()) > reach) continue;
       std::optional<double> bearing;
       int bin = scan.clear_bin_of(forward, left);
       if (bin == ViewScan::kUndecided) bin = scan.bin_of(*(bearing = bearing_of(cx, cy)));
       if (bin < 0) continue;
       const float bin_reach = scan.reach_m[bin];
-      if (range > bin_reach + half_cell) continue;  // occluded or beyond what the view reached
+      const float seen_up_to = bin_reach + half_cell;
+      if (surely_longer(squared, seen_up_to)) continue;  // occluded or beyond what the view reached
+      if (!range) range = range_of();
+      if (*range > seen_up_to) continue;
       if (!bearing) bearing = bearing_of(cx, cy);
-      out.push_back(VisibleCell{Cell{r, c}, range, static_cast<float>(*bearing), range < bin_reach - half_cell});
+      out.push_back(VisibleCell{Cell{r, c}, *range, static_cast<float>(*bearing), *range < bin_reach - half_cell});
     }
   }
   return out;
