@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
+#include "fsnav/reactive_base/grid.hpp"
 #include "fsnav/reactive_base/occupancy_map.hpp"
 #include "fsnav/reactive_base/value_map.hpp"
 #include "fsnav/reactive_base/view_scan.hpp"
@@ -190,6 +192,24 @@ TEST(ViewScan, SameViewAsTheDirectComputation) {
     const ViewScan scan = scan_depth(camera, depth, pose, config);
     ASSERT_EQ(scan.reach_m, reference_view(camera, depth, pose, config, scan, transform, 160, 160).reach_m) << k;
   }
+}
+
+// A grid in calloc'd storage: zero and other fills, a deep copy, a move that leaves it empty.
+TEST(Grid, FillsCopiesAndMovesItsCells) {
+  Grid<FusedValue> zero(300, 400, FusedValue{});
+  EXPECT_EQ(zero[(Cell{299, 399})].confidence, 0.0f);
+  Grid<uint16_t> seven(3, 5, 7);
+  EXPECT_EQ(seven[(Cell{2, 4})], 7);
+  seven[Cell{1, 1}] = 9;
+  Grid<uint16_t> copy = seven;
+  copy[Cell{1, 1}] = 3;
+  EXPECT_EQ(seven[(Cell{1, 1})], 9);
+  EXPECT_EQ(copy[(Cell{0, 0})], 7);
+  Grid<uint16_t> moved = std::move(copy);
+  EXPECT_EQ(moved[(Cell{1, 1})], 3);
+  EXPECT_EQ(copy.rows(), 0);  // NOLINT(bugprone-use-after-move): the moved-from grid is empty
+  copy = seven;
+  EXPECT_EQ(copy[(Cell{1, 1})], 9);
 }
 
 TEST(ValueMap, ConeConfidenceFollowsTheFormula) {

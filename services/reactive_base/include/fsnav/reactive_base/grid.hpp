@@ -1,6 +1,13 @@
 #pragma once
 // A dense row-major 2-D grid over a floor's GridTransform.
-#include <vector>
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <iterator>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
 
 #include "fsnav/common/geometry.hpp"
 
@@ -31,11 +38,29 @@ struct CellBounds {
   }
 };
 
+// The cells live in calloc'd storage: a floor's grids (tens of MB at 60 m and 5 cm) come as
+// fresh zero pages from the kernel, so the cells a floor never reaches cost neither a fill nor
+// a page, where a vector wrote every cell once more. A fill other than all-zero bytes is written.
 template <class T>
 class Grid {
+  static_assert(std::is_trivially_copyable_v<T>, "a grid's cells are plain values");
+
  public:
   Grid() = default;
-  Grid(int rows, int cols, T fill) : rows_(rows), cols_(cols), data_(static_cast<size_t>(rows) * cols, fill) {}
+  Grid(int rows, int cols, T fill) : rows_(rows), cols_(cols), data_(allocate(size())) {
+    if (!all_zero_bytes(fill)) std::fill_n(data_.get(), size(), fill);
+  }
+  Grid(const Grid& other) : rows_(other.rows_), cols_(other.cols_), data_(allocate(size())) {
+    std::copy_n(other.data(), size(), data_.get());
+  }
+  Grid(Grid&& other) noexcept
+      : rows_(std::exchange(other.rows_, 0)), cols_(std::exchange(other.cols_, 0)), data_(std::move(other.data_)) {}
+  Grid& operator=(Grid other) noexcept {
+    std::swap(rows_, other.rows_);
+    std::swap(cols_, other.cols_);
+    std::swap(data_, other.data_);
+    return *this;
+  }
 
   int rows() const { return rows_; }
   int cols() const { return cols_; }
@@ -43,13 +68,28 @@ class Grid {
   T& operator[](const Cell& c) { return data_[index(c)]; }
   const T& operator[](const Cell& c) const { return data_[index(c)]; }
   size_t index(const Cell& c) const { return static_cast<size_t>(c.row) * cols_ + c.col; }
-  T* data() { return data_.data(); }
-  const T* data() const { return data_.data(); }
+  T* data() { return data_.get(); }
+  const T* data() const { return data_.get(); }
 
  private:
+  struct Free {
+    void operator()(T* p) const { std::free(p); }
+  };
+  size_t size() const { return static_cast<size_t>(rows_) * static_cast<size_t>(cols_); }
+  static std::unique_ptr<T[], Free> allocate(size_t n) {
+    void* p = std::calloc(std::max<size_t>(n, 1), sizeof(T));
+    if (p == nullptr) throw std::bad_alloc();
+    return std::unique_ptr<T[], Free>(static_cast<T*>(p));
+  }
+  static bool all_zero_bytes(const T& value) {
+    unsigned char bytes[sizeof(T)];
+    std::memcpy(bytes, &value, sizeof(T));
+    return std::all_of(std::begin(bytes), std::end(bytes), [](unsigned char b) { return b == 0; });
+  }
+
   int rows_ = 0;
   int cols_ = 0;
-  std::vector<T> data_;
+  std::unique_ptr<T[], Free> data_;
 };
 
 }  // namespace fsnav::reactive_base
