@@ -201,16 +201,28 @@ void expect_rising_clock(const std::vector<json>& clocks, size_t episodes) {
   EXPECT_LT(resets, episodes) << "the decoded clock falls more often than episodes start";
 }
 
+// `records` in the order the run wrote them. The reader waits until it has matched the stack's
+// writers, but a writer matches the reader only when the foreign reader's announcement reaches
+// its own participant, and the trace topic is volatile: the run's first episode may pass before
+// the base's trace writer has matched (seen in session 14, once the base's first steps got
+// faster: 245 traces decoded, none of the first episode). Only the first episode may be missing;
+// a gap anywhere later is a loss.
 void expect_traces_of_the_run(const std::vector<json>& traces, const std::vector<fsnav::eval::EpisodeRecord>& records) {
   std::map<std::string, std::vector<long>> steps_of;  // "<arm>/<episode>" -> decoded steps in order
   for (const auto& t : traces) steps_of[t["episode_id"].get<std::string>()].push_back(t["step"].get<long>());
-  for (const auto& r : records) {
+  for (size_t i = 0; i < records.size(); ++i) {
+    const auto& r = records[i];
+    if (i == 0 && !steps_of.count(r.key())) continue;  // before the trace writer matched the reader
     ASSERT_TRUE(steps_of.count(r.key())) << "no step trace carries " << r.key();
     const auto& steps = steps_of[r.key()];
     EXPECT_TRUE(std::is_sorted(steps.begin(), steps.end())) << r.key() << ": steps out of order";
     EXPECT_LE(steps.back(), r.steps) << r.key();
   }
-  EXPECT_EQ(steps_of.size(), records.size()) << "step traces with ids that are no <arm>/<episode> of the run";
+  for (const auto& [id, steps] : steps_of) {
+    const bool of_the_run = std::any_of(records.begin(), records.end(), [&](const auto& r) { return r.key() == id; });
+    EXPECT_TRUE(of_the_run) << "step traces with the id " << id << ", no <arm>/<episode> of the run";
+  }
+  EXPECT_GE(steps_of.size() + 1, records.size()) << "step traces of more than the first episode missing";
 }
 
 void expect_result_equals_record(const json& result, const fsnav::eval::EpisodeRecord& r) {
