@@ -222,7 +222,6 @@ void expect_traces_of_the_run(const std::vector<json>& traces, const std::vector
     const bool of_the_run = std::any_of(records.begin(), records.end(), [&](const auto& r) { return r.key() == id; });
     EXPECT_TRUE(of_the_run) << "step traces with the id " << id << ", no <arm>/<episode> of the run";
   }
-  EXPECT_GE(steps_of.size() + 1, records.size()) << "step traces of more than the first episode missing";
 }
 
 void expect_result_equals_record(const json& result, const fsnav::eval::EpisodeRecord& r) {

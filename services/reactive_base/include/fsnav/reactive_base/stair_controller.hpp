@@ -35,8 +35,9 @@ class StairController {
   bool active() const { return run_.phase != StairPhase::Idle; }
   bool climbing() const { return run_.phase == StairPhase::Climb; }
   // The floor the base would take known stairs to on a floor stall: the nearest one it has not
-  // been on; failing that, after a stall by gain or frontiers, the nearest visited floor left
-  // for lack of a cue (floors on the way count by the one they lead to). None while on a run.
+  // been on; failing that, when this floor has no frontier left or stalled by its gain with no
+  // cue left, the nearest visited floor left for lack of a cue (floors on the way count by the
+  // one they lead to). None while on a run.
   std::optional<int> base_floor_choice() const;
 
  private:
