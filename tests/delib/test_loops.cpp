@@ -116,6 +116,15 @@ class Loops : public ::testing::Test {
     return t;
   }
 
+  // A floor stall on floor 0, as the base lists the floors: this one visited, floor 1 only
+  // seen from a stair, and whether the base's floor rule would go there now (`floor_1_open`).
+  static dds::Sample<fsnav_msg_Trigger> floor_stall(long step, bool floor_1_open = true) {
+    auto t = trigger(fsnav_msg_TRIGGER_FLOOR_STALL, step);
+    const std::vector<fsnav_msg_FloorInfo> floors{{0, 40.0f, 2, false, false}, {1, 0.0f, 0, false, floor_1_open}};
+    dds::assign_sequence(t->floors, floors);
+    return t;
+  }
+
   static int images(const vlm::CompleteRequest& r) {
     int n = 0;
     for (const auto& p : r.parts()) n += p.has_image() ? 1 : 0;
@@ -359,7 +368,7 @@ TEST_F(Loops, RecoveryWithoutTheCurrentViewFallsBack) {
 
 TEST_F(Loops, FloorChangeIsOneTextCallOnTheFloorPurpose) {
   model_.replies.push_back(json_reply(R"({"move":"up","stair":"S1","reason":"bedrooms upstairs"})"));
-  const Decision d = deliberator().handle(*trigger(fsnav_msg_TRIGGER_FLOOR_STALL, 200));
+  const Decision d = deliberator().handle(*floor_stall(200));
   EXPECT_EQ(d.kind, fsnav_msg_COMMAND_CHANGE_FLOOR);
   EXPECT_EQ(d.target_floor, 1);
   const auto& r = model_.requests[0];
@@ -375,12 +384,36 @@ TEST_F(Loops, FloorChangeIsOneTextCallOnTheFloorPurpose) {
 
 TEST_F(Loops, FloorChangeToTheSameOrUnknownFloorIsRejected) {
   model_.replies.push_back(json_reply(R"({"move":"up","stair":"S5"})"));
-  EXPECT_EQ(deliberator().handle(*trigger(fsnav_msg_TRIGGER_FLOOR_STALL, 200)).fallback, fsnav_msg_FALLBACK_UNPARSABLE);
+  EXPECT_EQ(deliberator().handle(*floor_stall(200)).fallback, fsnav_msg_FALLBACK_UNPARSABLE);
   model_.replies.push_back(json_reply(R"({"move":"down","stair":"S1"})"));
-  EXPECT_EQ(deliberator_->handle(*trigger(fsnav_msg_TRIGGER_FLOOR_STALL, 220)).fallback, fsnav_msg_FALLBACK_UNPARSABLE)
+  EXPECT_EQ(deliberator_->handle(*floor_stall(220)).fallback, fsnav_msg_FALLBACK_UNPARSABLE)
       << "S1 leads up";
   model_.replies.push_back(json_reply(R"({"move":"stay"})"));
-  EXPECT_EQ(deliberator_->handle(*trigger(fsnav_msg_TRIGGER_FLOOR_STALL, 240)).fallback, fsnav_msg_FALLBACK_DECLINED);
+  EXPECT_EQ(deliberator_->handle(*floor_stall(240)).fallback, fsnav_msg_FALLBACK_DECLINED);
+}
+
+TEST_F(Loops, FloorChangeOffersOnlyTheFloorsTheBaseWouldGoTo) {
+  // Floor 1 visited and left while the current floor still shows a cue: the base would not go
+  // back, so it is no choice, though the model still reads what it holds.
+  auto stalled = floor_stall(200, false);
+  stalled->floors._buffer[1].explored_m2 = 30.0f;
+  stalled->floors._buffer[1].frontier_count = 4;
+  EXPECT_EQ(deliberator().handle(*stalled).fallback, fsnav_msg_FALLBACK_EMPTY_MEMORY);
+  EXPECT_TRUE(model_.requests.empty()) << "no call with nothing to choose";
+
+  // With a third floor open (not visited), that one is the only stair offered.
+  const std::vector<fsnav_msg_FloorInfo> three{{0, 40.0f, 2, false, false}, {1, 30.0f, 4, false, false}, {2, 0.0f, 0, false, true}};
+  dds::assign_sequence(stalled->floors, three);
+  stalled->step = 220;
+  model_.replies.push_back(json_reply(R"({"move":"up","stair":"S1"})"));
+  const Decision d = deliberator_->handle(*stalled);
+  EXPECT_EQ(d.kind, fsnav_msg_COMMAND_CHANGE_FLOOR);
+  EXPECT_EQ(d.target_floor, 2) << "S1 is the stair toward floor 2, not floor 1";
+  ASSERT_EQ(model_.requests.size(), 1u);
+  ASSERT_EQ(model_.requests[0].context().candidates_size(), 1);
+  EXPECT_EQ(model_.requests[0].context().candidates(0).floor(), 2);
+  EXPECT_NE(text(model_.requests[0]).find("not a choice now:\n- floor 1: 30 m² explored"), std::string::npos)
+      << text(model_.requests[0]);
 }
 
 TEST_F(Loops, DecisionBecomesACommandSample) {

@@ -50,7 +50,7 @@ TEST(DeliberatorService, AnswersWithTheFallbackCauseWhenMemoryAndProxyAreAbsent)
   dds::assign(floor_stall->episode_id, "ep-1");
   floor_stall->step = 100;
   floor_stall->kind = fsnav_msg_TRIGGER_FLOOR_STALL;
-  const std::vector<fsnav_msg_FloorInfo> floors{{0, 40.0f, 0, true}, {1, 10.0f, 3, false}};
+  const std::vector<fsnav_msg_FloorInfo> floors{{0, 40.0f, 0, true, false}, {1, 10.0f, 3, false, true}};
   dds::assign_sequence(floor_stall->floors, floors);
   auto command = requester.call(*floor_stall, 10s);
   ASSERT_TRUE(command) << dds::to_string(command.error());

@@ -333,7 +333,7 @@ TEST(DeliberatorWithSimProxy, FloorChangeOnTheFloorCap) {
   ASSERT_TRUE(driver.wait_for_memory() && driver.wait_for_deliberator()) << stack.logs();
 
   auto stalled = driver.trigger(fsnav_msg_TRIGGER_FLOOR_STALL, 50, 0, s.start.x(), s.start.y(), 0.0);
-  const std::vector<fsnav_msg_FloorInfo> floors{{0, 40.0f, 0, true}, {1, 0.0f, 0, false}};
+  const std::vector<fsnav_msg_FloorInfo> floors{{0, 40.0f, 0, true, false}, {1, 0.0f, 0, false, true}};
   dds::assign_sequence(stalled->floors, floors);
   auto command = driver.deliberate(stalled);
   ASSERT_TRUE(command) << dds::to_string(command.error()) << stack.logs();

@@ -2,6 +2,8 @@
 // and a failed stair failed on its own floor.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "fsnav/reactive_base/stair_controller.hpp"
 #include "shipped_config.hpp"
 
@@ -66,6 +68,36 @@ TEST(StairController, AFloorWithACueLeftIsNotLeftForAFloorLeftWithout) {
   upstairs.frontiers = {cue};
   upstairs.last_stall = FloorStallCause::NoValue;
   EXPECT_EQ(f.stairs.base_floor_choice(), std::nullopt) << "left for lack of a cue: trading places";
+}
+
+// The floors the slow layer's floor decision is offered are the ones this rule would take a
+// stair toward: the floor it came from only when this floor may be left for it. Offering it
+// always let the model send the robot back from the goal's floor (hm3d-like cross-floor, full:
+// all 28 floor commands given on the goal's floor went to a floor already visited).
+TEST(StairController, OpenFloorsAreTheFloorsItsRuleWouldTake) {
+  Floors f({{Eigen::Vector2d(4, 0), 1}});
+  EXPECT_EQ(f.stairs.open_floors(), std::set<int>{1}) << "not visited yet";
+  f.maps.here().last_stall = FloorStallCause::NoValue;
+  f.robot.step = 200;
+  f.robot.pose = Pose3{4, 0, 3.0, 0};
+  EXPECT_FALSE(f.maps.update_floor(ActionKind::MoveForward));
+  f.robot.pose = Pose3{4.25, 0, 3.0, 0};
+  ASSERT_TRUE(f.maps.update_floor(ActionKind::MoveForward));
+  FloorState& upstairs = f.maps.here();
+  const double no_cue = testing::shipped_config().triggers.floor_stall_value_below;
+  Frontier cue, dull;
+  cue.value = no_cue + 0.2;
+  dull.value = no_cue - 0.05;
+  upstairs.frontiers = {dull, cue};
+  upstairs.last_stall = FloorStallCause::NoGain;
+  EXPECT_TRUE(f.stairs.open_floors().empty()) << "a cue is left here: the floor below is no choice";
+  upstairs.frontiers = {dull};
+  EXPECT_EQ(f.stairs.open_floors(), std::set<int>{0});
+  upstairs.frontiers.clear();
+  upstairs.last_stall = FloorStallCause::NoFrontier;
+  EXPECT_EQ(f.stairs.open_floors(), std::set<int>{0});
+  ASSERT_TRUE(f.stairs.start(0));
+  EXPECT_TRUE(f.stairs.open_floors().empty()) << "on a run";
 }
 
 TEST(StairController, AStairToNoWantedFloorIsNotTaken) {

@@ -4,7 +4,11 @@
 // or took (the base's trigger lists both), each reached by going up or down: "stair S1", "S2",
 // ... in floor order. Each is described by what the memory holds of it (rooms seen, objects
 // seen) and by the base's view of it (explored area, frontiers left: the explored fraction).
-// The model chooses "stay", or "up"/"down" by a named stair.
+// The model chooses "stay", or "up"/"down" by a named stair. Only the floors the base's floor
+// rule would take a stair toward now are offered (FloorInfo.open): a visited floor that this one
+// may not be left for (it still shows a cue) is listed as known, not as a choice. A model that
+// weighs rooms seen sends the robot back to the floor it came from, where those rooms were
+// searched, far more often than it finds a goal there (docs/slow_layer.md, "Floor change").
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -68,11 +72,18 @@ Decision run_floor_change(const LoopContext& loop) {
   }
   const int here = static_cast<int>(t.floor);
   std::vector<StairOption> options;
+  std::string not_offered;
   for (const auto& [floor, f] : floors) {
-    if (floor != here) options.push_back({fmt::format("S{}", options.size() + 1), floor > here ? "up" : "down", floor});
+    if (floor == here) continue;
+    if (f.base && f.base->open) {
+      options.push_back({fmt::format("S{}", options.size() + 1), floor > here ? "up" : "down", floor});
+    } else {
+      not_offered += "- " + summary_text(floor, f) + "\n";
+    }
   }
   if (options.empty()) {
-    return fallback(decision, fsnav_msg_FALLBACK_EMPTY_MEMORY, fmt::format("{} floor(s) known: nothing to choose", floors.size()));
+    return fallback(decision, fsnav_msg_FALLBACK_EMPTY_MEMORY,
+                    fmt::format("{} floor(s) known, none open from here: nothing to choose", floors.size()));
   }
   vlm::CompleteRequest request = loop.request();
   const std::string here_text = summary_text(here, floors[here]);
@@ -86,6 +97,7 @@ Decision run_floor_change(const LoopContext& loop) {
     c->set_floor(o.floor);
     c->set_description(fmt::format("go {} to {}", o.move, text));
   }
+  if (!not_offered.empty()) listing += "Also known, not a choice now:\n" + not_offered;
   auto values = loop.prompt_values();
   values["current_floor"] = std::to_string(here);
   values["floors"] = listing;

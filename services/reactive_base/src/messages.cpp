@@ -149,7 +149,7 @@ void fill_trigger(fsnav_msg_Trigger& out, const std::string& episode_id, const T
   dds::resize_sequence(out.floors, floors);
   for (size_t i = 0; i < floors; ++i) {
     const FloorSummary& f = e.floors[i];
-    out.floors._buffer[i] = fsnav_msg_FloorInfo{f.floor, f.explored_m2, f.frontier_count, f.exhausted};
+    out.floors._buffer[i] = fsnav_msg_FloorInfo{f.floor, f.explored_m2, f.frontier_count, f.exhausted, f.open};
   }
   std::vector<float> tried(e.tried_headings_rad.end() - std::min<size_t>(e.tried_headings_rad.size(), 8),
                            e.tried_headings_rad.end());

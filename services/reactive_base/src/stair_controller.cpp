@@ -122,24 +122,28 @@ std::optional<int> StairController::floor_rank(int index, std::set<int>& seen) c
   return best;
 }
 
-std::optional<int> StairController::base_floor_choice() const {
-  if (active()) return std::nullopt;
+bool StairController::may_return() const {
   const FloorState& f = maps_.here();
   // Going back is worth its stairs only when this floor gave up; a floor left for lack of a
   // cue while this one also lacks one would only trade places. A floor that stalls by its gain
   // while a frontier still shows a cue is kept: the floors it would return to were left for
   // showing none, and a robot that had climbed to the goal's floor went back down from it
   // (docs/reactive_base.md, "When each floor rule fires").
-  const bool may_return = f.last_stall == FloorStallCause::NoFrontier ||
-                          (f.last_stall == FloorStallCause::NoGain && !shows_cue(f, config_.triggers));
+  return f.last_stall == FloorStallCause::NoFrontier ||
+         (f.last_stall == FloorStallCause::NoGain && !shows_cue(f, config_.triggers));
+}
+
+std::optional<int> StairController::base_floor_choice() const {
+  if (active()) return std::nullopt;
+  const bool returning_allowed = may_return();
   std::optional<int> choice;
   int best_rank = 0;
   double best_distance = INFINITY;
-  for (const StairLandmark& s : f.stairs()) {
+  for (const StairLandmark& s : maps_.here().stairs()) {
     if (stair_failed(s.position)) continue;
     std::set<int> seen{maps_.index()};
     const auto rank = floor_rank(s.to_floor, seen);
-    if (!rank || (*rank > 0 && !may_return)) continue;
+    if (!rank || (*rank > 0 && !returning_allowed)) continue;
     const double d = (s.position - robot_.position()).norm();
     if (!choice || *rank < best_rank || (*rank == best_rank && d < best_distance)) {
       choice = s.to_floor;
@@ -148,6 +152,34 @@ std::optional<int> StairController::base_floor_choice() const {
     }
   }
   return choice;
+}
+
+void StairController::collect_open(int index, bool may_return, std::set<int>& seen, std::set<int>& open) const {
+  const FloorState* there = maps_.floor(index);
+  if (!there) {  // not visited yet
+    open.insert(index);
+    return;
+  }
+  if (!there->exhausted && !gave_up(there->last_stall)) {  // left while area still came
+    if (may_return) open.insert(index);
+    return;
+  }
+  seen.insert(index);  // gave up: only the floors it leads to
+  for (const StairLandmark& s : there->stairs()) {
+    if (!seen.count(s.to_floor)) collect_open(s.to_floor, may_return, seen, open);
+  }
+}
+
+std::set<int> StairController::open_floors() const {
+  std::set<int> open;
+  if (active()) return open;
+  const bool returning_allowed = may_return();
+  for (const StairLandmark& s : maps_.here().stairs()) {
+    if (stair_failed(s.position)) continue;
+    std::set<int> seen{maps_.index()};
+    collect_open(s.to_floor, returning_allowed, seen, open);
+  }
+  return open;
 }
 
 }  // namespace fsnav::reactive_base

@@ -144,6 +144,8 @@ void TriggerManager::emit(TriggerKind kind, PerceptionOutput& out) {
   e.floor = floor;
   e.frontiers = parts_.maps.frontier_summaries();
   e.floors = parts_.maps.floor_summaries();
+  const std::set<int> open = parts_.stairs.open_floors();
+  for (FloorSummary& f : e.floors) f.open = open.count(f.floor) > 0;
   e.tried_headings_rad = parts_.decision.tried_headings();
   e.keyframe_id = parts_.memory.keyframe_id();
   TriggerOutcome outcome;

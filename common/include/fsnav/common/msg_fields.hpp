@@ -110,7 +110,7 @@ template <class F> void visit(fsnav_msg_FrontierInfo& a, fsnav_msg_FrontierInfo&
   FIELD(frontier_id); FIELD(x); FIELD(y); FIELD(value); FIELD(distance_m); FIELD(discovery_keyframe_id);
 }
 template <class F> void visit(fsnav_msg_FloorInfo& a, fsnav_msg_FloorInfo& b, F& f) {
-  FIELD(floor); FIELD(explored_m2); FIELD(frontier_count); FIELD(exhausted);
+  FIELD(floor); FIELD(explored_m2); FIELD(frontier_count); FIELD(exhausted); FIELD(open);
 }
 template <class F> void visit(fsnav_msg_Trigger& a, fsnav_msg_Trigger& b, F& f) {
   FIELD(request_id); FIELD(requester); FIELD(episode_id); FIELD(step); FIELD(kind); FIELD(pose); FIELD(floor);

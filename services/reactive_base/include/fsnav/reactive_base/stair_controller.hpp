@@ -39,6 +39,12 @@ class StairController {
   // cue left, the nearest visited floor left for lack of a cue (floors on the way count by the
   // one they lead to). None while on a run.
   std::optional<int> base_floor_choice() const;
+  // The floors this rule would take a stair toward now, the choices the slow layer's floor
+  // decision is offered (docs/slow_layer.md, "Floor change"): every floor not visited yet that
+  // a usable stair from here leads to, directly or through floors that gave up; a visited floor
+  // left while area still came only when this floor may be left for it (as base_floor_choice).
+  // Empty while on a run.
+  std::set<int> open_floors() const;
 
  private:
   enum class StairPhase { Idle, Approach, Climb };
@@ -69,6 +75,10 @@ class StairController {
   // How a floor ranks as a destination of the base's floor choice (lower is better), through
   // the floors it leads to and not via `seen`; none when it is no destination.
   std::optional<int> floor_rank(int index, std::set<int>& seen) const;
+  // Whether this floor may be left for a visited floor (base_floor_choice's return rule).
+  bool may_return() const;
+  // Adds to `open` the floors reached through `index` that open_floors offers (not via `seen`).
+  void collect_open(int index, bool may_return, std::set<int>& seen, std::set<int>& open) const;
 
   const ReactiveConfig& config_;
   const RobotState& robot_;

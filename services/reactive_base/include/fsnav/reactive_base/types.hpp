@@ -127,6 +127,7 @@ struct FloorSummary {
   double entry_x = 0;      // that stair (the nearest), on the current floor
   double entry_y = 0;
   bool entry_leads_up = false;
+  bool open = false;  // the base's floor rule would take a stair toward it now (StairController::open_floors)
 };
 
 struct TriggerEvent {
