@@ -52,7 +52,6 @@ class BaseUnderTest {
     episode->ablation.slow_layer = slow_layer;
     specs_.write(episode);
     if (real_time) send_clock(*real_time);
-    std::this_thread::sleep_for(300ms);  // spec and clock are state: let them arrive before step 0
   }
 
   // What the sim publishes before each step.
@@ -76,6 +75,17 @@ class BaseUnderTest {
     }
     observations_.write(obs);
     frames_.write(frame);
+  }
+
+  // The step, sent again every 250 ms until the base answers it, as the sim does: the spec and
+  // the clock are state and may reach the base after the step's first copy.
+  std::optional<dds::Sample<fsnav_msg_Action>> answered(int step, bool detection = false) {
+    const auto until = std::chrono::steady_clock::now() + 10s;
+    while (std::chrono::steady_clock::now() < until) {
+      send_step(step, detection);
+      if (auto action = action_for(step, 250ms)) return action;
+    }
+    return std::nullopt;
   }
 
   std::optional<dds::Sample<fsnav_msg_Action>> action_for(int step, std::chrono::milliseconds wait = 10s) {
@@ -128,8 +138,7 @@ TEST(ReactiveService, AnswersEachStepWithItsAction) {
   ASSERT_TRUE(t.ready()) << "reactive_base never matched the test's endpoints";
   t.start_episode();
   for (int step = 0; step < 3; ++step) {
-    t.send_step(step);
-    auto answer = t.action_for(step);
+    auto answer = t.answered(step);
     ASSERT_TRUE(answer) << "no action for step " << step;
     EXPECT_STREQ((*answer)->episode_id, "svc:0");
     EXPECT_EQ((*answer)->kind, fsnav_msg_ACTION_TURN_LEFT);  // the initial scan
@@ -145,16 +154,14 @@ TEST(ReactiveService, AStepSentAgainIsAnsweredAgainNotRunAgain) {
   BaseUnderTest t(111);
   ASSERT_TRUE(t.ready()) << "reactive_base never matched the test's endpoints";
   t.start_episode();
-  t.send_step(0);
-  auto first = t.action_for(0);
+  auto first = t.answered(0);
   ASSERT_TRUE(first) << "no action for step 0";
   t.send_step(0);
   auto again = t.action_for(0);
   ASSERT_TRUE(again) << "a step sent again got no answer";
   EXPECT_EQ((*again)->kind, (*first)->kind);
   t.apply(reactive_base::ActionKind::TurnLeft);
-  t.send_step(1);
-  ASSERT_TRUE(t.action_for(1)) << "no action for step 1";
+  ASSERT_TRUE(t.answered(1)) << "no action for step 1";
   // Traces are best effort: wait for step 1's; step 0's (a second one too, if it ran twice) came before it.
   const auto until = std::chrono::steady_clock::now() + 10s;
   while (t.traces_of(1) < 1 && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(20ms);
@@ -173,9 +180,7 @@ TEST(ReactiveService, NoStepRunsBeforeTheSimClockIsKnown) {
   t.send_step(0);
   EXPECT_FALSE(t.action_for(0, 1s)) << "step 0 ran before the sim's mode was known";
   t.send_clock(false);
-  std::this_thread::sleep_for(300ms);
-  t.send_step(0);  // the sim's re-send
-  EXPECT_TRUE(t.action_for(0)) << "no action for step 0 once the clock came";
+  EXPECT_TRUE(t.answered(0)) << "no action for step 0 once the clock came (the sim re-sends it)";
   EXPECT_EQ(t.stop(), 0);
 }
 
@@ -225,8 +230,12 @@ TEST(ReactiveService, GateWaitFollowsTheSimClock) {
   for (const bool real_time : {false, true}) {
     const std::string id = real_time ? "svc:real-time" : "svc:fast";
     t.start_episode(id, true, real_time);
-    t.send_step(0, true);
-    EXPECT_EQ(gate.serve_one(10s), 1) << id << ": the base asked the gate";
+    int asked = 0;  // step 0 again until the base asks (its spec and clock may come after the step)
+    for (const auto until = std::chrono::steady_clock::now() + 10s; asked == 0 && std::chrono::steady_clock::now() < until;) {
+      t.send_step(0, true);
+      asked = gate.serve_one(250ms);
+    }
+    EXPECT_EQ(asked, 1) << id << ": the base asked the gate";
     auto action = t.action_for(0);
     ASSERT_TRUE(action) << id << ": no action for step 0";
     const fsnav_msg_EpisodeCounters& c = (*action)->counters;
