@@ -20,11 +20,12 @@ report:
   gnuplot: gnuplot           # charts; empty: report without charts
   maps_per_class: 2          # failed episodes of full shown per failure class
   # Renderer for a chosen episode's top-down map when <out>/maps/<arm>/<episode>.png is
-  # missing; arguments may hold {episode} {arm} {log_dir} {png}. Empty: link existing maps only.
-  # fsnav-map reads the reactive base's episode logs (<--log-dir>/episodes, episode_log.dir in
-  # reactive_base.yaml) and finds "<arm>/<episode>" there; the program path is relative to the
-  # working directory (the repository root for scripts/run).
-  map_command: [build/bin/fsnav-map, "{log_dir}/episodes", --episode, "{arm}/{episode}", --out, "{png}"]
+  # missing; arguments may hold {episode} {arm} {log_dir} {png} {bin_dir}. Empty: link existing
+  # maps only. fsnav-map reads the reactive base's episode logs (<--log-dir>/episodes,
+  # episode_log.dir in reactive_base.yaml) and finds "<arm>/<episode>" there; {bin_dir} is the
+  # stack's binaries (--stack-bin-dir, else stack.bin_dir, else beside fsnav-eval), so a run of
+  # other binaries draws its maps with their own fsnav-map.
+  map_command: ["{bin_dir}/fsnav-map", "{log_dir}/episodes", --episode, "{arm}/{episode}", --out, "{png}"]
   # The same episode's 3-D view (memory_store's map3d.bt in its log), with the .bt copied beside
   # it as {bt} so the report links both; empty: link existing ones only.
-  map3d_command: [build/bin/fsnav-map, "{log_dir}/episodes", --episode, "{arm}/{episode}", --3d, --out, "{png}", --bt-out, "{bt}"]
+  map3d_command: ["{bin_dir}/fsnav-map", "{log_dir}/episodes", --episode, "{arm}/{episode}", --3d, --out, "{png}", --bt-out, "{bt}"]

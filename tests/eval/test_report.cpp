@@ -206,6 +206,23 @@ TEST(EvalReport, MapRendererHookIsCalledForMissingMaps) {
   EXPECT_NE(read_text(files.markdown).find("[map](maps/full/E14.png)"), std::string::npos);
 }
 
+// {bin_dir} is the stack's binaries, so a run of other binaries (--stack-bin-dir) draws its
+// maps with its own renderer rather than one relative to the working directory.
+TEST(EvalReport, MapRendererIsFoundInTheStacksBinDir) {
+  TempDir dir;
+  ReportOptions options = one_map_per_class();
+  const std::string bin = dir.file("stack-bin");
+  std::filesystem::create_directories(bin);
+  const std::string renderer = bin + "/fake-map";
+  testing::write_text(renderer, "#!/bin/sh\necho drawn > \"$1\"\n");
+  std::filesystem::permissions(renderer, std::filesystem::perms::owner_all);
+  options.bin_dir = bin;
+  options.map_command = {"{bin_dir}/fake-map", "{png}"};
+  const ReportFiles files = write_report(records(), catalog(), dir.path().string(), options);
+  EXPECT_TRUE(files.warnings.empty()) << files.warnings.front();
+  EXPECT_EQ(read_text(map_path(dir.path().string(), "full", "E14")), "drawn\n");
+}
+
 // A renderer that fails says how: its exit status and the program, in the report's warnings.
 TEST(EvalReport, AFailingMapRendererIsNamedWithItsExitStatus) {
   TempDir dir;

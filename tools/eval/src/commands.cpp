@@ -40,10 +40,13 @@ Settings load_settings(const std::string& config_dir) {
   return {load_eval_config(Config::load(config_dir + "/eval.yaml")), load_arms(Config::load(config_dir + "/arms.yaml"))};
 }
 
-std::string stack_bin_dir(const RunArgs& args, const EvalConfig& config) {
-  if (!args.stack_bin_dir.empty()) return args.stack_bin_dir;
+// The stack's binaries: the command line's --stack-bin-dir, else stack.bin_dir, else beside fsnav-eval.
+std::string stack_bin_dir(const std::string& given, const EvalConfig& config) {
+  if (!given.empty()) return given;
   return config.stack_bin_dir.empty() ? fs::path(sibling_executable("x")).parent_path().string() : config.stack_bin_dir;
 }
+
+std::string stack_bin_dir(const RunArgs& args, const EvalConfig& config) { return stack_bin_dir(args.stack_bin_dir, config); }
 
 // Has the sim generate a built-in set into the cache, or check the cached copy is complete
 // and current (the sim decides: it knows its set version).
@@ -171,7 +174,8 @@ RunTally execute_plan(const RunArgs& args, const Settings& settings, const RunPl
   return tally;
 }
 
-void print_and_report(const Settings& settings, const std::vector<EpisodeRecord>& records, const std::string& out_dir) {
+void print_and_report(const Settings& settings, const std::vector<EpisodeRecord>& records, const std::string& out_dir,
+                      const std::string& bin_dir) {
   const auto statistics = statistics_per_benchmark(records, settings.arms, settings.eval.bootstrap);
   std::cout << format_tables(statistics, settings.arms);
   ReportOptions options;
@@ -181,6 +185,7 @@ void print_and_report(const Settings& settings, const std::vector<EpisodeRecord>
   options.map_command = settings.eval.map_command;
   options.map3d_command = settings.eval.map3d_command;
   options.log_dir = (fs::path(out_dir) / "logs").string();
+  options.bin_dir = bin_dir;
   const auto files = write_report(records, settings.arms, out_dir, options);
   spdlog::info("report: {} and {} ({} figures)", files.markdown, files.html, files.figures.size());
 }
@@ -221,7 +226,7 @@ int command_run(const RunArgs& args) {
       return 130;
     }
   }
-  print_and_report(settings, load_results(results_path).records, args.out);
+  print_and_report(settings, load_results(results_path).records, args.out, stack_bin_dir(args, settings.eval));
   return 0;
 }
 
@@ -267,7 +272,7 @@ int command_report(const std::string& config_dir, const std::string& results, co
   const auto records = existing_results(results);
   if (records.empty()) throw std::runtime_error(results + ": no records");
   fs::create_directories(out);
-  print_and_report(settings, records, out);
+  print_and_report(settings, records, out, stack_bin_dir(std::string(), settings.eval));
   return 0;
 }
 

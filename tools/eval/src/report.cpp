@@ -274,6 +274,7 @@ void render_map(const ReportOptions& options, const std::vector<std::string>& co
   const std::map<std::string, std::string> values{{"{episode}", r.episode_id},
                                                   {"{arm}", r.arm},
                                                   {"{log_dir}", options.log_dir},
+                                                  {"{bin_dir}", options.bin_dir},
                                                   {"{png}", png},
                                                   {"{bt}", fs::path(png).replace_extension("").replace_extension(".bt").string()}};
   ProcessSpec spec;

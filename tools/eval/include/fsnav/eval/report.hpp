@@ -18,12 +18,13 @@ struct ReportOptions {
   BootstrapOptions bootstrap;
   int maps_per_class = 2;  // failed episodes of full shown per failure class
   // Optional map renderer, run for a chosen episode whose map is not there yet. Each
-  // argument may hold {episode} {arm} {log_dir} {png}; empty: only existing maps are linked.
+  // argument may hold {episode} {arm} {log_dir} {png} {bin_dir}; empty: only existing maps are linked.
   std::vector<std::string> map_command;
   // The same for the episode's 3-D view: {png} the perspective picture, {bt} where the renderer
   // copies the episode's map3d.bt (fsnav-map --3d --bt-out); the report links both.
   std::vector<std::string> map3d_command;
   std::string log_dir;  // where the stack's episode logs are, for {log_dir}
+  std::string bin_dir;  // the stack's binaries (fsnav-eval's --stack-bin-dir, stack.bin_dir), for {bin_dir}
 };
 
 struct BenchmarkStatistics {
