@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <span>
 
 #include "column_segments.hpp"
+#include "face_blocks.hpp"
 #include "fsnav/building/categories.hpp"
 #include "ray_hits.hpp"
 #include "shading.hpp"
@@ -25,6 +27,7 @@ using shading::kWallColour;
 using shading::remainder_below;
 using shading::RowSurfaces;
 using shading::shade_block;
+using shading::shade_face_block;
 using shading::StairShading;
 
 double CameraParams::fx() const { return 0.5 * width / std::tan(0.5 * hfov_rad); }
@@ -114,6 +117,98 @@ bool slab(double ox, double oy, double dx, double dy, const building::ObjectBox&
   return true;
 }
 
+// The constants of a face segment (face_blocks.hpp) as the pixel pass would shade its
+// pixels, or false when `segment` is none: a Fixed segment of a level column (one depth)
+// whose hit is a wall's or a box's face within reach. `ray` is the segment's ray.
+bool face_of(const raycast::Segment& segment, const RayHits& ray, double reach, const std::vector<building::Rgb>& object_colours,
+             shading::FaceColumns::Face& out) {
+  const PixelHit& hit = segment.fixed;
+  if (segment.kind != raycast::SegmentKind::Fixed || !segment.same_depth || !hit.span || hit.s > reach) return false;
+  if (hit.what != kPixelWall && hit.what < 0) return false;
+  const bool wall = hit.what == kPixelWall, x = hit.face == Face::X;
+  const double u = hit.span->u;
+  out = {hit.s,
+         wall ? u : u * 2.0,
+         wall ? 1.0 : 2.0,
+         wall ? (x ? 0.95f : 0.8f) : (x ? 0.85f : 0.7f),
+         wall ? 0.08f : -std::numeric_limits<float>::infinity(),
+         segment.depth.fog,
+         segment.depth.m,
+         segment.depth.mm,
+         hit.what,
+         wall ? ray.wall : object_colours[static_cast<size_t>(hit.what)]};
+  return true;
+}
+
+// The pixel pass of the pixels that are not in face blocks: what a pixel meets, its depths and
+// instance, and its surface fields in the row for shade_block. Pointers taken once per frame
+// (see RowSurfaces::Writer: the colour stores alias everything).
+struct PixelPass {
+  const raycast::ColumnSegments& segments;
+  const RayHits* ray_hits;
+  const int32_t* ray_of;
+  const float* slope;
+  const float* inv_horizontal;
+  float eye, wall_h, min_depth, max_depth;
+  double reach;
+  uint16_t* depth_mm;
+  float* depth_m;
+  int32_t* instance;
+  RowSurfaces::Writer row;
+  const AgentState& agent;
+  const building::Floor& floor;
+  const std::vector<building::Rgb>& room_colours;
+  const std::vector<StairShading>& stairs;
+  const std::vector<building::Rgb>& object_colours;
+
+  // Pixel k of the frame, column i of its row, in `segment`.
+  void pixel(int i, size_t k, const raycast::Segment& segment) const {
+    const RayHits& ray = ray_hits[ray_of[k]];
+    const float m = slope[k];
+    const PixelHit hit = raycast::segment_hit(segments, segment, ray, eye, m, wall_h);
+    const float best = hit.s;
+    const int32_t what = hit.what;
+    if (what == kPixelNothing || best > reach) {
+      depth_mm[k] = 0;
+      depth_m[k] = 0.0f;
+      instance[k] = kPixelNothing;
+      row.set(i, 0, 0, 1.0f, 1.0f, kVoidColour, false);
+      return;
+    }
+    const raycast::PixelDepth depth =
+        segment.same_depth ? segment.depth : raycast::PixelDepth(best * inv_horizontal[k], min_depth, max_depth);
+    depth_m[k] = depth.m;
+    depth_mm[k] = depth.mm;
+    instance[k] = what;
+    const float pz = eye + m * best;
+    const float fog = depth.fog;
+    if (what == kPixelWall) {  // the most common, and the one that needs no (px, py)
+      const float shade = (hit.face == Face::X ? 0.95f : 0.8f) * (pz < 0.08f ? 0.55f : 1.0f);  // skirting
+      row.set(i, hit.span->u, pz, shade, fog, ray.wall, true);
+      return;
+    }
+    const double px = agent.x + best * ray.dx, py = agent.y + best * ray.dy;
+    if (what == kPixelFloor) {
+      // As GridTransform::world_to_cell, with the integer floor that needs no library call.
+      const int cell_row = floor_to_int((py - floor.grid.origin_y) / floor.grid.resolution);
+      const int cell_col = floor_to_int((px - floor.grid.origin_x) / floor.grid.resolution);
+      const uint8_t room = floor.rooms.get(cell_row, cell_col);
+      // Planks 0.2 m wide along x with seams.
+      const bool seam = remainder_below(std::abs(py) + 1000.0, 0.2, 0.01);
+      row.set(i, px * 0.5, py * 4.0, seam ? 0.6f : 0.75f, fog, room_colours[std::min<size_t>(room, room_colours.size() - 1)], true);
+    } else if (what == kPixelCeiling) {
+      row.set(i, px, py, 1.0f, fog, kCeilingColour, true);
+    } else if (const int stair = stair_at_pixel(what); stair >= 0) {
+      row.set(i, 0, 0, stairs[static_cast<size_t>(stair)].shade(floor.elevation_m, px, py, pz), fog, kStairColour, false);
+    } else {
+      const Face face = hit.face;
+      const bool flat = face == Face::Top || face == Face::Bottom;
+      const float shade = face == Face::Top ? 1.0f : face == Face::X ? 0.85f : face == Face::Bottom ? 0.5f : 0.7f;
+      row.set(i, (flat ? px : hit.span->u) * 2.0, (flat ? py : pz) * 2.0, shade, fog, object_colours[static_cast<size_t>(what)], true);
+    }
+  }
+};
+
 }  // namespace
 
 Renderer::Renderer(const building::Building& building, CameraParams camera)
@@ -165,6 +260,7 @@ struct Renderer::Scratch {
   std::vector<StairShading> stairs;  // by index of Building::stairs
   raycast::ColumnSegments segments;  // what each column's pixels can meet, by stretches of rows
   std::vector<const raycast::Segment*> segment_of_column;  // the current row's, column by column
+  shading::FaceColumns faces;  // the current row's face segments, column by column
 };
 
 Frame Renderer::render(const AgentState& agent) const {
@@ -284,68 +380,40 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   frame.instance.resize(pixels);
   RowSurfaces& row_surfaces = scratch_->row;
   row_surfaces.resize(w);
-  // Raw pointers, taken once (see RowSurfaces::Writer: the colour stores alias everything).
-  const RowSurfaces::Writer row = row_surfaces.writer();
   const RayHits* const ray_hits = hits.data();
   const int32_t* const ray_of = rays.ray.data();
   const float* const slope = rays.slope.data();
-  const float* const inv_horizontal = rays.inv_horizontal.data();
   uint16_t* const depth_mm = frame.depth_mm.data();
   float* const depth_m = frame.depth_m.data();
   int32_t* const instance = frame.instance.data();
+  const PixelPass pass{segments,  ray_hits, ray_of, slope,    rays.inv_horizontal.data(), eye,          wall_h, min_depth,
+                       max_depth, reach,    depth_mm, depth_m, instance, row_surfaces.writer(), agent, floor, room_colours,
+                       stairs,    object_colours_};
+  shading::FaceColumns& faces = scratch_->faces;
+  faces.resize(w);
   for (int j = 0; j < h; ++j) {
     const size_t row_start = static_cast<size_t>(j) * w;
-    for (int i = 0; i < w; ++i) {
-      const size_t k = row_start + i;
-      const RayHits& ray = ray_hits[ray_of[k]];
-      const float m = slope[k];
+    for (int i = 0; i < w; ++i) {  // the columns whose segment begins on this row
       const raycast::Segment*& segment = segment_of_column[static_cast<size_t>(i)];
-      if (j > segment->last_row) ++segment;
-      const PixelHit hit = raycast::segment_hit(segments, *segment, ray, eye, m, wall_h);
-      const float best = hit.s;
-      const int32_t what = hit.what;
-      if (what == kPixelNothing || best > reach) {
-        depth_mm[k] = 0;
-        depth_m[k] = 0.0f;
-        instance[k] = kPixelNothing;
-        row.set(i, 0, 0, 1.0f, 1.0f, kVoidColour, false);
-        continue;
-      }
-      const raycast::PixelDepth depth =
-          segment->same_depth ? segment->depth : raycast::PixelDepth(best * inv_horizontal[k], min_depth, max_depth);
-      depth_m[k] = depth.m;
-      depth_mm[k] = depth.mm;
-      instance[k] = what;
-      const float pz = eye + m * best;
-      const float fog = depth.fog;
-      if (what == kPixelWall) {  // the most common, and the one that needs no (px, py)
-        const float shade = (hit.face == Face::X ? 0.95f : 0.8f) * (pz < 0.08f ? 0.55f : 1.0f);  // skirting
-        row.set(i, hit.span->u, pz, shade, fog, ray.wall, true);
-        continue;
-      }
-      const double px = agent.x + best * ray.dx, py = agent.y + best * ray.dy;
-      if (what == kPixelFloor) {
-        // As GridTransform::world_to_cell, with the integer floor that needs no library call.
-        const int cell_row = floor_to_int((py - floor.grid.origin_y) / floor.grid.resolution);
-        const int cell_col = floor_to_int((px - floor.grid.origin_x) / floor.grid.resolution);
-        const uint8_t room = floor.rooms.get(cell_row, cell_col);
-        // Planks 0.2 m wide along x with seams.
-        const bool seam = remainder_below(std::abs(py) + 1000.0, 0.2, 0.01);
-        row.set(i, px * 0.5, py * 4.0, seam ? 0.6f : 0.75f, fog, room_colours[std::min<size_t>(room, room_colours.size() - 1)], true);
-      } else if (what == kPixelCeiling) {
-        row.set(i, px, py, 1.0f, fog, kCeilingColour, true);
-      } else if (const int stair = stair_at_pixel(what); stair >= 0) {
-        row.set(i, 0, 0, stairs[static_cast<size_t>(stair)].shade(floor.elevation_m, px, py, pz), fog, kStairColour, false);
-      } else {
-        const Face face = hit.face;
-        const bool flat = face == Face::Top || face == Face::Bottom;
-        const float shade = face == Face::Top ? 1.0f : face == Face::X ? 0.85f : face == Face::Bottom ? 0.5f : 0.7f;
-        row.set(i, (flat ? px : hit.span->u) * 2.0, (flat ? py : pz) * 2.0, shade, fog,
-                object_colours_[static_cast<size_t>(what)], true);
-      }
+      if (j > 0 && j <= segment->last_row) continue;
+      if (j > 0) ++segment;
+      shading::FaceColumns::Face face;
+      if (face_of(*segment, ray_hits[ray_of[row_start + i]], reach, object_colours_, face))
+        faces.set(i, face);
+      else
+        faces.clear(i);
     }
     uint8_t* out = frame.rgb.at(j, 0);
-    for (int i = 0; i < w; i += kShadeBlock) shade_block(row_surfaces, static_cast<size_t>(i), std::min(kShadeBlock, w - i), out + 3 * i);
+    for (int block = 0; block < w; block += kShadeBlock) {
+      const int count = std::min(kShadeBlock, w - block);
+      const size_t k = row_start + static_cast<size_t>(block);
+      if (count == kShadeBlock && faces.block_is_faces(block)) {
+        shade_face_block(faces, static_cast<size_t>(block), slope + k, eye, out + 3 * block, depth_m + k, depth_mm + k, instance + k);
+        continue;
+      }
+      for (int i = block; i < block + count; ++i) pass.pixel(i, row_start + i, *segment_of_column[static_cast<size_t>(i)]);
+      shade_block(row_surfaces, static_cast<size_t>(block), count, out + 3 * block);
+    }
   }
 }
 

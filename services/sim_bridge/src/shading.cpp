@@ -1,9 +1,7 @@
 #include "shading.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstring>
 
 namespace fsnav::sim_bridge::shading {
 
@@ -36,28 +34,12 @@ float StairShading::shade(double floor_elevation_m, double x, double y, double z
   return (on_surface ? (nosing ? 0.55f : 1.0f) : 0.7f) * texture(along_m, lateral);
 }
 
-// On x86-64 also built for AVX2 and AVX-512F (the best the CPU has is chosen at load time):
-// two and four times the lanes, and the hash's 32-bit products in one instruction each. The
-// same IEEE operations lane by lane (neither target brings fused multiply-add, and the
-// block's arithmetic has no product followed by a sum to fuse), so the same bytes;
-// test_renderer_identity runs whichever clone its machine picks. These names are no targets
-// elsewhere (aarch64: a compile error).
-#if defined(__x86_64__)
-#define FSNAV_SHADE_BLOCK_CLONES [[gnu::target_clones("avx512f", "avx2", "default")]]
-#else
-#define FSNAV_SHADE_BLOCK_CLONES
-#endif
 FSNAV_SHADE_BLOCK_CLONES void shade_block(const RowSurfaces& row, size_t start, int count, uint8_t* out) {
   constexpr int n = kShadeBlock;
   const double* u = row.u.data() + start;
   const double* v = row.v.data() + start;
   int32_t cu[n], cv[n];
-  for (int i = 0; i < n; ++i) {  // texture_cell, written as a select so that it vectorizes
-    const double x = u[i] * 50, y = v[i] * 50;
-    const int32_t tx = static_cast<int32_t>(x), ty = static_cast<int32_t>(y);
-    cu[i] = x < static_cast<double>(tx) ? tx - 1 : tx;
-    cv[i] = y < static_cast<double>(ty) ? ty - 1 : ty;
-  }
+  for (int i = 0; i < n; ++i) cu[i] = texture_cell_of_scaled(u[i] * 50), cv[i] = texture_cell_of_scaled(v[i] * 50);
   float light[n], factor[n];
   for (int i = 0; i < n; ++i) light[i] = brightness(hash2(cu[i], cv[i]));  // for every pixel: no branch
   const int32_t* textured = row.textured.data() + start;
@@ -65,19 +47,9 @@ FSNAV_SHADE_BLOCK_CLONES void shade_block(const RowSurfaces& row, size_t start, 
   const float* fog = row.fog.data() + start;
   for (int i = 0; i < n; ++i) light[i] = textured[i] ? light[i] : 1.0f;  // a select, apart from the products
   for (int i = 0; i < n; ++i) factor[i] = shade[i] * light[i] * fog[i];
-  // Each pixel's three bytes in the low bytes of a word (vector lanes too), then one 4-byte
-  // store per pixel: its fourth byte, 0, is overwritten by the next pixel's store, and the
-  // block's last pixel stores only its three.
-  static_assert(std::endian::native == std::endian::little, "the word's low byte is the first in memory");
-  const uint8_t* red = row.red.data() + start;
-  const uint8_t* green = row.green.data() + start;
-  const uint8_t* blue = row.blue.data() + start;
   uint32_t rgb[n];
-  for (int i = 0; i < n; ++i)
-    rgb[i] = uint32_t{to_byte(red[i] * factor[i])} | uint32_t{to_byte(green[i] * factor[i])} << 8 |
-             uint32_t{to_byte(blue[i] * factor[i])} << 16;
-  for (int i = 0; i + 1 < count; ++i) std::memcpy(out + 3 * i, &rgb[i], 4);
-  std::memcpy(out + 3 * (count - 1), &rgb[count - 1], 3);
+  rgb_words(row.red.data() + start, row.green.data() + start, row.blue.data() + start, factor, rgb);
+  store_rgb_words(rgb, count, out);
 }
 
 }  // namespace fsnav::sim_bridge::shading

@@ -2,9 +2,11 @@
 // The renderer's shading: renderer.cpp casts the rays and finds what each pixel shows; these
 // give it its colour (surface textures, stair treads, fog, in blocks that vectorize). Private
 // to the sim.
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "fsnav/building/building.hpp"
@@ -29,6 +31,11 @@ inline int32_t floor_to_int(double x) {
 
 // A little texture: ±12 % of brightness from 2 cm cells of the surface.
 inline int32_t texture_cell(double u) { return floor_to_int(u * 50); }
+// texture_cell of u, given u·50, written as a select so that the blocks' loops vectorize.
+[[gnu::always_inline]] inline int32_t texture_cell_of_scaled(double x) {
+  const int32_t t = static_cast<int32_t>(x);
+  return x < static_cast<double>(t) ? t - 1 : t;
+}
 inline float brightness(uint32_t h) { return 0.88f + 0.24f * static_cast<float>(h & 0xff) / 255.0f; }
 inline float texture(double u, double v) { return brightness(hash2(texture_cell(u), texture_cell(v))); }
 
@@ -108,5 +115,34 @@ struct RowSurfaces {
 
 // Colours of the pixels [start, start + count) of a row, count ≤ kShadeBlock, into `out`.
 void shade_block(const RowSurfaces& row, size_t start, int count, uint8_t* out);
+
+// On x86-64 the blocks are also built for AVX2 and AVX-512F (the best the CPU has is chosen
+// at load time): two and four times the lanes, and the hash's 32-bit products in one
+// instruction each. The same IEEE operations lane by lane (neither target brings fused
+// multiply-add, and the blocks' arithmetic has no product followed by a sum that it could
+// fuse), so the same bytes; test_renderer_identity runs whichever clone its machine picks.
+// These names are no targets elsewhere (aarch64: a compile error).
+#if defined(__x86_64__)
+#define FSNAV_SHADE_BLOCK_CLONES [[gnu::target_clones("avx512f", "avx2", "default")]]
+#else
+#define FSNAV_SHADE_BLOCK_CLONES
+#endif
+
+// The bytes of a block's pixels, base colour × factor: each pixel's three in the low bytes of
+// a word (vector lanes too), for store_rgb_words.
+[[gnu::always_inline]] inline void rgb_words(const uint8_t* red, const uint8_t* green, const uint8_t* blue, const float* factor,
+                                             uint32_t* rgb) {
+  for (int i = 0; i < kShadeBlock; ++i)
+    rgb[i] = uint32_t{to_byte(red[i] * factor[i])} | uint32_t{to_byte(green[i] * factor[i])} << 8 |
+             uint32_t{to_byte(blue[i] * factor[i])} << 16;
+}
+
+// One 4-byte store per pixel: its fourth byte, 0, is overwritten by the next pixel's store,
+// and the last pixel stores only its three.
+[[gnu::always_inline]] inline void store_rgb_words(const uint32_t* rgb, int count, uint8_t* out) {
+  static_assert(std::endian::native == std::endian::little, "the word's low byte is the first in memory");
+  for (int i = 0; i + 1 < count; ++i) std::memcpy(out + 3 * i, &rgb[i], 4);
+  std::memcpy(out + 3 * (count - 1), &rgb[count - 1], 3);
+}
 
 }  // namespace fsnav::sim_bridge::shading
