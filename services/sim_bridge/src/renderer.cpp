@@ -6,7 +6,7 @@
 #include <span>
 
 #include "column_segments.hpp"
-#include "face_blocks.hpp"
+#include "row_blocks.hpp"
 #include "fsnav/building/categories.hpp"
 #include "ray_hits.hpp"
 #include "shading.hpp"
@@ -27,7 +27,9 @@ using shading::kWallColour;
 using shading::remainder_below;
 using shading::RowSurfaces;
 using shading::shade_block;
+using shading::BlockKinds;
 using shading::shade_face_block;
+using shading::shade_plane_block;
 using shading::StairShading;
 
 double CameraParams::fx() const { return 0.5 * width / std::tan(0.5 * hfov_rad); }
@@ -140,7 +142,36 @@ bool face_of(const raycast::Segment& segment, const RayHits& ray, double reach, 
   return true;
 }
 
-// The pixel pass of the pixels that are not in face blocks: what a pixel meets, its depths and
+// Column by column, the segment of the current row and what it gives the row blocks.
+struct RowBlocks {
+  std::vector<int32_t> segment_end;  // its last row
+  BlockKinds kinds;
+  shading::FaceColumns faces;
+  shading::PlaneColumns planes;
+
+  void start(int width) {
+    segment_end.assign(static_cast<size_t>(width), -1);
+    kinds.resize(width);
+    faces.resize(width);
+    planes.resize(width);
+  }
+  // Column i's segment begins on this row; `ray` is the segment's.
+  void take(int i, const raycast::Segment& segment, const RayHits& ray, double reach, const std::vector<building::Rgb>& object_colours) {
+    segment_end[static_cast<size_t>(i)] = segment.last_row;
+    shading::FaceColumns::Face face;
+    if (face_of(segment, ray, reach, object_colours, face)) {
+      faces.set(i, face);
+      kinds.set(i, BlockKinds::Face);
+    } else if (segment.kind == raycast::SegmentKind::Floor || segment.kind == raycast::SegmentKind::Ceiling) {
+      planes.set(i, segment.kind == raycast::SegmentKind::Floor, ray.dx, ray.dy);
+      kinds.set(i, BlockKinds::Plane);
+    } else {
+      kinds.set(i, BlockKinds::Other);
+    }
+  }
+};
+
+// The pixel pass of the pixels that are not in row blocks (row_blocks.hpp): what a pixel meets, its depths and
 // instance, and its surface fields in the row for shade_block. Pointers taken once per frame
 // (see RowSurfaces::Writer: the colour stores alias everything).
 struct PixelPass {
@@ -260,7 +291,7 @@ struct Renderer::Scratch {
   std::vector<StairShading> stairs;  // by index of Building::stairs
   raycast::ColumnSegments segments;  // what each column's pixels can meet, by stretches of rows
   std::vector<const raycast::Segment*> segment_of_column;  // the current row's, column by column
-  shading::FaceColumns faces;  // the current row's face segments, column by column
+  RowBlocks blocks;  // the current row's segments, column by column, for the row blocks
 };
 
 Frame Renderer::render(const AgentState& agent) const {
@@ -383,32 +414,38 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   const RayHits* const ray_hits = hits.data();
   const int32_t* const ray_of = rays.ray.data();
   const float* const slope = rays.slope.data();
+  const float* const inv_horizontal = rays.inv_horizontal.data();
   uint16_t* const depth_mm = frame.depth_mm.data();
   float* const depth_m = frame.depth_m.data();
   int32_t* const instance = frame.instance.data();
-  const PixelPass pass{segments,  ray_hits, ray_of, slope,    rays.inv_horizontal.data(), eye,          wall_h, min_depth,
+  const PixelPass pass{segments,  ray_hits, ray_of, slope,    inv_horizontal, eye,          wall_h, min_depth,
                        max_depth, reach,    depth_mm, depth_m, instance, row_surfaces.writer(), agent, floor, room_colours,
                        stairs,    object_colours_};
-  shading::FaceColumns& faces = scratch_->faces;
-  faces.resize(w);
+  RowBlocks& blocks = scratch_->blocks;
+  blocks.start(w);
+  const shading::PlaneFrame plane{eye,          wall_h,          min_depth,         max_depth,         reach,
+                                  agent.x,      agent.y,         floor.grid.origin_x, floor.grid.origin_y, floor.grid.resolution,
+                                  &floor.rooms, room_colours.data(), room_colours.size()};
   for (int j = 0; j < h; ++j) {
     const size_t row_start = static_cast<size_t>(j) * w;
     for (int i = 0; i < w; ++i) {  // the columns whose segment begins on this row
+      if (j <= blocks.segment_end[static_cast<size_t>(i)]) continue;
       const raycast::Segment*& segment = segment_of_column[static_cast<size_t>(i)];
-      if (j > 0 && j <= segment->last_row) continue;
       if (j > 0) ++segment;
-      shading::FaceColumns::Face face;
-      if (face_of(*segment, ray_hits[ray_of[row_start + i]], reach, object_colours_, face))
-        faces.set(i, face);
-      else
-        faces.clear(i);
+      blocks.take(i, *segment, ray_hits[ray_of[row_start + i]], reach, object_colours_);
     }
     uint8_t* out = frame.rgb.at(j, 0);
     for (int block = 0; block < w; block += kShadeBlock) {
       const int count = std::min(kShadeBlock, w - block);
       const size_t k = row_start + static_cast<size_t>(block);
-      if (count == kShadeBlock && faces.block_is_faces(block)) {
-        shade_face_block(faces, static_cast<size_t>(block), slope + k, eye, out + 3 * block, depth_m + k, depth_mm + k, instance + k);
+      if (count == kShadeBlock && blocks.kinds.all(block, BlockKinds::Face)) {
+        shade_face_block(blocks.faces, static_cast<size_t>(block), slope + k, eye, out + 3 * block, depth_m + k, depth_mm + k,
+                         instance + k);
+        continue;
+      }
+      if (count == kShadeBlock && blocks.kinds.all(block, BlockKinds::Plane)) {
+        shade_plane_block(blocks.planes, static_cast<size_t>(block), plane, slope + k, inv_horizontal + k, out + 3 * block,
+                          depth_m + k, depth_mm + k, instance + k);
         continue;
       }
       for (int i = block; i < block + count; ++i) pass.pixel(i, row_start + i, *segment_of_column[static_cast<size_t>(i)]);

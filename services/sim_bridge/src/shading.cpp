@@ -39,7 +39,7 @@ FSNAV_SHADE_BLOCK_CLONES void shade_block(const RowSurfaces& row, size_t start, 
   const double* u = row.u.data() + start;
   const double* v = row.v.data() + start;
   int32_t cu[n], cv[n];
-  for (int i = 0; i < n; ++i) cu[i] = texture_cell_of_scaled(u[i] * 50), cv[i] = texture_cell_of_scaled(v[i] * 50);
+  for (int i = 0; i < n; ++i) cu[i] = floor_to_int_select(u[i] * 50), cv[i] = floor_to_int_select(v[i] * 50);
   float light[n], factor[n];
   for (int i = 0; i < n; ++i) light[i] = brightness(hash2(cu[i], cv[i]));  // for every pixel: no branch
   const int32_t* textured = row.textured.data() + start;

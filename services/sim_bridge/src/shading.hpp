@@ -31,8 +31,8 @@ inline int32_t floor_to_int(double x) {
 
 // A little texture: ±12 % of brightness from 2 cm cells of the surface.
 inline int32_t texture_cell(double u) { return floor_to_int(u * 50); }
-// texture_cell of u, given u·50, written as a select so that the blocks' loops vectorize.
-[[gnu::always_inline]] inline int32_t texture_cell_of_scaled(double x) {
+// floor_to_int written as a select, so that the blocks' loops vectorize.
+[[gnu::always_inline]] inline int32_t floor_to_int_select(double x) {
   const int32_t t = static_cast<int32_t>(x);
   return x < static_cast<double>(t) ? t - 1 : t;
 }

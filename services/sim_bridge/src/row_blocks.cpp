@@ -1,0 +1,160 @@
+#include "row_blocks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "fsnav/sim_bridge/renderer.hpp"
+
+namespace fsnav::sim_bridge::shading {
+
+namespace {
+size_t padded(int width) { return static_cast<size_t>((width + kShadeBlock - 1) / kShadeBlock * kShadeBlock); }
+}  // namespace
+
+void BlockKinds::resize(int width) {
+  kind_.assign(padded(width), Other);
+  count_.assign(kind_.size() / kShadeBlock * 3, 0);
+  for (size_t b = 0; b < kind_.size() / kShadeBlock; ++b) count_[b * 3 + Other] = kShadeBlock;
+}
+
+void BlockKinds::set(int column, Kind kind) {
+  Kind& k = kind_[static_cast<size_t>(column)];
+  int32_t* count = &count_[static_cast<size_t>(column / kShadeBlock) * 3];
+  --count[k], ++count[kind], k = kind;
+}
+
+void FaceColumns::resize(int width) {
+  const size_t n = padded(width);
+  for (auto* f : {&s, &face_shade, &skirting_below, &fog, &depth_m}) f->assign(n, 0.0f);
+  v_scale.assign(n, 0.0);
+  cell_u.assign(n, 0);
+  depth_mm.assign(n, 0);
+  instance.assign(n, 0);
+  for (auto* f : {&red, &green, &blue}) f->assign(n, 0);
+}
+
+void FaceColumns::set(int i, const Face& face) {
+  const size_t k = static_cast<size_t>(i);
+  s[k] = face.s, face_shade[k] = face.face_shade, skirting_below[k] = face.skirting_below, v_scale[k] = face.v_scale;
+  cell_u[k] = texture_cell(face.u);
+  fog[k] = face.fog, depth_m[k] = face.depth_m, depth_mm[k] = face.depth_mm, instance[k] = face.instance;
+  red[k] = face.colour.r, green[k] = face.colour.g, blue[k] = face.colour.b;
+}
+
+// As the pixel pass and shade_block for these pixels: pz = eye + m·s; v = pz·v_scale (the
+// pass's (double)pz for walls, pz·2.0 for boxes: ×1.0 is exact); the shade, face × skirting
+// (a box's ×1.0 is exact); textured; factor = shade · light · fog.
+FSNAV_SHADE_BLOCK_CLONES void shade_face_block(const FaceColumns& columns, size_t first_column, const float* slope, float eye,
+                                               uint8_t* rgb, float* depth_m, uint16_t* depth_mm, int32_t* instance) {
+  constexpr int n = kShadeBlock;
+  const size_t c = first_column;
+  const float* s = columns.s.data() + c;
+  const float* face_shade = columns.face_shade.data() + c;
+  const float* skirting_below = columns.skirting_below.data() + c;
+  const double* v_scale = columns.v_scale.data() + c;
+  const int32_t* cell_u = columns.cell_u.data() + c;
+  const float* fog = columns.fog.data() + c;
+  float pz[n], factor[n];
+  int32_t cell_v[n];
+  for (int i = 0; i < n; ++i) pz[i] = eye + slope[i] * s[i];
+  for (int i = 0; i < n; ++i) cell_v[i] = floor_to_int_select(static_cast<double>(pz[i]) * v_scale[i] * 50);
+  for (int i = 0; i < n; ++i) {
+    const float shade = face_shade[i] * (pz[i] < skirting_below[i] ? 0.55f : 1.0f);
+    factor[i] = shade * brightness(hash2(cell_u[i], cell_v[i])) * fog[i];
+  }
+  uint32_t words[n];
+  rgb_words(columns.red.data() + c, columns.green.data() + c, columns.blue.data() + c, factor, words);
+  store_rgb_words(words, n, rgb);
+  std::memcpy(depth_m, columns.depth_m.data() + c, n * sizeof(float));
+  std::memcpy(depth_mm, columns.depth_mm.data() + c, n * sizeof(uint16_t));
+  std::memcpy(instance, columns.instance.data() + c, n * sizeof(int32_t));
+}
+
+void PlaneColumns::resize(int width) {
+  const size_t n = padded(width);
+  floor.assign(n, 0);
+  dx.assign(n, 0.0);
+  dy.assign(n, 0.0);
+}
+
+void PlaneColumns::set(int i, bool is_floor, double ray_dx, double ray_dy) {
+  const size_t k = static_cast<size_t>(i);
+  floor[k] = is_floor ? 1 : 0, dx[k] = ray_dx, dy[k] = ray_dy;
+}
+
+namespace {
+// remainder_below(x, 0.2, 0.01) for the floor's plank seams, as a select: 1 or 0 where its
+// first two tests decide, 2 where it would call fmod (or the quotient exceeds int32, where the
+// truncation here would differ from its int64 one): those the caller asks remainder_below.
+[[gnu::always_inline]] inline int32_t seam_where_decided(double x) {
+  const double q = x / 0.2;
+  const bool small = q < 2147483647.0;
+  const double r = x - static_cast<double>(static_cast<int32_t>(small ? q : 0.0)) * 0.2;
+  const double margin = 1e-12 * (1.0 + x);
+  const bool seam = r > margin && r < 0.01 - margin;
+  const bool plank = r > 0.01 + margin && r < 0.2 - margin;
+  return !small ? 2 : seam ? 1 : plank ? 0 : 2;
+}
+}  // namespace
+
+// As the pixel pass: s from segment_hit's Floor and Ceiling cases (m < 0 on a floor segment,
+// m > 0 on a ceiling one, so both quotients are finite), beyond reach nothing; PixelDepth of
+// s·1/|horizontal|; the hit (px, py); the floor's room colour and plank seams; then shade_block.
+FSNAV_SHADE_BLOCK_CLONES void shade_plane_block(const PlaneColumns& columns, size_t first_column, const PlaneFrame& f,
+                                                const float* slope, const float* inv_horizontal, uint8_t* rgb, float* depth_m,
+                                                uint16_t* depth_mm, int32_t* instance) {
+  constexpr int n = kShadeBlock;
+  const int32_t* is_floor = columns.floor.data() + first_column;
+  const double* dx = columns.dx.data() + first_column;
+  const double* dy = columns.dy.data() + first_column;
+  float s[n], depth[n], fog[n], shade[n], light[n], factor[n];
+  int32_t nothing[n], what[n], cell_row[n], cell_col[n], seam[n], cu[n], cv[n];
+  uint16_t mm[n];
+  double px[n], py[n], u[n], v[n];
+  for (int i = 0; i < n; ++i) {
+    const float m = slope[i];
+    const float on_floor = f.eye / -m, on_ceiling = (f.wall_h - f.eye) / m;
+    s[i] = is_floor[i] ? on_floor : on_ceiling;
+    nothing[i] = s[i] > f.reach;
+    const float d = s[i] * inv_horizontal[i];  // raycast::PixelDepth
+    const uint16_t d_mm = d >= f.min_depth && d <= f.max_depth ? static_cast<uint16_t>(d * 1000.0f + 0.5f) : 0;
+    depth[i] = nothing[i] ? 0.0f : d;
+    mm[i] = nothing[i] ? 0 : d_mm;
+    fog[i] = nothing[i] ? 1.0f : 1.0f - 0.06f * (d < 8.0f ? d : 8.0f);
+    what[i] = nothing[i] ? kPixelNothing : is_floor[i] ? kPixelFloor : kPixelCeiling;
+  }
+  for (int i = 0; i < n; ++i) {
+    const double along = nothing[i] ? 0.0 : static_cast<double>(s[i]);  // in range of the int32 cells
+    px[i] = f.agent_x + along * dx[i], py[i] = f.agent_y + along * dy[i];
+    cell_row[i] = floor_to_int_select((py[i] - f.origin_y) / f.resolution);
+    cell_col[i] = floor_to_int_select((px[i] - f.origin_x) / f.resolution);
+    seam[i] = seam_where_decided(std::abs(py[i]) + 1000.0);
+    u[i] = is_floor[i] ? px[i] * 0.5 : px[i], v[i] = is_floor[i] ? py[i] * 4.0 : py[i];
+  }
+  uint8_t red[n], green[n], blue[n];
+  for (int i = 0; i < n; ++i) {  // the room colours: a lookup per floor pixel
+    building::Rgb colour = kCeilingColour;
+    shade[i] = 1.0f;
+    if (nothing[i]) {
+      colour = kVoidColour;
+    } else if (is_floor[i]) {
+      const uint8_t room = f.rooms->get(cell_row[i], cell_col[i]);
+      colour = f.room_colours[std::min<size_t>(room, f.room_colour_count - 1)];
+      const bool at_seam = seam[i] == 2 ? remainder_below(std::abs(py[i]) + 1000.0, 0.2, 0.01) : seam[i] == 1;
+      shade[i] = at_seam ? 0.6f : 0.75f;
+    }
+    red[i] = colour.r, green[i] = colour.g, blue[i] = colour.b;
+  }
+  for (int i = 0; i < n; ++i) cu[i] = floor_to_int_select(u[i] * 50), cv[i] = floor_to_int_select(v[i] * 50);
+  for (int i = 0; i < n; ++i) light[i] = nothing[i] ? 1.0f : brightness(hash2(cu[i], cv[i]));
+  for (int i = 0; i < n; ++i) factor[i] = shade[i] * light[i] * fog[i];
+  uint32_t words[n];
+  rgb_words(red, green, blue, factor, words);
+  store_rgb_words(words, n, rgb);
+  std::memcpy(depth_m, depth, sizeof depth);
+  std::memcpy(depth_mm, mm, sizeof mm);
+  std::memcpy(instance, what, sizeof what);
+}
+
+}  // namespace fsnav::sim_bridge::shading
