@@ -22,7 +22,7 @@ target_include_directories(fsnav_sim_bridge PUBLIC include PRIVATE src)
 # The shading blocks are also built for AVX-512F (target_clones), which to GCC includes fused
 # multiply-add: without this a block's eye + m·s would become one FMA, another rounding than
 # the pixel pass's product and sum, and other bytes.
-set_source_files_properties(src/row_blocks.cpp src/shading.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(src/row_blocks.cpp src/shading.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fvect-cost-model=dynamic")
 target_link_libraries(fsnav_sim_bridge PUBLIC fsnav_building fsnav_episodes fsnav_common nlohmann_json::nlohmann_json
   PRIVATE fsnav_json_fields fsnav_warnings)
 

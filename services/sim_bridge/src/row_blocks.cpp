@@ -59,10 +59,10 @@ FSNAV_SHADE_BLOCK_CLONES void shade_face_block(const FaceColumns& columns, size_
   int32_t cell_v[n];
   for (int i = 0; i < n; ++i) pz[i] = eye + slope[i] * s[i];
   for (int i = 0; i < n; ++i) cell_v[i] = floor_to_int_select(static_cast<double>(pz[i]) * v_scale[i] * 50);
-  for (int i = 0; i < n; ++i) {
-    const float shade = face_shade[i] * (pz[i] < skirting_below[i] ? 0.55f : 1.0f);
-    factor[i] = shade * brightness(hash2(cell_u[i], cell_v[i])) * fog[i];
-  }
+  float skirting[n], light[n];
+  for (int i = 0; i < n; ++i) skirting[i] = pz[i] < skirting_below[i] ? 0.55f : 1.0f;
+  for (int i = 0; i < n; ++i) light[i] = brightness(hash2(cell_u[i], cell_v[i]));
+  for (int i = 0; i < n; ++i) factor[i] = face_shade[i] * skirting[i] * light[i] * fog[i];
   uint32_t words[n];
   rgb_words(columns.red.data() + c, columns.green.data() + c, columns.blue.data() + c, factor, words);
   store_rgb_words(words, n, rgb);
@@ -83,21 +83,6 @@ void PlaneColumns::set(int i, bool is_floor, double ray_dx, double ray_dy) {
   floor[k] = is_floor ? 1 : 0, dx[k] = ray_dx, dy[k] = ray_dy;
 }
 
-namespace {
-// remainder_below(x, 0.2, 0.01) for the floor's plank seams, as a select: 1 or 0 where its
-// first two tests decide, 2 where it would call fmod (or the quotient exceeds int32, where the
-// truncation here would differ from its int64 one): those the caller asks remainder_below.
-[[gnu::always_inline]] inline int32_t seam_where_decided(double x) {
-  const double q = x / 0.2;
-  const bool small = q < 2147483647.0;
-  const double r = x - static_cast<double>(static_cast<int32_t>(small ? q : 0.0)) * 0.2;
-  const double margin = 1e-12 * (1.0 + x);
-  const bool seam = r > margin && r < 0.01 - margin;
-  const bool plank = r > 0.01 + margin && r < 0.2 - margin;
-  return !small ? 2 : seam ? 1 : plank ? 0 : 2;
-}
-}  // namespace
-
 // As the pixel pass: s from segment_hit's Floor and Ceiling cases (m < 0 on a floor segment,
 // m > 0 on a ceiling one, so both quotients are finite), beyond reach nothing; PixelDepth of
 // s·1/|horizontal|; the hit (px, py); the floor's room colour and plank seams; then shade_block.
@@ -112,26 +97,51 @@ FSNAV_SHADE_BLOCK_CLONES void shade_plane_block(const PlaneColumns& columns, siz
   int32_t nothing[n], what[n], cell_row[n], cell_col[n], seam[n], cu[n], cv[n];
   uint16_t mm[n];
   double px[n], py[n], u[n], v[n];
+  float on_floor[n], on_ceiling[n];
+  for (int i = 0; i < n; ++i) on_floor[i] = f.eye / -slope[i];
+  for (int i = 0; i < n; ++i) on_ceiling[i] = (f.wall_h - f.eye) / slope[i];
+  for (int i = 0; i < n; ++i) s[i] = is_floor[i] ? on_floor[i] : on_ceiling[i];
+  for (int i = 0; i < n; ++i) nothing[i] = s[i] > f.reach;
+  // raycast::PixelDepth, every value computed and then selected (no branch); a depth outside
+  // [min, max] is converted as 0 (the conversion of any float is no defined int). Short loops,
+  // one select each: GCC vectorizes those, not a select after arithmetic in one loop.
+  float d[n], d_in[n], d_fog[n], s_used[n];
+  int32_t in_range[n];
+  uint16_t d_mm[n];
+  for (int i = 0; i < n; ++i) d[i] = s[i] * inv_horizontal[i];
+  for (int i = 0; i < n; ++i) in_range[i] = (d[i] >= f.min_depth) & (d[i] <= f.max_depth);
+  for (int i = 0; i < n; ++i) d_in[i] = in_range[i] ? d[i] : 0.0f;
+  for (int i = 0; i < n; ++i) d_mm[i] = static_cast<uint16_t>(d_in[i] * 1000.0f + 0.5f);
+  for (int i = 0; i < n; ++i) d_fog[i] = d[i] < 8.0f ? d[i] : 8.0f;
+  for (int i = 0; i < n; ++i) d_fog[i] = 1.0f - 0.06f * d_fog[i];
+  for (int i = 0; i < n; ++i) depth[i] = nothing[i] ? 0.0f : d[i];
+  for (int i = 0; i < n; ++i) mm[i] = nothing[i] | !in_range[i] ? 0 : d_mm[i];
+  for (int i = 0; i < n; ++i) fog[i] = nothing[i] ? 1.0f : d_fog[i];
+  for (int i = 0; i < n; ++i) what[i] = nothing[i] ? kPixelNothing : is_floor[i] ? kPixelFloor : kPixelCeiling;
+  for (int i = 0; i < n; ++i) s_used[i] = nothing[i] ? 0.0f : s[i];  // nothing: any s in range of the int32 cells
+  for (int i = 0; i < n; ++i) px[i] = f.agent_x + static_cast<double>(s_used[i]) * dx[i];
+  for (int i = 0; i < n; ++i) py[i] = f.agent_y + static_cast<double>(s_used[i]) * dy[i];
+  for (int i = 0; i < n; ++i) cell_row[i] = floor_to_int_select((py[i] - f.origin_y) / f.resolution);
+  for (int i = 0; i < n; ++i) cell_col[i] = floor_to_int_select((px[i] - f.origin_x) / f.resolution);
+  // The plank seams: remainder_below(|py| + 1000, 0.2, 0.01) as selects, 1 or 0 where its
+  // first two tests decide, 2 where it would call fmod or the quotient exceeds int32 (where
+  // the truncation here would differ from its int64 one): those ask remainder_below below.
+  double x[n], q[n], r[n], margin[n];
+  int32_t small[n], above_0[n], below_threshold[n], above_threshold[n], below_period[n];
+  for (int i = 0; i < n; ++i) x[i] = std::abs(py[i]) + 1000.0;
+  for (int i = 0; i < n; ++i) q[i] = x[i] / 0.2;
+  for (int i = 0; i < n; ++i) small[i] = q[i] < 2147483647.0;
+  for (int i = 0; i < n; ++i) q[i] = small[i] ? q[i] : 0.0;
+  for (int i = 0; i < n; ++i) r[i] = x[i] - static_cast<double>(static_cast<int32_t>(q[i])) * 0.2;
+  for (int i = 0; i < n; ++i) margin[i] = 1e-12 * (1.0 + x[i]);
   for (int i = 0; i < n; ++i) {
-    const float m = slope[i];
-    const float on_floor = f.eye / -m, on_ceiling = (f.wall_h - f.eye) / m;
-    s[i] = is_floor[i] ? on_floor : on_ceiling;
-    nothing[i] = s[i] > f.reach;
-    const float d = s[i] * inv_horizontal[i];  // raycast::PixelDepth
-    const uint16_t d_mm = d >= f.min_depth && d <= f.max_depth ? static_cast<uint16_t>(d * 1000.0f + 0.5f) : 0;
-    depth[i] = nothing[i] ? 0.0f : d;
-    mm[i] = nothing[i] ? 0 : d_mm;
-    fog[i] = nothing[i] ? 1.0f : 1.0f - 0.06f * (d < 8.0f ? d : 8.0f);
-    what[i] = nothing[i] ? kPixelNothing : is_floor[i] ? kPixelFloor : kPixelCeiling;
+    above_0[i] = r[i] > margin[i], below_threshold[i] = r[i] < 0.01 - margin[i];
+    above_threshold[i] = r[i] > 0.01 + margin[i], below_period[i] = r[i] < 0.2 - margin[i];
   }
-  for (int i = 0; i < n; ++i) {
-    const double along = nothing[i] ? 0.0 : static_cast<double>(s[i]);  // in range of the int32 cells
-    px[i] = f.agent_x + along * dx[i], py[i] = f.agent_y + along * dy[i];
-    cell_row[i] = floor_to_int_select((py[i] - f.origin_y) / f.resolution);
-    cell_col[i] = floor_to_int_select((px[i] - f.origin_x) / f.resolution);
-    seam[i] = seam_where_decided(std::abs(py[i]) + 1000.0);
-    u[i] = is_floor[i] ? px[i] * 0.5 : px[i], v[i] = is_floor[i] ? py[i] * 4.0 : py[i];
-  }
+  for (int i = 0; i < n; ++i)
+    seam[i] = !small[i] ? 2 : above_0[i] & below_threshold[i] ? 1 : above_threshold[i] & below_period[i] ? 0 : 2;
+  for (int i = 0; i < n; ++i) u[i] = px[i] * 0.5, v[i] = py[i] * 4.0;
+  for (int i = 0; i < n; ++i) u[i] = is_floor[i] ? u[i] : px[i], v[i] = is_floor[i] ? v[i] : py[i];
   uint8_t red[n], green[n], blue[n];
   for (int i = 0; i < n; ++i) {  // the room colours: a lookup per floor pixel
     building::Rgb colour = kCeilingColour;
@@ -147,7 +157,8 @@ FSNAV_SHADE_BLOCK_CLONES void shade_plane_block(const PlaneColumns& columns, siz
     red[i] = colour.r, green[i] = colour.g, blue[i] = colour.b;
   }
   for (int i = 0; i < n; ++i) cu[i] = floor_to_int_select(u[i] * 50), cv[i] = floor_to_int_select(v[i] * 50);
-  for (int i = 0; i < n; ++i) light[i] = nothing[i] ? 1.0f : brightness(hash2(cu[i], cv[i]));
+  for (int i = 0; i < n; ++i) light[i] = brightness(hash2(cu[i], cv[i]));
+  for (int i = 0; i < n; ++i) light[i] = nothing[i] ? 1.0f : light[i];
   for (int i = 0; i < n; ++i) factor[i] = shade[i] * light[i] * fog[i];
   uint32_t words[n];
   rgb_words(red, green, blue, factor, words);
