@@ -171,9 +171,9 @@ struct RowBlocks {
   }
 };
 
-// The pixel pass of the pixels that are not in row blocks (row_blocks.hpp): what a pixel meets, its depths and
-// instance, and its surface fields in the row for shade_block. Pointers taken once per frame
-// (see RowSurfaces::Writer: the colour stores alias everything).
+// The pixel pass of the pixels that are not in row blocks (row_blocks.hpp): what a pixel
+// meets, its depths and instance, and its surface fields in the row for shade_block. Pointers
+// taken once per frame (see RowSurfaces::Writer).
 struct PixelPass {
   const raycast::ColumnSegments& segments;
   const RayHits* ray_hits;

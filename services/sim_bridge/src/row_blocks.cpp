@@ -26,12 +26,11 @@ void BlockKinds::set(int column, Kind kind) {
 
 void FaceColumns::resize(int width) {
   const size_t n = padded(width);
-  for (auto* f : {&s, &face_shade, &skirting_below, &fog, &depth_m}) f->assign(n, 0.0f);
+  for (auto* f : {&s, &face_shade, &skirting_below, &fog, &depth_m, &red, &green, &blue}) f->assign(n, 0.0f);
   v_scale.assign(n, 0.0);
   cell_u.assign(n, 0);
   depth_mm.assign(n, 0);
   instance.assign(n, 0);
-  for (auto* f : {&red, &green, &blue}) f->assign(n, 0);
 }
 
 void FaceColumns::set(int i, const Face& face) {
@@ -142,7 +141,7 @@ FSNAV_SHADE_BLOCK_CLONES void shade_plane_block(const PlaneColumns& columns, siz
     seam[i] = !small[i] ? 2 : above_0[i] & below_threshold[i] ? 1 : above_threshold[i] & below_period[i] ? 0 : 2;
   for (int i = 0; i < n; ++i) u[i] = px[i] * 0.5, v[i] = py[i] * 4.0;
   for (int i = 0; i < n; ++i) u[i] = is_floor[i] ? u[i] : px[i], v[i] = is_floor[i] ? v[i] : py[i];
-  uint8_t red[n], green[n], blue[n];
+  float red[n], green[n], blue[n];
   for (int i = 0; i < n; ++i) {  // the room colours: a lookup per floor pixel
     building::Rgb colour = kCeilingColour;
     shade[i] = 1.0f;

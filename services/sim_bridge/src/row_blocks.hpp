@@ -45,7 +45,7 @@ struct FaceColumns {
   std::vector<float> fog, depth_m;
   std::vector<uint16_t> depth_mm;
   std::vector<int32_t> instance;
-  std::vector<uint8_t> red, green, blue;
+  std::vector<float> red, green, blue;  // the base colour (rgb_words)
 
   void resize(int width);
   // Column i is in a face segment: distance s, texture coordinate u along the face (already

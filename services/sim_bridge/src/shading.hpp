@@ -85,24 +85,24 @@ constexpr int kShadeBlock = 16;
 struct RowSurfaces {
   std::vector<double> u, v;
   std::vector<float> shade, fog;
-  std::vector<uint8_t> red, green, blue;  // the base colour, one array per channel
+  std::vector<float> red, green, blue;  // the base colour, one array per channel (rgb_words)
   std::vector<int32_t> textured;        // 1 or 0
 
   void resize(int width) {
     const size_t n = static_cast<size_t>((width + kShadeBlock - 1) / kShadeBlock * kShadeBlock);
     for (auto* f : {&u, &v}) f->assign(n, 0.0);
     for (auto* f : {&shade, &fog}) f->assign(n, 1.0f);
-    for (auto* f : {&red, &green, &blue}) f->assign(n, 0);
+    for (auto* f : {&red, &green, &blue}) f->assign(n, 0.0f);
     textured.assign(n, 0);
   }
 
-  // Writes one pixel's fields through raw pointers, taken once per frame: a store of the
-  // colour's bytes may alias anything, so through the vectors the compiler would reload
-  // every data pointer after it, for every pixel.
+  // Writes one pixel's fields through raw pointers, taken once per frame: through the
+  // vectors the compiler would reload every data pointer after a store that may alias it
+  // (the colour was stored as bytes, which may alias anything), for every pixel.
   struct Writer {
     double *u, *v;
     float *shade, *fog;
-    uint8_t *red, *green, *blue;
+    float *red, *green, *blue;
     int32_t* textured;
     void set(int i, double tu, double tv, float s, float f, building::Rgb colour, bool with_texture) const {
       const size_t k = static_cast<size_t>(i);
@@ -128,13 +128,15 @@ void shade_block(const RowSurfaces& row, size_t start, int count, uint8_t* out);
 #define FSNAV_SHADE_BLOCK_CLONES
 #endif
 
-// The bytes of a block's pixels, base colour × factor: each pixel's three in the low bytes of
-// a word (vector lanes too), for store_rgb_words.
-[[gnu::always_inline]] inline void rgb_words(const uint8_t* red, const uint8_t* green, const uint8_t* blue, const float* factor,
+// The bytes of a block's pixels, base colour × factor (each channel held as a float: its byte
+// as to_byte's product would convert it, exactly): each pixel's three in the low bytes of a
+// word (vector lanes too), for store_rgb_words. to_byte, without the narrowing to 8 bits that
+// its value in [0, 255] does not need (32-bit lanes throughout, no byte unpacking).
+[[gnu::always_inline]] inline void rgb_words(const float* red, const float* green, const float* blue, const float* factor,
                                              uint32_t* rgb) {
+  auto byte = [](float v) { return static_cast<uint32_t>(static_cast<int32_t>(v < 255.0f ? v : 255.0f)); };
   for (int i = 0; i < kShadeBlock; ++i)
-    rgb[i] = uint32_t{to_byte(red[i] * factor[i])} | uint32_t{to_byte(green[i] * factor[i])} << 8 |
-             uint32_t{to_byte(blue[i] * factor[i])} << 16;
+    rgb[i] = byte(red[i] * factor[i]) | byte(green[i] * factor[i]) << 8 | byte(blue[i] * factor[i]) << 16;
 }
 
 // One 4-byte store per pixel: its fourth byte, 0, is overwritten by the next pixel's store,
