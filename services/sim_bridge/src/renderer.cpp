@@ -144,20 +144,35 @@ bool face_of(const raycast::Segment& segment, const RayHits& ray, double reach, 
 
 // Column by column, the segment of the current row and what it gives the row blocks.
 struct RowBlocks {
-  std::vector<int32_t> segment_end;  // its last row
   BlockKinds kinds;
   shading::FaceColumns faces;
   shading::PlaneColumns planes;
+  // The columns whose segment begins on each row (a counting sort of the segments' first
+  // rows): the rows visit only those, not every column's segment.
+  std::vector<int32_t> first_of_row, starting, next;
 
-  void start(int width) {
-    segment_end.assign(static_cast<size_t>(width), -1);
+  void start(const raycast::ColumnSegments& segments, int width, int height) {
     kinds.resize(width);
     faces.resize(width);
     planes.resize(width);
+    first_of_row.assign(static_cast<size_t>(height) + 1, 0);
+    for_each_start(segments, width, height, [&](int row, int) { ++first_of_row[static_cast<size_t>(row) + 1]; });
+    for (int j = 0; j < height; ++j) first_of_row[static_cast<size_t>(j) + 1] += first_of_row[static_cast<size_t>(j)];
+    starting.resize(static_cast<size_t>(first_of_row.back()));
+    next.assign(first_of_row.begin(), first_of_row.end() - 1);
+    for_each_start(segments, width, height, [&](int row, int i) { starting[static_cast<size_t>(next[static_cast<size_t>(row)]++)] = i; });
+  }
+  // The first row of every segment of every column, with its column: (row, column).
+  template <class F>
+  static void for_each_start(const raycast::ColumnSegments& segments, int width, int height, F visit) {
+    for (int i = 0; i < width; ++i)
+      for (const raycast::Segment* s = segments.column(i);; ++s) {
+        visit(s == segments.column(i) ? 0 : (s - 1)->last_row + 1, i);
+        if (s->last_row >= height - 1) break;
+      }
   }
   // Column i's segment begins on this row; `ray` is the segment's.
   void take(int i, const raycast::Segment& segment, const RayHits& ray, double reach, const std::vector<building::Rgb>& object_colours) {
-    segment_end[static_cast<size_t>(i)] = segment.last_row;
     shading::FaceColumns::Face face;
     if (face_of(segment, ray, reach, object_colours, face)) {
       faces.set(i, face);
@@ -422,14 +437,14 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
                        max_depth, reach,    depth_mm, depth_m, instance, row_surfaces.writer(), agent, floor, room_colours,
                        stairs,    object_colours_};
   RowBlocks& blocks = scratch_->blocks;
-  blocks.start(w);
+  blocks.start(segments, w, h);
   const shading::PlaneFrame plane{eye,          wall_h,          min_depth,         max_depth,         reach,
                                   agent.x,      agent.y,         floor.grid.origin_x, floor.grid.origin_y, floor.grid.resolution,
                                   &floor.rooms, room_colours.data(), room_colours.size()};
   for (int j = 0; j < h; ++j) {
     const size_t row_start = static_cast<size_t>(j) * w;
-    for (int i = 0; i < w; ++i) {  // the columns whose segment begins on this row
-      if (j <= blocks.segment_end[static_cast<size_t>(i)]) continue;
+    for (int32_t e = blocks.first_of_row[static_cast<size_t>(j)]; e < blocks.first_of_row[static_cast<size_t>(j) + 1]; ++e) {
+      const int i = blocks.starting[static_cast<size_t>(e)];  // a column whose segment begins on this row
       const raycast::Segment*& segment = segment_of_column[static_cast<size_t>(i)];
       if (j > 0) ++segment;
       blocks.take(i, *segment, ray_hits[ray_of[row_start + i]], reach, object_colours_);
