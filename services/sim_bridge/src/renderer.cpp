@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <memory>
 #include <span>
 
 #include "column_segments.hpp"
@@ -118,6 +120,35 @@ bool slab(double ox, double oy, double dx, double dy, const building::ObjectBox&
   s_in = std::max(t0, 0.0), s_out = t1, face = entry;
   return true;
 }
+
+// What the 2-D march needs of a floor's cells, in one array one cell wider on every side, so
+// that a ray's next cell is one load without bounds checks (a ray stops at the first cell
+// outside, so it never steps past the border): outside the masks, solid, or free.
+struct CellKinds {
+  enum : uint8_t { Free, Solid, Outside };
+  std::vector<uint8_t> kind;
+  ptrdiff_t stride = 0;  // the floor's columns + 2
+
+  explicit CellKinds(const building::Floor& floor) : stride(floor.cols() + 2) {
+    kind.assign(static_cast<size_t>(floor.rows() + 2) * static_cast<size_t>(stride), Outside);
+    for (int r = 0; r < floor.rows(); ++r)
+      for (int c = 0; c < floor.cols(); ++c) kind[index(r, c)] = floor.solid.at(r, c) ? Solid : Free;
+  }
+  size_t index(int row, int col) const { return static_cast<size_t>(row + 1) * static_cast<size_t>(stride) + static_cast<size_t>(col + 1); }
+};
+
+// CellKinds by floor, made on a floor's first frame.
+class CellKindCache {
+ public:
+  const CellKinds& of(const building::Floor& floor) {
+    auto& slot = by_floor_[&floor];
+    if (!slot) slot = std::make_unique<CellKinds>(floor);
+    return *slot;
+  }
+
+ private:
+  std::map<const building::Floor*, std::unique_ptr<CellKinds>> by_floor_;
+};
 
 // The constants of a face segment (face_blocks.hpp) as the pixel pass would shade its
 // pixels, or false when `segment` is none: a Fixed segment of a level column (one depth)
@@ -299,7 +330,8 @@ const Renderer::PixelRays& Renderer::rays_for_tilt(double tilt) const {
 // Reused across frames so that a frame allocates nothing once the sizes are known.
 struct Renderer::Scratch {
   std::vector<RayHits> hits;
-  std::vector<uint8_t> seen;  // floor cells already in Frame::seen_cells
+  std::vector<uint8_t> seen;  // floor cells already in Frame::seen_cells (all 0 between frames)
+  CellKindCache cell_kinds;
   std::vector<int> met;       // objects already tested by the current ray
   std::vector<building::Rgb> room_colours;  // by room index of the rendered floor; the last entry is "none"
   RowSurfaces row;                // the shading of one image row, between the two passes
@@ -322,8 +354,13 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
   const double reach = camera_.max_depth_m * kReachFactor;
   const std::vector<FloorRamp> ramps = ramps_on(building_, floor);
   scratch.hits.resize(static_cast<size_t>(rays.ray_count));
-  scratch.seen.assign(floor.navigable.cells.size(), 0);
+  if (scratch.seen.size() != floor.navigable.cells.size()) scratch.seen.assign(floor.navigable.cells.size(), 0);  // else all 0
   frame.seen_cells.clear();
+  std::vector<building::Rgb>& room_colours = scratch.room_colours;  // as room_colour(Floor::room_at(cell)) by room index
+  room_colours.clear();
+  for (const std::string& room : floor.room_types) room_colours.push_back(building::room_colour(room));
+  room_colours.push_back(building::room_colour("none"));  // indices beyond room_types
+  const CellKinds& cells = scratch.cell_kinds.of(floor);
   const building::Rgb wall_base = kWallColour;
   for (int n = 0; n < rays.ray_count; ++n) {
     const double phi = -rays.max_angle + 2 * rays.max_angle * n / std::max(1, rays.ray_count - 1);
@@ -345,15 +382,21 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
     double s = 0;
     Face face = Face::X;
     scratch.met.clear();
-    while (s < reach) {
-      if (!floor.navigable.inside(row, col)) break;
-      if (floor.solid.at(row, col)) {
+    // The cell's index in the floor's masks and in `cells` (one wider on every side), kept
+    // along as the ray steps; the first cell is tested the long way (it may lie anywhere).
+    const bool starts_inside = floor.navigable.inside(row, col);
+    size_t k = starts_inside ? static_cast<size_t>(row) * floor.cols() + col : 0;
+    size_t p = starts_inside ? cells.index(row, col) : 0;
+    const ptrdiff_t k_row = sr * floor.cols(), p_row = sr * cells.stride;
+    while (starts_inside && s < reach) {
+      const uint8_t kind = cells.kind[p];
+      if (kind == CellKinds::Outside) break;
+      if (kind == CellKinds::Solid) {
         const double hx = agent.x + s * dx, hy = agent.y + s * dy;
         out.spans.push_back({static_cast<float>(s), static_cast<float>(s), -kWallBelowFloor, wall_h, kPixelWall, face,
                              static_cast<float>(face == Face::X ? hy : hx)});
         break;
       }
-      const size_t k = static_cast<size_t>(row) * floor.cols() + col;
       if (in_view && !scratch.seen[k] && s <= camera_.max_depth_m) {
         scratch.seen[k] = 1;
         frame.seen_cells.push_back({row, col});
@@ -375,9 +418,9 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
       }
       out.last_free = {row, col};
       if (tmx < tmy) {
-        s = tmx, tmx += tdx, col += sc, face = Face::X;
+        s = tmx, tmx += tdx, col += sc, face = Face::X, k += sc, p += sc;
       } else {
-        s = tmy, tmy += tdy, row += sr, face = Face::Y;
+        s = tmy, tmy += tdy, row += sr, face = Face::Y, k += k_row, p += p_row;
       }
     }
     // Ramps before the end of the march (a wall, the map's edge or the reach).
@@ -388,11 +431,13 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
     // Walls take half the tint of the room the ray last crossed.
     out.wall = wall_base;
     if (out.last_free.row >= 0) {
-      const building::Rgb tint = building::room_colour(floor.room_at(out.last_free));
+      const uint8_t room = floor.rooms.get(out.last_free.row, out.last_free.col);
+      const building::Rgb tint = room_colours[std::min<size_t>(room, room_colours.size() - 1)];
       out.wall = building::Rgb{static_cast<uint8_t>((wall_base.r + tint.r) / 2), static_cast<uint8_t>((wall_base.g + tint.g) / 2),
                      static_cast<uint8_t>((wall_base.b + tint.b) / 2)};
     }
   }
+  for (const Cell& c : frame.seen_cells) scratch.seen[static_cast<size_t>(c.row) * floor.cols() + c.col] = 0;  // all 0 again
 }
 
 void Renderer::render(const AgentState& agent, Frame& frame) const {
@@ -410,10 +455,7 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   std::vector<const raycast::Segment*>& segment_of_column = scratch_->segment_of_column;
   segment_of_column.resize(static_cast<size_t>(w));
   for (int i = 0; i < w; ++i) segment_of_column[static_cast<size_t>(i)] = segments.column(i);
-  std::vector<building::Rgb>& room_colours = scratch_->room_colours;
-  room_colours.clear();
-  for (const std::string& room : floor.room_types) room_colours.push_back(building::room_colour(room));
-  room_colours.push_back(building::room_colour("none"));  // indices beyond room_types
+  const std::vector<building::Rgb>& room_colours = scratch_->room_colours;  // march_rays' table
   std::vector<StairShading>& stairs = scratch_->stairs;
   stairs.clear();
   for (const building::Stair& s : building_.stairs) stairs.emplace_back(building_, s);
