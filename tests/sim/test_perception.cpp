@@ -86,6 +86,43 @@ TEST(SimPerception, VisibleInstancesMatchAPerPixelCount) {
   EXPECT_GE(seen.stairs.size(), 1u);
 }
 
+// Instances of up to a whole frame's pixels (visible_in's radix selection of the median, not
+// only introselect's few values), depths with many repeats and with distinct values, and a
+// depth of 0: the median is still the sorted middle value.
+TEST(SimPerception, MediansOfLargeInstancesAreTheSortedMiddle) {
+  const int w = 640, h = 480;
+  Rng rng(9);
+  for (int trial = 0; trial < 6; ++trial) {
+    Frame frame;
+    frame.rgb = fsnav::make_image(w, h);
+    frame.instance.assign(static_cast<size_t>(w) * h, kPixelWall);
+    frame.depth_m.assign(frame.instance.size(), 0.0f);
+    for (int block = 0; block < 12; ++block) {
+      const int32_t id = static_cast<int32_t>(rng.below(4));
+      const int x0 = static_cast<int>(rng.below(w)), y0 = static_cast<int>(rng.below(h));
+      const int x1 = std::min(w - 1, x0 + static_cast<int>(rng.below(400))), y1 = std::min(h - 1, y0 + static_cast<int>(rng.below(300)));
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) frame.instance[static_cast<size_t>(y) * w + x] = id;
+    }
+    for (float& d : frame.depth_m) {
+      const double u = rng.uniform(0.0, 6.0);
+      d = trial % 2 ? static_cast<float>(std::round(u * 20) / 20) : static_cast<float>(u);  // repeats, or distinct
+      if (rng.below(50) == 0) d = 0.0f;
+    }
+    std::vector<std::vector<float>> depths(4);
+    for (size_t k = 0; k < frame.instance.size(); ++k)
+      if (frame.instance[k] >= 0) depths[static_cast<size_t>(frame.instance[k])].push_back(frame.depth_m[k]);
+    size_t large = 0;
+    for (const VisibleInstance& v : visible_in(frame).objects) {
+      std::vector<float>& d = depths[static_cast<size_t>(v.object)];
+      std::sort(d.begin(), d.end());
+      large += d.size() >= 1000;
+      EXPECT_EQ(v.median_depth_m, d[d.size() / 2]) << "trial " << trial << " instance " << v.object << " of " << d.size() << " pixels";
+    }
+    EXPECT_GE(large, 1u);
+  }
+}
+
 TEST(SimPerception, MissRateFollowsDistanceAndArea) {
   PerceptionParams params = shipped();
   params.detector.false_positives_per_frame = 0;

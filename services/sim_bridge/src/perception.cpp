@@ -1,6 +1,7 @@
 #include "fsnav/sim_bridge/perception.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <sstream>
 
@@ -120,15 +121,41 @@ void add_run(std::vector<InstancePixels>& by_index, int index, int y, int x0, in
   p.depths.insert(p.depths.end(), depth_row + x0, depth_row + x1);
 }
 
+// The value of rank k (0-based) of non-negative depths, as std::nth_element finds it: a
+// radix selection on the floats' bits (for x ≥ 0 a float's order is its bits' order as an
+// unsigned integer), three passes of a small histogram each, instead of the comparisons and
+// mispredicted branches of introselect over an object's thousands of pixels. The values of
+// one rank compare equal, and equal non-negative floats other than 0 and −0 (no depth is
+// −0: depths are products of non-negative distances) have equal bits, so it is the same value.
+float value_of_rank(std::vector<float>& values, size_t k) {
+  constexpr size_t kFewValues = 256;  // below this introselect is cheaper than three histograms
+  if (values.size() < kFewValues) {
+    std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
+    return values[k];
+  }
+  uint32_t prefix = 0;  // the bits of the value above `shift`, found so far
+  int known_bits = 0;
+  for (const int width : {11, 11, 10}) {
+    const int shift = 32 - known_bits - width;
+    std::vector<uint32_t> counts(size_t{1} << width, 0);
+    for (const float v : values) {
+      const uint32_t bits = std::bit_cast<uint32_t>(v);
+      if (known_bits == 0 || bits >> (32 - known_bits) == prefix) ++counts[(bits >> shift) & ((1u << width) - 1)];
+    }
+    uint32_t digit = 0;
+    while (k >= counts[digit]) k -= counts[digit++];
+    prefix = prefix << width | digit, known_bits += width;
+  }
+  return std::bit_cast<float>(prefix);
+}
+
 // The collected instances in index order, with their median depth (the value at the middle
 // rank, whatever order the pixels came in).
 std::vector<VisibleInstance> finish(std::vector<InstancePixels>& by_index) {
   std::vector<VisibleInstance> out;
   for (InstancePixels& p : by_index) {
     if (p.instance.pixels == 0) continue;
-    auto& d = p.depths;
-    std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
-    p.instance.median_depth_m = d[d.size() / 2];
+    p.instance.median_depth_m = value_of_rank(p.depths, p.depths.size() / 2);
     out.push_back(p.instance);
   }
   return out;
