@@ -121,33 +121,38 @@ bool slab(double ox, double oy, double dx, double dy, const building::ObjectBox&
   return true;
 }
 
-// What the 2-D march needs of a floor's cells, in one array one cell wider on every side, so
-// that a ray's next cell is one load without bounds checks (a ray stops at the first cell
-// outside, so it never steps past the border): outside the masks, solid, or free.
-struct CellKinds {
-  enum : uint8_t { Free, Solid, Outside };
-  std::vector<uint8_t> kind;
+// What the 2-D march needs of a floor's cells, one byte each in one array one cell wider on
+// every side, so that a ray's next cell is one load without bounds checks (a ray stops at the
+// first cell outside, so it never steps past the border): outside the masks, solid, with
+// objects (object_slot ≥ 0), and the frame's mark of the cells already in seen_cells (clear
+// between frames).
+struct FloorCells {
+  enum : uint8_t { kSolid = 1, kOutside = 2, kObjects = 4, kSeen = 8 };
+  std::vector<uint8_t> flags;
   ptrdiff_t stride = 0;  // the floor's columns + 2
 
-  explicit CellKinds(const building::Floor& floor) : stride(floor.cols() + 2) {
-    kind.assign(static_cast<size_t>(floor.rows() + 2) * static_cast<size_t>(stride), Outside);
+  explicit FloorCells(const building::Floor& floor) : stride(floor.cols() + 2) {
+    flags.assign(static_cast<size_t>(floor.rows() + 2) * static_cast<size_t>(stride), kOutside);
     for (int r = 0; r < floor.rows(); ++r)
-      for (int c = 0; c < floor.cols(); ++c) kind[index(r, c)] = floor.solid.at(r, c) ? Solid : Free;
+      for (int c = 0; c < floor.cols(); ++c) {
+        const bool objects = floor.object_slot[static_cast<size_t>(r) * floor.cols() + c] >= 0;
+        flags[index(r, c)] = static_cast<uint8_t>((floor.solid.at(r, c) ? kSolid : 0) | (objects ? kObjects : 0));
+      }
   }
   size_t index(int row, int col) const { return static_cast<size_t>(row + 1) * static_cast<size_t>(stride) + static_cast<size_t>(col + 1); }
 };
 
-// CellKinds by floor, made on a floor's first frame.
-class CellKindCache {
+// FloorCells by floor, made on a floor's first frame.
+class FloorCellsCache {
  public:
-  const CellKinds& of(const building::Floor& floor) {
+  FloorCells& of(const building::Floor& floor) {
     auto& slot = by_floor_[&floor];
-    if (!slot) slot = std::make_unique<CellKinds>(floor);
+    if (!slot) slot = std::make_unique<FloorCells>(floor);
     return *slot;
   }
 
  private:
-  std::map<const building::Floor*, std::unique_ptr<CellKinds>> by_floor_;
+  std::map<const building::Floor*, std::unique_ptr<FloorCells>> by_floor_;
 };
 
 // The constants of a face segment (face_blocks.hpp) as the pixel pass would shade its
@@ -330,8 +335,7 @@ const Renderer::PixelRays& Renderer::rays_for_tilt(double tilt) const {
 // Reused across frames so that a frame allocates nothing once the sizes are known.
 struct Renderer::Scratch {
   std::vector<RayHits> hits;
-  std::vector<uint8_t> seen;  // floor cells already in Frame::seen_cells (all 0 between frames)
-  CellKindCache cell_kinds;
+  FloorCellsCache floor_cells;
   std::vector<int> met;       // objects already tested by the current ray
   std::vector<building::Rgb> room_colours;  // by room index of the rendered floor; the last entry is "none"
   RowSurfaces row;                // the shading of one image row, between the two passes
@@ -354,13 +358,14 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
   const double reach = camera_.max_depth_m * kReachFactor;
   const std::vector<FloorRamp> ramps = ramps_on(building_, floor);
   scratch.hits.resize(static_cast<size_t>(rays.ray_count));
-  if (scratch.seen.size() != floor.navigable.cells.size()) scratch.seen.assign(floor.navigable.cells.size(), 0);  // else all 0
   frame.seen_cells.clear();
   std::vector<building::Rgb>& room_colours = scratch.room_colours;  // as room_colour(Floor::room_at(cell)) by room index
   room_colours.clear();
   for (const std::string& room : floor.room_types) room_colours.push_back(building::room_colour(room));
   room_colours.push_back(building::room_colour("none"));  // indices beyond room_types
-  const CellKinds& cells = scratch.cell_kinds.of(floor);
+  FloorCells& cells = scratch.floor_cells.of(floor);
+  uint8_t* const flags = cells.flags.data();
+  const double max_depth = camera_.max_depth_m;
   const building::Rgb wall_base = kWallColour;
   for (int n = 0; n < rays.ray_count; ++n) {
     const double phi = -rays.max_angle + 2 * rays.max_angle * n / std::max(1, rays.ray_count - 1);
@@ -382,29 +387,29 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
     double s = 0;
     Face face = Face::X;
     scratch.met.clear();
-    // The cell's index in the floor's masks and in `cells` (one wider on every side), kept
-    // along as the ray steps; the first cell is tested the long way (it may lie anywhere).
+    // The cell's index in the floor's masks and in its FloorCells (one wider on every side),
+    // kept along as the ray steps; the first cell is tested the long way (it may lie anywhere).
     const bool starts_inside = floor.navigable.inside(row, col);
     size_t k = starts_inside ? static_cast<size_t>(row) * floor.cols() + col : 0;
     size_t p = starts_inside ? cells.index(row, col) : 0;
     const ptrdiff_t k_row = sr * floor.cols(), p_row = sr * cells.stride;
     while (starts_inside && s < reach) {
-      const uint8_t kind = cells.kind[p];
-      if (kind == CellKinds::Outside) break;
-      if (kind == CellKinds::Solid) {
+      const uint8_t cell = flags[p];
+      if (cell & FloorCells::kOutside) break;
+      if (cell & FloorCells::kSolid) {
         const double hx = agent.x + s * dx, hy = agent.y + s * dy;
         out.spans.push_back({static_cast<float>(s), static_cast<float>(s), -kWallBelowFloor, wall_h, kPixelWall, face,
                              static_cast<float>(face == Face::X ? hy : hx)});
         break;
       }
-      if (in_view && !scratch.seen[k] && s <= camera_.max_depth_m) {
-        scratch.seen[k] = 1;
+      if (in_view && !(cell & FloorCells::kSeen) && s <= max_depth) {
+        flags[p] = cell | FloorCells::kSeen;
         frame.seen_cells.push_back({row, col});
       }
       // Floor::objects_at without its call and bounds check (the cell is inside).
-      const int32_t slot = floor.object_slot[k];
-      const std::span<const int> objects =
-          slot < 0 ? std::span<const int>() : std::span<const int>(floor.slot_objects[static_cast<size_t>(slot)]);
+      const std::span<const int> objects = cell & FloorCells::kObjects
+                                               ? std::span<const int>(floor.slot_objects[static_cast<size_t>(floor.object_slot[k])])
+                                               : std::span<const int>();
       for (int j : objects) {
         if (std::find(scratch.met.begin(), scratch.met.end(), j) != scratch.met.end()) continue;
         scratch.met.push_back(j);
@@ -437,7 +442,7 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
                      static_cast<uint8_t>((wall_base.b + tint.b) / 2)};
     }
   }
-  for (const Cell& c : frame.seen_cells) scratch.seen[static_cast<size_t>(c.row) * floor.cols() + c.col] = 0;  // all 0 again
+  for (const Cell& c : frame.seen_cells) flags[cells.index(c.row, c.col)] &= static_cast<uint8_t>(~FloorCells::kSeen);  // clear again
 }
 
 void Renderer::render(const AgentState& agent, Frame& frame) const {
