@@ -162,6 +162,23 @@ std::vector<VisibleInstance> finish(std::vector<InstancePixels>& by_index) {
 }
 }  // namespace
 
+namespace {
+// The end of the run of `id` that starts at x in a row of `w` ids: 16 ids at a time while
+// they all match (one vector compare), then one at a time.
+int run_end(const int32_t* ids, int x, int w, int32_t id) {
+  constexpr int kChunk = 16;
+  int end = x + 1;
+  while (end + kChunk <= w) {
+    uint32_t differ = 0;
+    for (int k = 0; k < kChunk; ++k) differ |= static_cast<uint32_t>(ids[end + k] ^ id);
+    if (differ) break;
+    end += kChunk;
+  }
+  while (end < w && ids[end] == id) ++end;
+  return end;
+}
+}  // namespace
+
 // One pass over the instance image, a run of equal ids at a time.
 VisibleSet visible_in(const Frame& frame) {
   std::vector<InstancePixels> objects, stairs;
@@ -171,8 +188,7 @@ VisibleSet visible_in(const Frame& frame) {
     const float* depths = frame.depth_m.data() + static_cast<size_t>(y) * w;
     for (int x = 0; x < w;) {
       const int32_t id = ids[x];
-      int end = x + 1;
-      while (end < w && ids[end] == id) ++end;
+      const int end = run_end(ids, x, w, id);
       if (id >= 0)
         add_run(objects, id, y, x, end, depths);
       else if (const int stair = stair_at_pixel(id); stair >= 0)
