@@ -116,9 +116,54 @@ void ColumnSegments::add_run(const ColumnRun& run, const RayHits& ray, int colum
     } else if (only_face && only_face->s_in >= 0 && only_face->s_in < PixelHit{}.s) {
       add_resolved(first, last, run, column, PixelHit{only_face->s_in, only_face->object, only_face, only_face->face});
     } else {
-      segments_.push_back({last, SegmentKind::Candidates, false, begin, count, {}, {}});
+      add_candidates(first, last, run, column, ray, begin, count);
     }
   }
+}
+
+// Rows whose pixels test `count` candidates from `begin`: each row's hit by candidates_hit
+// itself, and the rows that meet a face where they enter it (at the span's s_in, whatever
+// the slope), the floor or the ceiling become Fixed, Floor and Ceiling segments (whose
+// segment_hit gives those rows the same distance, what, span and face: for the floor and
+// the ceiling, what the pixel pass reads of them); the rest stay Candidates.
+void ColumnSegments::add_candidates(int first, int last, const ColumnRun& run, int column, const RayHits& ray, int32_t begin,
+                                    int32_t count) {
+  auto kind_of = [](const PixelHit& hit) {
+    if (hit.what == kPixelFloor) return SegmentKind::Floor;
+    if (hit.what == kPixelCeiling) return SegmentKind::Ceiling;
+    const bool enters = hit.span && (hit.face == Face::X || hit.face == Face::Y);  // Top and Bottom are the other contacts
+    return enters ? SegmentKind::Fixed : SegmentKind::Candidates;
+  };
+  int group = first;  // the first row of the rows found alike so far
+  PixelHit group_hit;
+  SegmentKind group_kind = SegmentKind::Candidates;
+  auto close_group = [&](int end_row) {
+    if (group_kind == SegmentKind::Fixed)
+      add_fixed(group, end_row, run, column, group_hit);
+    else
+      segments_.push_back({end_row, group_kind, false, group_kind == SegmentKind::Candidates ? begin : 0,
+                           group_kind == SegmentKind::Candidates ? count : 0, {}, {}});
+  };
+  for (int row = first; row <= last; ++row) {
+    const PixelHit hit = candidates_hit(ray, candidates_.data() + begin, count, frame_.eye, slope_at(row, column), frame_.wall_h);
+    const SegmentKind kind = kind_of(hit);
+    if (row > first && (kind != group_kind || (kind == SegmentKind::Fixed && hit.span != group_hit.span))) {
+      close_group(row - 1);
+      group = row;
+    }
+    if (row == group) group_hit = hit, group_kind = kind;
+  }
+  close_group(last);
+}
+
+// Rows [first, last] of `column` whose every pixel meets `hit`.
+void ColumnSegments::add_fixed(int first, int last, const ColumnRun& run, int column, const PixelHit& hit) {
+  // Down a level column every pixel's depth is s × the same 1/|horizontal part|.
+  const bool same_depth = run.level && hit.what != kPixelNothing;
+  const PixelDepth depth = same_depth ? PixelDepth(hit.s * frame_.inv_horizontal[static_cast<size_t>(first) * frame_.width + column],
+                                                   frame_.min_depth, frame_.max_depth)
+                                      : PixelDepth();
+  segments_.push_back({last, SegmentKind::Fixed, same_depth, 0, 0, hit, depth});
 }
 
 // Rows where every pixel meets `span_hit` unless the floor or the ceiling comes first: as
@@ -133,14 +178,7 @@ void ColumnSegments::add_resolved(int first, int last, const ColumnRun& run, int
     return sf > 0 && sf < s;
   });
   if (below_ceiling > first) segments_.push_back({below_ceiling - 1, SegmentKind::Ceiling, false, 0, 0, {}, {}});
-  if (floor_from > below_ceiling) {
-    // Down a level column every pixel's depth is s × the same 1/|horizontal part|.
-    const bool same_depth = run.level && span_hit.what != kPixelNothing;
-    const PixelDepth depth = same_depth ? PixelDepth(s * frame_.inv_horizontal[static_cast<size_t>(below_ceiling) * frame_.width + column],
-                                                     frame_.min_depth, frame_.max_depth)
-                                        : PixelDepth();
-    segments_.push_back({floor_from - 1, SegmentKind::Fixed, same_depth, 0, 0, span_hit, depth});
-  }
+  if (floor_from > below_ceiling) add_fixed(below_ceiling, floor_from - 1, run, column, span_hit);
   if (last >= floor_from) segments_.push_back({last, SegmentKind::Floor, false, 0, 0, {}, {}});
 }
 

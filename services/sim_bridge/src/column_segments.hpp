@@ -92,6 +92,9 @@ class ColumnSegments {
   void add_run(const ColumnRun& run, const RayHits& ray, int column);
   void add_generic(int last_row, bool continues_generic);
   void add_resolved(int first, int last, const ColumnRun& run, int column, const PixelHit& span_hit);
+  void add_candidates(int first, int last, const ColumnRun& run, int column, const RayHits& ray, int32_t begin, int32_t count);
+  void add_fixed(int first, int last, const ColumnRun& run, int column, const PixelHit& hit);
+  float slope_at(int row, int column) const { return frame_.slope[static_cast<size_t>(row) * frame_.width + column]; }
   template <class Predicate>
   int first_where(int first, int last, int column, Predicate holds) const;
 
