@@ -96,10 +96,14 @@ FSNAV_SHADE_BLOCK_CLONES void shade_plane_block(const PlaneColumns& columns, siz
   int32_t nothing[n], what[n], cell_row[n], cell_col[n], seam[n], cu[n], cv[n];
   uint16_t mm[n];
   double px[n], py[n], u[n], v[n];
-  float on_floor[n], on_ceiling[n];
-  for (int i = 0; i < n; ++i) on_floor[i] = f.eye / -slope[i];
-  for (int i = 0; i < n; ++i) on_ceiling[i] = (f.wall_h - f.eye) / slope[i];
-  for (int i = 0; i < n; ++i) s[i] = is_floor[i] ? on_floor[i] : on_ceiling[i];
+  // eye / −m on the floor, (wall_h − eye) / m on the ceiling: one division of the selected
+  // operands, the same IEEE quotient as either.
+  float numerator[n], denominator[n];
+  const float above_eye = f.wall_h - f.eye;
+  for (int i = 0; i < n; ++i) numerator[i] = is_floor[i] ? f.eye : above_eye;
+  for (int i = 0; i < n; ++i) denominator[i] = -slope[i];
+  for (int i = 0; i < n; ++i) denominator[i] = is_floor[i] ? denominator[i] : slope[i];
+  for (int i = 0; i < n; ++i) s[i] = numerator[i] / denominator[i];
   for (int i = 0; i < n; ++i) nothing[i] = s[i] > f.reach;
   // raycast::PixelDepth, every value computed and then selected (no branch); a depth outside
   // [min, max] is converted as 0 (the conversion of any float is no defined int). Short loops,
