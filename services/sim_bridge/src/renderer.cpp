@@ -45,6 +45,7 @@ struct Renderer::PixelRays {
   std::vector<int32_t> ray;
   std::vector<float> slope;
   std::vector<float> inv_horizontal;
+  std::vector<uint8_t> shown;  // by ray: 1 if some pixel follows it (a level camera's columns use about half)
   raycast::ColumnRuns runs;  // the columns' stretches along one ray (column_segments.hpp)
 };
 
@@ -327,6 +328,8 @@ const Renderer::PixelRays& Renderer::rays_for_tilt(double tilt) const {
   rays->ray.resize(angle.size());
   for (size_t k = 0; k < angle.size(); ++k)
     rays->ray[k] = static_cast<int32_t>(std::lround((angle[k] + rays->max_angle) / (2 * rays->max_angle) * (rays->ray_count - 1)));
+  rays->shown.assign(static_cast<size_t>(rays->ray_count), 0);
+  for (const int32_t r : rays->ray) rays->shown[static_cast<size_t>(r)] = 1;
   rays->runs = raycast::ColumnRuns::of(rays->ray.data(), rays->slope.data(), rays->inv_horizontal.data(), w, h);
   slot = std::move(rays);
   return *slot;
@@ -377,6 +380,10 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
     out.last_free = {-1, -1};
     out.dx = dx, out.dy = dy;
     const bool in_view = std::abs(phi) <= 0.5 * camera_.hfov_rad;
+    // A ray no pixel follows only marks the cells it sees: no farther than max_depth, and
+    // nothing of what it meets is kept.
+    const bool shown = rays.shown[static_cast<size_t>(n)];
+    if (!shown && !in_view) continue;
     // DDA through the cells; s is the horizontal distance where the ray enters a cell.
     const double gx = (agent.x - floor.grid.origin_x) / res, gy = (agent.y - floor.grid.origin_y) / res;
     int col = static_cast<int>(std::floor(gx)), row = static_cast<int>(std::floor(gy));
@@ -393,7 +400,7 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
     size_t k = starts_inside ? static_cast<size_t>(row) * floor.cols() + col : 0;
     size_t p = starts_inside ? cells.index(row, col) : 0;
     const ptrdiff_t k_row = sr * floor.cols(), p_row = sr * cells.stride;
-    while (starts_inside && s < reach) {
+    while (starts_inside && s < reach && (shown || s <= max_depth)) {
       const uint8_t cell = flags[p];
       if (cell & FloorCells::kOutside) break;
       if (cell & FloorCells::kSolid) {
@@ -407,7 +414,7 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
         frame.seen_cells.push_back({row, col});
       }
       // Floor::objects_at without its call and bounds check (the cell is inside).
-      const std::span<const int> objects = cell & FloorCells::kObjects
+      const std::span<const int> objects = shown && (cell & FloorCells::kObjects)
                                                ? std::span<const int>(floor.slot_objects[static_cast<size_t>(floor.object_slot[k])])
                                                : std::span<const int>();
       for (int j : objects) {
@@ -427,6 +434,10 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
       } else {
         s = tmy, tmy += tdy, row += sr, face = Face::Y, k += k_row, p += p_row;
       }
+    }
+    if (!shown) {
+      out.spans.clear();  // a wall it may have met
+      continue;
     }
     // Ramps before the end of the march (a wall, the map's edge or the reach).
     for (const FloorRamp& r : ramps) {
