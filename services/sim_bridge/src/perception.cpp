@@ -123,30 +123,36 @@ void add_run(std::vector<InstancePixels>& by_index, int index, int y, int x0, in
 
 // The value of rank k (0-based) of non-negative depths, as std::nth_element finds it: a
 // radix selection on the floats' bits (for x ≥ 0 a float's order is its bits' order as an
-// unsigned integer), three passes of a small histogram each, instead of the comparisons and
-// mispredicted branches of introselect over an object's thousands of pixels. The values of
-// one rank compare equal, and equal non-negative floats other than 0 and −0 (no depth is
-// −0: depths are products of non-negative distances) have equal bits, so it is the same value.
+// unsigned integer) instead of the comparisons and mispredicted branches of introselect over
+// an object's thousands of pixels. A histogram of the top 11 bits finds the bin of rank k;
+// the values of that bin, usually few, go on by nth_element, or by the next 11 bits, and then
+// the last 10. The values of one rank compare equal, and equal non-negative floats other than
+// 0 and −0 (no depth is −0: depths are products of non-negative distances) have equal bits,
+// so it is the same value.
 float value_of_rank(std::vector<float>& values, size_t k) {
-  constexpr size_t kFewValues = 256;  // below this introselect is cheaper than three histograms
-  if (values.size() < kFewValues) {
-    std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
-    return values[k];
-  }
-  uint32_t prefix = 0;  // the bits of the value above `shift`, found so far
+  constexpr size_t kFewValues = 256;  // below this introselect is cheaper than a histogram
+  std::vector<float> bin;  // the values of the bins chosen so far
+  std::vector<float>* candidates = &values;
   int known_bits = 0;
   for (const int width : {11, 11, 10}) {
+    if (candidates->size() < kFewValues) break;
     const int shift = 32 - known_bits - width;
+    const uint32_t mask = (1u << width) - 1;
     std::vector<uint32_t> counts(size_t{1} << width, 0);
-    for (const float v : values) {
-      const uint32_t bits = std::bit_cast<uint32_t>(v);
-      if (known_bits == 0 || bits >> (32 - known_bits) == prefix) ++counts[(bits >> shift) & ((1u << width) - 1)];
-    }
+    for (const float v : *candidates) ++counts[(std::bit_cast<uint32_t>(v) >> shift) & mask];
     uint32_t digit = 0;
     while (k >= counts[digit]) k -= counts[digit++];
-    prefix = prefix << width | digit, known_bits += width;
+    std::vector<float> next;
+    next.reserve(counts[digit]);
+    for (const float v : *candidates)
+      if (((std::bit_cast<uint32_t>(v) >> shift) & mask) == digit) next.push_back(v);
+    bin = std::move(next);
+    candidates = &bin;
+    known_bits += width;
   }
-  return std::bit_cast<float>(prefix);
+  std::vector<float>& c = *candidates;  // all of one value once all 32 bits are known
+  std::nth_element(c.begin(), c.begin() + static_cast<long>(k), c.end());
+  return c[k];
 }
 
 // The collected instances in index order, with their median depth (the value at the middle
