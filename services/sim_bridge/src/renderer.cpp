@@ -2,20 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <map>
-#include <memory>
 #include <span>
 
 #include "column_segments.hpp"
-#include "row_blocks.hpp"
+#include "floor_cells.hpp"
 #include "fsnav/building/categories.hpp"
 #include "ray_hits.hpp"
+#include "row_blocks.hpp"
 #include "shading.hpp"
 
 namespace fsnav::sim_bridge {
 
 using raycast::Face;
+using raycast::FloorCells;
+using raycast::FloorCellsCache;
 using raycast::PixelHit;
 using raycast::RampSpan;
 using raycast::RayHits;
@@ -30,6 +30,7 @@ using shading::remainder_below;
 using shading::RowSurfaces;
 using shading::shade_block;
 using shading::BlockKinds;
+using shading::RowBlocks;
 using shading::shade_face_block;
 using shading::shade_plane_block;
 using shading::StairShading;
@@ -121,107 +122,6 @@ bool slab(double ox, double oy, double dx, double dy, const building::ObjectBox&
   s_in = std::max(t0, 0.0), s_out = t1, face = entry;
   return true;
 }
-
-// What the 2-D march needs of a floor's cells, one byte each in one array one cell wider on
-// every side, so that a ray's next cell is one load without bounds checks (a ray stops at the
-// first cell outside, so it never steps past the border): outside the masks, solid, with
-// objects (object_slot ≥ 0), and the frame's mark of the cells already in seen_cells (clear
-// between frames).
-struct FloorCells {
-  enum : uint8_t { kSolid = 1, kOutside = 2, kObjects = 4, kSeen = 8 };
-  std::vector<uint8_t> flags;
-  ptrdiff_t stride = 0;  // the floor's columns + 2
-
-  explicit FloorCells(const building::Floor& floor) : stride(floor.cols() + 2) {
-    flags.assign(static_cast<size_t>(floor.rows() + 2) * static_cast<size_t>(stride), kOutside);
-    for (int r = 0; r < floor.rows(); ++r)
-      for (int c = 0; c < floor.cols(); ++c) {
-        const bool objects = floor.object_slot[static_cast<size_t>(r) * floor.cols() + c] >= 0;
-        flags[index(r, c)] = static_cast<uint8_t>((floor.solid.at(r, c) ? kSolid : 0) | (objects ? kObjects : 0));
-      }
-  }
-  size_t index(int row, int col) const { return static_cast<size_t>(row + 1) * static_cast<size_t>(stride) + static_cast<size_t>(col + 1); }
-};
-
-// FloorCells by floor, made on a floor's first frame.
-class FloorCellsCache {
- public:
-  FloorCells& of(const building::Floor& floor) {
-    auto& slot = by_floor_[&floor];
-    if (!slot) slot = std::make_unique<FloorCells>(floor);
-    return *slot;
-  }
-
- private:
-  std::map<const building::Floor*, std::unique_ptr<FloorCells>> by_floor_;
-};
-
-// The constants of a face segment (face_blocks.hpp) as the pixel pass would shade its
-// pixels, or false when `segment` is none: a Fixed segment of a level column (one depth)
-// whose hit is a wall's or a box's face within reach. `ray` is the segment's ray.
-bool face_of(const raycast::Segment& segment, const RayHits& ray, double reach, const std::vector<building::Rgb>& object_colours,
-             shading::FaceColumns::Face& out) {
-  const PixelHit& hit = segment.fixed;
-  if (segment.kind != raycast::SegmentKind::Fixed || !segment.same_depth || !hit.span || hit.s > reach) return false;
-  if (hit.what != kPixelWall && hit.what < 0) return false;
-  const bool wall = hit.what == kPixelWall, x = hit.face == Face::X;
-  const double u = hit.span->u;
-  out = {hit.s,
-         wall ? u : u * 2.0,
-         wall ? 1.0 : 2.0,
-         wall ? (x ? 0.95f : 0.8f) : (x ? 0.85f : 0.7f),
-         wall ? 0.08f : -std::numeric_limits<float>::infinity(),
-         segment.depth.fog,
-         segment.depth.m,
-         segment.depth.mm,
-         hit.what,
-         wall ? ray.wall : object_colours[static_cast<size_t>(hit.what)]};
-  return true;
-}
-
-// Column by column, the segment of the current row and what it gives the row blocks.
-struct RowBlocks {
-  BlockKinds kinds;
-  shading::FaceColumns faces;
-  shading::PlaneColumns planes;
-  // The columns whose segment begins on each row (a counting sort of the segments' first
-  // rows): the rows visit only those, not every column's segment.
-  std::vector<int32_t> first_of_row, starting, next;
-
-  void start(const raycast::ColumnSegments& segments, int width, int height) {
-    kinds.resize(width);
-    faces.resize(width);
-    planes.resize(width);
-    first_of_row.assign(static_cast<size_t>(height) + 1, 0);
-    for_each_start(segments, width, height, [&](int row, int) { ++first_of_row[static_cast<size_t>(row) + 1]; });
-    for (int j = 0; j < height; ++j) first_of_row[static_cast<size_t>(j) + 1] += first_of_row[static_cast<size_t>(j)];
-    starting.resize(static_cast<size_t>(first_of_row.back()));
-    next.assign(first_of_row.begin(), first_of_row.end() - 1);
-    for_each_start(segments, width, height, [&](int row, int i) { starting[static_cast<size_t>(next[static_cast<size_t>(row)]++)] = i; });
-  }
-  // The first row of every segment of every column, with its column: (row, column).
-  template <class F>
-  static void for_each_start(const raycast::ColumnSegments& segments, int width, int height, F visit) {
-    for (int i = 0; i < width; ++i)
-      for (const raycast::Segment* s = segments.column(i);; ++s) {
-        visit(s == segments.column(i) ? 0 : (s - 1)->last_row + 1, i);
-        if (s->last_row >= height - 1) break;
-      }
-  }
-  // Column i's segment begins on this row; `ray` is the segment's.
-  void take(int i, const raycast::Segment& segment, const RayHits& ray, double reach, const std::vector<building::Rgb>& object_colours) {
-    shading::FaceColumns::Face face;
-    if (face_of(segment, ray, reach, object_colours, face)) {
-      faces.set(i, face);
-      kinds.set(i, BlockKinds::Face);
-    } else if (segment.kind == raycast::SegmentKind::Floor || segment.kind == raycast::SegmentKind::Ceiling) {
-      planes.set(i, segment.kind == raycast::SegmentKind::Floor, ray.dx, ray.dy);
-      kinds.set(i, BlockKinds::Plane);
-    } else {
-      kinds.set(i, BlockKinds::Other);
-    }
-  }
-};
 
 // The pixel pass of the pixels that are not in row blocks (row_blocks.hpp): what a pixel
 // meets, its depths and instance, and its surface fields in the row for shade_block. Pointers

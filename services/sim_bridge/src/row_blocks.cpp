@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "fsnav/sim_bridge/renderer.hpp"
 
@@ -169,6 +170,66 @@ FSNAV_SHADE_BLOCK_CLONES void shade_plane_block(const PlaneColumns& columns, siz
   std::memcpy(depth_m, depth, sizeof depth);
   std::memcpy(depth_mm, mm, sizeof mm);
   std::memcpy(instance, what, sizeof what);
+}
+
+namespace {
+// The constants of a face segment as the pixel pass would shade its pixels, or false when
+// `segment` is none (RowBlocks::take).
+bool face_of(const raycast::Segment& segment, const raycast::RayHits& ray, double reach, const std::vector<building::Rgb>& object_colours,
+             FaceColumns::Face& out) {
+  const raycast::PixelHit& hit = segment.fixed;
+  if (segment.kind != raycast::SegmentKind::Fixed || !segment.same_depth || !hit.span || hit.s > reach) return false;
+  if (hit.what != kPixelWall && hit.what < 0) return false;
+  const bool wall = hit.what == kPixelWall, x = hit.face == raycast::Face::X;
+  const double u = hit.span->u;
+  out = {hit.s,
+         wall ? u : u * 2.0,
+         wall ? 1.0 : 2.0,
+         wall ? (x ? 0.95f : 0.8f) : (x ? 0.85f : 0.7f),
+         wall ? 0.08f : -std::numeric_limits<float>::infinity(),
+         segment.depth.fog,
+         segment.depth.m,
+         segment.depth.mm,
+         hit.what,
+         wall ? ray.wall : object_colours[static_cast<size_t>(hit.what)]};
+  return true;
+}
+
+// The first row of every segment of every column, with its column: visit(row, column).
+template <class F>
+void for_each_start(const raycast::ColumnSegments& segments, int width, int height, F visit) {
+  for (int i = 0; i < width; ++i)
+    for (const raycast::Segment* s = segments.column(i);; ++s) {
+      visit(s == segments.column(i) ? 0 : (s - 1)->last_row + 1, i);
+      if (s->last_row >= height - 1) break;
+    }
+}
+}  // namespace
+
+void RowBlocks::start(const raycast::ColumnSegments& segments, int width, int height) {
+  kinds.resize(width);
+  faces.resize(width);
+  planes.resize(width);
+  first_of_row.assign(static_cast<size_t>(height) + 1, 0);
+  for_each_start(segments, width, height, [&](int row, int) { ++first_of_row[static_cast<size_t>(row) + 1]; });
+  for (int j = 0; j < height; ++j) first_of_row[static_cast<size_t>(j) + 1] += first_of_row[static_cast<size_t>(j)];
+  starting.resize(static_cast<size_t>(first_of_row.back()));
+  next.assign(first_of_row.begin(), first_of_row.end() - 1);
+  for_each_start(segments, width, height, [&](int row, int i) { starting[static_cast<size_t>(next[static_cast<size_t>(row)]++)] = i; });
+}
+
+void RowBlocks::take(int i, const raycast::Segment& segment, const raycast::RayHits& ray, double reach,
+                     const std::vector<building::Rgb>& object_colours) {
+  FaceColumns::Face face;
+  if (face_of(segment, ray, reach, object_colours, face)) {
+    faces.set(i, face);
+    kinds.set(i, BlockKinds::Face);
+  } else if (segment.kind == raycast::SegmentKind::Floor || segment.kind == raycast::SegmentKind::Ceiling) {
+    planes.set(i, segment.kind == raycast::SegmentKind::Floor, ray.dx, ray.dy);
+    kinds.set(i, BlockKinds::Plane);
+  } else {
+    kinds.set(i, BlockKinds::Other);
+  }
 }
 
 }  // namespace fsnav::sim_bridge::shading

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "column_segments.hpp"
 #include "fsnav/building/building.hpp"
 #include "shading.hpp"
 
@@ -93,5 +94,23 @@ struct PlaneFrame {
 // `inv_horizontal` is the row's 1/|horizontal part| from that column.
 void shade_plane_block(const PlaneColumns& columns, size_t first_column, const PlaneFrame& frame, const float* slope,
                        const float* inv_horizontal, uint8_t* rgb, float* depth_m, uint16_t* depth_mm, int32_t* instance);
+
+// Column by column, the segment of the current row and what it gives the row blocks.
+struct RowBlocks {
+  BlockKinds kinds;
+  FaceColumns faces;
+  PlaneColumns planes;
+  // The columns whose segment begins on each row (a counting sort of the segments' first
+  // rows): the rows visit only those, not every column's segment.
+  std::vector<int32_t> first_of_row, starting, next;
+
+  // For a frame of `width` × `height` pixels with these segments.
+  void start(const raycast::ColumnSegments& segments, int width, int height);
+  // Column i's segment begins on this row; `ray` is the segment's. A face block needs a
+  // Fixed segment of a level column (one depth) whose hit is a wall's or a box's face within
+  // `reach`; a plane block a Floor or Ceiling segment.
+  void take(int i, const raycast::Segment& segment, const raycast::RayHits& ray, double reach,
+            const std::vector<building::Rgb>& object_colours);
+};
 
 }  // namespace fsnav::sim_bridge::shading
