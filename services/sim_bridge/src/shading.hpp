@@ -118,9 +118,9 @@ void shade_block(const RowSurfaces& row, size_t start, int count, uint8_t* out);
 
 // On x86-64 the blocks are also built for AVX2 and AVX-512F (the best the CPU has is chosen
 // at load time): two and four times the lanes, and the hash's 32-bit products in one
-// instruction each. The same IEEE operations lane by lane (neither target brings fused
-// multiply-add, and the blocks' arithmetic has no product followed by a sum that it could
-// fuse), so the same bytes; test_renderer_identity runs whichever clone its machine picks.
+// instruction each. The same IEEE operations lane by lane (AVX-512F brings fused
+// multiply-add, but the files with blocks are built with -ffp-contract=off: CMakeLists.txt),
+// so the same bytes; test_renderer_identity runs whichever clone its machine picks.
 // These names are no targets elsewhere (aarch64: a compile error).
 #if defined(__x86_64__)
 #define FSNAV_SHADE_BLOCK_CLONES [[gnu::target_clones("avx512f", "avx2", "default")]]

@@ -3,8 +3,10 @@
 // through the floor grid collects the walls and object boxes it meets (boxes exactly, by
 // slab intersection) and the stair ramps it crosses, then each pixel tests its own slope
 // against that list (down a level camera's columns those tests are resolved by stretches of
-// rows: src/column_segments.hpp). A ramp is a sloped ground surface: on its lower floor it rises out of
-// the floor (a solid wedge), on its upper floor it descends into an opening in the floor.
+// rows: src/column_segments.hpp, and 16 columns of a row at a time where they meet faces,
+// the floor or the ceiling: src/row_blocks.hpp). A ramp is a sloped ground surface: on its
+// lower floor it rises out of the floor (a solid wedge), on its upper floor it descends into
+// an opening in the floor.
 #include <cstdint>
 #include <map>
 #include <memory>
