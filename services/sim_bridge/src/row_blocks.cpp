@@ -83,6 +83,30 @@ void PlaneColumns::set(int i, bool is_floor, double ray_dx, double ray_dy) {
   floor[k] = is_floor ? 1 : 0, dx[k] = ray_dx, dy[k] = ray_dy;
 }
 
+namespace {
+// The plank seams of a block's floor hits: remainder_below(|py| + 1000, 0.2, 0.01) as
+// selects, 1 or 0 where its first two tests decide, 2 where it would call fmod or the
+// quotient exceeds int32 (where the truncation here would differ from its int64 one): those
+// ask remainder_below itself (shade_plane_block).
+[[gnu::always_inline]] inline void plank_seams(const double* py, int32_t* seam) {
+  constexpr int n = kShadeBlock;
+  double x[n], q[n], r[n], margin[n];
+  int32_t small[n], above_0[n], below_threshold[n], above_threshold[n], below_period[n];
+  for (int i = 0; i < n; ++i) x[i] = std::abs(py[i]) + 1000.0;
+  for (int i = 0; i < n; ++i) q[i] = x[i] / 0.2;
+  for (int i = 0; i < n; ++i) small[i] = q[i] < 2147483647.0;
+  for (int i = 0; i < n; ++i) q[i] = small[i] ? q[i] : 0.0;
+  for (int i = 0; i < n; ++i) r[i] = x[i] - static_cast<double>(static_cast<int32_t>(q[i])) * 0.2;
+  for (int i = 0; i < n; ++i) margin[i] = 1e-12 * (1.0 + x[i]);
+  for (int i = 0; i < n; ++i) {
+    above_0[i] = r[i] > margin[i], below_threshold[i] = r[i] < 0.01 - margin[i];
+    above_threshold[i] = r[i] > 0.01 + margin[i], below_period[i] = r[i] < 0.2 - margin[i];
+  }
+  for (int i = 0; i < n; ++i)
+    seam[i] = !small[i] ? 2 : above_0[i] & below_threshold[i] ? 1 : above_threshold[i] & below_period[i] ? 0 : 2;
+}
+}  // namespace
+
 // As the pixel pass: s from segment_hit's Floor and Ceiling cases (m < 0 on a floor segment,
 // m > 0 on a ceiling one, so both quotients are finite), beyond reach nothing; PixelDepth of
 // s·1/|horizontal|; the hit (px, py); the floor's room colour and plank seams; then shade_block.
@@ -127,23 +151,7 @@ FSNAV_SHADE_BLOCK_CLONES void shade_plane_block(const PlaneColumns& columns, siz
   for (int i = 0; i < n; ++i) py[i] = f.agent_y + static_cast<double>(s_used[i]) * dy[i];
   for (int i = 0; i < n; ++i) cell_row[i] = floor_to_int_select((py[i] - f.origin_y) / f.resolution);
   for (int i = 0; i < n; ++i) cell_col[i] = floor_to_int_select((px[i] - f.origin_x) / f.resolution);
-  // The plank seams: remainder_below(|py| + 1000, 0.2, 0.01) as selects, 1 or 0 where its
-  // first two tests decide, 2 where it would call fmod or the quotient exceeds int32 (where
-  // the truncation here would differ from its int64 one): those ask remainder_below below.
-  double x[n], q[n], r[n], margin[n];
-  int32_t small[n], above_0[n], below_threshold[n], above_threshold[n], below_period[n];
-  for (int i = 0; i < n; ++i) x[i] = std::abs(py[i]) + 1000.0;
-  for (int i = 0; i < n; ++i) q[i] = x[i] / 0.2;
-  for (int i = 0; i < n; ++i) small[i] = q[i] < 2147483647.0;
-  for (int i = 0; i < n; ++i) q[i] = small[i] ? q[i] : 0.0;
-  for (int i = 0; i < n; ++i) r[i] = x[i] - static_cast<double>(static_cast<int32_t>(q[i])) * 0.2;
-  for (int i = 0; i < n; ++i) margin[i] = 1e-12 * (1.0 + x[i]);
-  for (int i = 0; i < n; ++i) {
-    above_0[i] = r[i] > margin[i], below_threshold[i] = r[i] < 0.01 - margin[i];
-    above_threshold[i] = r[i] > 0.01 + margin[i], below_period[i] = r[i] < 0.2 - margin[i];
-  }
-  for (int i = 0; i < n; ++i)
-    seam[i] = !small[i] ? 2 : above_0[i] & below_threshold[i] ? 1 : above_threshold[i] & below_period[i] ? 0 : 2;
+  plank_seams(py, seam);
   for (int i = 0; i < n; ++i) u[i] = px[i] * 0.5, v[i] = py[i] * 4.0;
   for (int i = 0; i < n; ++i) u[i] = is_floor[i] ? u[i] : px[i], v[i] = is_floor[i] ? v[i] : py[i];
   float red[n], green[n], blue[n];
