@@ -1,6 +1,7 @@
 #include "fsnav/sim_bridge/perception.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <sstream>
 
@@ -120,18 +121,67 @@ void add_run(std::vector<InstancePixels>& by_index, int index, int y, int x0, in
   p.depths.insert(p.depths.end(), depth_row + x0, depth_row + x1);
 }
 
+// The value of rank k (0-based) of non-negative depths, as std::nth_element finds it: a
+// radix selection on the floats' bits (for x ≥ 0 a float's order is its bits' order as an
+// unsigned integer) instead of the comparisons and mispredicted branches of introselect over
+// an object's thousands of pixels. A histogram of the top 11 bits finds the bin of rank k;
+// the values of that bin, usually few, go on by nth_element, or by the next 11 bits, and then
+// the last 10. The values of one rank compare equal, and equal non-negative floats other than
+// 0 and −0 (no depth is −0: depths are products of non-negative distances) have equal bits,
+// so it is the same value.
+float value_of_rank(std::vector<float>& values, size_t k) {
+  constexpr size_t kFewValues = 256;  // below this introselect is cheaper than a histogram
+  std::vector<float> bin;  // the values of the bins chosen so far
+  std::vector<float>* candidates = &values;
+  int known_bits = 0;
+  for (const int width : {11, 11, 10}) {
+    if (candidates->size() < kFewValues) break;
+    const int shift = 32 - known_bits - width;
+    const uint32_t mask = (1u << width) - 1;
+    std::vector<uint32_t> counts(size_t{1} << width, 0);
+    for (const float v : *candidates) ++counts[(std::bit_cast<uint32_t>(v) >> shift) & mask];
+    uint32_t digit = 0;
+    while (k >= counts[digit]) k -= counts[digit++];
+    std::vector<float> next;
+    next.reserve(counts[digit]);
+    for (const float v : *candidates)
+      if (((std::bit_cast<uint32_t>(v) >> shift) & mask) == digit) next.push_back(v);
+    bin = std::move(next);
+    candidates = &bin;
+    known_bits += width;
+  }
+  std::vector<float>& c = *candidates;  // all of one value once all 32 bits are known
+  std::nth_element(c.begin(), c.begin() + static_cast<long>(k), c.end());
+  return c[k];
+}
+
 // The collected instances in index order, with their median depth (the value at the middle
 // rank, whatever order the pixels came in).
 std::vector<VisibleInstance> finish(std::vector<InstancePixels>& by_index) {
   std::vector<VisibleInstance> out;
   for (InstancePixels& p : by_index) {
     if (p.instance.pixels == 0) continue;
-    auto& d = p.depths;
-    std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
-    p.instance.median_depth_m = d[d.size() / 2];
+    p.instance.median_depth_m = value_of_rank(p.depths, p.depths.size() / 2);
     out.push_back(p.instance);
   }
   return out;
+}
+}  // namespace
+
+namespace {
+// The end of the run of `id` that starts at x in a row of `w` ids: 16 ids at a time while
+// they all match (one vector compare), then one at a time.
+int run_end(const int32_t* ids, int x, int w, int32_t id) {
+  constexpr int kChunk = 16;
+  int end = x + 1;
+  while (end + kChunk <= w) {
+    uint32_t differ = 0;
+    for (int k = 0; k < kChunk; ++k) differ |= static_cast<uint32_t>(ids[end + k] ^ id);
+    if (differ) break;
+    end += kChunk;
+  }
+  while (end < w && ids[end] == id) ++end;
+  return end;
 }
 }  // namespace
 
@@ -144,8 +194,7 @@ VisibleSet visible_in(const Frame& frame) {
     const float* depths = frame.depth_m.data() + static_cast<size_t>(y) * w;
     for (int x = 0; x < w;) {
       const int32_t id = ids[x];
-      int end = x + 1;
-      while (end < w && ids[end] == id) ++end;
+      const int end = run_end(ids, x, w, id);
       if (id >= 0)
         add_run(objects, id, y, x, end, depths);
       else if (const int stair = stair_at_pixel(id); stair >= 0)

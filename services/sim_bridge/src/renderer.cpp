@@ -5,13 +5,17 @@
 #include <span>
 
 #include "column_segments.hpp"
+#include "floor_cells.hpp"
 #include "fsnav/building/categories.hpp"
 #include "ray_hits.hpp"
+#include "row_blocks.hpp"
 #include "shading.hpp"
 
 namespace fsnav::sim_bridge {
 
 using raycast::Face;
+using raycast::FloorCells;
+using raycast::FloorCellsCache;
 using raycast::PixelHit;
 using raycast::RampSpan;
 using raycast::RayHits;
@@ -25,6 +29,10 @@ using shading::kWallColour;
 using shading::remainder_below;
 using shading::RowSurfaces;
 using shading::shade_block;
+using shading::BlockKinds;
+using shading::RowBlocks;
+using shading::shade_face_block;
+using shading::shade_plane_block;
 using shading::StairShading;
 
 double CameraParams::fx() const { return 0.5 * width / std::tan(0.5 * hfov_rad); }
@@ -38,6 +46,7 @@ struct Renderer::PixelRays {
   std::vector<int32_t> ray;
   std::vector<float> slope;
   std::vector<float> inv_horizontal;
+  std::vector<uint8_t> shown;  // by ray: 1 if some pixel follows it (a level camera's columns use about half)
   raycast::ColumnRuns runs;  // the columns' stretches along one ray (column_segments.hpp)
 };
 
@@ -114,6 +123,75 @@ bool slab(double ox, double oy, double dx, double dy, const building::ObjectBox&
   return true;
 }
 
+// The pixel pass of the pixels that are not in row blocks (row_blocks.hpp): what a pixel
+// meets, its depths and instance, and its surface fields in the row for shade_block. Pointers
+// taken once per frame (see RowSurfaces::Writer).
+struct PixelPass {
+  const raycast::ColumnSegments& segments;
+  const RayHits* ray_hits;
+  const int32_t* ray_of;
+  const float* slope;
+  const float* inv_horizontal;
+  float eye, wall_h, min_depth, max_depth;
+  double reach;
+  uint16_t* depth_mm;
+  float* depth_m;
+  int32_t* instance;
+  RowSurfaces::Writer row;
+  const AgentState& agent;
+  const building::Floor& floor;
+  const std::vector<building::Rgb>& room_colours;
+  const std::vector<StairShading>& stairs;
+  const std::vector<building::Rgb>& object_colours;
+
+  // Pixel k of the frame, column i of its row, in `segment`.
+  void pixel(int i, size_t k, const raycast::Segment& segment) const {
+    const RayHits& ray = ray_hits[ray_of[k]];
+    const float m = slope[k];
+    const PixelHit hit = raycast::segment_hit(segments, segment, ray, eye, m, wall_h);
+    const float best = hit.s;
+    const int32_t what = hit.what;
+    if (what == kPixelNothing || best > reach) {
+      depth_mm[k] = 0;
+      depth_m[k] = 0.0f;
+      instance[k] = kPixelNothing;
+      row.set(i, 0, 0, 1.0f, 1.0f, kVoidColour, false);
+      return;
+    }
+    const raycast::PixelDepth depth =
+        segment.same_depth ? segment.depth : raycast::PixelDepth(best * inv_horizontal[k], min_depth, max_depth);
+    depth_m[k] = depth.m;
+    depth_mm[k] = depth.mm;
+    instance[k] = what;
+    const float pz = eye + m * best;
+    const float fog = depth.fog;
+    if (what == kPixelWall) {  // the most common, and the one that needs no (px, py)
+      const float shade = (hit.face == Face::X ? 0.95f : 0.8f) * (pz < 0.08f ? 0.55f : 1.0f);  // skirting
+      row.set(i, hit.span->u, pz, shade, fog, ray.wall, true);
+      return;
+    }
+    const double px = agent.x + best * ray.dx, py = agent.y + best * ray.dy;
+    if (what == kPixelFloor) {
+      // As GridTransform::world_to_cell, with the integer floor that needs no library call.
+      const int cell_row = floor_to_int((py - floor.grid.origin_y) / floor.grid.resolution);
+      const int cell_col = floor_to_int((px - floor.grid.origin_x) / floor.grid.resolution);
+      const uint8_t room = floor.rooms.get(cell_row, cell_col);
+      // Planks 0.2 m wide along x with seams.
+      const bool seam = remainder_below(std::abs(py) + 1000.0, 0.2, 0.01);
+      row.set(i, px * 0.5, py * 4.0, seam ? 0.6f : 0.75f, fog, room_colours[std::min<size_t>(room, room_colours.size() - 1)], true);
+    } else if (what == kPixelCeiling) {
+      row.set(i, px, py, 1.0f, fog, kCeilingColour, true);
+    } else if (const int stair = stair_at_pixel(what); stair >= 0) {
+      row.set(i, 0, 0, stairs[static_cast<size_t>(stair)].shade(floor.elevation_m, px, py, pz), fog, kStairColour, false);
+    } else {
+      const Face face = hit.face;
+      const bool flat = face == Face::Top || face == Face::Bottom;
+      const float shade = face == Face::Top ? 1.0f : face == Face::X ? 0.85f : face == Face::Bottom ? 0.5f : 0.7f;
+      row.set(i, (flat ? px : hit.span->u) * 2.0, (flat ? py : pz) * 2.0, shade, fog, object_colours[static_cast<size_t>(what)], true);
+    }
+  }
+};
+
 }  // namespace
 
 Renderer::Renderer(const building::Building& building, CameraParams camera)
@@ -150,6 +228,8 @@ const Renderer::PixelRays& Renderer::rays_for_tilt(double tilt) const {
   rays->ray.resize(angle.size());
   for (size_t k = 0; k < angle.size(); ++k)
     rays->ray[k] = static_cast<int32_t>(std::lround((angle[k] + rays->max_angle) / (2 * rays->max_angle) * (rays->ray_count - 1)));
+  rays->shown.assign(static_cast<size_t>(rays->ray_count), 0);
+  for (const int32_t r : rays->ray) rays->shown[static_cast<size_t>(r)] = 1;
   rays->runs = raycast::ColumnRuns::of(rays->ray.data(), rays->slope.data(), rays->inv_horizontal.data(), w, h);
   slot = std::move(rays);
   return *slot;
@@ -158,13 +238,14 @@ const Renderer::PixelRays& Renderer::rays_for_tilt(double tilt) const {
 // Reused across frames so that a frame allocates nothing once the sizes are known.
 struct Renderer::Scratch {
   std::vector<RayHits> hits;
-  std::vector<uint8_t> seen;  // floor cells already in Frame::seen_cells
+  FloorCellsCache floor_cells;
   std::vector<int> met;       // objects already tested by the current ray
   std::vector<building::Rgb> room_colours;  // by room index of the rendered floor; the last entry is "none"
   RowSurfaces row;                // the shading of one image row, between the two passes
   std::vector<StairShading> stairs;  // by index of Building::stairs
   raycast::ColumnSegments segments;  // what each column's pixels can meet, by stretches of rows
   std::vector<const raycast::Segment*> segment_of_column;  // the current row's, column by column
+  RowBlocks blocks;  // the current row's segments, column by column, for the row blocks
 };
 
 Frame Renderer::render(const AgentState& agent) const {
@@ -180,8 +261,14 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
   const double reach = camera_.max_depth_m * kReachFactor;
   const std::vector<FloorRamp> ramps = ramps_on(building_, floor);
   scratch.hits.resize(static_cast<size_t>(rays.ray_count));
-  scratch.seen.assign(floor.navigable.cells.size(), 0);
   frame.seen_cells.clear();
+  std::vector<building::Rgb>& room_colours = scratch.room_colours;  // as room_colour(Floor::room_at(cell)) by room index
+  room_colours.clear();
+  for (const std::string& room : floor.room_types) room_colours.push_back(building::room_colour(room));
+  room_colours.push_back(building::room_colour("none"));  // indices beyond room_types
+  FloorCells& cells = scratch.floor_cells.of(floor);
+  uint8_t* const flags = cells.flags.data();
+  const double max_depth = camera_.max_depth_m;
   const building::Rgb wall_base = kWallColour;
   for (int n = 0; n < rays.ray_count; ++n) {
     const double phi = -rays.max_angle + 2 * rays.max_angle * n / std::max(1, rays.ray_count - 1);
@@ -193,6 +280,10 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
     out.last_free = {-1, -1};
     out.dx = dx, out.dy = dy;
     const bool in_view = std::abs(phi) <= 0.5 * camera_.hfov_rad;
+    // A ray no pixel follows only marks the cells it sees: no farther than max_depth, and
+    // nothing of what it meets is kept.
+    const bool shown = rays.shown[static_cast<size_t>(n)];
+    if (!shown && !in_view) continue;
     // DDA through the cells; s is the horizontal distance where the ray enters a cell.
     const double gx = (agent.x - floor.grid.origin_x) / res, gy = (agent.y - floor.grid.origin_y) / res;
     int col = static_cast<int>(std::floor(gx)), row = static_cast<int>(std::floor(gy));
@@ -203,23 +294,29 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
     double s = 0;
     Face face = Face::X;
     scratch.met.clear();
-    while (s < reach) {
-      if (!floor.navigable.inside(row, col)) break;
-      if (floor.solid.at(row, col)) {
+    // The cell's index in the floor's masks and in its FloorCells (one wider on every side),
+    // kept along as the ray steps; the first cell is tested the long way (it may lie anywhere).
+    const bool starts_inside = floor.navigable.inside(row, col);
+    size_t k = starts_inside ? static_cast<size_t>(row) * floor.cols() + col : 0;
+    size_t p = starts_inside ? cells.index(row, col) : 0;
+    const ptrdiff_t k_row = sr * floor.cols(), p_row = sr * cells.stride;
+    while (starts_inside && s < reach && (shown || s <= max_depth)) {
+      const uint8_t cell = flags[p];
+      if (cell & FloorCells::kOutside) break;
+      if (cell & FloorCells::kSolid) {
         const double hx = agent.x + s * dx, hy = agent.y + s * dy;
         out.spans.push_back({static_cast<float>(s), static_cast<float>(s), -kWallBelowFloor, wall_h, kPixelWall, face,
                              static_cast<float>(face == Face::X ? hy : hx)});
         break;
       }
-      const size_t k = static_cast<size_t>(row) * floor.cols() + col;
-      if (in_view && !scratch.seen[k] && s <= camera_.max_depth_m) {
-        scratch.seen[k] = 1;
+      if (in_view && !(cell & FloorCells::kSeen) && s <= max_depth) {
+        flags[p] = cell | FloorCells::kSeen;
         frame.seen_cells.push_back({row, col});
       }
       // Floor::objects_at without its call and bounds check (the cell is inside).
-      const int32_t slot = floor.object_slot[k];
-      const std::span<const int> objects =
-          slot < 0 ? std::span<const int>() : std::span<const int>(floor.slot_objects[static_cast<size_t>(slot)]);
+      const std::span<const int> objects = shown && (cell & FloorCells::kObjects)
+                                               ? std::span<const int>(floor.slot_objects[static_cast<size_t>(floor.object_slot[k])])
+                                               : std::span<const int>();
       for (int j : objects) {
         if (std::find(scratch.met.begin(), scratch.met.end(), j) != scratch.met.end()) continue;
         scratch.met.push_back(j);
@@ -233,10 +330,14 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
       }
       out.last_free = {row, col};
       if (tmx < tmy) {
-        s = tmx, tmx += tdx, col += sc, face = Face::X;
+        s = tmx, tmx += tdx, col += sc, face = Face::X, k += sc, p += sc;
       } else {
-        s = tmy, tmy += tdy, row += sr, face = Face::Y;
+        s = tmy, tmy += tdy, row += sr, face = Face::Y, k += k_row, p += p_row;
       }
+    }
+    if (!shown) {
+      out.spans.clear();  // a wall it may have met
+      continue;
     }
     // Ramps before the end of the march (a wall, the map's edge or the reach).
     for (const FloorRamp& r : ramps) {
@@ -246,11 +347,13 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
     // Walls take half the tint of the room the ray last crossed.
     out.wall = wall_base;
     if (out.last_free.row >= 0) {
-      const building::Rgb tint = building::room_colour(floor.room_at(out.last_free));
+      const uint8_t room = floor.rooms.get(out.last_free.row, out.last_free.col);
+      const building::Rgb tint = room_colours[std::min<size_t>(room, room_colours.size() - 1)];
       out.wall = building::Rgb{static_cast<uint8_t>((wall_base.r + tint.r) / 2), static_cast<uint8_t>((wall_base.g + tint.g) / 2),
                      static_cast<uint8_t>((wall_base.b + tint.b) / 2)};
     }
   }
+  for (const Cell& c : frame.seen_cells) flags[cells.index(c.row, c.col)] &= static_cast<uint8_t>(~FloorCells::kSeen);  // clear again
 }
 
 void Renderer::render(const AgentState& agent, Frame& frame) const {
@@ -268,10 +371,7 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   std::vector<const raycast::Segment*>& segment_of_column = scratch_->segment_of_column;
   segment_of_column.resize(static_cast<size_t>(w));
   for (int i = 0; i < w; ++i) segment_of_column[static_cast<size_t>(i)] = segments.column(i);
-  std::vector<building::Rgb>& room_colours = scratch_->room_colours;
-  room_colours.clear();
-  for (const std::string& room : floor.room_types) room_colours.push_back(building::room_colour(room));
-  room_colours.push_back(building::room_colour("none"));  // indices beyond room_types
+  const std::vector<building::Rgb>& room_colours = scratch_->room_colours;  // march_rays' table
   std::vector<StairShading>& stairs = scratch_->stairs;
   stairs.clear();
   for (const building::Stair& s : building_.stairs) stairs.emplace_back(building_, s);
@@ -284,8 +384,6 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   frame.instance.resize(pixels);
   RowSurfaces& row_surfaces = scratch_->row;
   row_surfaces.resize(w);
-  // Raw pointers, taken once (see RowSurfaces::Writer: the colour stores alias everything).
-  const RowSurfaces::Writer row = row_surfaces.writer();
   const RayHits* const ray_hits = hits.data();
   const int32_t* const ray_of = rays.ray.data();
   const float* const slope = rays.slope.data();
@@ -293,59 +391,39 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   uint16_t* const depth_mm = frame.depth_mm.data();
   float* const depth_m = frame.depth_m.data();
   int32_t* const instance = frame.instance.data();
+  const PixelPass pass{segments,  ray_hits, ray_of, slope,    inv_horizontal, eye,          wall_h, min_depth,
+                       max_depth, reach,    depth_mm, depth_m, instance, row_surfaces.writer(), agent, floor, room_colours,
+                       stairs,    object_colours_};
+  RowBlocks& blocks = scratch_->blocks;
+  blocks.start(segments, w, h);
+  const shading::PlaneFrame plane{eye,          wall_h,          min_depth,         max_depth,         reach,
+                                  agent.x,      agent.y,         floor.grid.origin_x, floor.grid.origin_y, floor.grid.resolution,
+                                  &floor.rooms, room_colours.data(), room_colours.size()};
   for (int j = 0; j < h; ++j) {
     const size_t row_start = static_cast<size_t>(j) * w;
-    for (int i = 0; i < w; ++i) {
-      const size_t k = row_start + i;
-      const RayHits& ray = ray_hits[ray_of[k]];
-      const float m = slope[k];
+    for (int32_t e = blocks.first_of_row[static_cast<size_t>(j)]; e < blocks.first_of_row[static_cast<size_t>(j) + 1]; ++e) {
+      const int i = blocks.starting[static_cast<size_t>(e)];  // a column whose segment begins on this row
       const raycast::Segment*& segment = segment_of_column[static_cast<size_t>(i)];
-      if (j > segment->last_row) ++segment;
-      const PixelHit hit = raycast::segment_hit(segments, *segment, ray, eye, m, wall_h);
-      const float best = hit.s;
-      const int32_t what = hit.what;
-      if (what == kPixelNothing || best > reach) {
-        depth_mm[k] = 0;
-        depth_m[k] = 0.0f;
-        instance[k] = kPixelNothing;
-        row.set(i, 0, 0, 1.0f, 1.0f, kVoidColour, false);
-        continue;
-      }
-      const raycast::PixelDepth depth =
-          segment->same_depth ? segment->depth : raycast::PixelDepth(best * inv_horizontal[k], min_depth, max_depth);
-      depth_m[k] = depth.m;
-      depth_mm[k] = depth.mm;
-      instance[k] = what;
-      const float pz = eye + m * best;
-      const float fog = depth.fog;
-      if (what == kPixelWall) {  // the most common, and the one that needs no (px, py)
-        const float shade = (hit.face == Face::X ? 0.95f : 0.8f) * (pz < 0.08f ? 0.55f : 1.0f);  // skirting
-        row.set(i, hit.span->u, pz, shade, fog, ray.wall, true);
-        continue;
-      }
-      const double px = agent.x + best * ray.dx, py = agent.y + best * ray.dy;
-      if (what == kPixelFloor) {
-        // As GridTransform::world_to_cell, with the integer floor that needs no library call.
-        const int cell_row = floor_to_int((py - floor.grid.origin_y) / floor.grid.resolution);
-        const int cell_col = floor_to_int((px - floor.grid.origin_x) / floor.grid.resolution);
-        const uint8_t room = floor.rooms.get(cell_row, cell_col);
-        // Planks 0.2 m wide along x with seams.
-        const bool seam = remainder_below(std::abs(py) + 1000.0, 0.2, 0.01);
-        row.set(i, px * 0.5, py * 4.0, seam ? 0.6f : 0.75f, fog, room_colours[std::min<size_t>(room, room_colours.size() - 1)], true);
-      } else if (what == kPixelCeiling) {
-        row.set(i, px, py, 1.0f, fog, kCeilingColour, true);
-      } else if (const int stair = stair_at_pixel(what); stair >= 0) {
-        row.set(i, 0, 0, stairs[static_cast<size_t>(stair)].shade(floor.elevation_m, px, py, pz), fog, kStairColour, false);
-      } else {
-        const Face face = hit.face;
-        const bool flat = face == Face::Top || face == Face::Bottom;
-        const float shade = face == Face::Top ? 1.0f : face == Face::X ? 0.85f : face == Face::Bottom ? 0.5f : 0.7f;
-        row.set(i, (flat ? px : hit.span->u) * 2.0, (flat ? py : pz) * 2.0, shade, fog,
-                object_colours_[static_cast<size_t>(what)], true);
-      }
+      if (j > 0) ++segment;
+      blocks.take(i, *segment, ray_hits[ray_of[row_start + i]], reach, object_colours_);
     }
     uint8_t* out = frame.rgb.at(j, 0);
-    for (int i = 0; i < w; i += kShadeBlock) shade_block(row_surfaces, static_cast<size_t>(i), std::min(kShadeBlock, w - i), out + 3 * i);
+    for (int block = 0; block < w; block += kShadeBlock) {
+      const int count = std::min(kShadeBlock, w - block);
+      const size_t k = row_start + static_cast<size_t>(block);
+      if (count == kShadeBlock && blocks.kinds.all(block, BlockKinds::Face)) {
+        shade_face_block(blocks.faces, static_cast<size_t>(block), slope + k, eye, out + 3 * block, depth_m + k, depth_mm + k,
+                         instance + k);
+        continue;
+      }
+      if (count == kShadeBlock && blocks.kinds.all(block, BlockKinds::Plane)) {
+        shade_plane_block(blocks.planes, static_cast<size_t>(block), plane, slope + k, inv_horizontal + k, out + 3 * block,
+                          depth_m + k, depth_mm + k, instance + k);
+        continue;
+      }
+      for (int i = block; i < block + count; ++i) pass.pixel(i, row_start + i, *segment_of_column[static_cast<size_t>(i)]);
+      shade_block(row_surfaces, static_cast<size_t>(block), count, out + 3 * block);
+    }
   }
 }
 
