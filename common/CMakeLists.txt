@@ -4,6 +4,7 @@ add_library(fsnav_common STATIC
   src/config.cpp
   src/domain_claim.cpp
   src/image.cpp
+  src/jpeg_decoder.cpp
   src/jpeg_encoder.cpp
   src/log.cpp
   src/process.cpp

@@ -90,15 +90,6 @@ Expected<Image, std::string> decode_image(const uint8_t* data, size_t size) {
 
 Image resize(const Image& image, int width, int height) { return from_mat(resized(as_mat(image), width, height)); }
 
-Expected<std::vector<uint8_t>, std::string> jpeg_thumbnail(const uint8_t* data, size_t size, int width, int height,
-                                                           int quality) {
-  auto decoded = decode_bgr(data, size);
-  if (!decoded) return unexpected(decoded.error());
-  std::vector<uint8_t> out;
-  cv::imencode(".jpg", resized(decoded.value(), width, height), out, {cv::IMWRITE_JPEG_QUALITY, quality});
-  return out;
-}
-
 Image crop(const Image& image, int x0, int y0, int x1, int y1) {
   x0 = std::clamp(x0, 0, image.width - 1);
   y0 = std::clamp(y0, 0, image.height - 1);

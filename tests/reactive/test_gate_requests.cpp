@@ -16,6 +16,7 @@ struct Gate {
   FloorMaps maps{testing::shipped_config(), robot};
   GateRequests gate{testing::shipped_config().gate, robot, maps, counters};
   StepInput input;
+  ImageBuffers images;
   PerceptionOutput out;
 
   Gate() {
@@ -29,7 +30,8 @@ struct Gate {
     DetectionInput d{"chair", 0.9f, BoxPx{60, 40, 100, 80}};
     std::vector<Eigen::Vector3d> points;
     for (int i = 0; i < 8; ++i) points.emplace_back(x + 0.03 * (i % 4), y + 0.03 * (i / 4), 0.4);
-    gate.goal_detection(input, d, points, Eigen::Vector3d(x, y, 0.4), out);
+    StepRgb rgb(input, images);
+    gate.goal_detection(input, rgb, d, points, Eigen::Vector3d(x, y, 0.4), out);
   }
 };
 

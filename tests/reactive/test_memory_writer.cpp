@@ -16,6 +16,7 @@ using testing::shipped_config;
 struct Writes {
   RobotState robot;
   MemoryWriter writer{shipped_config().memory, "chair", robot};
+  ImageBuffers images;
   std::vector<uint8_t> rgb = testing::grey_jpeg(160, 120);
   GridTransform grid{-5, -5, 0.05};
 
@@ -29,7 +30,8 @@ struct Writes {
     input.camera = testing::test_camera();
     input.rgb = rgb;
     PerceptionOutput out;
-    writer.write(input, 0, grid, visible, context, out);
+    StepRgb step_rgb(input, images);
+    writer.write(input, step_rgb, 0, grid, visible, context, out);
     return out;
   }
 };
@@ -89,7 +91,8 @@ TEST(MemoryWriter, TheKeyframeCarriesItsDepthSubsampledWithMatchingIntrinsics) {
   input.rgb = w.rgb;
   input.depth_mm = depth;
   PerceptionOutput out;
-  w.writer.write(input, 0, w.grid, {}, {}, out);
+  StepRgb step_rgb(input, w.images);
+  w.writer.write(input, step_rgb, 0, w.grid, {}, {}, out);
   ASSERT_EQ(out.keyframes.size(), 1u);
   const KeyframeDepthWrite& d = out.keyframes[0].depth;
   ASSERT_EQ(d.width, 20) << "stride 8 of 160 columns";

@@ -3,6 +3,12 @@
 // frames (quality 80, config/sim_bridge.yaml), the base's keyframe thumbnails and gate crops
 // (odd sizes, quality 85), and grey images. Same bytes, so the sim VLM backend, which seeds
 // its answers from whole requests (images included), and every decoder see nothing change.
+//
+// And the pixels of the TurboJPEG decoder (common/jpeg_decoder.hpp) against decode_image
+// (OpenCV's cv::imdecode, then BGR→RGB), the decoder it replaced in the reactive base, on what
+// the base decodes (the sim's frames, its own thumbnails and crops); what it hands on to
+// decode_image (PNG, damaged JPEG, junk); its reused buffer; and the keyframe thumbnail as the
+// base made it before (imdecode, INTER_AREA resize and imencode, all in OpenCV's BGR).
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
@@ -11,6 +17,7 @@
 #include <vector>
 
 #include "fsnav/common/image.hpp"
+#include "fsnav/common/jpeg_decoder.hpp"
 #include "fsnav/common/jpeg_encoder.hpp"
 #include "fsnav/sim_bridge/episode_sampler.hpp"
 #include "fsnav/sim_bridge/generator.hpp"
@@ -33,6 +40,11 @@ std::vector<uint8_t> opencv_jpeg(const Image& image, int quality) {
 }
 
 std::vector<uint8_t> bytes_of(std::span<const uint8_t> s) { return {s.begin(), s.end()}; }
+
+std::vector<uint8_t> turbo_jpeg(const Image& image, int quality) {
+  JpegEncoder encoder;
+  return bytes_of(encoder.encode(image, quality));
+}
 
 // Rendered frames of sampled starts, level (as the stack's camera) and tilted.
 std::vector<Image> rendered_frames(int width, int height) {
@@ -104,6 +116,99 @@ TEST(JpegIdentity, RejectsWhatItCannotEncode) {
   }
   const Image ok = make_image(16, 16, 3);
   EXPECT_EQ(bytes_of(encoder.encode(ok, 80)), opencv_jpeg(ok, 80));
+}
+
+void expect_same_pixels(JpegDecoder& decoder, const std::vector<uint8_t>& file, Image& into, const char* what) {
+  const auto before = decode_image(file);
+  ASSERT_TRUE(before) << what;
+  ASSERT_EQ(decoder.decode(file.data(), file.size(), into), std::nullopt) << what;
+  EXPECT_EQ(into.width, before->width) << what;
+  EXPECT_EQ(into.height, before->height) << what;
+  EXPECT_EQ(into.channels, before->channels) << what;
+  EXPECT_TRUE(into.pixels == before->pixels) << what << " " << before->width << "x" << before->height;
+}
+
+TEST(JpegDecoderIdentity, SimFramesThumbnailsAndCropsGiveDecodeImagesPixels) {
+  JpegDecoder decoder;
+  Image into;  // one buffer for all, as the base keeps one: large, then small, then large again
+  for (const auto& [w, h] : {std::pair{640, 480}, std::pair{320, 240}}) {
+    const std::vector<Image> frames = rendered_frames(w, h);
+    ASSERT_EQ(frames.size(), 10u);
+    for (const Image& f : frames) {
+      expect_same_pixels(decoder, turbo_jpeg(f, 80), into, "frame");
+      expect_same_pixels(decoder, turbo_jpeg(resize(f, 160, 120), 85), into, "thumbnail");
+      expect_same_pixels(decoder, turbo_jpeg(crop(f, 101, 57, 138, 80), 85), into, "odd crop");
+      expect_same_pixels(decoder, turbo_jpeg(crop(f, 0, 0, 1, 1), 85), into, "1x1 crop");
+    }
+  }
+  Image grey = make_image(77, 45, 1);
+  for (size_t i = 0; i < grey.pixels.size(); ++i) grey.pixels[i] = static_cast<uint8_t>((i * 37) ^ (i >> 3));
+  expect_same_pixels(decoder, turbo_jpeg(grey, 80), into, "grey");
+}
+
+// OpenCV's own encodings: quality 100, progressive, restart markers (TurboJPEG decodes them
+// itself), and
+// what goes to decode_image: PNG, with alpha too.
+TEST(JpegDecoderIdentity, OtherEncodingsGiveDecodeImagesPixels) {
+  const Image f = rendered_frames(320, 240)[3];
+  cv::Mat bgr;
+  cv::cvtColor(cv::Mat(f.height, f.width, CV_8UC3, const_cast<uint8_t*>(f.pixels.data())), bgr, cv::COLOR_RGB2BGR);
+  cv::Mat bgra;
+  cv::cvtColor(bgr, bgra, cv::COLOR_BGR2BGRA);
+  const auto encoded = [](const char* ext, const cv::Mat& m, const std::vector<int>& params) {
+    std::vector<uint8_t> out;
+    cv::imencode(ext, m, out, params);
+    return out;
+  };
+  JpegDecoder decoder;
+  Image into;
+  expect_same_pixels(decoder, encoded(".jpg", bgr, {cv::IMWRITE_JPEG_QUALITY, 100}), into, "quality 100");
+  expect_same_pixels(decoder, encoded(".jpg", bgr, {cv::IMWRITE_JPEG_PROGRESSIVE, 1}), into, "progressive");
+  expect_same_pixels(decoder, encoded(".jpg", bgr, {cv::IMWRITE_JPEG_RST_INTERVAL, 3}), into, "restart markers");
+  expect_same_pixels(decoder, encoded(".png", bgr, {}), into, "png");
+  expect_same_pixels(decoder, encoded(".png", bgra, {}), into, "png with alpha");
+}
+
+// A damaged file: TurboJPEG stops at libjpeg's first warning and decode_image answers, so the
+// result is OpenCV's (which pads a truncated file), and junk gets decode_image's error.
+TEST(JpegDecoderIdentity, DamagedFilesGetDecodeImagesAnswer) {
+  const std::vector<uint8_t> file = turbo_jpeg(rendered_frames(320, 240)[1], 80);
+  JpegDecoder decoder;
+  Image into;
+  std::vector<uint8_t> truncated(file.begin(), file.begin() + static_cast<long>(file.size() * 2 / 3));
+  const auto before = decode_image(truncated);
+  if (before) {
+    ASSERT_EQ(decoder.decode(truncated.data(), truncated.size(), into), std::nullopt);
+    EXPECT_TRUE(into.pixels == before->pixels);
+  } else {
+    EXPECT_EQ(decoder.decode(truncated.data(), truncated.size(), into), before.error());
+  }
+  const std::vector<uint8_t> junk{0xFF, 0xD8, 0xFF, 0x00, 1, 2, 3, 4};
+  ASSERT_FALSE(decode_image(junk));
+  EXPECT_EQ(decoder.decode(junk.data(), junk.size(), into), decode_image(junk).error());
+  EXPECT_EQ(decoder.decode(nullptr, 0, into), std::string("empty image buffer"));
+  expect_same_pixels(decoder, file, into, "after the damaged ones");
+}
+
+// The keyframe thumbnail as the base made it before this decoder (jpeg_thumbnail: the frame
+// decoded and shrunk in BGR, OpenCV's imencode) against what it makes now (decoded here into
+// RGB, resize, the TurboJPEG encoder): the same bytes.
+TEST(JpegDecoderIdentity, KeyframeThumbnailsKeepTheirBytes) {
+  JpegDecoder decoder;
+  Image into;
+  JpegEncoder encoder;
+  for (const Image& f : rendered_frames(640, 480)) {
+    const std::vector<uint8_t> file = turbo_jpeg(f, 80);
+    cv::Mat small;
+    cv::resize(cv::imdecode(cv::Mat(1, static_cast<int>(file.size()), CV_8UC1, const_cast<uint8_t*>(file.data())),
+                            cv::IMREAD_UNCHANGED),
+               small, cv::Size(160, 120), 0, 0, cv::INTER_AREA);
+    std::vector<uint8_t> before;
+    cv::imencode(".jpg", small, before, {cv::IMWRITE_JPEG_QUALITY, 85});
+    ASSERT_EQ(decoder.decode(file.data(), file.size(), into), std::nullopt);
+    const auto now = encoder.encode(resize(into, 160, 120), 85);
+    EXPECT_EQ(std::vector<uint8_t>(now.begin(), now.end()), before);
+  }
 }
 
 }  // namespace

@@ -10,12 +10,11 @@
 namespace fsnav::reactive_base {
 
 void GateRequests::begin_frame() {
-  rgb_.reset();
   rgb_tried_ = false;
   requests_ = 0;
 }
 
-void GateRequests::goal_detection(const StepInput& input, const DetectionInput& d,
+void GateRequests::goal_detection(const StepInput& input, StepRgb& rgb, const DetectionInput& d,
                                   const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& centroid,
                                   PerceptionOutput& out) {
   FloorState& here = maps_.here();
@@ -36,7 +35,7 @@ void GateRequests::goal_detection(const StepInput& input, const DetectionInput& 
     case GateRuling::Ask: break;
   }
   if (requests_ >= config_.max_requests_per_step) return;  // proposed again by a later frame
-  GateCandidate candidate = make_candidate(input, d, points, centroid, out);
+  GateCandidate candidate = make_candidate(rgb, d, points, centroid, out);
   ledger_.asked(decision, candidate.candidate_id, maps_.index(), points, evidence);
   spdlog::debug("step {}: gate asked about candidate {} ({}) at ({:.2f}, {:.2f})", robot_.step, candidate.candidate_id,
                 decision.why, candidate.x, candidate.y);
@@ -46,13 +45,12 @@ void GateRequests::goal_detection(const StepInput& input, const DetectionInput& 
   out.gate_requests.push_back(std::move(candidate));
 }
 
-GateCandidate GateRequests::make_candidate(const StepInput& input, const DetectionInput& d,
-                                           const std::vector<Eigen::Vector3d>& points,
-                                           const Eigen::Vector3d& centroid, PerceptionOutput& out) {
-  if (!rgb_tried_) {
-    rgb_ = decode_rgb(input, out.input_errors);
-    rgb_tried_ = true;
-  }
+GateCandidate GateRequests::make_candidate(StepRgb& rgb, const DetectionInput& d,
+                                           const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& centroid,
+                                           PerceptionOutput& out) {
+  const Image* image = rgb.image();
+  if (!rgb_tried_ && !image && !rgb.error().empty()) out.input_errors.push_back(rgb.error());  // once a frame
+  rgb_tried_ = true;
   GateCandidate candidate;
   candidate.candidate_id = next_candidate_++;
   candidate.detection = d;
@@ -65,10 +63,10 @@ GateCandidate GateRequests::make_candidate(const StepInput& input, const Detecti
     candidate.points.push_back(InstancePoint{static_cast<float>(points[i].x()), static_cast<float>(points[i].y()),
                                              static_cast<float>(points[i].z())});
   }
-  if (rgb_) {
+  if (image) {
     const int m = config_.crop_margin_px;
-    candidate.crop_jpeg = encode_jpeg(crop(*rgb_, std::max(0, d.box.x0 - m), std::max(0, d.box.y0 - m),
-                                           std::min(rgb_->width, d.box.x1 + m), std::min(rgb_->height, d.box.y1 + m)));
+    candidate.crop_jpeg = rgb.encode(crop(*image, std::max(0, d.box.x0 - m), std::max(0, d.box.y0 - m),
+                                          std::min(image->width, d.box.x1 + m), std::min(image->height, d.box.y1 + m)));
   }
   return candidate;
 }

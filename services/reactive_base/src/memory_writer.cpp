@@ -35,10 +35,10 @@ KeyframeDepthWrite subsample_depth(const CameraModel& camera, std::span<const ui
   return out;
 }
 
-void MemoryWriter::write(const StepInput& input, int floor, const GridTransform& grid,
+void MemoryWriter::write(const StepInput& input, StepRgb& rgb, int floor, const GridTransform& grid,
                          const std::vector<VisibleCell>& visible, const std::vector<ObjectSighting>& context,
                          PerceptionOutput& out) {
-  if (keyframe_due()) write_keyframe(input, floor, context, out);
+  if (keyframe_due()) write_keyframe(input, rgb, floor, context, out);
   write_semantics(input, floor, grid, visible, context, out);
 }
 
@@ -49,10 +49,9 @@ bool MemoryWriter::keyframe_due() const {
          std::abs(wrap_angle(pose.yaw - last_keyframe_pose_->yaw)) >= config_.keyframe_rotation_rad;
 }
 
-void MemoryWriter::write_keyframe(const StepInput& input, int floor, const std::vector<ObjectSighting>& context,
-                                  PerceptionOutput& out) {
-  std::vector<std::string> errors;
-  if (auto thumbnail = thumbnail_jpeg(input, config_.thumbnail_width, config_.thumbnail_height, errors)) {
+void MemoryWriter::write_keyframe(const StepInput& input, StepRgb& rgb, int floor,
+                                  const std::vector<ObjectSighting>& context, PerceptionOutput& out) {
+  if (auto thumbnail = rgb.thumbnail_jpeg(config_.thumbnail_width, config_.thumbnail_height)) {
     KeyframeWrite k;
     k.keyframe_id = ++keyframe_id_;
     k.step = robot_.step;
@@ -64,8 +63,9 @@ void MemoryWriter::write_keyframe(const StepInput& input, int floor, const std::
     k.depth = subsample_depth(input.camera, input.depth_mm, config_.depth_stride);
     last_keyframe_pose_ = robot_.pose;
     out.keyframes.push_back(std::move(k));
+  } else if (!rgb.error().empty()) {
+    out.input_errors.push_back(rgb.error() + "; no keyframe");
   }
-  for (auto& e : errors) out.input_errors.push_back(e + "; no keyframe");
 }
 
 void MemoryWriter::write_semantics(const StepInput& input, int floor, const GridTransform& grid,

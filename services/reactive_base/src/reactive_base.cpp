@@ -52,6 +52,7 @@ PerceptionOutput ReactiveBase::perceive(const StepInput& input) {
 
   std::vector<VisibleCell> visible;
   std::vector<ObjectSighting> context;
+  StepRgb rgb(input, p_->images);  // decoded once, if the gate or a keyframe wants it
   const std::string view_error = validate_view(input.camera, input.depth_mm.size());
   const bool on_plane = p_->maps.on_floor_plane();
   if (!view_error.empty()) {
@@ -60,7 +61,7 @@ PerceptionOutput ReactiveBase::perceive(const StepInput& input) {
     p_->robot.view_hfov_rad = input.camera.hfov_rad;
     p_->robot.view_max_depth_m = input.camera.max_depth_m;
     visible = p_->maps.map_view(input);
-    handle_detections(input, out, context);
+    handle_detections(input, rgb, out, context);
   }
   if (p_->maps.index() == previous_floor &&
       p_->maps.map_collision(input, previous_yaw, previous_position, p_->decision.last_action(), p_->stairs.climbing())) {
@@ -69,7 +70,7 @@ PerceptionOutput ReactiveBase::perceive(const StepInput& input) {
   p_->maps.mark_footprint();
   p_->maps.update_frontiers(p_->memory.keyframe_id(), p_->suppression);
   if (view_error.empty() && on_plane) {
-    p_->memory.write(input, p_->maps.index(), p_->maps.here().occupancy.transform(), visible, context, out);
+    p_->memory.write(input, rgb, p_->maps.index(), p_->maps.here().occupancy.transform(), visible, context, out);
   }
   p_->triggers.detect(input, out);
   for (const std::string& e : out.input_errors) spdlog::warn("step {}: {}", p_->robot.step, e);
@@ -93,7 +94,7 @@ void ReactiveBase::update_floor() {
   p_->decision.on_floor_changed();
 }
 
-void ReactiveBase::handle_detections(const StepInput& input, PerceptionOutput& out,
+void ReactiveBase::handle_detections(const StepInput& input, StepRgb& rgb, PerceptionOutput& out,
                                      std::vector<ObjectSighting>& context) {
   p_->gate.begin_frame();
   const auto& stair_categories = p_->config.stairs.categories;
@@ -124,7 +125,7 @@ void ReactiveBase::handle_detections(const StepInput& input, PerceptionOutput& o
       continue;
     }
     context.push_back(ObjectSighting{d.category, centroid.x(), centroid.y(), centroid.z(), d.score});
-    if (d.category == p_->episode.goal_category) p_->gate.goal_detection(input, d, points, centroid, out);
+    if (d.category == p_->episode.goal_category) p_->gate.goal_detection(input, rgb, d, points, centroid, out);
   }
 }
 

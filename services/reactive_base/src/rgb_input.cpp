@@ -6,40 +6,37 @@
 
 namespace fsnav::reactive_base {
 
-std::optional<Image> decode_rgb(const StepInput& input, std::vector<std::string>& errors) {
-  if (input.rgb.empty()) return std::nullopt;
-  if (input.rgb_encoding == RgbEncoding::Rgb8) {
-    const size_t expected = static_cast<size_t>(input.camera.width) * input.camera.height * 3;
-    if (input.rgb.size() != expected) {
-      errors.push_back("rgb8 image has " + std::to_string(input.rgb.size()) + " bytes, expected " +
-                       std::to_string(expected));
-      return std::nullopt;
+const Image* StepRgb::image() {
+  if (tried_ || input_.rgb.empty()) return decoded_ ? &buffers_.pixels : nullptr;
+  tried_ = true;
+  Image& pixels = buffers_.pixels;
+  if (input_.rgb_encoding == RgbEncoding::Rgb8) {
+    const size_t expected = static_cast<size_t>(input_.camera.width) * input_.camera.height * 3;
+    if (input_.rgb.size() != expected) {
+      error_ = "rgb8 image has " + std::to_string(input_.rgb.size()) + " bytes, expected " + std::to_string(expected);
+      return nullptr;
     }
-    Image image = make_image(input.camera.width, input.camera.height, 3);
-    std::copy(input.rgb.begin(), input.rgb.end(), image.pixels.begin());
-    return image;
+    pixels.width = input_.camera.width;
+    pixels.height = input_.camera.height;
+    pixels.channels = 3;
+    pixels.pixels.assign(input_.rgb.begin(), input_.rgb.end());
+  } else if (auto problem = buffers_.decoder.decode(input_.rgb.data(), input_.rgb.size(), pixels)) {
+    error_ = "rgb jpeg: " + *problem;
+    return nullptr;
   }
-  auto decoded = decode_image(input.rgb.data(), input.rgb.size());
-  if (!decoded) {
-    errors.push_back("rgb jpeg: " + decoded.error());
-    return std::nullopt;
-  }
-  return std::move(decoded.value());
+  decoded_ = true;
+  return &pixels;
 }
 
-std::optional<std::vector<uint8_t>> thumbnail_jpeg(const StepInput& input, int width, int height,
-                                                   std::vector<std::string>& errors) {
-  if (input.rgb.empty() || input.rgb_encoding == RgbEncoding::Rgb8) {
-    auto rgb = decode_rgb(input, errors);
-    if (!rgb) return std::nullopt;
-    return encode_jpeg(resize(*rgb, width, height));
-  }
-  auto thumbnail = jpeg_thumbnail(input.rgb.data(), input.rgb.size(), width, height);
-  if (!thumbnail) {
-    errors.push_back("rgb jpeg: " + thumbnail.error());
-    return std::nullopt;
-  }
-  return std::move(thumbnail.value());
+std::vector<uint8_t> StepRgb::encode(const Image& image) {
+  const std::span<const uint8_t> bytes = buffers_.encoder.encode(image, kImageJpegQuality);
+  return {bytes.begin(), bytes.end()};
+}
+
+std::optional<std::vector<uint8_t>> StepRgb::thumbnail_jpeg(int width, int height) {
+  const Image* rgb = image();
+  if (!rgb) return std::nullopt;
+  return encode(resize(*rgb, width, height));
 }
 
 }  // namespace fsnav::reactive_base

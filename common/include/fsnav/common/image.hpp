@@ -32,11 +32,6 @@ inline Expected<Image, std::string> decode_image(const std::vector<uint8_t>& byt
   return decode_image(bytes.data(), bytes.size());
 }
 Image resize(const Image& image, int width, int height);
-// encode_jpeg(resize(decode_image(data, size), width, height), quality), byte for byte, without
-// turning the whole decoded image into RGB and copying it (the resize and the encoder work in
-// OpenCV's BGR order, channel by channel alike); the same errors as decode_image.
-Expected<std::vector<uint8_t>, std::string> jpeg_thumbnail(const uint8_t* data, size_t size, int width, int height,
-                                                           int quality = 85);
 Image crop(const Image& image, int x0, int y0, int x1, int y1);
 
 bool write_file(const std::string& path, const std::vector<uint8_t>& bytes);

@@ -15,6 +15,7 @@
 #include "fsnav/reactive_base/config.hpp"
 #include "fsnav/reactive_base/floor_maps.hpp"
 #include "fsnav/reactive_base/gate_ledger.hpp"
+#include "fsnav/reactive_base/rgb_input.hpp"
 #include "fsnav/reactive_base/robot_state.hpp"
 #include "fsnav/reactive_base/types.hpp"
 
@@ -26,12 +27,12 @@ class GateRequests {
       : config_(config), robot_(robot), maps_(maps), counters_(counters), ledger_(config) {}
 
   void set_gate_present(bool present) { gate_present_ = present; }
-  // Each frame's requests are capped and share one decoded image.
+  // Each frame's requests are capped (and crop the frame's one decoded image).
   void begin_frame();
   // A goal detection (`points`, their `centroid`) on the current floor: fused at once without a
-  // gate, otherwise as the ledger rules; a request goes into `out.gate_requests`.
-  void goal_detection(const StepInput& input, const DetectionInput& d, const std::vector<Eigen::Vector3d>& points,
-                      const Eigen::Vector3d& centroid, PerceptionOutput& out);
+  // gate, otherwise as the ledger rules; a request (its crop from `rgb`) goes into `out.gate_requests`.
+  void goal_detection(const StepInput& input, StepRgb& rgb, const DetectionInput& d,
+                      const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& centroid, PerceptionOutput& out);
   // The gate's verdict on a request: fused unless rejected. A late or duplicate one is ignored.
   void resolve(uint32_t candidate_id, GateOutcome outcome);
   // Every request still without a verdict is fused as VLFM would (fail-open).
@@ -48,9 +49,8 @@ class GateRequests {
     int floor;
   };
   // The request about `d` (its crop from this frame's image, its points subsampled).
-  GateCandidate make_candidate(const StepInput& input, const DetectionInput& d,
-                               const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& centroid,
-                               PerceptionOutput& out);
+  GateCandidate make_candidate(StepRgb& rgb, const DetectionInput& d, const std::vector<Eigen::Vector3d>& points,
+                               const Eigen::Vector3d& centroid, PerceptionOutput& out);
 
   GateConfig config_;
   const RobotState& robot_;
@@ -62,8 +62,7 @@ class GateRequests {
   uint32_t next_candidate_ = 1;
   uint64_t verdicts_reused_ = 0;
   uint64_t ungated_fusions_ = 0;
-  // This frame's: the colour image, decoded on the first request, and the requests made.
-  std::optional<Image> rgb_;
+  // This frame's: whether its image was asked for (a decode error is reported once), and the requests made.
   bool rgb_tried_ = false;
   int requests_ = 0;
 };

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fsnav/reactive_base/config.hpp"
+#include "fsnav/reactive_base/rgb_input.hpp"
 #include "fsnav/common/geometry.hpp"
 #include "fsnav/reactive_base/robot_state.hpp"
 #include "fsnav/reactive_base/types.hpp"
@@ -29,15 +30,15 @@ class MemoryWriter {
       : config_(config), goal_category_(std::move(goal_category)), robot_(robot) {}
 
   // The writes of this step on `floor`, into `out`: `visible` the cells the view covered in
-  // `grid`, `context` the objects detected in it.
-  void write(const StepInput& input, int floor, const GridTransform& grid, const std::vector<VisibleCell>& visible,
-             const std::vector<ObjectSighting>& context, PerceptionOutput& out);
+  // `grid`, `context` the objects detected in it, `rgb` the step's image (for a keyframe's thumbnail).
+  void write(const StepInput& input, StepRgb& rgb, int floor, const GridTransform& grid,
+             const std::vector<VisibleCell>& visible, const std::vector<ObjectSighting>& context, PerceptionOutput& out);
   // The latest keyframe written, 0 = none yet: what triggers and frontiers refer to.
   uint32_t keyframe_id() const { return keyframe_id_; }
 
  private:
   bool keyframe_due() const;
-  void write_keyframe(const StepInput& input, int floor, const std::vector<ObjectSighting>& context,
+  void write_keyframe(const StepInput& input, StepRgb& rgb, int floor, const std::vector<ObjectSighting>& context,
                       PerceptionOutput& out);
   void write_semantics(const StepInput& input, int floor, const GridTransform& grid,
                        const std::vector<VisibleCell>& visible, const std::vector<ObjectSighting>& context,

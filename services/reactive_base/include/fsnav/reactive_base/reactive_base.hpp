@@ -24,6 +24,7 @@
 #include "fsnav/reactive_base/gate_requests.hpp"
 #include "fsnav/reactive_base/memory_writer.hpp"
 #include "fsnav/reactive_base/path_follower.hpp"
+#include "fsnav/reactive_base/rgb_input.hpp"
 #include "fsnav/reactive_base/robot_state.hpp"
 #include "fsnav/reactive_base/stair_controller.hpp"
 #include "fsnav/reactive_base/target_suppression.hpp"
@@ -73,7 +74,8 @@ class ReactiveBase {
   void update_floor();
   // Goal detections to the gate (or the goal map), stair detections to the stair map; every
   // non-stair detection into `context`, the objects the memory hears of.
-  void handle_detections(const StepInput& input, PerceptionOutput& out, std::vector<ObjectSighting>& context);
+  void handle_detections(const StepInput& input, StepRgb& rgb, PerceptionOutput& out,
+                         std::vector<ObjectSighting>& context);
 
   // The parts hold references to each other and to the robot's state, so they live together
   // on the heap: a ReactiveBase moves without moving them.
@@ -93,6 +95,7 @@ class ReactiveBase {
     DecisionMaker decision;
     MemoryWriter memory;
     GateRequests gate;
+    ImageBuffers images;  // the steps' decoded images and the JPEG handles
     TriggerManager triggers;
   };
   std::unique_ptr<Parts> p_;

@@ -1,19 +1,54 @@
 #pragma once
-// The step's colour image (raw RGB8 or JPEG on the wire) as an Image.
+// The step's colour image (raw RGB8 or JPEG on the wire), decoded at most once per step for
+// the gate's crops and the memory's keyframe thumbnail, into a buffer kept across steps.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "fsnav/common/image.hpp"
+#include "fsnav/common/jpeg_decoder.hpp"
+#include "fsnav/common/jpeg_encoder.hpp"
 #include "fsnav/reactive_base/types.hpp"
 
 namespace fsnav::reactive_base {
 
-// None when the step carries no image, or when it is malformed (the reason added to `errors`).
-std::optional<Image> decode_rgb(const StepInput& input, std::vector<std::string>& errors);
-// The image shrunk to width×height as JPEG: encode_jpeg(resize(*decode_rgb(...))), byte for
-// byte, a JPEG on the wire without its full-size RGB copy. None as for decode_rgb.
-std::optional<std::vector<uint8_t>> thumbnail_jpeg(const StepInput& input, int width, int height,
-                                                   std::vector<std::string>& errors);
+// encode_jpeg's default quality: what the gate's crops and the memory's thumbnails have
+// always been encoded at.
+inline constexpr int kImageJpegQuality = 85;
+
+// What the steps' images reuse: the TurboJPEG handles and the decoded pixels' buffer (a
+// 640×480 frame is 900 KB: a fresh block each step is mmap'd, faulted in and zeroed).
+struct ImageBuffers {
+  JpegDecoder decoder;
+  JpegEncoder encoder;
+  Image pixels;
+};
+
+// One step's colour image. Decoded on the first image() call (decode_image's pixels, through
+// JpegDecoder), kept until the step ends; a StepRgb lives no longer than its StepInput.
+class StepRgb {
+ public:
+  StepRgb(const StepInput& input, ImageBuffers& buffers) : input_(input), buffers_(buffers) {}
+  StepRgb(const StepRgb&) = delete;
+  StepRgb& operator=(const StepRgb&) = delete;
+
+  // The decoded image; null when the step carries none, or when it is malformed (error() says why).
+  const Image* image();
+  // Why image() is null for an image that is there; empty otherwise.
+  const std::string& error() const { return error_; }
+  // The JPEG of `image` (this step's, or a part or a resize of it) at kImageJpegQuality:
+  // encode_jpeg's bytes, through the kept encoder.
+  std::vector<uint8_t> encode(const Image& image);
+  // The image shrunk to width×height as JPEG: encode_jpeg(resize(*image(), ...)); None as for image().
+  std::optional<std::vector<uint8_t>> thumbnail_jpeg(int width, int height);
+
+ private:
+  const StepInput& input_;
+  ImageBuffers& buffers_;
+  bool tried_ = false;
+  bool decoded_ = false;
+  std::string error_;
+};
 
 }  // namespace fsnav::reactive_base
