@@ -194,7 +194,7 @@ TEST(ViewScan, SameViewAsTheDirectComputation) {
   }
 }
 
-// A grid in calloc'd storage: zero and other fills, a deep copy, a move that leaves it empty.
+// A small grid (calloc'd): zero and other fills, a deep copy, a move that leaves it empty.
 TEST(Grid, FillsCopiesAndMovesItsCells) {
   Grid<FusedValue> zero(300, 400, FusedValue{});
   EXPECT_EQ(zero[(Cell{299, 399})].confidence, 0.0f);
@@ -210,6 +210,25 @@ TEST(Grid, FillsCopiesAndMovesItsCells) {
   EXPECT_EQ(copy.rows(), 0);  // NOLINT(bugprone-use-after-move): the moved-from grid is empty
   copy = seven;
   EXPECT_EQ(copy[(Cell{1, 1})], 9);
+}
+
+// A floor-sized grid in a mapping of its own, made again after one was freed (as each new
+// episode's floors are): zero, or the fill, everywhere; copied and assigned across kinds.
+TEST(Grid, FloorSizedGridsAreZeroEveryTime) {
+  for (int episode = 0; episode < 3; ++episode) {
+    Grid<int32_t> slots(1200, 1200, 0);
+    for (int r = 0; r < 1200; r += 7)
+      for (int c = 0; c < 1200; c += 13) ASSERT_EQ(slots[(Cell{r, c})], 0) << episode;
+    slots[Cell{1199, 1199}] = episode + 1;
+    Grid<float> values(1200, 1200, -1.0f);
+    EXPECT_EQ(values[(Cell{600, 0})], -1.0f);
+    Grid<int32_t> copy = slots;
+    EXPECT_EQ(copy[(Cell{1199, 1199})], episode + 1);
+    Grid<int32_t> small(2, 2, 5);
+    small = std::move(copy);  // a calloc'd grid takes the mapped one's storage, and frees its own
+    EXPECT_EQ(small[(Cell{1199, 1199})], episode + 1);
+    EXPECT_EQ(small[(Cell{0, 0})], 0);
+  }
 }
 
 TEST(ValueMap, ConeConfidenceFollowsTheFormula) {

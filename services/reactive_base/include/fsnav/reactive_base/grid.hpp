@@ -9,6 +9,8 @@
 #include <type_traits>
 #include <utility>
 
+#include <sys/mman.h>
+
 #include "fsnav/common/geometry.hpp"
 
 namespace fsnav::reactive_base {
@@ -38,9 +40,12 @@ struct CellBounds {
   }
 };
 
-// The cells live in calloc'd storage: a floor's grids (tens of MB at 60 m and 5 cm) come as
-// fresh zero pages from the kernel, so the cells a floor never reaches cost neither a fill nor
-// a page, where a vector wrote every cell once more. A fill other than all-zero bytes is written.
+// A large grid's cells live in their own anonymous mapping: a floor's grids (tens of MB at 60 m
+// and 5 cm) come as the kernel's zero pages, so the cells a floor never reaches cost neither a
+// fill nor a page, where a vector wrote every cell once more. Not calloc: once a freed block
+// of that size raised glibc's dynamic mmap threshold (the first episode's), the next
+// episode's grids came from the heap, which calloc clears with a memset over every page.
+// Small grids (tests, narrow floors) are calloc'd. A fill other than all-zero bytes is written.
 template <class T>
 class Grid {
   static_assert(std::is_trivially_copyable_v<T>, "a grid's cells are plain values");
@@ -72,11 +77,24 @@ class Grid {
   const T* data() const { return data_.get(); }
 
  private:
+  static constexpr size_t kMappedBytes = size_t{1} << 20;  // from here on, a mapping of its own
   struct Free {
-    void operator()(T* p) const { std::free(p); }
+    size_t mapped_bytes = 0;  // 0: calloc'd
+    void operator()(T* p) const {
+      if (mapped_bytes > 0)
+        munmap(p, mapped_bytes);
+      else
+        std::free(p);
+    }
   };
   size_t size() const { return static_cast<size_t>(rows_) * static_cast<size_t>(cols_); }
   static std::unique_ptr<T[], Free> allocate(size_t n) {
+    const size_t bytes = std::max<size_t>(n, 1) * sizeof(T);
+    if (bytes >= kMappedBytes) {
+      void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      if (p == MAP_FAILED) throw std::bad_alloc();
+      return std::unique_ptr<T[], Free>(static_cast<T*>(p), Free{bytes});
+    }
     void* p = std::calloc(std::max<size_t>(n, 1), sizeof(T));
     if (p == nullptr) throw std::bad_alloc();
     return std::unique_ptr<T[], Free>(static_cast<T*>(p));
