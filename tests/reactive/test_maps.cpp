@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <random>
 #include <utility>
 
 #include "fsnav/reactive_base/grid.hpp"
@@ -192,6 +193,33 @@ TEST(ViewScan, SameViewAsTheDirectComputation) {
     const ViewScan scan = scan_depth(camera, depth, pose, config);
     ASSERT_EQ(scan.reach_m, reference_view(camera, depth, pose, config, scan, transform, 160, 160).reach_m) << k;
   }
+}
+
+// float_length against float(hypot), which it replaced: random lengths from millimetres to tens
+// of metres (the view's ranges), and lengths within ±100 ulps of midpoints between two floats,
+// where the square root alone could round the other way and the hypot is taken.
+TEST(ViewScan, FloatLengthIsTheFloatOfHypot) {
+  std::mt19937_64 rng(16);
+  std::uniform_real_distribution<double> coordinate(-40.0, 40.0), scale(-3.0, 1.0);
+  for (int i = 0; i < 2000000; ++i) {
+    const double s = std::pow(10.0, scale(rng)) / 40.0;
+    const double a = coordinate(rng) * s, b = coordinate(rng) * s;
+    ASSERT_EQ(float_length(a * a + b * b, a, b), static_cast<float>(std::hypot(a, b))) << a << " " << b;
+  }
+  std::uniform_real_distribution<float> length(0.01f, 60.0f);
+  std::uniform_real_distribution<double> angle(0.0, 2 * M_PI);
+  for (int i = 0; i < 20000; ++i) {
+    const float f = length(rng);
+    const double midpoint = (static_cast<double>(f) + static_cast<double>(std::nextafter(f, 100.0f))) / 2;
+    double x = midpoint;
+    for (int k = 0; k < 100; ++k) x = std::nextafter(x, 0.0);
+    for (int k = -100; k <= 100; ++k, x = std::nextafter(x, 100.0)) {
+      const double t = angle(rng);
+      for (const auto& [a, b] : {std::pair{x, 0.0}, std::pair{x * std::cos(t), x * std::sin(t)}})
+        ASSERT_EQ(float_length(a * a + b * b, a, b), static_cast<float>(std::hypot(a, b))) << a << " " << b;
+    }
+  }
+  EXPECT_EQ(float_length(0.0, 0.0, 0.0), 0.0f);
 }
 
 // A small grid (calloc'd): zero and other fills, a deep copy, a move that leaves it empty.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace fsnav::reactive_base {
@@ -97,6 +99,19 @@ int ViewScan::clear_bin_of(double forward, double left) const {
   return std::min(below, bins() - 1);
 }
 
+float float_length(double squared, double a, double b) {
+  const double root = std::sqrt(squared);
+  uint64_t bits = 0;
+  std::memcpy(&bits, &root, sizeof bits);
+  // The 29 low mantissa bits are what rounding to a float drops; the midpoint between two
+  // floats has them 1000…0 (the exponent boundaries do not matter: there a double and a float
+  // change step together, and the midpoint below a power of two still looks like this).
+  constexpr uint64_t kDropped = (uint64_t{1} << 29) - 1, kMidpoint = uint64_t{1} << 28, kMargin = 64;
+  const uint64_t dropped = bits & kDropped;
+  if (dropped + kMargin >= kMidpoint && dropped <= kMidpoint + kMargin) return static_cast<float>(std::hypot(a, b));
+  return static_cast<float>(root);
+}
+
 namespace {
 // Whether a length, given by its square, surely rounds (float(hypot)) to at most / at least a
 // threshold, without the hypot. The relative margin on the squares (1e-9) is far above the
@@ -142,13 +157,13 @@ ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_m
       int bin = scan.clear_bin_of(forward, left);
       if (bin == ViewScan::kUndecided) bin = scan.bin_of(std::atan2(left, forward));
       if (bin < 0) continue;
-      // The range (a hypot) only when it may move the bin's farthest return or nearest obstacle.
+      // The range only when it may move the bin's farthest return or nearest obstacle.
       const double squared = forward * forward + left * left;
       const bool obstacle = p.z() >= config.obstacle_min_height_m && p.z() <= config.obstacle_max_height_m;
       const bool farther = !surely_shorter(squared, farthest_return[bin]);
       const bool nearer = obstacle && !surely_longer(squared, nearest_obstacle[bin]);
       if (farther || nearer) {
-        const float range = static_cast<float>(std::hypot(forward, left));
+        const float range = float_length(squared, forward, left);
         farthest_return[bin] = std::max(farthest_return[bin], range);
         if (obstacle) nearest_obstacle[bin] = std::min(nearest_obstacle[bin], range);
       }
@@ -214,13 +229,13 @@ std::vector<VisibleCell> visible_cells(const ViewScan& scan, const GridTransform
       const double cx = transform.origin_x + (c + 0.5) * transform.resolution - scan.x;
       const double forward = heading.forward(cx, cy), left = heading.left(cx, cy);
       if (heading.surely_outside(cx, cy, forward, left)) continue;
-      // The range (a hypot) and the bearing (an atan2) only for the cells that are kept or
+      // The range (a square root) and the bearing (an atan2) only for the cells that are kept or
       // near an edge: a range surely beyond a threshold (the same as float(hypot) beyond it)
       // rejects the cell.
       const double squared = cx * cx + cy * cy;
       if (surely_longer(squared, reach)) continue;
       std::optional<float> range;
-      const auto range_of = [&] { return static_cast<float>(std::hypot(cx, cy)); };
+      const auto range_of = [&] { return float_length(squared, cx, cy); };
       if (!surely_shorter(squared, reach) && *(range = range_of()) > reach) continue;
       std::optional<double> bearing;
       int bin = scan.clear_bin_of(forward, left);

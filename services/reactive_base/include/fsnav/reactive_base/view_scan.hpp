@@ -76,6 +76,12 @@ struct ViewScan {
   int clear_bin_of(double forward, double left) const;
 };
 
+// float(hypot(a, b)) given squared = a·a + b·b, without the hypot: the square root of the
+// rounded squares is within a few ulps (of a double) of the length, as hypot is, so both round
+// to the same float unless the length lies within 64 ulps of a midpoint between two floats
+// (about one length in four million), where the hypot is taken.
+float float_length(double squared, double a, double b);
+
 // Depth in millimetres (0 = no return) seen from `pose`. The caller validated the view.
 ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, const Pose3& pose,
                     const MapConfig& config);
