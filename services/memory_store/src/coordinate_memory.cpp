@@ -93,7 +93,7 @@ WriteOutcome CoordinateMemory::validate_sightings(const std::vector<Sighting>& s
   return std::nullopt;
 }
 
-WriteOutcome CoordinateMemory::validate(const KeyframeRecord& k) const {
+WriteOutcome CoordinateMemory::validate(const KeyframeRecord& k) {
   if (k.id == kNoKeyframe) return reject(RejectReason::MissingKeyframeId, "keyframe_id = 0: ids start at 1");
   if (auto bad = validate_floor(k.floor)) return bad;
   if (!finite(k.pose) || !std::isfinite(k.z)) {
@@ -111,11 +111,12 @@ WriteOutcome CoordinateMemory::validate(const KeyframeRecord& k) const {
     return reject(RejectReason::OversizedImage, "jpeg of " + std::to_string(k.jpeg.size()) +
                                                     " bytes: at most " + std::to_string(limits.max_jpeg_bytes));
   }
-  const auto image = decode_image(k.jpeg);
-  if (!image) return reject(RejectReason::UndecodableImage, "jpeg: " + image.error());
-  if (image->width > limits.max_width || image->height > limits.max_height) {
+  if (auto problem = jpeg_decoder_->decode(k.jpeg.data(), k.jpeg.size(), thumbnail_))
+    return reject(RejectReason::UndecodableImage, "jpeg: " + *problem);
+  const Image& image = thumbnail_;
+  if (image.width > limits.max_width || image.height > limits.max_height) {
     return reject(RejectReason::OversizedImage,
-                  "jpeg of " + std::to_string(image->width) + "x" + std::to_string(image->height) + ": at most " +
+                  "jpeg of " + std::to_string(image.width) + "x" + std::to_string(image.height) + ": at most " +
                       std::to_string(limits.max_width) + "x" + std::to_string(limits.max_height));
   }
   if (auto bad = validate_depth(k.depth)) return bad;

@@ -3,10 +3,13 @@
 // keyframe store (literal tier), their validated writes, and every read the deliberator uses.
 // Single-threaded: the service calls it from its one DDS dispatch loop.
 #include <map>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
+#include "fsnav/common/image.hpp"
+#include "fsnav/common/jpeg_decoder.hpp"
 #include "fsnav/memory_store/keyframe_store.hpp"
 #include "fsnav/memory_store/memory_config.hpp"
 #include "fsnav/memory_store/records.hpp"
@@ -136,7 +139,7 @@ class CoordinateMemory {
   }
 
  private:
-  WriteOutcome validate(const KeyframeRecord& keyframe) const;
+  WriteOutcome validate(const KeyframeRecord& keyframe);
   WriteOutcome validate(const ObservationRecord& observation) const;
   WriteOutcome validate_floor(int floor) const;
   WriteOutcome validate_depth(const KeyframeDepth& depth) const;
@@ -156,6 +159,10 @@ class CoordinateMemory {
   SemanticGrid grid_;
   KeyframeStore store_;
   voxel_map::VoxelMap map_;
+  // A keyframe's thumbnail is decoded to be checked (decode_image's outcome, through TurboJPEG
+  // into a buffer kept from one keyframe to the next).
+  std::unique_ptr<JpegDecoder> jpeg_decoder_ = std::make_unique<JpegDecoder>();
+  Image thumbnail_;
   bool semantic_grid_enabled_ = true;
   bool occlusion_check_enabled_ = true;  // this episode's: config and arm
   size_t dropped_sightings_ = 0;
