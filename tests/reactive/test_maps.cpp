@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <random>
 #include <utility>
 
 #include "fsnav/reactive_base/grid.hpp"
@@ -194,7 +195,34 @@ TEST(ViewScan, SameViewAsTheDirectComputation) {
   }
 }
 
-// A grid in calloc'd storage: zero and other fills, a deep copy, a move that leaves it empty.
+// float_length against float(hypot), which it replaced: random lengths from millimetres to tens
+// of metres (the view's ranges), and lengths within ±100 ulps of midpoints between two floats,
+// where the square root alone could round the other way and the hypot is taken.
+TEST(ViewScan, FloatLengthIsTheFloatOfHypot) {
+  std::mt19937_64 rng(16);
+  std::uniform_real_distribution<double> coordinate(-40.0, 40.0), scale(-3.0, 1.0);
+  for (int i = 0; i < 2000000; ++i) {
+    const double s = std::pow(10.0, scale(rng)) / 40.0;
+    const double a = coordinate(rng) * s, b = coordinate(rng) * s;
+    ASSERT_EQ(float_length(a * a + b * b, a, b), static_cast<float>(std::hypot(a, b))) << a << " " << b;
+  }
+  std::uniform_real_distribution<float> length(0.01f, 60.0f);
+  std::uniform_real_distribution<double> angle(0.0, 2 * M_PI);
+  for (int i = 0; i < 20000; ++i) {
+    const float f = length(rng);
+    const double midpoint = (static_cast<double>(f) + static_cast<double>(std::nextafter(f, 100.0f))) / 2;
+    double x = midpoint;
+    for (int k = 0; k < 100; ++k) x = std::nextafter(x, 0.0);
+    for (int k = -100; k <= 100; ++k, x = std::nextafter(x, 100.0)) {
+      const double t = angle(rng);
+      for (const auto& [a, b] : {std::pair{x, 0.0}, std::pair{x * std::cos(t), x * std::sin(t)}})
+        ASSERT_EQ(float_length(a * a + b * b, a, b), static_cast<float>(std::hypot(a, b))) << a << " " << b;
+    }
+  }
+  EXPECT_EQ(float_length(0.0, 0.0, 0.0), 0.0f);
+}
+
+// A small grid (calloc'd): zero and other fills, a deep copy, a move that leaves it empty.
 TEST(Grid, FillsCopiesAndMovesItsCells) {
   Grid<FusedValue> zero(300, 400, FusedValue{});
   EXPECT_EQ(zero[(Cell{299, 399})].confidence, 0.0f);
@@ -210,6 +238,25 @@ TEST(Grid, FillsCopiesAndMovesItsCells) {
   EXPECT_EQ(copy.rows(), 0);  // NOLINT(bugprone-use-after-move): the moved-from grid is empty
   copy = seven;
   EXPECT_EQ(copy[(Cell{1, 1})], 9);
+}
+
+// A floor-sized grid in a mapping of its own, made again after one was freed (as each new
+// episode's floors are): zero, or the fill, everywhere; copied and assigned across kinds.
+TEST(Grid, FloorSizedGridsAreZeroEveryTime) {
+  for (int episode = 0; episode < 3; ++episode) {
+    Grid<int32_t> slots(1200, 1200, 0);
+    for (int r = 0; r < 1200; r += 7)
+      for (int c = 0; c < 1200; c += 13) ASSERT_EQ(slots[(Cell{r, c})], 0) << episode;
+    slots[Cell{1199, 1199}] = episode + 1;
+    Grid<float> values(1200, 1200, -1.0f);
+    EXPECT_EQ(values[(Cell{600, 0})], -1.0f);
+    Grid<int32_t> copy = slots;
+    EXPECT_EQ(copy[(Cell{1199, 1199})], episode + 1);
+    Grid<int32_t> small(2, 2, 5);
+    small = std::move(copy);  // a calloc'd grid takes the mapped one's storage, and frees its own
+    EXPECT_EQ(small[(Cell{1199, 1199})], episode + 1);
+    EXPECT_EQ(small[(Cell{0, 0})], 0);
+  }
 }
 
 TEST(ValueMap, ConeConfidenceFollowsTheFormula) {
