@@ -5,10 +5,10 @@
 // ... in floor order. Each is described by what the memory holds of it (rooms seen, objects
 // seen) and by the base's view of it (explored area, frontiers left: the explored fraction).
 // The model chooses "stay", or "up"/"down" by a named stair. Only the floors the base's floor
-// rule would take a stair toward now are offered (FloorInfo.open): a visited floor that this one
-// may not be left for (it still shows a cue) is listed as known, not as a choice. A model that
-// weighs rooms seen sends the robot back to the floor it came from, where those rooms were
-// searched, far more often than it finds a goal there (docs/slow_layer.md, "Floor change").
+// rule would take a stair toward now are offered (FloorInfo.open): a visited floor the base
+// would not go back to from here is listed as known, not as a choice. A model that weighs the
+// rooms seen had sent robots from the goal's floor back to floors already searched (docs/
+// slow_layer.md, "The floor loop").
 #include <fmt/format.h>
 
 #include <algorithm>
