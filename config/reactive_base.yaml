@@ -79,8 +79,9 @@ floors:                       # floors from the pose's z, never from the sim's f
                               # floor (stairs rise 0.6-0.9 per m, the sim's ramps 1.0; floors and accessible ramps <= 0.125)
 stairs:
   categories: [stairs]        # detection categories that mark a staircase
-  direction_min_height_m: 0.3  # a seen stair with points 0.3 m above the floor (and none as far below) leads up,
-                               # below (none above) down; all within 0.3 m of the floor: no direction yet, no landmark
+  direction_min_height_m: 0.12 # a seen stair with points 0.12 m above the floor (and none as far below) leads up,
+                               # below (none above) down; all within 0.12 m of the floor: no direction yet, no landmark.
+                               # A flight's first tread lies 0.15-0.2 m from the floor either way (docs/reactive_base.md)
   approach_radius_m: 0.6       # a stair seen without an axis: the climb starts this near its points
   # A seen stair's axis: the ramp fitted to its points (docs/reactive_base.md, "Stairs").
   foot_clearance_m: 0.5        # a stair up's entry: this far out from its foot, on level floor

@@ -55,6 +55,20 @@ TEST(StairDirection, PointsOnlyAtTheFloorsLevelAreNoLandmarkYet) {
   EXPECT_EQ(floor.stairs().size(), 1u) << "treads seen above the floor: now it leads up";
 }
 
+// A stair down seen only by its top treads, the first one a riser (0.15-0.2 m) below the floor:
+// it leads down. With 0.3 m it had no direction and was no landmark, so a robot upstairs knew one
+// floor only and no floor stall could fire (mp3d-like cross-floor: mp3d-b00:94, mp3d-b02:132).
+TEST(StairDirection, AStairDownSeenByItsTopTreadLeadsDown) {
+  FloorState floor = empty_floor(1);
+  for (double x = 3.0; x < 3.5; x += 0.1) add_row(floor, x, 5.0, -0.02);
+  for (double x = 3.6; x < 3.95; x += 0.1) add_row(floor, x, 5.0, -0.17, 4);
+  ASSERT_EQ(floor.stairs_seen.instances().size(), 1u);
+  const auto stairs = floor.stairs();
+  ASSERT_EQ(stairs.size(), 1u);
+  EXPECT_FALSE(stairs[0].leads_up);
+  EXPECT_EQ(stairs[0].to_floor, 0);
+}
+
 // A railing above a stairwell's treads: points on both sides of the floor, the bulk decides.
 TEST(StairDirection, PointsAboveAndBelowAreDecidedByTheirBulk) {
   FloorState floor = empty_floor(1);
@@ -68,7 +82,7 @@ TEST(StairDirection, PointsAboveAndBelowAreDecidedByTheirBulk) {
 }
 
 TEST(StairDirection, TheHeightIsValidatedAtStart) {
-  const std::string error = testing::refusal_with("direction_min_height_m: 0.3", "direction_min_height_m: 0");
+  const std::string error = testing::refusal_with("direction_min_height_m: 0.12", "direction_min_height_m: 0");
   EXPECT_NE(error.find("stairs.direction_min_height_m"), std::string::npos) << "accepted a height of 0: " << error;
 }
 
