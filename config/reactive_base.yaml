@@ -90,6 +90,8 @@ stairs:
   axis_min_rise_m: 0.3         # z spread of the points, at least
   axis_max_edge_gap_m: 0.75    # the point nearest the floor's level: at most this far above or below it
   climb_max_steps: 40
+  felt_min_travel_m: 0.005     # a blocked climb move that slid this far (5 mm, a fiftieth of a step) turns the climb along
+                               # the slope it slid on, when steeper than floors.level_slope (docs/reactive_base.md)
   approach_max_steps: 120
   merge_radius_m: 1.0
 gate:

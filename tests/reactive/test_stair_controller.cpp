@@ -128,5 +128,44 @@ TEST(StairController, AtThePassageItClimbsAlongThePassagesHeading) {
   EXPECT_TRUE(f.stairs.climbing());
 }
 
+// A climb whose heading pushes it into the stair's railing slides along the ramp; the slide and
+// the z it gained tell the way up. Aimed from beside a stair's points at their centroid, a climb
+// pushed into the railing for its 40 steps and failed the stair (hm3d-like cross-floor `full`,
+// session 15: 23 runs that did not change the floor, 10 robots that never left the start floor).
+struct Climb : Floors {
+  Eigen::Vector2d target;
+  explicit Climb(int to_floor) : Floors({{Eigen::Vector2d(0.1, 0), to_floor}}) {
+    EXPECT_TRUE(stairs.start(to_floor));
+    EXPECT_EQ(stairs.act(target), ActionKind::MoveForward) << "the climb starts heading 0";
+    EXPECT_TRUE(stairs.climbing());
+  }
+  // The forward move moved the robot by (dx, dy) and dz; the climb's next action.
+  std::optional<ActionKind> after_move(double dx, double dy, double dz) {
+    robot.step += 1;
+    robot.pose.x += dx, robot.pose.y += dy, robot.pose.z += dz;
+    return stairs.act(target);
+  }
+};
+
+TEST(StairController, ABlockedClimbTurnsAlongTheSlopeItSlidOn) {
+  Climb up(1);
+  EXPECT_EQ(up.after_move(0, 0.01, 0.01), ActionKind::TurnLeft) << "slid north and rose: north is up";
+
+  Climb up_the_other_way(1);
+  EXPECT_EQ(up_the_other_way.after_move(0, 0.01, -0.01), ActionKind::TurnRight) << "slid north and sank: up is south";
+
+  Climb down(-1);
+  EXPECT_EQ(down.after_move(0, 0.01, 0.01), ActionKind::TurnRight) << "going down: away from the rise";
+}
+
+TEST(StairController, AClimbKeepsItsHeadingUnlessAMoveSlidOnASlope) {
+  Climb through(1);
+  EXPECT_EQ(through.after_move(0.25, 0.01, 0.1), ActionKind::MoveForward) << "the move went through";
+  Climb level(1);
+  EXPECT_EQ(level.after_move(0, 0.01, 0.0), ActionKind::MoveForward) << "slid on level floor: a wall, not the ramp";
+  Climb dead(1);
+  EXPECT_EQ(dead.after_move(0, 0.001, 0.001), ActionKind::MoveForward) << "stopped dead: nothing felt";
+}
+
 }  // namespace
 }  // namespace fsnav::reactive_base

@@ -110,7 +110,8 @@ FloorConfig load_floors(const Config& c) {
 
 StairConfig load_stairs(const Config& c) {
   c.expect_only({"categories", "direction_min_height_m", "approach_radius_m", "foot_clearance_m", "axis_min_points", "axis_max_residual_m",
-                 "axis_min_rise_m", "axis_max_edge_gap_m", "climb_max_steps", "approach_max_steps", "merge_radius_m"});
+                 "axis_min_rise_m", "axis_max_edge_gap_m", "climb_max_steps", "felt_min_travel_m", "approach_max_steps",
+                 "merge_radius_m"});
   StairConfig s;
   s.categories = c.get_string_list("categories");
   s.direction_min_height_m = c.get_double("direction_min_height_m", 0.05, 2.0);
@@ -121,6 +122,7 @@ StairConfig load_stairs(const Config& c) {
   s.axis.min_rise_m = c.get_double("axis_min_rise_m", 0.0, 5.0);
   s.axis.max_edge_gap_m = c.get_double("axis_max_edge_gap_m", 0.0, 5.0);
   s.climb_max_steps = c.get_int32("climb_max_steps", 1, 1000);
+  s.felt_min_travel_m = c.get_double("felt_min_travel_m", 0.0005, 0.1);
   s.approach_max_steps = c.get_int32("approach_max_steps", 1, 10000);
   s.merge_radius_m = c.get_double("merge_radius_m", 0.05, 10.0);
   return s;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fsnav/common/geometry.hpp"
 #include "fsnav/reactive_base/floor_stall.hpp"
 #include "fsnav/reactive_base/planner.hpp"
 
@@ -35,7 +36,8 @@ bool StairController::start(std::optional<int> wanted_floor) {
   // A stair with a heading (a passage, or a seen stair's axis) is approached to its level
   // point, close enough that the heading walks onto the stair.
   const double radius = best->heading ? config_.behaviour.forward_m : config_.stairs.approach_radius_m;
-  run_ = StairRun{StairPhase::Approach, best->position, here, 0, robot_.step, best->heading, radius, best->seen_from};
+  run_ = StairRun{StairPhase::Approach, best->position, here, best->to_floor, 0, robot_.step, best->heading, radius,
+                  best->seen_from, std::nullopt, -1};
   path_.reset();
   spdlog::info("step {}: stairs at ({:.2f}, {:.2f}) toward floor {}{}", robot_.step, best->position.x(),
                best->position.y(), best->to_floor,
@@ -74,7 +76,32 @@ std::optional<ActionKind> StairController::act(Eigen::Vector2d& target) {
   }
   if (robot_.step - run_.phase_start > config_.stairs.climb_max_steps) return std::nullopt;
   // Climbing: hold the heading onto the stairs; the map is not used (the ramp looks like an obstacle).
-  return face(robot_.pose.yaw, run_.climb_heading, config_.planner.turn_threshold_rad);
+  follow_felt_slope();
+  const ActionKind action = face(robot_.pose.yaw, run_.climb_heading, config_.planner.turn_threshold_rad);
+  run_.move_from = action == ActionKind::MoveForward ? std::optional<Pose3>(robot_.pose) : std::nullopt;
+  run_.move_step = robot_.step;
+  return action;
+}
+
+void StairController::follow_felt_slope() {
+  if (!run_.move_from || run_.move_step + 1 != robot_.step) return;
+  const Pose3& from = *run_.move_from;
+  const Eigen::Vector2d moved = robot_.position() - Eigen::Vector2d(from.x, from.y);
+  const double travel = moved.norm();
+  // A move that went through keeps the heading; one that stopped dead felt nothing.
+  if (travel >= 0.5 * config_.behaviour.forward_m || travel < config_.stairs.felt_min_travel_m) return;
+  // Level floor rises by at most `level_slope` per metre (floor_planes.hpp): a steeper slide
+  // was along the ramp, whose railings guide a blocked robot along its axis. A climb aimed
+  // from beside the stair's points at their centroid pushed into the railing for its 40 steps
+  // (docs/reactive_base.md, "A blocked climb follows the slope it felt").
+  const double rise = robot_.pose.z - from.z;
+  if (std::abs(rise) <= config_.floors.level_slope * travel) return;
+  const bool going_up = run_.to_floor > run_.from_floor;
+  const double along = std::atan2(moved.y(), moved.x());
+  const double heading = (rise > 0) == going_up ? along : wrap_angle(along + M_PI);
+  spdlog::info("step {}: the climb slid along the slope: heading {:.2f} rad (was {:.2f})", robot_.step, heading,
+               run_.climb_heading);
+  run_.climb_heading = heading;
 }
 
 std::optional<ActionKind> StairController::approach(bool& arrived) {

@@ -95,6 +95,8 @@ struct StairConfig {
   double foot_clearance_m = 0.5;   // a stair up with an axis: its entry lies this far out from its foot
   StairAxisLimits axis;
   int climb_max_steps = 40;
+  // A blocked climb move that slid at least this far tells the slope it slid along (stair_controller.hpp).
+  double felt_min_travel_m = 0.005;
   int approach_max_steps = 120;
   double merge_radius_m = 1.0;
 };

@@ -52,12 +52,16 @@ class StairController {
     StairPhase phase = StairPhase::Idle;
     Eigen::Vector2d stair = Eigen::Vector2d::Zero();
     int from_floor = 0;
+    int to_floor = 0;
     double climb_heading = 0;
     long phase_start = 0;
     std::optional<double> heading;  // a passage's: the heading onto the stair
     double approach_radius_m = 0;
     // A stair down only seen is approached by way of where it was seen from (StairLandmark::seen_from).
     std::optional<Eigen::Vector2d> via;
+    // The pose before the climb's last forward move, and that move's step: what the move felt.
+    std::optional<Pose3> move_from;
+    long move_step = -1;
   };
   // Stairs an attempt did not change the floor by, on the floor they were tried from (floors
   // share x and y: a stair below one tried upstairs is another stair).
@@ -66,6 +70,9 @@ class StairController {
     Eigen::Vector2d position;
   };
 
+  // A climb's forward move that was blocked but slid along a slope turns the climb along it:
+  // up the slope toward a floor above, down it toward one below.
+  void follow_felt_slope();
   // The approach: by way of `via` when there is one, then to the stair; true once there.
   std::optional<ActionKind> approach(bool& arrived);
   // A floor not visited, not exhausted, or with a known stair on to one that is (not via `seen`).
