@@ -3,6 +3,7 @@ add_library(fsnav_common STATIC
   src/command_line.cpp
   src/config.cpp
   src/domain_claim.cpp
+  src/file_lock.cpp
   src/image.cpp
   src/jpeg_decoder.cpp
   src/jpeg_encoder.cpp

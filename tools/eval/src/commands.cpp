@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fsnav/common/domain_claim.hpp"
+#include "fsnav/common/file_lock.hpp"
 #include "fsnav/common/loopback_port.hpp"
 #include "fsnav/common/process.hpp"
 #include "fsnav/common/shutdown.hpp"
@@ -49,8 +50,12 @@ std::string stack_bin_dir(const std::string& given, const EvalConfig& config) {
 std::string stack_bin_dir(const RunArgs& args, const EvalConfig& config) { return stack_bin_dir(args.stack_bin_dir, config); }
 
 // Has the sim generate a built-in set into the cache, or check the cached copy is complete
-// and current (the sim decides: it knows its set version).
+// and current (the sim decides: it knows its set version). Under the set's lock: shards started
+// together each made the set, writing the same files at once, and one could read another's
+// half-written episodes.jsonl. The first makes it; the others find it cached.
 void ensure_set(const RunArgs& args, const EvalConfig& config, const std::string& episodes) {
+  const auto lock = FileLock::acquire(fs::path(config.sets_cache_dir) / (args.set + ".lock"));
+  if (!lock) throw std::runtime_error("set " + args.set + ": " + lock.error());
   ProcessSpec spec;
   spec.program = stack_bin_dir(args, config) + "/sim_bridge";
   spec.args = {"--make-set", args.set, "--cache", config.sets_cache_dir};
