@@ -37,7 +37,7 @@ bool StairController::start(std::optional<int> wanted_floor) {
   // point, close enough that the heading walks onto the stair.
   const double radius = best->heading ? config_.behaviour.forward_m : config_.stairs.approach_radius_m;
   run_ = StairRun{StairPhase::Approach, best->position, here, best->to_floor, 0, robot_.step, best->heading, radius,
-                  best->seen_from, std::nullopt, -1};
+                  best->seen_from};
   path_.reset();
   spdlog::info("step {}: stairs at ({:.2f}, {:.2f}) toward floor {}{}", robot_.step, best->position.x(),
                best->position.y(), best->to_floor,
