@@ -1,18 +1,21 @@
 // The JPEG bytes of the TurboJPEG encoder (common/jpeg_encoder.hpp) against OpenCV's
 // cv::imencode, the encoder it replaced, on what the stack encodes: the sim's rendered
 // frames (quality 80, config/sim_bridge.yaml), the base's keyframe thumbnails and gate crops
-// (odd sizes, quality 85), and grey images. Same bytes, so the sim VLM backend, which seeds
-// its answers from whole requests (images included), and every decoder see nothing change.
+// (odd sizes, quality 85), and grey images. Same bytes, so no decoder sees anything change
+// (the sim VLM backend seeds its answers without the images' bytes since session 17).
 //
 // And the pixels of the TurboJPEG decoder (common/jpeg_decoder.hpp) against decode_image
 // (OpenCV's cv::imdecode, then BGR→RGB), the decoder it replaced in the reactive base, on what
 // the base decodes (the sim's frames, its own thumbnails and crops); what it hands on to
 // decode_image (PNG, damaged JPEG, junk); its reused buffer; and the keyframe thumbnail as the
 // base made it before (imdecode, INTER_AREA resize and imencode, all in OpenCV's BGR).
+// And the DCT-scaled decode the base's thumbnails come from since session 17: its size, and
+// pixels within a few levels of the whole decode's INTER_AREA resize.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <cstdlib>
 #include <stdexcept>
 #include <vector>
 
@@ -209,6 +212,48 @@ TEST(JpegDecoderIdentity, KeyframeThumbnailsKeepTheirBytes) {
     const auto now = encoder.encode(resize(into, 160, 120), 85);
     EXPECT_EQ(std::vector<uint8_t>(now.begin(), now.end()), before);
   }
+}
+
+// A thumbnail from the inverse DCT at 1/4 is the resize of the whole decode within JPEG's own
+// error: each output pixel is its 4×4 block's DC-weighted mean, INTER_AREA's is the block's
+// mean of the decoded pixels.
+TEST(JpegScaledDecode, AThumbnailIsTheSmallestScaleOfAtLeastItsSize) {
+  JpegDecoder decoder;
+  Image small, whole;
+  for (const Image& f : rendered_frames(640, 480)) {
+    const std::vector<uint8_t> file = turbo_jpeg(f, 80);
+    ASSERT_EQ(decoder.decode_at_least(file.data(), file.size(), 160, 120, small), std::nullopt);
+    ASSERT_EQ(small.width, 160);
+    ASSERT_EQ(small.height, 120);
+    ASSERT_EQ(small.channels, 3);
+    ASSERT_EQ(decoder.decode(file.data(), file.size(), whole), std::nullopt);
+    const Image resized = resize(whole, 160, 120);
+    double total = 0;
+    for (size_t i = 0; i < small.pixels.size(); ++i) total += std::abs(small.pixels[i] - resized.pixels[i]);
+    EXPECT_LT(total / static_cast<double>(small.pixels.size()), 3.0) << "mean absolute difference in levels";
+    ASSERT_EQ(decoder.decode_at_least(file.data(), file.size(), 100, 100, small), std::nullopt);
+    EXPECT_EQ(small.width, 160) << "1/8 (80x60) is too small for 100x100; 1/4 is the smallest that is not";
+    ASSERT_EQ(decoder.decode_at_least(file.data(), file.size(), 161, 120, small), std::nullopt);
+    EXPECT_EQ(small.width, 240) << "just over a quarter's width: 3/8";
+    ASSERT_EQ(decoder.decode_at_least(file.data(), file.size(), 1000, 1000, small), std::nullopt);
+    EXPECT_EQ(small.width, 640) << "no scale is that large: the whole image";
+    EXPECT_TRUE(small.pixels == whole.pixels) << "and at scale 1 the whole decode's pixels";
+  }
+}
+
+// What the turbo path does not take gets decode_image's answer, whole or its error.
+TEST(JpegScaledDecode, DamagedFilesAndOtherFormatsGetDecodeImagesAnswer) {
+  JpegDecoder decoder;
+  Image small;
+  const std::vector<uint8_t> junk{0xFF, 0xD8, 0xFF, 0x00, 1, 2, 3, 4};
+  EXPECT_EQ(decoder.decode_at_least(junk.data(), junk.size(), 160, 120, small), decode_image(junk).error());
+  EXPECT_EQ(decoder.decode_at_least(nullptr, 0, 160, 120, small), std::string("empty image buffer"));
+  const Image f = rendered_frames(640, 480).front();
+  std::vector<uint8_t> png;
+  cv::Mat mat(f.height, f.width, CV_8UC3, const_cast<uint8_t*>(f.pixels.data()));
+  cv::imencode(".png", mat, png);
+  ASSERT_EQ(decoder.decode_at_least(png.data(), png.size(), 160, 120, small), std::nullopt);
+  EXPECT_EQ(small.width, 640) << "a PNG is decoded whole";
 }
 
 }  // namespace

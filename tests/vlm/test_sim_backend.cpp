@@ -317,6 +317,35 @@ TEST(SimBackend, SameQuestionInAnotherRunSameAnswer) {
   }
 }
 
+// The sim model reads a view's pose, not its pixels: the same views compressed another way
+// (another DCT, another thumbnail scaler, another libjpeg-turbo) get the same answer, latency
+// and faults included. Another pose is another question.
+TEST(SimBackend, SameViewsOtherwiseCompressedSameAnswer) {
+  SimSettings s = perfect();
+  s.image_accuracy = 0.5;
+  s.jitter_s = 0.5;
+  auto oracle = std::make_shared<FakeOracle>();
+  oracle->behind[{1.0, 0.0}] = within(false, false);
+  oracle->behind[{2.0, 0.0}] = within(true, true);
+  SimBackend sim(s, oracle);
+  const CallContext ctx{std::chrono::steady_clock::now() + std::chrono::seconds(5), {}};
+  int other_pose_differs = 0;
+  for (int step = 0; step < 20; ++step) {
+    auto request = frontier_request({{"A", 1.0, "a hallway"}, {"B", 2.0, "a hallway"}});
+    request.mutable_context()->set_step(step);
+    add_view(request, "candidate A", 0.0, 0.0, 0.0);
+    add_view(request, "candidate B", 0.0, 0.0, 0.0);
+    const BackendResult first = sim.complete(request, ctx);
+    request.mutable_parts(1)->mutable_image()->set_jpeg(std::string("\xff\xd8\x01\x02\xff\xd9", 6));
+    const BackendResult recompressed = sim.complete(request, ctx);
+    EXPECT_EQ(recompressed.text, first.text) << "step " << step;
+    EXPECT_EQ(recompressed.latency_s, first.latency_s) << "step " << step;
+    request.mutable_parts(1)->mutable_image()->set_yaw(0.1);
+    other_pose_differs += sim.complete(request, ctx).latency_s != first.latency_s;
+  }
+  EXPECT_GT(other_pose_differs, 10) << "a view's pose is part of the question";
+}
+
 TEST(SimBackend, ReadsEveryParameterFromConfig) {
   const auto config = fsnav::Config::load(std::string(FSNAV_SOURCE_DIR) + "/config/vlm_sim.yaml");
   const SimSettings s = SimSettings::from_config(config);

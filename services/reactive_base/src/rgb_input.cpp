@@ -34,9 +34,18 @@ std::vector<uint8_t> StepRgb::encode(const Image& image) {
 }
 
 std::optional<std::vector<uint8_t>> StepRgb::thumbnail_jpeg(int width, int height) {
-  const Image* rgb = image();
-  if (!rgb) return std::nullopt;
-  return encode(resize(*rgb, width, height));
+  if (input_.rgb_encoding == RgbEncoding::Rgb8 || input_.rgb.empty()) {
+    const Image* rgb = image();
+    if (!rgb) return std::nullopt;
+    return encode(resize(*rgb, width, height));
+  }
+  Image& small = buffers_.thumbnail;
+  if (auto problem = buffers_.decoder.decode_at_least(input_.rgb.data(), input_.rgb.size(), width, height, small)) {
+    error_ = "rgb jpeg: " + *problem;
+    return std::nullopt;
+  }
+  if (small.width == width && small.height == height) return encode(small);
+  return encode(resize(small, width, height));
 }
 
 }  // namespace fsnav::reactive_base

@@ -379,10 +379,17 @@ SimBackend::Answer SimBackend::answer(const vlm::CompleteRequest& request, std::
 }
 
 BackendResult SimBackend::complete(const vlm::CompleteRequest& request, const CallContext& context) {
-  // Seeded by the question without its run id: a run id names one evaluation run (its time
-  // and pid), and the same episode must get the same answers in every run and shard.
+  // Seeded by the question without its run id and without its images' bytes. A run id names
+  // one evaluation run (its time and pid), and the same episode must get the same answers in
+  // every run and shard. The sim model answers what a view shows from the view's pose (the
+  // oracle), never from its pixels, so the bytes only made the answers depend on how the
+  // camera and the memory happened to compress them: a libjpeg-turbo update, another DCT or a
+  // thumbnail made another way gave other answers to the same question.
   vlm::CompleteRequest question = request;
   question.clear_run_id();
+  for (vlm::Part& part : *question.mutable_parts()) {
+    if (part.has_image()) part.mutable_image()->clear_jpeg();
+  }
   std::mt19937_64 rng(fnv1a(1469598103934665603ull ^ settings_.seed, question.SerializeAsString()));
   BackendResult result;
   const int images = image_count(request);

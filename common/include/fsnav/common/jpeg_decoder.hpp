@@ -30,8 +30,16 @@ class JpegDecoder {
   // `into` unspecified).
   std::optional<std::string> decode(const uint8_t* data, size_t size, Image& into);
 
+  // The image at the smallest of libjpeg-turbo's DCT scales (1/8 to 1) that is still at least
+  // min_width × min_height (the whole image when none is that small): the inverse DCT makes
+  // the smaller image itself, so a thumbnail costs a fraction of a whole decode and of a
+  // resize after it. Not decode_image's pixels unless the scale is 1. What the turbo path
+  // does not take cleanly is decoded whole by decode_image, as decode(); errors as decode().
+  std::optional<std::string> decode_at_least(const uint8_t* data, size_t size, int min_width, int min_height,
+                                             Image& into);
+
  private:
-  bool decode_turbo(const uint8_t* data, size_t size, Image& into);
+  bool decode_turbo(const uint8_t* data, size_t size, int min_width, int min_height, Image& into);
 
   void* handle_;  // tjhandle (turbojpeg.h stays inside jpeg_decoder.cpp)
 };

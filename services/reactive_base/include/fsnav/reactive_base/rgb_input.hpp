@@ -23,6 +23,7 @@ struct ImageBuffers {
   JpegDecoder decoder;
   JpegEncoder encoder;
   Image pixels;
+  Image thumbnail;  // the keyframe's DCT-scaled decode
 };
 
 // One step's colour image. Decoded on the first image() call (decode_image's pixels, through
@@ -40,7 +41,10 @@ class StepRgb {
   // The JPEG of `image` (this step's, or a part or a resize of it) at kImageJpegQuality:
   // encode_jpeg's bytes, through the kept encoder.
   std::vector<uint8_t> encode(const Image& image);
-  // The image shrunk to width×height as JPEG: encode_jpeg(resize(*image(), ...)); None as for image().
+  // The image shrunk to width×height as JPEG; None as for image(). A JPEG frame is decoded
+  // for it at the smallest DCT scale of at least that size (640×480 → 160×120 at 1/4) and
+  // resized only if that scale is not the size itself: a quarter of a whole decode and no
+  // resize (docs/performance.md). A raw frame is resized.
   std::optional<std::vector<uint8_t>> thumbnail_jpeg(int width, int height);
 
  private:
