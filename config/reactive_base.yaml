@@ -116,6 +116,8 @@ service:
   command_timeout_ms: 5000    # per trigger; the deliberator's own watchdog is longer in modelled time
   gate_timeout_fast_ms: 10000     # the same waits while the sim runs in fast mode (its clock says so): there
   command_timeout_fast_ms: 60000  # model latency is modelled time, these only guard against a hang
+  frame_timeout_ms: 2000      # a step's image asked of the sim (its rgb_delivery: on_request): it answers from the
+                              # frame it holds in well under a millisecond; this only guards against a hang
 episode_log:
   dir: episodes               # per-episode logs for fsnav-map, written at episode end; relative: under the
                               # service's --log-dir (off without one); empty: off; --episode-log-dir DIR overrides

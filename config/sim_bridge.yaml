@@ -9,6 +9,10 @@ camera:
   max_depth_m: 5.0
   height_m: 0.88
 rgb_encoding: jpeg    # jpeg | raw
+rgb_delivery: on_request  # every_step | on_request: the colour image only when the base asks for the step's
+                          # (a keyframe or a gate crop, about one step in four) over fsnav/sensors/frame_request,
+                          # the same pixels as every_step sends. every_step: in every observation, for recordings
+                          # and viewers that want every frame (docs/sim.md "Images on request")
 jpeg_quality: 80
 cache_dir: cache/sets  # where fsnav-eval generates the built-in sets: EpisodeSpec.building may name one of their buildings
 republish_s: 1.0      # re-send the current step when no action came for this long (late subscribers)

@@ -152,7 +152,7 @@ class SlowStack {
     copy_config("reactive_base.yaml");  // in fast mode it waits for the slow layer up to the *_fast_ms limits
     write_text(dir_.file("sim_bridge.yaml"),
                "mode: fast\nactuation_s: 0.25\ncamera: {width: 160, height: 120, hfov_deg: 79, min_depth_m: 0.5, "
-               "max_depth_m: 5.0, height_m: 0.88}\nrgb_encoding: jpeg\njpeg_quality: 80\ncache_dir: " +
+               "max_depth_m: 5.0, height_m: 0.88}\nrgb_encoding: jpeg\nrgb_delivery: on_request\njpeg_quality: 80\ncache_dir: " +
                    dir_.str() + "\nrepublish_s: 0.5\n");
     write_text(dir_.file("vlm_proxy.yaml"), R"(listen: 127.0.0.1:0
 admin_token_file: admin.token

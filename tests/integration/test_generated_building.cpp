@@ -78,7 +78,7 @@ std::string text_of(const std::string& path) {
 void write_configs(const TempDir& dir) {
   write_text(dir.file("sim_bridge.yaml"),
              "mode: fast\nactuation_s: 0.25\ncamera: {width: 320, height: 240, hfov_deg: 79, min_depth_m: 0.5, "
-             "max_depth_m: 5.0, height_m: 0.88}\nrgb_encoding: jpeg\njpeg_quality: 80\ncache_dir: " +
+             "max_depth_m: 5.0, height_m: 0.88}\nrgb_encoding: jpeg\nrgb_delivery: on_request\njpeg_quality: 80\ncache_dir: " +
                  dir.str() + "\nrepublish_s: 0.5\n");
   std::string perception = source_config("perception.yaml");
   const std::string fp_key = "false_positives_per_frame: ";

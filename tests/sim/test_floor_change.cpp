@@ -138,7 +138,7 @@ const Ramp kNorthRamp{1, 3.5, 6.5, 2.6, 2.05};
 
 std::string sim_config(const std::string& cache_dir) {
   return "mode: fast\nactuation_s: 0.25\ncamera: {width: 320, height: 240, hfov_deg: 79, min_depth_m: 0.5, "
-         "max_depth_m: 5.0, height_m: 0.88}\nrgb_encoding: jpeg\njpeg_quality: 80\ncache_dir: " +
+         "max_depth_m: 5.0, height_m: 0.88}\nrgb_encoding: jpeg\nrgb_delivery: on_request\njpeg_quality: 80\ncache_dir: " +
          cache_dir + "\nrepublish_s: 0.5\n";
 }
 

@@ -162,7 +162,7 @@ TEST(SimService, ScriptedEpisodeOverDdsReplaysBitIdentically) {
   // A config dir with a small camera so the test stays fast.
   sim_bridge::testing::write_text(dir.file("sim_bridge.yaml"),
                            "mode: fast\nactuation_s: 0.25\ncamera: {width: 160, height: 120, hfov_deg: 79, min_depth_m: 0.5, "
-                           "max_depth_m: 5.0, height_m: 0.88}\nrgb_encoding: jpeg\njpeg_quality: 80\ncache_dir: " +
+                           "max_depth_m: 5.0, height_m: 0.88}\nrgb_encoding: jpeg\nrgb_delivery: every_step\njpeg_quality: 80\ncache_dir: " +
                                dir.str() + "\nrepublish_s: 0.5\n");
   auto perception = read_file(std::string(FSNAV_SOURCE_DIR) + "/config/perception.yaml");
   ASSERT_TRUE(perception);

@@ -121,7 +121,7 @@ TEST(FoxgloveBridge, AdvertisesEveryTopicWithItsSchemaAndSendsCdr) {
   WsClient client;
   json advertised;
   const uint32_t channel = connect_and_find(client, bridge.port(), "fsnav/sim/clock", &advertised);
-  EXPECT_EQ(advertised["channels"].size(), 17u);
+  EXPECT_EQ(advertised["channels"].size(), 19u);
   const std::string idl = read_text(std::string(FSNAV_SOURCE_DIR) + "/idl/fsnav.idl");
   for (const auto& c : advertised["channels"]) {
     EXPECT_EQ(c["encoding"], "cdr") << c["topic"];

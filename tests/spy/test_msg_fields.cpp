@@ -104,7 +104,7 @@ TEST(MsgFields, EveryTopicTypeListsTheIdlsFieldsInOrder) {
 #define FSNAV_CHECK_TOPIC(spec) check_topic(fsnav::topics::spec, problems), ++topics;
   FSNAV_FOR_EACH_TOPIC(FSNAV_CHECK_TOPIC)
 #undef FSNAV_CHECK_TOPIC
-  EXPECT_EQ(topics, 17);
+  EXPECT_EQ(topics, 19);
   std::string listed;
   for (const auto& p : problems) listed += "  " + p + "\n";
   EXPECT_TRUE(problems.empty()) << "common/msg_fields.hpp disagrees with idl/fsnav.idl:\n" << listed;

@@ -62,7 +62,7 @@ TYPED_TEST(JsonRoundTrip, EveryFieldSurvivesWriterAndReader) {
 
 TEST(JsonRoundTrip, EveryTopicHasACodecOfItsType) {
   const auto codecs = fsnav::spy::topic_codecs();
-  EXPECT_EQ(codecs.size(), 17u);
+  EXPECT_EQ(codecs.size(), 19u);
   const auto* result = fsnav::spy::find_codec(codecs, "fsnav/episode/result");
   ASSERT_NE(result, nullptr);
   EXPECT_EQ(result->type(), "fsnav::msg::EpisodeResult");

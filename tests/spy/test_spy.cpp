@@ -113,7 +113,7 @@ TEST(Spy, EchoesSamplesAsJsonWithImagesSummarised) {
 TEST(Spy, UnknownTopicIsRefused) {
   fsnav::dds::Participant spy(35, "fsnav-spy");
   EXPECT_EQ(fsnav::spy::open_tap(spy, "fsnav/no/such"), nullptr);
-  EXPECT_EQ(fsnav::spy::known_topics().size(), 17u);
+  EXPECT_EQ(fsnav::spy::known_topics().size(), 19u);
 }
 
 TEST(Spy, CommandLineListsARunningProcess) {

@@ -6,6 +6,7 @@
 
 #include "fsnav/common/dds/request_reply.hpp"
 #include "fsnav/common/topics.hpp"
+#include "fsnav/reactive_base/rgb_source.hpp"
 #include "fsnav/reactive_base/slow_layer_waits.hpp"
 #include "messages.hpp"
 
@@ -13,8 +14,39 @@ namespace fsnav::reactive_base {
 
 using Clock = std::chrono::steady_clock;
 
+namespace {
+
+// A step's image from the sim, asked for while the step is current (the observation said
+// IMAGE_ON_REQUEST): the sim holds the step's render until the action comes.
+class SimFrames final : public RgbSource {
+ public:
+  SimFrames(dds::Participant& participant, std::chrono::milliseconds timeout)
+      : requester_(participant, topics::kFrameRequest, topics::kFrameReply, "reactive_base"), timeout_(timeout) {}
+
+  void set_episode(const std::string& episode_id) { episode_id_ = episode_id; }
+
+  Expected<RgbEncoding, std::string> fetch(long step, std::vector<uint8_t>& bytes) override {
+    dds::Sample<fsnav_msg_FrameRequest> request;
+    dds::assign(request->episode_id, episode_id_);
+    request->step = static_cast<int32_t>(step);
+    auto reply = requester_.call(*request, timeout_);
+    if (!reply) return unexpected(std::string("frame request: ") + dds::to_string(reply.error()));
+    const fsnav_msg_FrameReply& r = **reply;
+    if (r.error[0] != '\0') return unexpected(std::string("frame request: ") + r.error);
+    bytes.assign(r.rgb._buffer, r.rgb._buffer + r.rgb._length);
+    return to_rgb_encoding(r.rgb_encoding);
+  }
+
+ private:
+  dds::Requester<fsnav_msg_FrameRequest, fsnav_msg_FrameReply> requester_;
+  std::chrono::milliseconds timeout_;
+  std::string episode_id_;
+};
+
+}  // namespace
+
 struct BaseNode::Io {
-  explicit Io(dds::Participant& participant)
+  Io(dds::Participant& participant, const ServiceConfig& service)
       : specs(participant, topics::kEpisodeSpec),
         observations(participant, topics::kObservation),
         frames(participant, topics::kPerception),
@@ -24,7 +56,8 @@ struct BaseNode::Io {
         traces(participant, topics::kStepTrace),
         clock(participant, topics::kClock),
         gate(participant, topics::kGateRequest, topics::kGateReply, "reactive_base"),
-        deliberator(participant, topics::kTrigger, topics::kCommand, "reactive_base") {}
+        deliberator(participant, topics::kTrigger, topics::kCommand, "reactive_base"),
+        images(participant, std::chrono::milliseconds(service.frame_timeout_ms)) {}
 
   dds::Reader<fsnav_msg_EpisodeSpec> specs;
   dds::Reader<fsnav_msg_Observation> observations;
@@ -36,12 +69,13 @@ struct BaseNode::Io {
   dds::Reader<fsnav_msg_Clock> clock;
   dds::Requester<fsnav_msg_GateRequest, fsnav_msg_GateReply> gate;
   dds::Requester<fsnav_msg_Trigger, fsnav_msg_Command> deliberator;
+  SimFrames images;  // the steps' images the observations left out
 };
 
 BaseNode::BaseNode(dds::Participant& participant, ReactiveConfig config, std::string episode_log_dir)
     : config_(std::move(config)),
       episode_log_dir_(std::move(episode_log_dir)),
-      io_(std::make_unique<Io>(participant)) {}
+      io_(std::make_unique<Io>(participant, config_.service)) {}
 
 BaseNode::~BaseNode() = default;
 
@@ -91,7 +125,10 @@ void BaseNode::run_step(const fsnav_msg_Observation& obs, const fsnav_msg_Percep
   ReactiveBase& base = *episode_;
   const bool gate_present = slow_layer_ && io_->gate.replier_matched();
   base.set_gate_present(gate_present);
-  const PerceptionOutput out = base.perceive(to_input(obs, frame));
+  StepInput input = to_input(obs, frame);
+  io_->images.set_episode(episode_id_);
+  input.rgb_source = &io_->images;
+  const PerceptionOutput out = base.perceive(input);
   if (recorder_) recorder_->record(obs.step, out);
   publish_memory(out);
   if (gate_present) ask_gate(base, obs.step, out.gate_requests);

@@ -155,12 +155,14 @@ MemoryWriterConfig load_memory(const Config& c) {
 }
 
 ServiceConfig load_service(const Config& c) {
-  c.expect_only({"gate_timeout_ms", "command_timeout_ms", "gate_timeout_fast_ms", "command_timeout_fast_ms"});
+  c.expect_only(
+      {"gate_timeout_ms", "command_timeout_ms", "gate_timeout_fast_ms", "command_timeout_fast_ms", "frame_timeout_ms"});
   ServiceConfig s;
   s.gate_timeout_ms = c.get_int32("gate_timeout_ms", 1, 600000);
   s.command_timeout_ms = c.get_int32("command_timeout_ms", 1, 600000);
   s.gate_timeout_fast_ms = c.get_int32("gate_timeout_fast_ms", s.gate_timeout_ms, 600000);
   s.command_timeout_fast_ms = c.get_int32("command_timeout_fast_ms", s.command_timeout_ms, 600000);
+  s.frame_timeout_ms = c.get_int32("frame_timeout_ms", 1, 600000);
   return s;
 }
 

@@ -49,6 +49,14 @@ EpisodeContext to_context(const fsnav_msg_EpisodeSpec& spec) {
   return c;
 }
 
+RgbEncoding to_rgb_encoding(fsnav_msg_ImageEncoding encoding) {
+  switch (encoding) {
+    case fsnav_msg_IMAGE_RGB8: return RgbEncoding::Rgb8;
+    case fsnav_msg_IMAGE_ON_REQUEST: return RgbEncoding::OnRequest;
+    default: return RgbEncoding::Jpeg;  // an unknown value is tried as JPEG, and its decode says what is wrong
+  }
+}
+
 StepInput to_input(const fsnav_msg_Observation& obs, const fsnav_msg_PerceptionFrame& frame) {
   StepInput in;
   in.step = obs.step;
@@ -58,7 +66,7 @@ StepInput to_input(const fsnav_msg_Observation& obs, const fsnav_msg_PerceptionF
   const fsnav_msg_CameraInfo& c = obs.camera;
   in.camera = CameraModel{c.width, c.height, c.fx, c.fy, c.cx, c.cy, c.hfov_rad, c.min_depth_m, c.max_depth_m,
                           c.height_m, c.tilt_rad};
-  in.rgb_encoding = obs.rgb_encoding == fsnav_msg_IMAGE_RGB8 ? RgbEncoding::Rgb8 : RgbEncoding::Jpeg;
+  in.rgb_encoding = to_rgb_encoding(obs.rgb_encoding);
   in.rgb = std::span<const uint8_t>(obs.rgb._buffer, obs.rgb._length);
   in.depth_mm = std::span<const uint16_t>(obs.depth_mm._buffer, obs.depth_mm._length);
   for (const auto& d : dds::items(frame.detections)) {

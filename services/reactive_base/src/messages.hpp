@@ -8,6 +8,7 @@ namespace fsnav::reactive_base {
 EpisodeContext to_context(const fsnav_msg_EpisodeSpec& spec);
 // The spans of the result point into `obs`, which must outlive it.
 StepInput to_input(const fsnav_msg_Observation& obs, const fsnav_msg_PerceptionFrame& frame);
+RgbEncoding to_rgb_encoding(fsnav_msg_ImageEncoding encoding);
 DeliberatorCommand to_command(const fsnav_msg_Command& command);
 GateOutcome to_outcome(fsnav_msg_GateVerdict verdict);
 

@@ -4,23 +4,51 @@
 #include <algorithm>
 #include <string>
 
+#include "fsnav/reactive_base/rgb_source.hpp"
+
 namespace fsnav::reactive_base {
 
+bool StepRgb::encoded(std::span<const uint8_t>& bytes, RgbEncoding& encoding) {
+  if (input_.rgb_encoding != RgbEncoding::OnRequest) {
+    bytes = input_.rgb;
+    encoding = input_.rgb_encoding;
+    return !bytes.empty();
+  }
+  if (!fetch_tried_) {
+    fetch_tried_ = true;
+    if (!input_.rgb_source) {
+      error_ = "rgb on request, and nobody to ask for it";
+    } else if (auto fetched = input_.rgb_source->fetch(input_.step, buffers_.fetched)) {
+      if (*fetched == RgbEncoding::OnRequest) error_ = "rgb on request: the reply was on request again";
+      else fetched_encoding_ = *fetched;
+    } else {
+      error_ = "rgb on request: " + fetched.error();
+    }
+  }
+  if (!fetched_encoding_) return false;
+  bytes = buffers_.fetched;
+  encoding = *fetched_encoding_;
+  return !bytes.empty();
+}
+
 const Image* StepRgb::image() {
-  if (tried_ || input_.rgb.empty()) return decoded_ ? &buffers_.pixels : nullptr;
+  if (tried_) return decoded_ ? &buffers_.pixels : nullptr;
   tried_ = true;
+  std::span<const uint8_t> bytes;
+  RgbEncoding encoding = RgbEncoding::Jpeg;
+  if (!encoded(bytes, encoding)) return nullptr;
   Image& pixels = buffers_.pixels;
-  if (input_.rgb_encoding == RgbEncoding::Rgb8) {
+  if (encoding == RgbEncoding::Rgb8) {
     const size_t expected = static_cast<size_t>(input_.camera.width) * input_.camera.height * 3;
-    if (input_.rgb.size() != expected) {
-      error_ = "rgb8 image has " + std::to_string(input_.rgb.size()) + " bytes, expected " + std::to_string(expected);
+    if (bytes.size() != expected) {
+      error_ = "rgb8 image has " + std::to_string(bytes.size()) + " bytes, expected " + std::to_string(expected);
       return nullptr;
     }
     pixels.width = input_.camera.width;
     pixels.height = input_.camera.height;
     pixels.channels = 3;
-    pixels.pixels.assign(input_.rgb.begin(), input_.rgb.end());
-  } else if (auto problem = buffers_.decoder.decode(input_.rgb.data(), input_.rgb.size(), pixels)) {
+    pixels.pixels.assign(bytes.begin(), bytes.end());
+  } else if (auto problem = buffers_.decoder.decode(bytes.data(), bytes.size(), pixels)) {
     error_ = "rgb jpeg: " + *problem;
     return nullptr;
   }
@@ -34,13 +62,16 @@ std::vector<uint8_t> StepRgb::encode(const Image& image) {
 }
 
 std::optional<std::vector<uint8_t>> StepRgb::thumbnail_jpeg(int width, int height) {
-  if (input_.rgb_encoding == RgbEncoding::Rgb8 || input_.rgb.empty()) {
+  std::span<const uint8_t> bytes;
+  RgbEncoding encoding = RgbEncoding::Jpeg;
+  if (!encoded(bytes, encoding)) return std::nullopt;
+  if (encoding == RgbEncoding::Rgb8) {
     const Image* rgb = image();
     if (!rgb) return std::nullopt;
     return encode(resize(*rgb, width, height));
   }
   Image& small = buffers_.thumbnail;
-  if (auto problem = buffers_.decoder.decode_at_least(input_.rgb.data(), input_.rgb.size(), width, height, small)) {
+  if (auto problem = buffers_.decoder.decode_at_least(bytes.data(), bytes.size(), width, height, small)) {
     error_ = "rgb jpeg: " + *problem;
     return std::nullopt;
   }

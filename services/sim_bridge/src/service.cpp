@@ -19,7 +19,8 @@
 namespace fsnav::sim_bridge {
 
 SimSettings load_sim_settings(const Config& config) {
-  config.expect_only({"mode", "actuation_s", "camera", "rgb_encoding", "jpeg_quality", "cache_dir", "republish_s"});
+  config.expect_only(
+      {"mode", "actuation_s", "camera", "rgb_encoding", "rgb_delivery", "jpeg_quality", "cache_dir", "republish_s"});
   SimSettings s;
   s.real_time = config.get_one_of("mode", {"fast", "real_time"}) == "real_time";
   s.actuation_s = config.get_double("actuation_s", 0, 10);
@@ -34,6 +35,7 @@ SimSettings load_sim_settings(const Config& config) {
   if (s.camera.max_depth_m <= s.camera.min_depth_m)
     throw ConfigError(config.source() + ": key 'camera.max_depth_m': must exceed camera.min_depth_m");
   s.rgb_jpeg = config.get_one_of("rgb_encoding", {"jpeg", "raw"}) == "jpeg";
+  s.rgb_on_request = config.get_one_of("rgb_delivery", {"every_step", "on_request"}) == "on_request";
   s.jpeg_quality = static_cast<int>(config.get_int("jpeg_quality", 10, 100));
   s.cache_dir = config.get_string("cache_dir");
   s.republish_s = config.get_double("republish_s", 0.05, 60);
@@ -46,6 +48,7 @@ struct SimService::Io {
         specs(p, topics::kEpisodeSpec),
         actions(p, topics::kAction),
         oracle(p, topics::kOracleQuery, topics::kOracleReply),
+        frames(p, topics::kFrameRequest, topics::kFrameReply),
         observations(p, topics::kObservation),
         perception(p, topics::kPerception),
         clock(p, topics::kClock),
@@ -56,6 +59,7 @@ struct SimService::Io {
   dds::Reader<fsnav_msg_EpisodeSpec> specs;
   dds::Reader<fsnav_msg_Action> actions;
   dds::Replier<fsnav_msg_OracleQuery, fsnav_msg_OracleReply> oracle;
+  dds::Replier<fsnav_msg_FrameRequest, fsnav_msg_FrameReply> frames;
   dds::Writer<fsnav_msg_Observation> observations;
   dds::Writer<fsnav_msg_PerceptionFrame> perception;
   dds::Writer<fsnav_msg_Clock> clock;
@@ -64,15 +68,20 @@ struct SimService::Io {
   dds::Reader<fsnav_msg_MemoryQuery> memory_queries;
   dds::Reader<fsnav_msg_MemoryReply> memory_replies;
   JpegEncoder jpeg;  // one for every step: its handle and output buffer are reused
+  JpegEncoder frame_jpeg;  // the images sent on request: `jpeg`'s buffer may be borrowed by last_observation
   fsnav_msg_EpisodeCounters last_counters{};
   // The current step as published, for re-sending it unchanged. The observation borrows its
   // images (the episode's frame, `jpeg`'s buffer: see publish_step), so it is dropped with
   // the episode.
   std::optional<dds::Sample<fsnav_msg_Observation>> last_observation;
   std::optional<dds::Sample<fsnav_msg_PerceptionFrame>> last_frame;
+  // The current step's render, for its image on request: the episode keeps it unchanged until
+  // the next observe(), and a second observe() would draw the step's perception noise again.
+  const StepView* last_view = nullptr;
   void forget_step() {
     last_observation.reset();
     last_frame.reset();
+    last_view = nullptr;
   }
 };
 
@@ -96,11 +105,14 @@ void SimService::poll(std::chrono::milliseconds timeout) {
     if (io_->actions.wait(std::chrono::milliseconds(0)) || io_->specs.wait(std::chrono::milliseconds(0)) ||
         io_->oracle.requests().wait(std::chrono::milliseconds(0)))
       break;
+    // The base waits on the step's image before it acts: answer it before anything else.
+    if (io_->frames.requests().wait(std::chrono::milliseconds(0))) on_frame_requests();
     io_->actions.wait(std::chrono::milliseconds(2));
   }
   // Actions first: the last action of an episode may arrive just before the next spec. The
   // step's recalls came before its action.
   on_oracle();
+  on_frame_requests();
   on_recalls();
   on_action();
   on_spec();
@@ -209,7 +221,9 @@ void SimService::publish_step() {
   // The images are borrowed, not copied (about 680 KB a step, and dds_alloc zeroes what it
   // allocates): the frame and the encoder's buffer stay unchanged until the next observe(),
   // and the sample is written now or re-sent by republish_step before then.
-  if (settings_.rgb_jpeg) {
+  if (settings_.rgb_on_request) {
+    obs->rgb_encoding = fsnav_msg_IMAGE_ON_REQUEST;  // on_frame_requests sends it
+  } else if (settings_.rgb_jpeg) {
     obs->rgb_encoding = fsnav_msg_IMAGE_JPEG;
     const std::span<const uint8_t> jpeg = io_->jpeg.encode(view.frame.rgb, settings_.jpeg_quality);
     dds::borrow_sequence(obs->rgb, jpeg.data(), jpeg.size());
@@ -247,6 +261,7 @@ void SimService::publish_step() {
   io_->observations.write(obs);
   io_->last_frame = std::move(frame);
   io_->last_observation = std::move(obs);
+  io_->last_view = &view;
   last_publish_ = std::chrono::steady_clock::now();
 }
 
@@ -258,6 +273,35 @@ void SimService::republish_step() {
   io_->perception.write(*io_->last_frame);
   io_->observations.write(*io_->last_observation);
   last_publish_ = std::chrono::steady_clock::now();
+}
+
+// The current step's image, encoded as the observation would have carried it; the same pixels
+// whenever it is asked for, since the render is kept until the step's action comes.
+void SimService::on_frame_requests() {
+  for (auto& received : io_->frames.take_requests()) {
+    const fsnav_msg_FrameRequest& request = *received.data;
+    dds::Sample<fsnav_msg_FrameReply> reply;
+    dds::assign(reply->episode_id, request.episode_id);
+    reply->step = request.step;
+    reply->rgb_encoding = settings_.rgb_jpeg ? fsnav_msg_IMAGE_JPEG : fsnav_msg_IMAGE_RGB8;
+    if (!episode_ || !io_->last_view) {
+      dds::assign(reply->error, "no episode is running");
+    } else if (episode_->setup().episode_id != request.episode_id || request.step != episode_->step()) {
+      dds::assign(reply->error, fmt::format("episode {} step {} is not current (current: {} step {})",
+                                            request.episode_id, request.step, episode_->setup().episode_id,
+                                            episode_->step()));
+    } else {
+      const Image& rgb = io_->last_view->frame.rgb;
+      // Borrowed as in publish_step: written at once, before the frame or the buffer can change.
+      if (settings_.rgb_jpeg) {
+        const std::span<const uint8_t> jpeg = io_->frame_jpeg.encode(rgb, settings_.jpeg_quality);
+        dds::borrow_sequence(reply->rgb, jpeg.data(), jpeg.size());
+      } else {
+        dds::borrow_sequence(reply->rgb, rgb.pixels.data(), rgb.pixels.size());
+      }
+    }
+    io_->frames.reply(request, *reply);
+  }
 }
 
 void SimService::publish_clock() {

@@ -39,6 +39,12 @@ template <class F> void visit(fsnav_msg_Observation& a, fsnav_msg_Observation& b
   FIELD(episode_id); FIELD(step); FIELD(sim_time_s); FIELD(pose); FIELD(floor); FIELD(collisions); FIELD(camera);
   FIELD(rgb_encoding); FIELD(rgb); FIELD(depth_mm);
 }
+template <class F> void visit(fsnav_msg_FrameRequest& a, fsnav_msg_FrameRequest& b, F& f) {
+  FIELD(request_id); FIELD(requester); FIELD(episode_id); FIELD(step);
+}
+template <class F> void visit(fsnav_msg_FrameReply& a, fsnav_msg_FrameReply& b, F& f) {
+  FIELD(request_id); FIELD(requester); FIELD(episode_id); FIELD(step); FIELD(rgb_encoding); FIELD(rgb); FIELD(error);
+}
 template <class F> void visit(fsnav_msg_BoundingBox& a, fsnav_msg_BoundingBox& b, F& f) { FIELD(x0); FIELD(y0); FIELD(x1); FIELD(y1); }
 template <class F> void visit(fsnav_msg_ObjectDetection& a, fsnav_msg_ObjectDetection& b, F& f) {
   FIELD(category); FIELD(score); FIELD(box); FIELD(median_depth_m); FIELD(mask_runs);

@@ -6,6 +6,8 @@
 
 FSNAV_DDS_TYPE(fsnav_msg_EpisodeSpec);
 FSNAV_DDS_TYPE(fsnav_msg_Observation);
+FSNAV_DDS_TYPE(fsnav_msg_FrameRequest);
+FSNAV_DDS_TYPE(fsnav_msg_FrameReply);
 FSNAV_DDS_TYPE(fsnav_msg_PerceptionFrame);
 FSNAV_DDS_TYPE(fsnav_msg_Action);
 FSNAV_DDS_TYPE(fsnav_msg_Clock);
@@ -30,6 +32,8 @@ using dds::TopicSpec;
 inline const TopicSpec<fsnav_msg_EpisodeSpec> kEpisodeSpec{"fsnav/episode/spec", {QosProfile::State, 4}};
 inline const TopicSpec<fsnav_msg_EpisodeResult> kEpisodeResult{"fsnav/episode/result", {QosProfile::State, 64}};
 inline const TopicSpec<fsnav_msg_Observation> kObservation{"fsnav/sensors/observation", {QosProfile::Sensor, 2}};
+inline const TopicSpec<fsnav_msg_FrameRequest> kFrameRequest{"fsnav/sensors/frame_request", {QosProfile::Request, 16}};
+inline const TopicSpec<fsnav_msg_FrameReply> kFrameReply{"fsnav/sensors/frame_reply", {QosProfile::Request, 16}};
 inline const TopicSpec<fsnav_msg_PerceptionFrame> kPerception{"fsnav/perception/frame", {QosProfile::Sensor, 2}};
 inline const TopicSpec<fsnav_msg_Action> kAction{"fsnav/control/action", {QosProfile::Sensor, 2}};
 inline const TopicSpec<fsnav_msg_Clock> kClock{"fsnav/sim/clock", {QosProfile::Sensor, 1}};
@@ -49,7 +53,7 @@ inline const TopicSpec<fsnav_msg_OracleReply> kOracleReply{"fsnav/sim/oracle_rep
 }  // namespace fsnav::topics
 
 // Every topic constant above, for tools that handle all topics generically (fsnav-spy).
-#define FSNAV_FOR_EACH_TOPIC(X)                                                                            \
-  X(kEpisodeSpec) X(kEpisodeResult) X(kObservation) X(kPerception) X(kAction) X(kClock) X(kKeyframe)        \
-  X(kMemoryObservation) X(kMemoryQuery) X(kMemoryReply) X(kGateRequest) X(kGateReply) X(kTrigger) X(kCommand) \
-  X(kStepTrace) X(kOracleQuery) X(kOracleReply)
+#define FSNAV_FOR_EACH_TOPIC(X)                                                                                  \
+  X(kEpisodeSpec) X(kEpisodeResult) X(kObservation) X(kFrameRequest) X(kFrameReply) X(kPerception) X(kAction)      \
+  X(kClock) X(kKeyframe) X(kMemoryObservation) X(kMemoryQuery) X(kMemoryReply) X(kGateRequest) X(kGateReply)       \
+  X(kTrigger) X(kCommand) X(kStepTrace) X(kOracleQuery) X(kOracleReply)

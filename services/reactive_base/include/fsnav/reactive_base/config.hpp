@@ -128,6 +128,8 @@ struct ServiceConfig {
   // guard against a hang: a real-time limit there makes a run depend on the machine's load.
   int gate_timeout_fast_ms = 10000;
   int command_timeout_fast_ms = 60000;
+  // A step's image asked of the sim (rgb on request): it answers from the frame it holds.
+  int frame_timeout_ms = 2000;
 };
 
 // Per-episode logs for fsnav-map (docs/map.md), written at episode end only; shared with

@@ -3,6 +3,7 @@
 // the gate's crops and the memory's keyframe thumbnail, into a buffer kept across steps.
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,11 +24,14 @@ struct ImageBuffers {
   JpegDecoder decoder;
   JpegEncoder encoder;
   Image pixels;
-  Image thumbnail;  // the keyframe's DCT-scaled decode
+  Image thumbnail;              // the keyframe's DCT-scaled decode
+  std::vector<uint8_t> fetched;  // an image sent on request (RgbEncoding::OnRequest)
 };
 
 // One step's colour image. Decoded on the first image() call (decode_image's pixels, through
-// JpegDecoder), kept until the step ends; a StepRgb lives no longer than its StepInput.
+// JpegDecoder), kept until the step ends; a StepRgb lives no longer than its StepInput. An image
+// the observation left out (OnRequest) is fetched from the input's RgbSource the first time a
+// keyframe or a crop wants it, once per step: on other steps nobody encodes or sends it.
 class StepRgb {
  public:
   StepRgb(const StepInput& input, ImageBuffers& buffers) : input_(input), buffers_(buffers) {}
@@ -36,7 +40,7 @@ class StepRgb {
 
   // The decoded image; null when the step carries none, or when it is malformed (error() says why).
   const Image* image();
-  // Why image() is null for an image that is there; empty otherwise.
+  // Why image() is null for an image that is there (or was to be sent on request); empty otherwise.
   const std::string& error() const { return error_; }
   // The JPEG of `image` (this step's, or a part or a resize of it) at kImageJpegQuality:
   // encode_jpeg's bytes, through the kept encoder.
@@ -48,10 +52,16 @@ class StepRgb {
   std::optional<std::vector<uint8_t>> thumbnail_jpeg(int width, int height);
 
  private:
+  // The step's encoded image: the observation's, or the one fetched on request. False when the
+  // step has none (error() says why when it should have had one).
+  bool encoded(std::span<const uint8_t>& bytes, RgbEncoding& encoding);
+
   const StepInput& input_;
   ImageBuffers& buffers_;
   bool tried_ = false;
   bool decoded_ = false;
+  bool fetch_tried_ = false;
+  std::optional<RgbEncoding> fetched_encoding_;
   std::string error_;
 };
 

@@ -77,7 +77,10 @@ struct RoomProbability {
   float probability = 0;
 };
 
-enum class RgbEncoding { Jpeg, Rgb8 };
+// OnRequest: the observation left its image out; StepInput::rgb_source sends it when asked.
+enum class RgbEncoding { Jpeg, Rgb8, OnRequest };
+
+class RgbSource;  // rgb_source.hpp
 
 // One step's observation and perception frame. Spans point into the caller's buffers.
 struct StepInput {
@@ -89,7 +92,8 @@ struct StepInput {
   uint64_t collisions = 0;  // cumulative
   CameraModel camera;
   RgbEncoding rgb_encoding = RgbEncoding::Jpeg;
-  std::span<const uint8_t> rgb;
+  std::span<const uint8_t> rgb;  // empty with OnRequest
+  RgbSource* rgb_source = nullptr;  // where an OnRequest image comes from; not owned
   std::span<const uint16_t> depth_mm;  // row-major, 0 = no return
   std::vector<DetectionInput> detections;
   float image_text_score = 0;

@@ -21,6 +21,9 @@ struct SimSettings {
   CameraParams camera;
   bool rgb_jpeg = true;
   int jpeg_quality = 80;
+  // The colour image only in reply to a FrameRequest for the current step (IMAGE_ON_REQUEST),
+  // not in every observation: most steps' images are never read (docs/sim.md).
+  bool rgb_on_request = false;
   std::string cache_dir;
   double republish_s = 1.0;
 };
@@ -48,6 +51,7 @@ class SimService {
   void on_spec();
   void on_action();
   void on_oracle();
+  void on_frame_requests();
   void on_recalls();
   void publish_step();
   void republish_step();
