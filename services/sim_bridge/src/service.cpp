@@ -54,7 +54,12 @@ struct SimService::Io {
         clock(p, topics::kClock),
         results(p, topics::kEpisodeResult),
         memory_queries(p, topics::kMemoryQuery),
-        memory_replies(p, topics::kMemoryReply) {}
+        memory_replies(p, topics::kMemoryReply),
+        wakeup(p) {
+    // poll() serves the readers in its own order; the waitset only ends its sleep.
+    for (dds_entity_t reader : {actions.handle(), specs.handle(), oracle.requests().handle(), frames.requests().handle()})
+      wakeup.attach(reader, [] {});
+  }
   dds::Participant& participant;
   dds::Reader<fsnav_msg_EpisodeSpec> specs;
   dds::Reader<fsnav_msg_Action> actions;
@@ -67,6 +72,7 @@ struct SimService::Io {
   // The memory's recalls, read for RecallAudit only (the sim is not their addressee).
   dds::Reader<fsnav_msg_MemoryQuery> memory_queries;
   dds::Reader<fsnav_msg_MemoryReply> memory_replies;
+  dds::WaitSet wakeup;  // data on any reader poll() serves; a frame request is answered at once
   JpegEncoder jpeg;  // one for every step: its handle and output buffer are reused
   JpegEncoder frame_jpeg;  // the images sent on request: `jpeg`'s buffer may be borrowed by last_observation
   fsnav_msg_EpisodeCounters last_counters{};
@@ -99,16 +105,9 @@ SimService::SimService(dds::Participant& participant, SimSettings settings, Perc
 SimService::~SimService() = default;
 
 void SimService::poll(std::chrono::milliseconds timeout) {
-  // Block on whichever reader has data first; then serve all three.
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < until) {
-    if (io_->actions.wait(std::chrono::milliseconds(0)) || io_->specs.wait(std::chrono::milliseconds(0)) ||
-        io_->oracle.requests().wait(std::chrono::milliseconds(0)))
-      break;
-    // The base waits on the step's image before it acts: answer it before anything else.
-    if (io_->frames.requests().wait(std::chrono::milliseconds(0))) on_frame_requests();
-    io_->actions.wait(std::chrono::milliseconds(2));
-  }
+  // Sleep until a reader has data: a 2 ms polling slice held up every oracle query and every
+  // step's image request (the base waits on those) by a millisecond on average.
+  io_->wakeup.dispatch(timeout);
   // Actions first: the last action of an episode may arrive just before the next spec. The
   // step's recalls came before its action.
   on_oracle();
