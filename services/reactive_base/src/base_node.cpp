@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "fsnav/common/dds/request_reply.hpp"
+#include "fsnav/common/dds/waitset.hpp"
 #include "fsnav/common/topics.hpp"
 #include "fsnav/reactive_base/rgb_source.hpp"
 #include "fsnav/reactive_base/slow_layer_waits.hpp"
@@ -57,7 +58,13 @@ struct BaseNode::Io {
         clock(participant, topics::kClock),
         gate(participant, topics::kGateRequest, topics::kGateReply, "reactive_base"),
         deliberator(participant, topics::kTrigger, topics::kCommand, "reactive_base"),
-        images(participant, std::chrono::milliseconds(service.frame_timeout_ms)) {}
+        images(participant, std::chrono::milliseconds(service.frame_timeout_ms)),
+        wakeup(participant) {
+    // tick() takes from every reader in its own order; the waitset only ends its sleep, on the
+    // perception frame too, which may come after its observation.
+    for (dds_entity_t reader : {observations.handle(), frames.handle(), specs.handle(), clock.handle()})
+      wakeup.attach(reader, [] {});
+  }
 
   dds::Reader<fsnav_msg_EpisodeSpec> specs;
   dds::Reader<fsnav_msg_Observation> observations;
@@ -70,6 +77,7 @@ struct BaseNode::Io {
   dds::Requester<fsnav_msg_GateRequest, fsnav_msg_GateReply> gate;
   dds::Requester<fsnav_msg_Trigger, fsnav_msg_Command> deliberator;
   SimFrames images;  // the steps' images the observations left out
+  dds::WaitSet wakeup;
 };
 
 BaseNode::BaseNode(dds::Participant& participant, ReactiveConfig config, std::string episode_log_dir)
@@ -80,7 +88,7 @@ BaseNode::BaseNode(dds::Participant& participant, ReactiveConfig config, std::st
 BaseNode::~BaseNode() = default;
 
 void BaseNode::tick() {
-  io_->observations.wait(std::chrono::milliseconds(50));
+  io_->wakeup.dispatch(std::chrono::milliseconds(50));
   take_specs();
   for (auto& c : io_->clock.take_all()) fast_sim_ = !c.data->real_time;
   if (!fast_sim_.has_value()) {

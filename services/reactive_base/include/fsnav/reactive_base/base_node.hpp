@@ -25,8 +25,8 @@ class BaseNode {
   BaseNode(const BaseNode&) = delete;
   BaseNode& operator=(const BaseNode&) = delete;
 
-  // Waits up to 50 ms for an observation, then handles specs, the clock and every step that
-  // is ready.
+  // Waits up to 50 ms for an observation, a perception frame, a spec or the clock, then handles
+  // specs, the clock and every step that is ready.
   void tick();
 
   // The running episode's log, if it has not been written yet.
