@@ -2,10 +2,15 @@
 // Small hand-made buildings for the sim tests.
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "fsnav/building/building.hpp"
+#include "fsnav/common/dds/sample.hpp"
 #include "fsnav/common/image.hpp"
+#include "fsnav/common/topics.hpp"
+#include "fsnav/sim_bridge/episode_sampler.hpp"
 #include "fsnav/sim_bridge/generator.hpp"
 #include "support/temp_dir.hpp"
 
@@ -73,6 +78,59 @@ inline building::Building two_floors() {
 
 using fsnav::testing::TempDir;
 using fsnav::testing::write_text;
+
+// A generated 14 m × 10 m building written to `dir` (a sim process loads it by path) and its
+// first sampled episode.
+struct WrittenBuilding {
+  std::string path;
+  episodes::Episode episode;
+};
+inline WrittenBuilding write_generated_building(const TempDir& dir, const std::string& name,
+                                                const std::vector<std::string>& categories) {
+  GeneratorParams g;
+  g.name = name;
+  g.seed = 5;
+  g.width_m = 14;
+  g.depth_m = 10;
+  auto path = building::write_building(generate_building(g), dir.str());
+  if (!path) throw std::runtime_error(path.error());
+  auto b = building::load_building(*path);
+  if (!b) throw std::runtime_error(b.error());
+  const auto sampled = sample_episodes(*b, categories, 1, 3);
+  if (sampled.size() != 1) throw std::runtime_error("no episode sampled in " + *path);
+  return {*path, sampled[0]};
+}
+
+// The spec of a scripted episode `id` of run `run_id` from `w`'s episode.
+inline dds::Sample<fsnav_msg_EpisodeSpec> scripted_spec(const WrittenBuilding& w, const std::string& id,
+                                                        const std::string& run_id) {
+  dds::Sample<fsnav_msg_EpisodeSpec> spec;
+  dds::assign(spec->episode_id, id);
+  dds::assign(spec->run_id, run_id);
+  dds::assign(spec->arm, "scripted");
+  dds::assign(spec->building, w.path);
+  dds::assign(spec->goal_category, w.episode.goal_category);
+  spec->floor = w.episode.floor;
+  spec->start = fsnav_msg_OdomPose{w.episode.start_x, w.episode.start_y, 0, w.episode.start_yaw};
+  spec->max_steps = 500;
+  spec->seed = 1234;
+  return spec;
+}
+
+// sim_bridge.yaml for a sim under test: a 160×120 camera (fast), re-sends after 0.5 s.
+inline std::string small_sim_config(const std::string& rgb_delivery, const std::string& cache_dir) {
+  return "mode: fast\nactuation_s: 0.25\ncamera: {width: 160, height: 120, hfov_deg: 79, min_depth_m: 0.5, "
+         "max_depth_m: 5.0, height_m: 0.88}\nrgb_encoding: jpeg\nrgb_delivery: " +
+         rgb_delivery + "\njpeg_quality: 80\ncache_dir: " + cache_dir + "\nrepublish_s: 0.5\n";
+}
+
+// A config dir for a sim process under test: small_sim_config and the shipped perception.yaml.
+inline void write_small_sim_config(const TempDir& dir, const std::string& rgb_delivery) {
+  write_text(dir.file("sim_bridge.yaml"), small_sim_config(rgb_delivery, dir.str()));
+  auto perception = read_file(std::string(FSNAV_SOURCE_DIR) + "/config/perception.yaml");
+  if (!perception) throw std::runtime_error(perception.error());
+  write_file(dir.file("perception.yaml"), *perception);
+}
 
 inline void write_grey_png(const std::string& path, int width, int height, uint8_t value) {
   Image image = make_image(width, height, 1);

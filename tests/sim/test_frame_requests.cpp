@@ -28,11 +28,7 @@ namespace {
 
 constexpr int kDomain = 47;
 
-std::string sim_yaml(const std::string& delivery, const std::string& cache_dir) {
-  return "mode: fast\nactuation_s: 0.25\ncamera: {width: 160, height: 120, hfov_deg: 79, min_depth_m: 0.5, "
-         "max_depth_m: 5.0, height_m: 0.88}\nrgb_encoding: jpeg\nrgb_delivery: " +
-         delivery + "\njpeg_quality: 80\ncache_dir: " + cache_dir + "\nrepublish_s: 0.5\n";
-}
+std::string sim_yaml(const std::string& delivery) { return sim_bridge::testing::small_sim_config(delivery, "/tmp"); }
 
 struct Client {
   explicit Client(dds::Participant& p)
@@ -77,21 +73,8 @@ std::vector<uint8_t> bytes_of(const fsnav_msg_FrameReply& r) { return {r.rgb._bu
 
 TEST(SimFrameRequests, TheCurrentStepsImageIsSentOnRequestAndNothingElse) {
   TempDir dir("frames");
-  sim_bridge::GeneratorParams g;
-  g.name = "frames";
-  g.seed = 5;
-  g.width_m = 14;
-  g.depth_m = 10;
-  auto path = building::write_building(sim_bridge::generate_building(g), dir.str());
-  ASSERT_TRUE(path) << path.error();
-  auto b = building::load_building(*path);
-  ASSERT_TRUE(b) << b.error();
-  const auto episodes = sim_bridge::sample_episodes(*b, {"chair", "bed", "sofa", "plant", "toilet"}, 1, 3);
-  ASSERT_EQ(episodes.size(), 1u);
-  sim_bridge::testing::write_text(dir.file("sim_bridge.yaml"), sim_yaml("on_request", dir.str()));
-  auto perception = read_file(std::string(FSNAV_SOURCE_DIR) + "/config/perception.yaml");
-  ASSERT_TRUE(perception);
-  write_file(dir.file("perception.yaml"), *perception);
+  const auto w = sim_bridge::testing::write_generated_building(dir, "frames", {"chair", "bed", "sofa", "plant", "toilet"});
+  sim_bridge::testing::write_small_sim_config(dir, "on_request");
 
   Process sim(ProcessSpec{std::string(FSNAV_BIN_DIR) + "/sim_bridge",
                           {"--domain", std::to_string(kDomain), "--config-dir", dir.str(), "--log-level", "warn"}});
@@ -103,18 +86,8 @@ TEST(SimFrameRequests, TheCurrentStepsImageIsSentOnRequestAndNothingElse) {
   while (!c.images.replier_present() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(20ms);
   ASSERT_TRUE(c.images.replier_present());
 
-  const episodes::Episode& e = episodes[0];
   const std::string id = "frames:0";
-  dds::Sample<fsnav_msg_EpisodeSpec> spec;
-  dds::assign(spec->episode_id, id);
-  dds::assign(spec->run_id, "run-1");
-  dds::assign(spec->arm, "scripted");
-  dds::assign(spec->building, *path);
-  dds::assign(spec->goal_category, e.goal_category);
-  spec->floor = e.floor;
-  spec->start = fsnav_msg_OdomPose{e.start_x, e.start_y, 0, e.start_yaw};
-  spec->max_steps = 500;
-  spec->seed = 1234;
+  auto spec = sim_bridge::testing::scripted_spec(w, id, "run-1");
   c.specs.write(spec);
 
   auto first = c.observation(id, 0);
@@ -150,7 +123,7 @@ TEST(SimFrameRequests, TheCurrentStepsImageIsSentOnRequestAndNothingElse) {
 }
 
 TEST(SimFrameRequests, TheDeliveryIsValidatedAtStart) {
-  const Config bad = Config::parse(sim_yaml("sometimes", "/tmp"), "sim_bridge.yaml");
+  const Config bad = Config::parse(sim_yaml("sometimes"), "sim_bridge.yaml");
   try {
     sim_bridge::load_sim_settings(bad);
     FAIL() << "accepted rgb_delivery: sometimes";
@@ -160,8 +133,8 @@ TEST(SimFrameRequests, TheDeliveryIsValidatedAtStart) {
     EXPECT_NE(what.find("sometimes"), std::string::npos) << what;
     EXPECT_NE(what.find("on_request"), std::string::npos) << what;
   }
-  EXPECT_TRUE(sim_bridge::load_sim_settings(Config::parse(sim_yaml("on_request", "/tmp"), "s.yaml")).rgb_on_request);
-  EXPECT_FALSE(sim_bridge::load_sim_settings(Config::parse(sim_yaml("every_step", "/tmp"), "s.yaml")).rgb_on_request);
+  EXPECT_TRUE(sim_bridge::load_sim_settings(Config::parse(sim_yaml("on_request"), "s.yaml")).rgb_on_request);
+  EXPECT_FALSE(sim_bridge::load_sim_settings(Config::parse(sim_yaml("every_step"), "s.yaml")).rgb_on_request);
 }
 
 }  // namespace

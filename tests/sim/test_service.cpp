@@ -77,20 +77,12 @@ struct RunResult {
   bool foreign_oracle_ok = true;
 };
 
-RunResult drive(Client& c, const episodes::Episode& e, const std::string& building_path, const std::string& id,
+RunResult drive(Client& c, const sim_bridge::testing::WrittenBuilding& w, const std::string& id,
                 const std::vector<fsnav_msg_ActionKind>& script, const std::string& run_id = "run-1",
                 std::optional<size_t> late_step = std::nullopt) {
   RunResult run;
-  dds::Sample<fsnav_msg_EpisodeSpec> spec;
-  dds::assign(spec->episode_id, id);
-  dds::assign(spec->run_id, run_id);
-  dds::assign(spec->arm, "scripted");
-  dds::assign(spec->building, building_path);
-  dds::assign(spec->goal_category, e.goal_category);
-  spec->floor = e.floor;
-  spec->start = fsnav_msg_OdomPose{e.start_x, e.start_y, 0, e.start_yaw};
-  spec->max_steps = 500;
-  spec->seed = 1234;
+  const episodes::Episode& e = w.episode;
+  auto spec = sim_bridge::testing::scripted_spec(w, id, run_id);
   c.specs.write(spec);
   for (size_t k = 0; k < script.size(); ++k) {
     auto obs = wait_step(c.observations, id, static_cast<int>(k));
@@ -148,25 +140,9 @@ RunResult drive(Client& c, const episodes::Episode& e, const std::string& buildi
 
 TEST(SimService, ScriptedEpisodeOverDdsReplaysBitIdentically) {
   TempDir dir("service");
-  sim_bridge::GeneratorParams g;
-  g.name = "svc";
-  g.seed = 5;
-  g.width_m = 14;
-  g.depth_m = 10;
-  auto path = building::write_building(sim_bridge::generate_building(g), dir.str());
-  ASSERT_TRUE(path) << path.error();
-  auto b = building::load_building(*path);
-  ASSERT_TRUE(b) << b.error();
-  const auto episodes = sim_bridge::sample_episodes(*b, {"chair", "bed", "sofa", "plant", "toilet", "tv_monitor"}, 1, 3);
-  ASSERT_EQ(episodes.size(), 1u);
-  // A config dir with a small camera so the test stays fast.
-  sim_bridge::testing::write_text(dir.file("sim_bridge.yaml"),
-                           "mode: fast\nactuation_s: 0.25\ncamera: {width: 160, height: 120, hfov_deg: 79, min_depth_m: 0.5, "
-                           "max_depth_m: 5.0, height_m: 0.88}\nrgb_encoding: jpeg\nrgb_delivery: every_step\njpeg_quality: 80\ncache_dir: " +
-                               dir.str() + "\nrepublish_s: 0.5\n");
-  auto perception = read_file(std::string(FSNAV_SOURCE_DIR) + "/config/perception.yaml");
-  ASSERT_TRUE(perception);
-  write_file(dir.file("perception.yaml"), *perception);
+  const auto w =
+      sim_bridge::testing::write_generated_building(dir, "svc", {"chair", "bed", "sofa", "plant", "toilet", "tv_monitor"});
+  sim_bridge::testing::write_small_sim_config(dir, "every_step");  // a small camera so the test stays fast
 
   Process sim_process(ProcessSpec{std::string(FSNAV_BIN_DIR) + "/sim_bridge",
                                   {"--domain", std::to_string(kDomain), "--config-dir", dir.str(), "--log-level", "warn"}});
@@ -185,33 +161,33 @@ TEST(SimService, ScriptedEpisodeOverDdsReplaysBitIdentically) {
     script.push_back(k);
   script.push_back(fsnav_msg_ACTION_STOP);
 
-  const RunResult first = drive(client, episodes[0], *path, "svc:first", script);
+  const RunResult first = drive(client, w, "svc:first", script);
   ASSERT_TRUE(first.result);
   const auto& r = **first.result;
   EXPECT_EQ(r.steps, static_cast<int>(script.size()));
   EXPECT_EQ(std::string(r.run_id), "run-1");
   EXPECT_EQ(std::string(r.arm), "scripted");
   EXPECT_EQ(r.counters.calls, script.size() - 1);  // copied from the last action
-  EXPECT_NEAR(r.geodesic_m, episodes[0].geodesic_m, 1e-3);
+  EXPECT_NEAR(r.geodesic_m, w.episode.geodesic_m, 1e-3);
   EXPECT_NE(r.failure_class, fsnav_msg_FAILURE_NONE);  // a STOP for no frontier is never a success here
   const auto goal_floor = nlohmann::json::parse(first.goal_floor_answer);
   EXPECT_EQ(goal_floor["robot_floor"], 0);
   EXPECT_FALSE(first.foreign_oracle_ok);
 
-  const RunResult second = drive(client, episodes[0], *path, "svc:second", script);
+  const RunResult second = drive(client, w, "svc:second", script);
   ASSERT_TRUE(second.result);
   EXPECT_EQ(first.hash, second.hash);
   EXPECT_EQ((**second.result).path_length_m, r.path_length_m);
 
   // A later run (another evaluation on the same stack) may replay an episode id: it runs again.
-  const RunResult rerun = drive(client, episodes[0], *path, "svc:first", script, "run-2");
+  const RunResult rerun = drive(client, w, "svc:first", script, "run-2");
   ASSERT_TRUE(rerun.result) << "the sim must not refuse an episode id of an earlier run";
   EXPECT_EQ(std::string((**rerun.result).run_id), "run-2");
   EXPECT_EQ(first.hash, rerun.hash);
 
   // A step answered late is re-sent as it was: the episode's random stream (perception noise)
   // must not depend on how often wall time ran out.
-  const RunResult late = drive(client, episodes[0], *path, "svc:late", script, "run-1", 3);
+  const RunResult late = drive(client, w, "svc:late", script, "run-1", 3);
   ASSERT_TRUE(late.result);
   EXPECT_EQ(first.hash, late.hash) << "a re-sent step changed the episode";
   EXPECT_EQ(sim_process.stop(), 0);

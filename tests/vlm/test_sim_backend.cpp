@@ -296,14 +296,21 @@ TEST(SimBackend, SameRequestSameAnswer) {
 
 // The run id names an evaluation run, not the question: the same episode evaluated twice (or
 // in another shard) must get the same answers, latency and faults included.
-TEST(SimBackend, SameQuestionInAnotherRunSameAnswer) {
+// A backend whose answers are coin flips with jittered latency, so a seed change shows, over
+// frontiers A at x 1 (no goal behind) and B at x 2 (the goal within 3 m).
+SimBackend coin_flip_backend() {
   SimSettings s = perfect();
   s.text_accuracy = 0.5;
+  s.image_accuracy = 0.5;
   s.jitter_s = 0.5;
   auto oracle = std::make_shared<FakeOracle>();
   oracle->behind[{1.0, 0.0}] = within(false, false);
   oracle->behind[{2.0, 0.0}] = within(true, true);
-  SimBackend sim(s, oracle);
+  return SimBackend(s, oracle);
+}
+
+TEST(SimBackend, SameQuestionInAnotherRunSameAnswer) {
+  SimBackend sim = coin_flip_backend();
   const CallContext ctx{std::chrono::steady_clock::now() + std::chrono::seconds(5), {}};
   for (int step = 0; step < 10; ++step) {
     auto request = frontier_request({{"A", 1.0, "a hallway"}, {"B", 2.0, "a bedroom"}});
@@ -321,13 +328,7 @@ TEST(SimBackend, SameQuestionInAnotherRunSameAnswer) {
 // (another DCT, another thumbnail scaler, another libjpeg-turbo) get the same answer, latency
 // and faults included. Another pose is another question.
 TEST(SimBackend, SameViewsOtherwiseCompressedSameAnswer) {
-  SimSettings s = perfect();
-  s.image_accuracy = 0.5;
-  s.jitter_s = 0.5;
-  auto oracle = std::make_shared<FakeOracle>();
-  oracle->behind[{1.0, 0.0}] = within(false, false);
-  oracle->behind[{2.0, 0.0}] = within(true, true);
-  SimBackend sim(s, oracle);
+  SimBackend sim = coin_flip_backend();
   const CallContext ctx{std::chrono::steady_clock::now() + std::chrono::seconds(5), {}};
   int other_pose_differs = 0;
   for (int step = 0; step < 20; ++step) {
