@@ -18,6 +18,23 @@
 
 namespace fsnav::sim_bridge {
 
+namespace {
+
+// `rgb` into `seq` as JPEG (from `encoder`'s buffer) or raw (the frame's own pixels), borrowed,
+// not copied: the sample must be written, or re-sent, before the frame or the buffer changes.
+template <class Sequence>
+fsnav_msg_ImageEncoding borrow_rgb(Sequence& seq, const Image& rgb, const SimSettings& settings, JpegEncoder& encoder) {
+  if (!settings.rgb_jpeg) {
+    dds::borrow_sequence(seq, rgb.pixels.data(), rgb.pixels.size());
+    return fsnav_msg_IMAGE_RGB8;
+  }
+  const std::span<const uint8_t> jpeg = encoder.encode(rgb, settings.jpeg_quality);
+  dds::borrow_sequence(seq, jpeg.data(), jpeg.size());
+  return fsnav_msg_IMAGE_JPEG;
+}
+
+}  // namespace
+
 SimSettings load_sim_settings(const Config& config) {
   config.expect_only(
       {"mode", "actuation_s", "camera", "rgb_encoding", "rgb_delivery", "jpeg_quality", "cache_dir", "republish_s"});
@@ -220,16 +237,8 @@ void SimService::publish_step() {
   // The images are borrowed, not copied (about 680 KB a step, and dds_alloc zeroes what it
   // allocates): the frame and the encoder's buffer stay unchanged until the next observe(),
   // and the sample is written now or re-sent by republish_step before then.
-  if (settings_.rgb_on_request) {
-    obs->rgb_encoding = fsnav_msg_IMAGE_ON_REQUEST;  // on_frame_requests sends it
-  } else if (settings_.rgb_jpeg) {
-    obs->rgb_encoding = fsnav_msg_IMAGE_JPEG;
-    const std::span<const uint8_t> jpeg = io_->jpeg.encode(view.frame.rgb, settings_.jpeg_quality);
-    dds::borrow_sequence(obs->rgb, jpeg.data(), jpeg.size());
-  } else {
-    obs->rgb_encoding = fsnav_msg_IMAGE_RGB8;
-    dds::borrow_sequence(obs->rgb, view.frame.rgb.pixels.data(), view.frame.rgb.pixels.size());
-  }
+  obs->rgb_encoding = settings_.rgb_on_request ? fsnav_msg_IMAGE_ON_REQUEST  // on_frame_requests sends it
+                                               : borrow_rgb(obs->rgb, view.frame.rgb, settings_, io_->jpeg);
   dds::borrow_sequence(obs->depth_mm, view.frame.depth_mm.data(), view.frame.depth_mm.size());
   dds::Sample<fsnav_msg_PerceptionFrame> frame;
   dds::assign(frame->episode_id, id);
@@ -282,7 +291,7 @@ void SimService::on_frame_requests() {
     dds::Sample<fsnav_msg_FrameReply> reply;
     dds::assign(reply->episode_id, request.episode_id);
     reply->step = request.step;
-    reply->rgb_encoding = settings_.rgb_jpeg ? fsnav_msg_IMAGE_JPEG : fsnav_msg_IMAGE_RGB8;
+    reply->rgb_encoding = settings_.rgb_jpeg ? fsnav_msg_IMAGE_JPEG : fsnav_msg_IMAGE_RGB8;  // as it would be sent
     if (!episode_ || !io_->last_view) {
       dds::assign(reply->error, "no episode is running");
     } else if (episode_->setup().episode_id != request.episode_id || request.step != episode_->step()) {
@@ -290,14 +299,7 @@ void SimService::on_frame_requests() {
                                             request.episode_id, request.step, episode_->setup().episode_id,
                                             episode_->step()));
     } else {
-      const Image& rgb = io_->last_view->frame.rgb;
-      // Borrowed as in publish_step: written at once, before the frame or the buffer can change.
-      if (settings_.rgb_jpeg) {
-        const std::span<const uint8_t> jpeg = io_->frame_jpeg.encode(rgb, settings_.jpeg_quality);
-        dds::borrow_sequence(reply->rgb, jpeg.data(), jpeg.size());
-      } else {
-        dds::borrow_sequence(reply->rgb, rgb.pixels.data(), rgb.pixels.size());
-      }
+      reply->rgb_encoding = borrow_rgb(reply->rgb, io_->last_view->frame.rgb, settings_, io_->frame_jpeg);  // written at once
     }
     io_->frames.reply(request, *reply);
   }
