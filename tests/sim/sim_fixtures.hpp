@@ -1,12 +1,15 @@
 #pragma once
 // Small hand-made buildings for the sim tests.
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "fsnav/building/building.hpp"
+#include "fsnav/common/dds/reader.hpp"
 #include "fsnav/common/dds/sample.hpp"
 #include "fsnav/common/image.hpp"
 #include "fsnav/common/topics.hpp"
@@ -115,6 +118,19 @@ inline dds::Sample<fsnav_msg_EpisodeSpec> scripted_spec(const WrittenBuilding& w
   spec->max_steps = 500;
   spec->seed = 1234;
   return spec;
+}
+
+// The sample of episode `id`, step `step`, from `reader` (observations or perception frames),
+// waiting up to 20 s.
+template <class T>
+std::optional<dds::Sample<T>> wait_step(dds::Reader<T>& reader, const std::string& id, int step) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (std::chrono::steady_clock::now() < until) {
+    reader.wait(std::chrono::milliseconds(50));
+    for (auto& r : reader.take_all())
+      if (id == r.data->episode_id && r.data->step == step) return std::move(r.data);
+  }
+  return std::nullopt;
 }
 
 // sim_bridge.yaml for a sim under test: a 160×120 camera (fast), re-sends after 0.5 s.

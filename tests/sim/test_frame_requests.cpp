@@ -42,13 +42,7 @@ struct Client {
   dds::Requester<fsnav_msg_FrameRequest, fsnav_msg_FrameReply> images;
 
   std::optional<dds::Sample<fsnav_msg_Observation>> observation(const std::string& id, int step) {
-    const auto until = std::chrono::steady_clock::now() + 20s;
-    while (std::chrono::steady_clock::now() < until) {
-      observations.wait(50ms);
-      for (auto& r : observations.take_all())
-        if (id == r.data->episode_id && r.data->step == step) return std::move(r.data);
-    }
-    return std::nullopt;
+    return sim_bridge::testing::wait_step(observations, id, step);
   }
 
   dds::Sample<fsnav_msg_FrameReply> image(const std::string& id, int step) {

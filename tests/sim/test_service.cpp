@@ -49,17 +49,7 @@ uint64_t digest(uint64_t h, const void* data, size_t n) {
   return h;
 }
 
-// The sample of episode `id`, step `step`, from `reader` (observations or perception frames).
-template <class T>
-std::optional<dds::Sample<T>> wait_step(dds::Reader<T>& reader, const std::string& id, int step) {
-  const auto until = std::chrono::steady_clock::now() + 20s;
-  while (std::chrono::steady_clock::now() < until) {
-    reader.wait(50ms);
-    for (auto& r : reader.take_all())
-      if (id == r.data->episode_id && r.data->step == step) return std::move(r.data);
-  }
-  return std::nullopt;
-}
+using sim_bridge::testing::wait_step;
 
 // The detections' bytes (scores and boxes carry the perception noise).
 uint64_t digest_detections(uint64_t h, const fsnav_msg_PerceptionFrame& f) {

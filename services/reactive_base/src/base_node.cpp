@@ -116,6 +116,7 @@ void BaseNode::take_specs() {
     if (episode_ && episode_id_ == spec.episode_id && run_id_ == spec.run_id) continue;
     write_episode_log("new_episode");
     episode_id_ = spec.episode_id;
+    io_->images.set_episode(episode_id_);
     run_id_ = spec.run_id;
     slow_layer_ = spec.ablation.slow_layer;
     episode_ = std::make_unique<ReactiveBase>(config_, to_context(spec));
@@ -134,7 +135,6 @@ void BaseNode::run_step(const fsnav_msg_Observation& obs, const fsnav_msg_Percep
   const bool gate_present = slow_layer_ && io_->gate.replier_matched();
   base.set_gate_present(gate_present);
   StepInput input = to_input(obs, frame);
-  io_->images.set_episode(episode_id_);
   input.rgb_source = &io_->images;
   const PerceptionOutput out = base.perceive(input);
   if (recorder_) recorder_->record(obs.step, out);
