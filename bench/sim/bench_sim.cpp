@@ -74,8 +74,12 @@ void BM_RenderAndPerceive(benchmark::State& state) {
 BENCHMARK(BM_RenderAndPerceive)->Args({640, 480})->Args({320, 240})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Episodes of 100 steps from sampled starts: mostly forward, some turns, the camera tilted
-// down and back up now and then (so tilted frames are part of the mix).
+// down and back up now and then (so tilted frames are part of the mix). The third argument:
+// 0 shades every step's colour (rgb_delivery: every_step); n > 0 defers it and asks for the
+// image of one step in n (on_request: the base asks for about one in four, its keyframes).
 void BM_EpisodeStep(benchmark::State& state) {
+  const int image_every = static_cast<int>(state.range(2));
+  const ColourPass colour_pass = image_every > 0 ? ColourPass::Deferred : ColourPass::Now;
   const building::Building& b = bench_building();
   Renderer renderer(b, camera_of(state));
   Perception perception(default_perception());
@@ -96,12 +100,19 @@ void BM_EpisodeStep(benchmark::State& state) {
       }
       episode = std::move(*started);
     }
-    benchmark::DoNotOptimize(episode->observe());
+    benchmark::DoNotOptimize(episode->observe(colour_pass));
+    if (image_every > 0 && step % image_every == 0) benchmark::DoNotOptimize(episode->step_rgb());
     episode->apply(script[step++ % std::size(script)]);
   }
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_EpisodeStep)->Args({640, 480})->Args({320, 240})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EpisodeStep)
+    ->Args({640, 480, 0})
+    ->Args({640, 480, 4})
+    ->Args({320, 240, 0})
+    ->Args({320, 240, 4})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // A level frame from the first sampled start, at the sim's quality (config/sim_bridge.yaml).
 fsnav::Image bench_frame(const benchmark::State& state) {

@@ -64,21 +64,34 @@ struct Client {
 };
 
 std::vector<uint8_t> bytes_of(const fsnav_msg_FrameReply& r) { return {r.rgb._buffer, r.rgb._buffer + r.rgb._length}; }
+std::vector<uint8_t> bytes_of(const fsnav_msg_Observation& o) { return {o.rgb._buffer, o.rgb._buffer + o.rgb._length}; }
+
+// The sim as a process with `rgb_delivery` and a client that has matched all it serves.
+struct RunningSim {
+  RunningSim(const TempDir& dir, const std::string& rgb_delivery)
+      : sim(start(dir, rgb_delivery)), participant(kDomain, "frames-test"), client(participant) {}
+  static Process start(const TempDir& dir, const std::string& rgb_delivery) {
+    sim_bridge::testing::write_small_sim_config(dir, rgb_delivery);
+    return Process(ProcessSpec{std::string(FSNAV_BIN_DIR) + "/sim_bridge",
+                               {"--domain", std::to_string(kDomain), "--config-dir", dir.str(), "--log-level", "warn"}});
+  }
+  bool ready() {
+    if (!client.specs.wait_for_readers(1, 15s) || !client.observations.wait_for_writers(1, 15s)) return false;
+    const auto deadline = std::chrono::steady_clock::now() + 15s;
+    while (!client.images.replier_present() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(20ms);
+    return client.images.replier_present();
+  }
+  Process sim;
+  dds::Participant participant;
+  Client client;
+};
 
 TEST(SimFrameRequests, TheCurrentStepsImageIsSentOnRequestAndNothingElse) {
   TempDir dir("frames");
   const auto w = sim_bridge::testing::write_generated_building(dir, "frames", {"chair", "bed", "sofa", "plant", "toilet"});
-  sim_bridge::testing::write_small_sim_config(dir, "on_request");
-
-  Process sim(ProcessSpec{std::string(FSNAV_BIN_DIR) + "/sim_bridge",
-                          {"--domain", std::to_string(kDomain), "--config-dir", dir.str(), "--log-level", "warn"}});
-  dds::Participant participant(kDomain, "frames-test");
-  Client c(participant);
-  ASSERT_TRUE(c.specs.wait_for_readers(1, 15s));
-  ASSERT_TRUE(c.observations.wait_for_writers(1, 15s));
-  const auto deadline = std::chrono::steady_clock::now() + 15s;
-  while (!c.images.replier_present() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(20ms);
-  ASSERT_TRUE(c.images.replier_present());
+  RunningSim running(dir, "on_request");
+  ASSERT_TRUE(running.ready());
+  Client& c = running.client;
 
   const std::string id = "frames:0";
   auto spec = sim_bridge::testing::scripted_spec(w, id, "run-1");
@@ -113,7 +126,44 @@ TEST(SimFrameRequests, TheCurrentStepsImageIsSentOnRequestAndNothingElse) {
   EXPECT_NE(bytes_of(*step1), bytes_of(*step0)) << "turned: another view";
   const auto past = c.image(id, 0);
   EXPECT_EQ(past->rgb._length, 0u) << "a step gone by is not kept";
-  EXPECT_EQ(sim.stop(), 0);
+  EXPECT_EQ(running.sim.stop(), 0);
+}
+
+// The sim shades a step's colour only when its image is asked for (ColourPass::Deferred): the
+// bytes sent are those every_step puts in the observation, for steps after ones never asked.
+TEST(SimFrameRequests, AnImageOnRequestIsTheImageEveryStepSends) {
+  TempDir dir("frames-same");
+  const auto w = sim_bridge::testing::write_generated_building(dir, "frames", {"chair", "bed", "sofa", "plant", "toilet"});
+  const fsnav_msg_ActionKind script[] = {fsnav_msg_ACTION_TURN_LEFT, fsnav_msg_ACTION_MOVE_FORWARD, fsnav_msg_ACTION_LOOK_DOWN,
+                                         fsnav_msg_ACTION_TURN_RIGHT, fsnav_msg_ACTION_MOVE_FORWARD};
+  const std::string id = "frames:same";
+  std::vector<std::vector<uint8_t>> every_step;
+  {
+    RunningSim running(dir, "every_step");
+    ASSERT_TRUE(running.ready());
+    running.client.specs.write(sim_bridge::testing::scripted_spec(w, id, "run-every"));
+    for (int step = 0; step <= 5; ++step) {
+      auto o = running.client.observation(id, step);
+      ASSERT_TRUE(o) << "step " << step;
+      ASSERT_EQ((**o).rgb_encoding, fsnav_msg_IMAGE_JPEG);
+      every_step.push_back(bytes_of(**o));
+      if (step < 5) running.client.act(id, step, script[step]);
+    }
+    EXPECT_EQ(running.sim.stop(), 0);
+  }
+  RunningSim running(dir, "on_request");
+  ASSERT_TRUE(running.ready());
+  running.client.specs.write(sim_bridge::testing::scripted_spec(w, id, "run-asked"));
+  for (int step = 0; step <= 5; ++step) {
+    ASSERT_TRUE(running.client.observation(id, step)) << "step " << step;
+    if (step != 1 && step != 3) {  // 1 and 3 are never asked for
+      const auto reply = running.client.image(id, step);
+      EXPECT_STREQ(reply->error, "");
+      EXPECT_EQ(bytes_of(*reply), every_step[static_cast<size_t>(step)]) << "step " << step;
+    }
+    if (step < 5) running.client.act(id, step, script[step]);
+  }
+  EXPECT_EQ(running.sim.stop(), 0);
 }
 
 TEST(SimFrameRequests, TheDeliveryIsValidatedAtStart) {

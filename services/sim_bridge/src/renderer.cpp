@@ -33,6 +33,8 @@ using shading::BlockKinds;
 using shading::RowBlocks;
 using shading::shade_face_block;
 using shading::shade_plane_block;
+using shading::face_block_depths;
+using shading::plane_block_depths;
 using shading::StairShading;
 
 double CameraParams::fx() const { return 0.5 * width / std::tan(0.5 * hfov_rad); }
@@ -134,6 +136,7 @@ struct PixelPass {
   const float* inv_horizontal;
   float eye, wall_h, min_depth, max_depth;
   double reach;
+  bool with_colour;  // false: depths and instances only (ColourPass::Deferred)
   uint16_t* depth_mm;
   float* depth_m;
   int32_t* instance;
@@ -155,7 +158,7 @@ struct PixelPass {
       depth_mm[k] = 0;
       depth_m[k] = 0.0f;
       instance[k] = kPixelNothing;
-      row.set(i, 0, 0, 1.0f, 1.0f, kVoidColour, false);
+      if (with_colour) row.set(i, 0, 0, 1.0f, 1.0f, kVoidColour, false);
       return;
     }
     const raycast::PixelDepth depth =
@@ -163,6 +166,7 @@ struct PixelPass {
     depth_m[k] = depth.m;
     depth_mm[k] = depth.mm;
     instance[k] = what;
+    if (!with_colour) return;
     const float pz = eye + m * best;
     const float fog = depth.fog;
     if (what == kPixelWall) {  // the most common, and the one that needs no (px, py)
@@ -246,6 +250,8 @@ struct Renderer::Scratch {
   raycast::ColumnSegments segments;  // what each column's pixels can meet, by stretches of rows
   std::vector<const raycast::Segment*> segment_of_column;  // the current row's, column by column
   RowBlocks blocks;  // the current row's segments, column by column, for the row blocks
+  uint64_t renders = 0;  // renders so far: the latest one's number
+  AgentState agent;      // the latest render's, for colour()
 };
 
 Frame Renderer::render(const AgentState& agent) const {
@@ -356,18 +362,43 @@ void Renderer::march_rays(const AgentState& agent, const building::Floor& floor,
   for (const Cell& c : frame.seen_cells) flags[cells.index(c.row, c.col)] &= static_cast<uint8_t>(~FloorCells::kSeen);  // clear again
 }
 
-void Renderer::render(const AgentState& agent, Frame& frame) const {
+void Renderer::render(const AgentState& agent, Frame& frame, ColourPass colour_pass) const {
+  const building::Floor& floor = *building_.floor(agent.floor);
+  const PixelRays& rays = rays_for_tilt(agent.tilt);
+  const float eye = static_cast<float>(camera_.height_m + agent.z - floor.elevation_m);
+  march_rays(agent, floor, rays, frame);
+  scratch_->segments.build(rays.runs, scratch_->hits,
+                           {rays.slope.data(), rays.inv_horizontal.data(), camera_.width, eye,
+                            static_cast<float>(building_.wall_height_m), static_cast<float>(camera_.min_depth_m),
+                            static_cast<float>(camera_.max_depth_m)});
+  scratch_->agent = agent;
+  ++scratch_->renders;
+  const bool now = colour_pass == ColourPass::Now;
+  frame.deferred = now ? Frame::DeferredColour{} : Frame::DeferredColour{this, scratch_->renders};
+  row_pass(agent, frame, now);
+}
+
+std::optional<std::string> Renderer::colour(Frame& frame) const {
+  if (!frame.colour_pending()) return "the frame's colour is not pending (it was rendered with ColourPass::Now)";
+  if (frame.deferred.renderer != this) return "the frame was rendered by another renderer";
+  if (frame.deferred.render != scratch_->renders) return "the renderer has rendered another frame since (it holds that one's rays)";
+  row_pass(scratch_->agent, frame, true);
+  frame.deferred = {};
+  return std::nullopt;
+}
+
+// The row pass reads only the march's rays and segments (kept in scratch_), the camera and
+// the agent, so colour() can run it again for the same frame.
+void Renderer::row_pass(const AgentState& agent, Frame& frame, bool with_colour) const {
   const building::Floor& floor = *building_.floor(agent.floor);
   const PixelRays& rays = rays_for_tilt(agent.tilt);
   const int w = camera_.width, h = camera_.height;
   const float wall_h = static_cast<float>(building_.wall_height_m);
   const float eye = static_cast<float>(camera_.height_m + agent.z - floor.elevation_m);
   const double reach = camera_.max_depth_m * kReachFactor;
-  march_rays(agent, floor, rays, frame);
   const std::vector<RayHits>& hits = scratch_->hits;
   const raycast::ColumnSegments& segments = scratch_->segments;
   const float min_depth = static_cast<float>(camera_.min_depth_m), max_depth = static_cast<float>(camera_.max_depth_m);
-  scratch_->segments.build(rays.runs, hits, {rays.slope.data(), rays.inv_horizontal.data(), w, eye, wall_h, min_depth, max_depth});
   std::vector<const raycast::Segment*>& segment_of_column = scratch_->segment_of_column;
   segment_of_column.resize(static_cast<size_t>(w));
   for (int i = 0; i < w; ++i) segment_of_column[static_cast<size_t>(i)] = segments.column(i);
@@ -391,9 +422,9 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
   uint16_t* const depth_mm = frame.depth_mm.data();
   float* const depth_m = frame.depth_m.data();
   int32_t* const instance = frame.instance.data();
-  const PixelPass pass{segments,  ray_hits, ray_of, slope,    inv_horizontal, eye,          wall_h, min_depth,
-                       max_depth, reach,    depth_mm, depth_m, instance, row_surfaces.writer(), agent, floor, room_colours,
-                       stairs,    object_colours_};
+  const PixelPass pass{segments,  ray_hits, ray_of,  slope,    inv_horizontal,        eye,   wall_h, min_depth,
+                       max_depth, reach,    with_colour, depth_mm, depth_m,               instance, row_surfaces.writer(), agent,
+                       floor,     room_colours, stairs, object_colours_};
   RowBlocks& blocks = scratch_->blocks;
   blocks.start(segments, w, h);
   const shading::PlaneFrame plane{eye,          wall_h,          min_depth,         max_depth,         reach,
@@ -411,18 +442,24 @@ void Renderer::render(const AgentState& agent, Frame& frame) const {
     for (int block = 0; block < w; block += kShadeBlock) {
       const int count = std::min(kShadeBlock, w - block);
       const size_t k = row_start + static_cast<size_t>(block);
+      const size_t first = static_cast<size_t>(block);
       if (count == kShadeBlock && blocks.kinds.all(block, BlockKinds::Face)) {
-        shade_face_block(blocks.faces, static_cast<size_t>(block), slope + k, eye, out + 3 * block, depth_m + k, depth_mm + k,
-                         instance + k);
+        if (with_colour)
+          shade_face_block(blocks.faces, first, slope + k, eye, out + 3 * block, depth_m + k, depth_mm + k, instance + k);
+        else
+          face_block_depths(blocks.faces, first, depth_m + k, depth_mm + k, instance + k);
         continue;
       }
       if (count == kShadeBlock && blocks.kinds.all(block, BlockKinds::Plane)) {
-        shade_plane_block(blocks.planes, static_cast<size_t>(block), plane, slope + k, inv_horizontal + k, out + 3 * block,
-                          depth_m + k, depth_mm + k, instance + k);
+        if (with_colour)
+          shade_plane_block(blocks.planes, first, plane, slope + k, inv_horizontal + k, out + 3 * block, depth_m + k,
+                            depth_mm + k, instance + k);
+        else
+          plane_block_depths(blocks.planes, first, plane, slope + k, inv_horizontal + k, depth_m + k, depth_mm + k, instance + k);
         continue;
       }
       for (int i = block; i < block + count; ++i) pass.pixel(i, row_start + i, *segment_of_column[static_cast<size_t>(i)]);
-      shade_block(row_surfaces, static_cast<size_t>(block), count, out + 3 * block);
+      if (with_colour) shade_block(row_surfaces, first, count, out + 3 * block);
     }
   }
 }

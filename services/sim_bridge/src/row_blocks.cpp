@@ -66,6 +66,12 @@ FSNAV_SHADE_BLOCK_CLONES void shade_face_block(const FaceColumns& columns, size_
   uint32_t words[n];
   rgb_words(columns.red.data() + c, columns.green.data() + c, columns.blue.data() + c, factor, words);
   store_rgb_words(words, n, rgb);
+  face_block_depths(columns, first_column, depth_m, depth_mm, instance);
+}
+
+void face_block_depths(const FaceColumns& columns, size_t first_column, float* depth_m, uint16_t* depth_mm, int32_t* instance) {
+  constexpr int n = kShadeBlock;
+  const size_t c = first_column;
   std::memcpy(depth_m, columns.depth_m.data() + c, n * sizeof(float));
   std::memcpy(depth_mm, columns.depth_mm.data() + c, n * sizeof(uint16_t));
   std::memcpy(instance, columns.instance.data() + c, n * sizeof(int32_t));
@@ -107,20 +113,25 @@ namespace {
 }
 }  // namespace
 
-// As the pixel pass: s from segment_hit's Floor and Ceiling cases (m < 0 on a floor segment,
-// m > 0 on a ceiling one, so both quotients are finite), beyond reach nothing; PixelDepth of
-// s·1/|horizontal|; the hit (px, py); the floor's room colour and plank seams; then shade_block.
-FSNAV_SHADE_BLOCK_CLONES void shade_plane_block(const PlaneColumns& columns, size_t first_column, const PlaneFrame& f,
-                                                const float* slope, const float* inv_horizontal, uint8_t* rgb, float* depth_m,
-                                                uint16_t* depth_mm, int32_t* instance) {
+namespace {
+// What a plane block's pixels meet, as the pixel pass finds it: s from segment_hit's Floor and
+// Ceiling cases (m < 0 on a floor segment, m > 0 on a ceiling one, so both quotients are
+// finite), beyond reach nothing; PixelDepth of s·1/|horizontal|. Every value is computed and
+// then selected (no branch); a depth outside [min, max] is converted as 0 (the conversion of
+// any float is no defined int). Short loops, one select each: GCC vectorizes those, not a
+// select after arithmetic in one loop.
+struct PlaneHits {
+  float s[kShadeBlock], d[kShadeBlock], depth[kShadeBlock];
+  int32_t nothing[kShadeBlock], what[kShadeBlock];
+  uint16_t mm[kShadeBlock];
+};
+
+[[gnu::always_inline]] inline void plane_hits(const int32_t* is_floor, const PlaneFrame& f, const float* slope,
+                                              const float* inv_horizontal, PlaneHits& out) {
   constexpr int n = kShadeBlock;
-  const int32_t* is_floor = columns.floor.data() + first_column;
-  const double* dx = columns.dx.data() + first_column;
-  const double* dy = columns.dy.data() + first_column;
-  float s[n], depth[n], fog[n], shade[n], light[n], factor[n];
-  int32_t nothing[n], what[n], cell_row[n], cell_col[n], seam[n], cu[n], cv[n];
-  uint16_t mm[n];
-  double px[n], py[n], u[n], v[n];
+  float* s = out.s;
+  float* d = out.d;
+  int32_t* nothing = out.nothing;
   // eye / −m on the floor, (wall_h − eye) / m on the ceiling: one division of the selected
   // operands, the same IEEE quotient as either.
   float numerator[n], denominator[n];
@@ -130,23 +141,44 @@ FSNAV_SHADE_BLOCK_CLONES void shade_plane_block(const PlaneColumns& columns, siz
   for (int i = 0; i < n; ++i) denominator[i] = is_floor[i] ? denominator[i] : slope[i];
   for (int i = 0; i < n; ++i) s[i] = numerator[i] / denominator[i];
   for (int i = 0; i < n; ++i) nothing[i] = s[i] > f.reach;
-  // raycast::PixelDepth, every value computed and then selected (no branch); a depth outside
-  // [min, max] is converted as 0 (the conversion of any float is no defined int). Short loops,
-  // one select each: GCC vectorizes those, not a select after arithmetic in one loop.
-  float d[n], d_in[n], d_fog[n], s_used[n];
+  float d_in[n];
   int32_t in_range[n];
   uint16_t d_mm[n];
   for (int i = 0; i < n; ++i) d[i] = s[i] * inv_horizontal[i];
   for (int i = 0; i < n; ++i) in_range[i] = (d[i] >= f.min_depth) & (d[i] <= f.max_depth);
   for (int i = 0; i < n; ++i) d_in[i] = in_range[i] ? d[i] : 0.0f;
   for (int i = 0; i < n; ++i) d_mm[i] = static_cast<uint16_t>(d_in[i] * 1000.0f + 0.5f);
-  for (int i = 0; i < n; ++i) d_fog[i] = d[i] < 8.0f ? d[i] : 8.0f;
+  for (int i = 0; i < n; ++i) out.depth[i] = nothing[i] ? 0.0f : d[i];
+  for (int i = 0; i < n; ++i) out.mm[i] = nothing[i] | !in_range[i] ? 0 : d_mm[i];
+  for (int i = 0; i < n; ++i) out.what[i] = nothing[i] ? kPixelNothing : is_floor[i] ? kPixelFloor : kPixelCeiling;
+}
+
+[[gnu::always_inline]] inline void store_plane_depths(const PlaneHits& hits, float* depth_m, uint16_t* depth_mm, int32_t* instance) {
+  std::memcpy(depth_m, hits.depth, sizeof hits.depth);
+  std::memcpy(depth_mm, hits.mm, sizeof hits.mm);
+  std::memcpy(instance, hits.what, sizeof hits.what);
+}
+}  // namespace
+
+// As the pixel pass: plane_hits; the hit (px, py); the floor's room colour and plank seams;
+// then shade_block.
+FSNAV_SHADE_BLOCK_CLONES void shade_plane_block(const PlaneColumns& columns, size_t first_column, const PlaneFrame& f,
+                                                const float* slope, const float* inv_horizontal, uint8_t* rgb, float* depth_m,
+                                                uint16_t* depth_mm, int32_t* instance) {
+  constexpr int n = kShadeBlock;
+  const int32_t* is_floor = columns.floor.data() + first_column;
+  const double* dx = columns.dx.data() + first_column;
+  const double* dy = columns.dy.data() + first_column;
+  PlaneHits hits;
+  plane_hits(is_floor, f, slope, inv_horizontal, hits);
+  const int32_t* nothing = hits.nothing;
+  float fog[n], shade[n], light[n], factor[n], d_fog[n], s_used[n];
+  int32_t cell_row[n], cell_col[n], seam[n], cu[n], cv[n];
+  double px[n], py[n], u[n], v[n];
+  for (int i = 0; i < n; ++i) d_fog[i] = hits.d[i] < 8.0f ? hits.d[i] : 8.0f;
   for (int i = 0; i < n; ++i) d_fog[i] = 1.0f - 0.06f * d_fog[i];
-  for (int i = 0; i < n; ++i) depth[i] = nothing[i] ? 0.0f : d[i];
-  for (int i = 0; i < n; ++i) mm[i] = nothing[i] | !in_range[i] ? 0 : d_mm[i];
   for (int i = 0; i < n; ++i) fog[i] = nothing[i] ? 1.0f : d_fog[i];
-  for (int i = 0; i < n; ++i) what[i] = nothing[i] ? kPixelNothing : is_floor[i] ? kPixelFloor : kPixelCeiling;
-  for (int i = 0; i < n; ++i) s_used[i] = nothing[i] ? 0.0f : s[i];  // nothing: any s in range of the int32 cells
+  for (int i = 0; i < n; ++i) s_used[i] = nothing[i] ? 0.0f : hits.s[i];  // nothing: any s in range of the int32 cells
   for (int i = 0; i < n; ++i) px[i] = f.agent_x + static_cast<double>(s_used[i]) * dx[i];
   for (int i = 0; i < n; ++i) py[i] = f.agent_y + static_cast<double>(s_used[i]) * dy[i];
   for (int i = 0; i < n; ++i) cell_row[i] = floor_to_int_select((py[i] - f.origin_y) / f.resolution);
@@ -175,9 +207,15 @@ FSNAV_SHADE_BLOCK_CLONES void shade_plane_block(const PlaneColumns& columns, siz
   uint32_t words[n];
   rgb_words(red, green, blue, factor, words);
   store_rgb_words(words, n, rgb);
-  std::memcpy(depth_m, depth, sizeof depth);
-  std::memcpy(depth_mm, mm, sizeof mm);
-  std::memcpy(instance, what, sizeof what);
+  store_plane_depths(hits, depth_m, depth_mm, instance);
+}
+
+FSNAV_SHADE_BLOCK_CLONES void plane_block_depths(const PlaneColumns& columns, size_t first_column, const PlaneFrame& f,
+                                                 const float* slope, const float* inv_horizontal, float* depth_m,
+                                                 uint16_t* depth_mm, int32_t* instance) {
+  PlaneHits hits;
+  plane_hits(columns.floor.data() + first_column, f, slope, inv_horizontal, hits);
+  store_plane_depths(hits, depth_m, depth_mm, instance);
 }
 
 namespace {

@@ -69,6 +69,8 @@ struct FaceColumns {
 // RGB (3 bytes a pixel), depth_m, depth_mm and instance from the given pointers on.
 void shade_face_block(const FaceColumns& columns, size_t first_column, const float* slope, float eye, uint8_t* rgb, float* depth_m,
                       uint16_t* depth_mm, int32_t* instance);
+// Only the depths and instances of those pixels, for a frame whose colour waits (no texture).
+void face_block_depths(const FaceColumns& columns, size_t first_column, float* depth_m, uint16_t* depth_mm, int32_t* instance);
 
 // A Floor or Ceiling segment's ray, column by column.
 struct PlaneColumns {
@@ -94,6 +96,9 @@ struct PlaneFrame {
 // `inv_horizontal` is the row's 1/|horizontal part| from that column.
 void shade_plane_block(const PlaneColumns& columns, size_t first_column, const PlaneFrame& frame, const float* slope,
                        const float* inv_horizontal, uint8_t* rgb, float* depth_m, uint16_t* depth_mm, int32_t* instance);
+// Only the depths and instances of those pixels (no hit point, room or texture).
+void plane_block_depths(const PlaneColumns& columns, size_t first_column, const PlaneFrame& frame, const float* slope,
+                        const float* inv_horizontal, float* depth_m, uint16_t* depth_mm, int32_t* instance);
 
 // Column by column, the segment of the current row and what it gives the row blocks.
 struct RowBlocks {

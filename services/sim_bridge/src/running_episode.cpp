@@ -91,8 +91,8 @@ void Episode::mark_explored(int floor, const Cell& cell) {
   }
 }
 
-const StepView& Episode::observe() {
-  renderer_.render(agent_, view_.frame);
+const StepView& Episode::observe(ColourPass colour_pass) {
+  renderer_.render(agent_, view_.frame, colour_pass);
   view_.perception = perception_.run(view_.frame, building_, agent_, setup_.goal_category, rng_, mask_rng_);
   for (const Cell& c : view_.frame.seen_cells) mark_explored(agent_.floor, c);
   mark_explored(agent_.floor, building_.floor(agent_.floor)->grid.world_to_cell(agent_.x, agent_.y));
@@ -105,6 +105,12 @@ const StepView& Episode::observe() {
     }
   }
   return view_;
+}
+
+Expected<const Image*, std::string> Episode::step_rgb() {
+  if (view_.frame.colour_pending())
+    if (const auto failed = renderer_.colour(view_.frame)) return unexpected("step " + std::to_string(steps_) + "'s image: " + *failed);
+  return &view_.frame.rgb;
 }
 
 StepOutcome Episode::apply(Action action, StopReason reason) {

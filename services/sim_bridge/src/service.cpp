@@ -216,7 +216,8 @@ void SimService::on_spec() {
 }
 
 void SimService::publish_step() {
-  const StepView& view = episode_->observe();
+  // With images on request a step's colour is shaded only when one is asked for.
+  const StepView& view = episode_->observe(settings_.rgb_on_request ? ColourPass::Deferred : ColourPass::Now);
   const AgentState& a = episode_->agent();
   const std::string& id = episode_->setup().episode_id;
   const CameraParams& cam = settings_.camera;
@@ -298,8 +299,10 @@ void SimService::on_frame_requests() {
       dds::assign(reply->error, fmt::format("episode {} step {} is not current (current: {} step {})",
                                             request.episode_id, request.step, episode_->setup().episode_id,
                                             episode_->step()));
+    } else if (const auto rgb = episode_->step_rgb(); !rgb) {
+      dds::assign(reply->error, rgb.error());
     } else {
-      reply->rgb_encoding = borrow_rgb(reply->rgb, io_->last_view->frame.rgb, settings_, io_->frame_jpeg);  // written at once
+      reply->rgb_encoding = borrow_rgb(reply->rgb, **rgb, settings_, io_->frame_jpeg);  // written at once
     }
     io_->frames.reply(request, *reply);
   }

@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "fsnav/building/building.hpp"
@@ -41,14 +43,27 @@ inline constexpr int32_t kPixelNothing = -4;  // beyond the march range
 inline constexpr int32_t kPixelStairs = -16;
 inline int stair_at_pixel(int32_t what) { return what <= kPixelStairs ? kPixelStairs - what : -1; }
 
+// Whether render() shades the colour image at once, or leaves it for Renderer::colour(): the
+// sim sends an image only when asked (rgb_delivery: on_request), for about a quarter of the
+// steps, and the colour is most of a frame's row pass.
+enum class ColourPass { Now, Deferred };
+
 struct Frame {
-  Image rgb;
+  Image rgb;  // not written while colour_pending()
   std::vector<uint16_t> depth_mm;  // planar depth along the optical axis, 0 = outside [min, max]
   std::vector<float> depth_m;      // the same, unclipped (0 when nothing was hit)
   std::vector<int32_t> instance;   // object index into Building::objects, or kPixel* (stairs: stair_at_pixel)
   std::vector<Cell> seen_cells;    // floor cells crossed by the view within max depth
   int width() const { return rgb.width; }
   int height() const { return rgb.height; }
+  bool colour_pending() const { return deferred.renderer != nullptr; }
+
+  // Set by a render with ColourPass::Deferred: which render of which renderer, so that
+  // Renderer::colour() shades only the frame whose rays it still holds.
+  struct DeferredColour {
+    const void* renderer = nullptr;
+    uint64_t render = 0;
+  } deferred;
 };
 
 class Renderer {
@@ -59,8 +74,12 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Not reentrant: one renderer renders one frame at a time (it reuses its buffers).
-  void render(const AgentState& agent, Frame& frame) const;
+  void render(const AgentState& agent, Frame& frame, ColourPass colour_pass = ColourPass::Now) const;
   Frame render(const AgentState& agent) const;
+  // Shades the colour image of a frame whose render deferred it: the same bytes as
+  // ColourPass::Now. Only for this renderer's latest render (its buffers hold that frame's
+  // rays); for any other frame it returns why it cannot. Depths, instances and cells stay.
+  std::optional<std::string> colour(Frame& frame) const;
   const CameraParams& camera() const { return camera_; }
 
  private:
@@ -69,6 +88,8 @@ class Renderer {
   const PixelRays& rays_for_tilt(double tilt) const;
   // One 2-D march per horizontal ray: the walls, boxes and ramps it meets, the cells it sees.
   void march_rays(const AgentState& agent, const building::Floor& floor, const PixelRays& rays, Frame& frame) const;
+  // The row pass over the latest march: depths and instances, and the colours if asked.
+  void row_pass(const AgentState& agent, Frame& frame, bool with_colour) const;
 
   const building::Building& building_;
   CameraParams camera_;

@@ -88,8 +88,12 @@ class Episode {
                                                                const Perception& perception, EpisodeSetup setup,
                                                                ScoringParams scoring = {});
 
-  // Renders and perceives the current step (call once per step, before apply()).
-  const StepView& observe();
+  // Renders and perceives the current step (call once per step, before apply()). Perception
+  // reads no colour, so with ColourPass::Deferred the image waits for step_rgb().
+  const StepView& observe(ColourPass colour_pass = ColourPass::Now);
+  // The current step's colour image, shaded now if observe() deferred it; the reason when it
+  // cannot be (the renderer, shared by the building's episodes, rendered another frame since).
+  Expected<const Image*, std::string> step_rgb();
   StepOutcome apply(Action action, StopReason reason = StopReason::None);
 
   bool finished() const { return finished_; }
