@@ -1,13 +1,9 @@
 #include "fsnav/common/domain_claim.hpp"
 
-#include <fcntl.h>
 #include <netinet/in.h>
-#include <sys/file.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <thread>
 
@@ -33,27 +29,18 @@ std::string holder_of(const fs::path& path) {
   return pid.empty() ? "an unknown process" : "pid " + pid;
 }
 
-// Opens and locks the domain's lock file; -1 and `problem` when it cannot.
-int lock_domain(const fs::path& lock_dir, int domain, std::string& problem) {
-  std::error_code error;
-  fs::create_directories(lock_dir, error);
+// Locks the domain's lock file and writes this process's pid into it, for the message another
+// claimant gets; or why it cannot.
+Expected<FileLock, std::string> lock_domain(const fs::path& lock_dir, int domain) {
   const fs::path path = lock_path(lock_dir, domain);
-  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) {
-    problem = "cannot open the lock file " + path.string() + ": " + std::strerror(errno);
-    return -1;
+  auto lock = FileLock::try_acquire(path);
+  if (!lock) {
+    if (!lock.error().held) return unexpected(lock.error().message);
+    return unexpected("DDS domain " + std::to_string(domain) + " is held by another fsnav stack (" + holder_of(path) +
+                      ", lock file " + path.string() + ")");
   }
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    problem = "DDS domain " + std::to_string(domain) + " is held by another fsnav stack (" + holder_of(path) +
-              ", lock file " + path.string() + ")";
-    ::close(fd);
-    return -1;
-  }
-  // The holder's pid, for the message another claimant gets.
-  const std::string pid = std::to_string(::getpid()) + "\n";
-  if (::ftruncate(fd, 0) != 0 || ::write(fd, pid.data(), pid.size()) != static_cast<ssize_t>(pid.size()))
-    spdlog::debug("could not write the pid into {}", path.string());
-  return fd;
+  if (!lock->write_contents(std::to_string(::getpid()) + "\n")) spdlog::debug("could not write the pid into {}", path.string());
+  return std::move(*lock);
 }
 
 // Cyclone's unicast discovery port for participant index 0: PB + DG·domain + d1 + PG·0. Bound
@@ -95,30 +82,13 @@ std::vector<std::string> fsnav_participants_on(int domain, std::chrono::millisec
 
 Expected<DomainClaim, std::string> DomainClaim::claim(const fs::path& lock_dir, int domain,
                                                       std::chrono::milliseconds presence_window) {
-  std::string problem;
-  const int fd = lock_domain(lock_dir, domain, problem);
-  if (fd < 0) return unexpected(problem);
-  DomainClaim held(fd, domain);  // released again if the domain is in use
+  auto lock = lock_domain(lock_dir, domain);
+  if (!lock) return unexpected(lock.error());
+  DomainClaim held(std::move(*lock), domain);  // released again if the domain is in use
   const auto present = fsnav_participants_on(domain, presence_window);
   if (!present.empty())
     return unexpected("DDS domain " + std::to_string(domain) + " already has fsnav participants: " + joined(present));
   return held;
-}
-
-DomainClaim::DomainClaim(DomainClaim&& other) noexcept : fd_(other.fd_), domain_(other.domain_) { other.fd_ = -1; }
-
-DomainClaim& DomainClaim::operator=(DomainClaim&& other) noexcept {
-  if (this != &other) {
-    if (fd_ >= 0) ::close(fd_);
-    fd_ = other.fd_;
-    domain_ = other.domain_;
-    other.fd_ = -1;
-  }
-  return *this;
-}
-
-DomainClaim::~DomainClaim() {
-  if (fd_ >= 0) ::close(fd_);  // closing the descriptor drops the flock
 }
 
 Expected<DomainClaim, std::string> claim_free_domain(const fs::path& lock_dir, int first, int last, int offset,

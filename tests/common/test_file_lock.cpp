@@ -7,6 +7,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 #include "fsnav/common/file_lock.hpp"
 
@@ -52,6 +54,45 @@ TEST(FileLock, AFileThatCannotBeOpenedIsNamed) {
   ASSERT_FALSE(lock);
   EXPECT_NE(lock.error().find((blocker / "set.lock").string()), std::string::npos) << lock.error();
   fs::remove(blocker);
+}
+
+TEST(FileLock, TryingALockAnotherHoldsFailsAtOnceSayingSo) {
+  const fs::path path = fresh_dir("try") / "domain.lock";
+  {
+    auto first = FileLock::try_acquire(path);
+    ASSERT_TRUE(first) << first.error().message;
+    EXPECT_FALSE(free_to_take(path));
+    auto second = FileLock::try_acquire(path);  // another open file description: refused as another process would be
+    ASSERT_FALSE(second);
+    EXPECT_TRUE(second.error().held);
+    EXPECT_NE(second.error().message.find(path.string()), std::string::npos) << second.error().message;
+  }
+  auto again = FileLock::try_acquire(path);
+  EXPECT_TRUE(again) << "free once the holder is gone";
+  fs::remove_all(path.parent_path());
+}
+
+TEST(FileLock, TryingAFileThatCannotBeOpenedIsNotHeld) {
+  const fs::path blocker = fresh_dir("try-named");
+  fs::create_directories(blocker.parent_path());
+  { std::ofstream(blocker.string()) << "a file, not a folder"; }
+  auto lock = FileLock::try_acquire(blocker / "domain.lock");
+  ASSERT_FALSE(lock);
+  EXPECT_FALSE(lock.error().held);
+  EXPECT_NE(lock.error().message.find((blocker / "domain.lock").string()), std::string::npos) << lock.error().message;
+  fs::remove(blocker);
+}
+
+TEST(FileLock, ItsContentsAreReplaced) {
+  const fs::path path = fresh_dir("contents") / "domain.lock";
+  auto lock = FileLock::try_acquire(path);
+  ASSERT_TRUE(lock) << lock.error().message;
+  ASSERT_TRUE(lock->write_contents("123456\n"));
+  ASSERT_TRUE(lock->write_contents("42\n"));
+  std::ifstream in(path);
+  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(all, "42\n");
+  fs::remove_all(path.parent_path());
 }
 
 }  // namespace

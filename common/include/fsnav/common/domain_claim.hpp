@@ -8,9 +8,11 @@
 #include <chrono>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fsnav/common/expected.hpp"
+#include "fsnav/common/file_lock.hpp"
 
 namespace fsnav {
 
@@ -22,17 +24,11 @@ class DomainClaim {
   static Expected<DomainClaim, std::string> claim(const std::filesystem::path& lock_dir, int domain,
                                                   std::chrono::milliseconds presence_window);
 
-  DomainClaim(DomainClaim&& other) noexcept;
-  DomainClaim& operator=(DomainClaim&& other) noexcept;
-  DomainClaim(const DomainClaim&) = delete;
-  DomainClaim& operator=(const DomainClaim&) = delete;
-  ~DomainClaim();
-
   int domain() const { return domain_; }
 
  private:
-  DomainClaim(int fd, int domain) : fd_(fd), domain_(domain) {}
-  int fd_ = -1;
+  DomainClaim(FileLock lock, int domain) : lock_(std::move(lock)), domain_(domain) {}
+  FileLock lock_;  // released with the claim
   int domain_ = -1;
 };
 

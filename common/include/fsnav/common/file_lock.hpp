@@ -15,6 +15,17 @@ class FileLock {
   // naming the file, only when it cannot be opened or locked at all.
   static Expected<FileLock, std::string> acquire(const std::filesystem::path& path);
 
+  // Locks `path` (created as above) only if no other process holds it, without waiting.
+  struct TryFailure {
+    bool held;            // another process holds the lock (false: the file could not be opened)
+    std::string message;  // names the file
+  };
+  static Expected<FileLock, TryFailure> try_acquire(const std::filesystem::path& path);
+
+  // Replaces the locked file's contents (a holder's pid, for whoever finds the lock taken);
+  // false when it could not be written.
+  bool write_contents(const std::string& text) const;
+
   FileLock(FileLock&& other) noexcept;
   FileLock& operator=(FileLock&& other) noexcept;
   FileLock(const FileLock&) = delete;
