@@ -90,13 +90,18 @@ class Reader {
     }
   }
 
-  // Takes everything available.
+  // Takes everything available, one sample at a time: a buffer (dds_alloc'd, freed through
+  // the type's ops) for each sample and one more, not 32 for every call as take(32) would
+  // allocate and free (a service polls several readers per step, most of them empty).
   std::vector<Received<T>> take_all() {
     std::vector<Received<T>> out;
     for (;;) {
-      auto batch = take(32);
-      if (batch.empty()) return out;
-      for (auto& r : batch) out.push_back(std::move(r));
+      Received<T> r{};
+      void* pointer = r.data.get();
+      const dds_return_t n = dds_take(entity_.handle(), &pointer, &r.info, 1, 1);
+      check(n, topic_.spec().name);
+      if (n == 0) return out;
+      if (r.info.valid_data) out.push_back(std::move(r));
     }
   }
 
