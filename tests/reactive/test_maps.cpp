@@ -111,6 +111,7 @@ TEST(ViewScan, ClearBinOfIsBinOfTheBearingOrDefers) {
 // cone's box), the reference below, over poses of a furnished room at 640×480.
 struct ReferenceView {
   std::vector<float> reach_m;
+  std::vector<Eigen::Vector2d> obstacle_xy;
   std::vector<VisibleCell> visible;
 };
 
@@ -119,6 +120,7 @@ ReferenceView reference_view(const CameraModel& camera, const std::vector<uint16
   const int stride = config.depth_stride, bins = std::max(1, camera.width / stride);
   std::vector<float> farthest(bins, 0.0f), nearest(bins, std::numeric_limits<float>::infinity());
   const double cos_yaw = std::cos(pose.yaw), sin_yaw = std::sin(pose.yaw);
+  ReferenceView out;
   for (int v = stride / 2; v < camera.height; v += stride)
     for (int u = stride / 2; u < camera.width; u += stride) {
       const uint16_t mm = depth_mm[static_cast<size_t>(v) * camera.width + u];
@@ -131,10 +133,11 @@ ReferenceView reference_view(const CameraModel& camera, const std::vector<uint16
       if (bin < 0) continue;
       const auto range = static_cast<float>(std::hypot(forward, left));
       farthest[bin] = std::max(farthest[bin], range);
-      if (p.z() >= config.obstacle_min_height_m && p.z() <= config.obstacle_max_height_m)
+      if (p.z() >= config.obstacle_min_height_m && p.z() <= config.obstacle_max_height_m) {
         nearest[bin] = std::min(nearest[bin], range);
+        out.obstacle_xy.emplace_back(p.x(), p.y());
+      }
     }
-  ReferenceView out;
   for (int b = 0; b < bins; ++b) out.reach_m.push_back(std::min(farthest[b], nearest[b]));
   const float max_reach = *std::max_element(out.reach_m.begin(), out.reach_m.end());
   const double reach = std::min<double>(max_reach, scan.max_range_m) + t.resolution;
@@ -170,6 +173,7 @@ TEST(ViewScan, SameViewAsTheDirectComputation) {
     const std::vector<VisibleCell> visible = visible_cells(scan, transform, 160, 160);
     const ReferenceView want = reference_view(camera, depth, pose, config, scan, transform, 160, 160);
     ASSERT_EQ(scan.reach_m, want.reach_m) << "pose " << k;
+    ASSERT_EQ(scan.obstacle_xy, want.obstacle_xy) << "pose " << k;
     ASSERT_EQ(visible.size(), want.visible.size()) << "pose " << k;
     for (size_t i = 0; i < visible.size(); ++i) {
       const VisibleCell &a = visible[i], &b = want.visible[i];
@@ -193,6 +197,48 @@ TEST(ViewScan, SameViewAsTheDirectComputation) {
     const ViewScan scan = scan_depth(camera, depth, pose, config);
     ASSERT_EQ(scan.reach_m, reference_view(camera, depth, pose, config, scan, transform, 160, 160).reach_m) << k;
   }
+}
+
+// An untilted camera's samples take their column's bin (scan_depth's shortcut): the same bins as
+// the direct computation at every stride (odd ones, and 1, whose columns lie on the bins' edges),
+// from the nearest depth a sample can have to the farthest, far from the origin and near it, and
+// with a camera whose centre is off the image's (columns at the field of view's edge). A tilted
+// camera takes no shortcut; it is checked too, and one view is scanned twice into one ViewScan.
+TEST(ViewScan, ColumnBinsOfAnUntiltedCameraAreTheDirectComputations) {
+  uint32_t state = 11;
+  const auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return state >> 8;
+  };
+  const GridTransform transform{0, 0, 0.05};
+  ViewScan reused;
+  int frames = 0;
+  for (const int stride : {1, 2, 3, 4, 5, 8}) {
+    for (const double tilt : {0.0, 0.0, -0.3}) {
+      CameraModel camera = testing::test_camera(stride == 1 ? 160 : 320, stride == 1 ? 120 : 240);
+      camera.tilt_rad = tilt;
+      camera.min_depth_m = stride % 2 ? 0.0 : 0.1;
+      if (stride == 5) camera.cx += 7.3;  // columns beyond the field of view on one side
+      MapConfig config;
+      config.depth_stride = stride;
+      config.obstacle_min_height_m = -100;  // every sample an obstacle point: all of them compared
+      std::vector<uint16_t> depth(static_cast<size_t>(camera.width) * camera.height);
+      for (uint16_t& mm : depth) mm = static_cast<uint16_t>(next() % 3 ? 1 + next() % 5200 : 1 + next() % 20);
+      const double far = stride == 3 ? 2.5e5 : 30.0;
+      const Pose3 pose{far * ((next() % 2001) / 1000.0 - 1), far * ((next() % 2001) / 1000.0 - 1), 0,
+                       (next() % 6284) / 1000.0 - M_PI};
+      const ViewScan scan = scan_depth(camera, depth, pose, config);
+      const ReferenceView want = reference_view(camera, depth, pose, config, scan, transform, 0, 0);
+      ASSERT_EQ(scan.reach_m, want.reach_m) << "stride " << stride << " tilt " << tilt;
+      ASSERT_EQ(scan.obstacle_xy, want.obstacle_xy) << "stride " << stride << " tilt " << tilt;
+      scan_depth(camera, depth, pose, config, reused);
+      scan_depth(camera, depth, pose, config, reused);
+      ASSERT_EQ(reused.reach_m, want.reach_m) << "stride " << stride << " tilt " << tilt;
+      ASSERT_EQ(reused.obstacle_xy, want.obstacle_xy) << "stride " << stride << " tilt " << tilt;
+      ++frames;
+    }
+  }
+  EXPECT_EQ(frames, 18);
 }
 
 // float_length against float(hypot), which it replaced: random lengths from millimetres to tens

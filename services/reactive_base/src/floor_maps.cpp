@@ -71,9 +71,9 @@ bool FloorMaps::on_floor_plane() const {
 
 std::vector<VisibleCell> FloorMaps::map_view(const StepInput& input) {
   FloorState& f = here();
-  const ViewScan scan = scan_depth(input.camera, input.depth_mm, robot_.pose, config_.map);
-  std::vector<VisibleCell> visible = visible_cells(scan, f.occupancy.transform(), f.occupancy.rows(), f.occupancy.cols());
-  f.occupancy.integrate(scan, visible);
+  scan_depth(input.camera, input.depth_mm, robot_.pose, config_.map, view_);
+  std::vector<VisibleCell> visible = visible_cells(view_, f.occupancy.transform(), f.occupancy.rows(), f.occupancy.cols());
+  f.occupancy.integrate(view_, visible);
   const float score = input.image_text_score;
   if (std::isfinite(score)) {
     f.values.integrate(visible, input.camera.hfov_rad, std::clamp(score, 0.0f, 1.0f));

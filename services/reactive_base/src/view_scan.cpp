@@ -84,7 +84,6 @@ int ViewScan::clear_bin_of(double forward, double left) const {
   // differs from (cx − fx·left/forward)/stride by some 1e-12 bins and its bearing from
   // atan(left/forward) by some 1e-15 rad: margins of 1e-6 bins and 1e-9 (relative, on the
   // tangent) leave no rounding able to cross an edge.
-  constexpr double kColumnMargin = 1e-6, kEdgeMargin = 1e-9;
   if (!(forward > 0)) return kUndecided;
   const double tangent = left / forward;
   const double off_axis = std::abs(tangent);
@@ -122,10 +121,61 @@ bool surely_shorter(double squared, double threshold) { return squared < thresho
 bool surely_longer(double squared, double threshold) { return squared > threshold * threshold * (1 + 1e-9); }
 }  // namespace
 
+namespace {
+// The bin of each sampled column of an untilted camera, or kUndecided where that is not sure;
+// empty for a tilted camera (whose bins also depend on the row) or a pose too far out.
+//
+// Untilted (cos 0 = 1 and sin 0 = 0 exactly), back-projection gives a sample of depth d the
+// forward f₀ = d and the left l₀ = −((u − cx)/fx)·d, so l₀/f₀ is the column's own tangent
+// −(u − cx)/fx up to the last product's rounding, whatever the depth. scan_depth's forward
+// and left come back from the world point (pose + rotated offset − pose, rotated back), whose
+// roundings move each of them from f₀ and l₀ by at most about eps·(|x| + |y|) + 12·eps·(f₀ + |l₀|)
+// (eps = 2⁻⁵², |x|, |y| the pose's coordinates; the sum over the rounded sums and products,
+// and cos² + sin² ≠ 1 by 2 eps): `slack_per_depth` is that over d, doubled, at the nearest depth
+// a sample can have. The tangent moves at most 2·slack·(1 + |tangent|), and clear_bin_of's
+// column (bin_cx − bin_fx·tangent) bin_fx times that, plus its own roundings. Where the column
+// so widened stays clear of the field of view's edge and of its bin's edges by clear_bin_of's
+// margins, clear_bin_of answers that bin for every sample of the column; the others are left
+// to it. (At an even stride the column is u/stride, half a bin from either edge.)
+std::vector<int> untilted_column_bins(const CameraModel& camera, const ViewScan& scan, const Pose3& pose, int bins) {
+  if (camera.tilt_rad != 0) return {};
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
+  // A sample's depth is at least 1 mm (0 is no return) and at least the camera's minimum.
+  const double nearest = std::max(camera.min_depth_m, 0.0009);
+  const double pose_size = std::abs(pose.x) + std::abs(pose.y);
+  std::vector<int> column_bins;
+  for (int u = scan.stride / 2; u < camera.width; u += scan.stride) {
+    const double tangent = -((u - camera.cx) / camera.fx);
+    const double off_axis = std::abs(tangent);
+    const double slack_per_depth = 2 * kEps * (pose_size / nearest + 12 * (1 + off_axis));
+    if (!(slack_per_depth < 1e-6)) return {};  // beyond the bound's first order: no shortcut
+    const double tangent_error = 2 * slack_per_depth * (1 + off_axis) + 4 * kEps * off_axis;
+    const double column = scan.bin_cx - scan.bin_fx * tangent;
+    const double column_error =
+        scan.bin_fx * tangent_error + 4 * kEps * (std::abs(scan.bin_cx) + scan.bin_fx * off_axis + std::abs(column));
+    const double below = std::floor(column);
+    const bool inside_view =
+        off_axis + tangent_error < scan.tan_half_fov * (1 - ViewScan::kEdgeMargin) * (1 - 4 * kEps);
+    const bool inside_bin = column - column_error > ViewScan::kColumnMargin && column < bins &&
+                            column - below > column_error + ViewScan::kColumnMargin &&
+                            below + 1 - column > column_error + ViewScan::kColumnMargin;
+    column_bins.push_back(inside_view && inside_bin ? std::min(static_cast<int>(below), bins - 1)
+                                                    : ViewScan::kUndecided);
+  }
+  return column_bins;
+}
+}  // namespace
+
 ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, const Pose3& pose,
                     const MapConfig& config) {
-  const int stride = config.depth_stride;
   ViewScan scan;
+  scan_depth(camera, depth_mm, pose, config, scan);
+  return scan;
+}
+
+void scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, const Pose3& pose,
+                const MapConfig& config, ViewScan& scan) {
+  const int stride = config.depth_stride;
   scan.x = pose.x;
   scan.y = pose.y;
   scan.yaw = pose.yaw;
@@ -142,10 +192,12 @@ ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_m
   std::vector<float> nearest_obstacle(bins, std::numeric_limits<float>::infinity());
   const double cos_yaw = std::cos(pose.yaw), sin_yaw = std::sin(pose.yaw);
   scan.reach_m.assign(bins, 0.0f);
+  scan.obstacle_xy.clear();
   const BackProjection to_world(camera, pose);
+  const std::vector<int> column_bins = untilted_column_bins(camera, scan, pose, bins);
 
   for (int v = stride / 2; v < camera.height; v += stride) {
-    for (int u = stride / 2; u < camera.width; u += stride) {
+    for (int u = stride / 2, column = 0; u < camera.width; u += stride, ++column) {
       const uint16_t mm = depth_mm[static_cast<size_t>(v) * camera.width + u];
       if (mm == 0) continue;
       const double depth = mm * 0.001;
@@ -154,7 +206,8 @@ ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_m
       const double dx = p.x() - pose.x, dy = p.y() - pose.y;
       const double forward = dx * cos_yaw + dy * sin_yaw;
       const double left = -dx * sin_yaw + dy * cos_yaw;
-      int bin = scan.clear_bin_of(forward, left);
+      int bin = column_bins.empty() ? ViewScan::kUndecided : column_bins[static_cast<size_t>(column)];
+      if (bin == ViewScan::kUndecided) bin = scan.clear_bin_of(forward, left);
       if (bin == ViewScan::kUndecided) bin = scan.bin_of(std::atan2(left, forward));
       if (bin < 0) continue;
       // The range only when it may move the bin's farthest return or nearest obstacle.
@@ -171,7 +224,6 @@ ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_m
     }
   }
   for (int b = 0; b < bins; ++b) scan.reach_m[b] = std::min(farthest_return[b], nearest_obstacle[b]);
-  return scan;
 }
 
 namespace {

@@ -73,6 +73,7 @@ class FloorMaps {
   int floor_index_ = 0;
   FloorPlanes planes_;
   Eigen::Vector2d last_level_position_ = Eigen::Vector2d::Zero();  // where the robot last stood level on its floor
+  ViewScan view_;  // the step's view, kept so that its buffers serve the next step's
 
   std::optional<uint64_t> last_collisions_;
   uint64_t mapped_collisions_ = 0;

@@ -73,6 +73,8 @@ struct ViewScan {
   // a bin's edge or of the field of view's (far wider than the rounding of atan2, tan and the
   // heading's subtraction) the answer is kUndecided, and the caller takes bin_of of its bearing.
   static constexpr int kUndecided = -2;
+  // Its margins: of a bin's edge, in bins, and of the field of view's, relative on the tangent.
+  static constexpr double kColumnMargin = 1e-6, kEdgeMargin = 1e-9;
   int clear_bin_of(double forward, double left) const;
 };
 
@@ -85,6 +87,9 @@ float float_length(double squared, double a, double b);
 // Depth in millimetres (0 = no return) seen from `pose`. The caller validated the view.
 ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, const Pose3& pose,
                     const MapConfig& config);
+// The same into `scan`, whose buffers (a step's some 10 000 obstacle points) are reused.
+void scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, const Pose3& pose,
+                const MapConfig& config, ViewScan& scan);
 
 struct VisibleCell {
   Cell cell;
