@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
+#include "fsnav/reactive_base/cell_offset.hpp"
 #include "fsnav/reactive_base/planner.hpp"
 
 namespace fsnav::reactive_base {
@@ -48,6 +52,52 @@ TEST(Planner, InflationBandCostsExtraAndGoalRadiusEndsEarly) {
   EXPECT_NEAR(path->cost, 10.0, 1e-4);  // stops 10 cells (0.5 m) short of the goal
   const auto blocked = planner.plan(map, centre(map, 20, 10), centre(map, 5, 10), 0.0);
   EXPECT_FALSE(blocked.has_value());    // beyond a full wall
+}
+
+// offset_within is hypot(dr, dc) <= radius, which it replaced in the planner's goal test and
+// the value map's disc: every offset up to 80 cells against radii on the offsets' own lengths
+// (Pythagorean triples land exactly on integers), a hair either side, halves, and odd radii.
+TEST(CellOffset, WithinIsHypotsComparison) {
+  std::vector<double> radii{0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), 0.5, 1e-300, 3.6, 9.0};
+  for (int n = 0; n <= 2 * 80 * 80; n += 7) {
+    const double length = std::sqrt(static_cast<double>(n));
+    radii.insert(radii.end(), {length, std::nextafter(length, 0.0), std::nextafter(length, 1e9), length + 1e-12});
+  }
+  for (int k = 0; k <= 160; ++k) radii.push_back(k / 2.0);
+  int checked = 0;
+  for (const double radius : radii) {
+    for (int dr = -80; dr <= 80; dr += 1) {
+      for (int dc = -80; dc <= 80; dc += 3) {
+        ASSERT_EQ(offset_within(dr, dc, radius), std::hypot(dr, dc) <= radius)
+            << dr << " " << dc << " radius " << radius;
+        ++checked;
+      }
+    }
+  }
+  for (int dr = 0; dr <= 100; ++dr)  // every offset, on the integer radii (the value map's)
+    for (int dc = 0; dc <= 100; ++dc)
+      for (int radius = 0; radius <= 142; radius += 1) ASSERT_EQ(offset_within(dr, dc, radius), std::hypot(dr, dc) <= radius);
+  EXPECT_GT(checked, 1000000);
+}
+
+// The planner keeps its buffers (and its open list) between calls: a planner that planned
+// elsewhere before finds the same path, bit for bit, as a new one.
+TEST(Planner, AReusedPlannerPlansAsANewOne) {
+  OccupancyMap map = free_map(0.1);
+  for (int r = 0; r <= 40; ++r) map.mark_obstacle(Cell{r, 25});
+  for (int c = 30; c < 60; ++c) map.mark_obstacle(Cell{35, c});
+  Planner reused(PlannerConfig{});
+  for (int k = 0; k < 12; ++k) {
+    const Eigen::Vector2d from = centre(map, 5 + 3 * k, 5 + k), to = centre(map, 50 - 2 * k, 45 - k);
+    Planner fresh(PlannerConfig{});
+    const auto want = fresh.plan(map, from, to, 0.05 * (k % 4));
+    const auto got = reused.plan(map, from, to, 0.05 * (k % 4));
+    ASSERT_EQ(want.has_value(), got.has_value()) << k;
+    if (!want) continue;
+    EXPECT_EQ(want->cost, got->cost) << k;
+    ASSERT_EQ(want->cells.size(), got->cells.size()) << k;
+    for (size_t i = 0; i < want->cells.size(); ++i) ASSERT_TRUE(want->cells[i] == got->cells[i]) << k << " " << i;
+  }
 }
 
 TEST(Follower, TurnsTowardThePathThenMovesForward) {

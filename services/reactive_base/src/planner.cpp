@@ -1,8 +1,11 @@
 #include "fsnav/reactive_base/planner.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
-#include <queue>
+
+#include "fsnav/reactive_base/cell_offset.hpp"
 
 namespace fsnav::reactive_base {
 namespace {
@@ -36,16 +39,21 @@ std::optional<Path> Planner::plan(const OccupancyMap& map, const Eigen::Vector2d
   auto heuristic = [&](const Cell& c) {
     return std::max(0.0, octile(c.row - g.row, c.col - g.col) - goal_radius_cells);
   };
-  auto is_goal = [&](const Cell& c) { return std::hypot(c.row - g.row, c.col - g.col) <= goal_radius_cells; };
+  auto is_goal = [&](const Cell& c) { return offset_within(c.row - g.row, c.col - g.col, goal_radius_cells); };
 
-  using Entry = std::pair<double, int>;  // f, local index
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  const std::greater<> min_heap_order;  // the smallest (f, local index) on top
+  const auto push = [&](double f, int j) {
+    open_.emplace_back(f, j);
+    std::push_heap(open_.begin(), open_.end(), min_heap_order);
+  };
+  open_.clear();
   cost_[local(s)] = 0;
-  open.emplace(heuristic(s), local(s));
+  push(heuristic(s), local(s));
   int reached = -1;
-  while (!open.empty()) {
-    const int i = open.top().second;
-    open.pop();
+  while (!open_.empty()) {
+    const int i = open_.front().second;
+    std::pop_heap(open_.begin(), open_.end(), min_heap_order);
+    open_.pop_back();
     if (closed_[i]) continue;
     closed_[i] = 1;
     const Cell c = cell_of(i);
@@ -72,7 +80,7 @@ std::optional<Path> Planner::plan(const OccupancyMap& map, const Eigen::Vector2d
         if (candidate < cost_[j]) {
           cost_[j] = candidate;
           parent_[j] = i;
-          open.emplace(candidate + heuristic(nb), j);
+          push(candidate + heuristic(nb), j);
         }
       }
     }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "fsnav/reactive_base/cell_offset.hpp"
+
 namespace fsnav::reactive_base {
 
 double cone_confidence(double bearing_rad, double hfov_rad) {
@@ -34,7 +36,7 @@ double ValueMap::mean_around(double x, double y, double radius_m) const {
   for (int dr = -reach; dr <= reach; ++dr) {
     for (int dc = -reach; dc <= reach; ++dc) {
       const Cell c{centre.row + dr, centre.col + dc};
-      if (!cells_.contains(c) || cells_[c].confidence <= 0 || std::hypot(dr, dc) > reach) continue;
+      if (!cells_.contains(c) || cells_[c].confidence <= 0 || !offset_within(dr, dc, reach)) continue;
       sum += cells_[c].value;
       ++count;
     }

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "fsnav/reactive_base/config.hpp"
@@ -32,6 +33,9 @@ class Planner {
   std::vector<float> cost_;
   std::vector<int> parent_;
   std::vector<uint8_t> closed_;
+  // The open list, a binary heap of (f, local index) kept by std::push_heap and std::pop_heap
+  // with std::greater, as std::priority_queue would (the same order), but with its storage reused.
+  std::vector<std::pair<double, int>> open_;
 };
 
 // Turns a path into one discrete action: turn toward the lookahead point when the heading
