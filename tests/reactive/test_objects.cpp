@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numeric>
 #include <tuple>
 
 #include "fsnav/reactive_base/detection.hpp"
@@ -281,8 +283,8 @@ TEST(DetectionMask, ErosionIsTheClippedSquaresMinimum) {
     return state >> 8;
   };
   for (int trial = 0; trial < 300; ++trial) {
-    const int width = 1 + static_cast<int>(next() % 40), height = 1 + static_cast<int>(next() % 40);
-    const int px = static_cast<int>(next() % 6);
+    const int width = 1 + static_cast<int>(next() % (trial < 200 ? 40 : 90)), height = 1 + static_cast<int>(next() % 40);
+    const int px = static_cast<int>(next() % (trial < 200 ? 6 : 50));
     const uint32_t holes = 1 + next() % 12;  // one pixel in `holes` is outside
     std::vector<uint8_t> inside(static_cast<size_t>(width) * height);
     for (uint8_t& p : inside) p = next() % holes != 0;
@@ -322,6 +324,111 @@ TEST(DetectionMask, AMaskTheErosionWouldEmptyIsUsedWhole) {
   objects.min_point_height_m = 0.0;
   const DetectionInput d{"plant", 0.8f, box, 0, testing::encode_mask(std::vector<uint8_t>(36, 1))};
   EXPECT_FALSE(detection_points(d, cam, Pose3{0, 0, 0, 0}, depth, objects).empty());
+}
+
+// A mask's points against the direct computation they replaced (erosion by window counts,
+// std::count, and union-find with parent[root(i)] = root(j) for every pair within the
+// tolerance): random blobs and speckle over random depth, of every box size to 200 px, erosion
+// 0 to 9 px, tolerances that split the points into ties of equal clusters and ones that don't.
+struct ReferenceMaskPoints {
+  static std::vector<uint8_t> erode(const std::vector<uint8_t>& inside, int width, int height, int px) {
+    if (px <= 0) return inside;
+    std::vector<uint8_t> out(inside.size());
+    for (int r = 0; r < height; ++r)
+      for (int c = 0; c < width; ++c) {
+        bool all = true;
+        for (int rr = std::max(0, r - px); rr <= std::min(height - 1, r + px) && all; ++rr)
+          for (int cc = std::max(0, c - px); cc <= std::min(width - 1, c + px) && all; ++cc)
+            all = inside[static_cast<size_t>(rr) * width + cc] != 0;
+        out[static_cast<size_t>(r) * width + c] = all;
+      }
+    return out;
+  }
+  static std::vector<std::pair<int, int>> samples(const BoxPx& b, const std::vector<uint8_t>& inside,
+                                                  const CameraModel& cam, const std::vector<uint16_t>& depth) {
+    const int width = b.x1 - b.x0, height = b.y1 - b.y0;
+    const auto pixels = static_cast<double>(std::count(inside.begin(), inside.end(), uint8_t{1}));
+    const int step = std::max(1, static_cast<int>(std::sqrt(pixels) / 12));
+    std::vector<std::pair<int, int>> out;
+    for (int row = 0; row < height; row += step)
+      for (int x = 0; x < width; x += step) {
+        if (!inside[static_cast<size_t>(row) * width + x]) continue;
+        const uint16_t mm = depth[static_cast<size_t>(b.y0 + row) * cam.width + b.x0 + x];
+        const double d = mm * 0.001;
+        if (!(mm == 0 || d < cam.min_depth_m || d > cam.max_depth_m)) out.emplace_back(b.x0 + x, b.y0 + row);
+      }
+    return out;
+  }
+  static std::vector<Eigen::Vector3d> points(const DetectionInput& d, const CameraModel& cam, const Pose3& pose,
+                                             const std::vector<uint16_t>& depth, const ObjectConfig& objects) {
+    const BoxPx& b = d.box;
+    const std::vector<uint8_t> whole = decode_mask(d.mask_runs, b.x1 - b.x0, b.y1 - b.y0);
+    auto at = samples(b, erode(whole, b.x1 - b.x0, b.y1 - b.y0, objects.mask_erosion_px), cam, depth);
+    if (at.empty()) at = samples(b, whole, cam, depth);
+    std::vector<Eigen::Vector3d> pts;
+    for (const auto& [u, v] : at) {
+      const Eigen::Vector3d p = back_project(cam, pose, u, v, depth[static_cast<size_t>(v) * cam.width + u] * 0.001);
+      if (p.z() >= objects.min_point_height_m) pts.push_back(p);
+    }
+    std::vector<size_t> parent(pts.size());
+    std::iota(parent.begin(), parent.end(), size_t{0});
+    const auto root = [&](size_t i) {
+      while (parent[i] != i) i = parent[i] = parent[parent[i]];
+      return i;
+    };
+    const double tolerance_sq = objects.mask_cluster_m * objects.mask_cluster_m;
+    for (size_t i = 0; i < pts.size(); ++i)
+      for (size_t j = i + 1; j < pts.size(); ++j)
+        if ((pts[i] - pts[j]).squaredNorm() <= tolerance_sq) parent[root(i)] = root(j);
+    std::vector<size_t> members(pts.size(), 0);
+    for (size_t i = 0; i < pts.size(); ++i) ++members[root(i)];
+    std::vector<Eigen::Vector3d> cluster;
+    if (pts.empty()) return cluster;
+    const auto largest = static_cast<size_t>(std::max_element(members.begin(), members.end()) - members.begin());
+    for (size_t i = 0; i < pts.size(); ++i)
+      if (root(i) == largest) cluster.push_back(pts[i]);
+    return cluster;
+  }
+};
+
+TEST(DetectionMask, MaskPointsAreTheDirectComputations) {
+  const CameraModel cam = testing::test_camera(320, 240);
+  uint32_t state = 7;
+  const auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return state >> 8;
+  };
+  int nonempty = 0;
+  for (int trial = 0; trial < 160; ++trial) {
+    std::vector<uint16_t> depth(static_cast<size_t>(cam.width) * cam.height);
+    const int layers = 1 + static_cast<int>(next() % 4);  // a few surfaces: clusters, some of them ties
+    for (uint16_t& mm : depth) mm = static_cast<uint16_t>(next() % 9 == 0 ? 0 : 800 + 700 * (next() % layers) + next() % 30);
+    const int w = 1 + static_cast<int>(next() % 200), h = 1 + static_cast<int>(next() % 200);
+    const int x0 = static_cast<int>(next() % (cam.width - std::min(w, cam.width - 1))),
+              y0 = static_cast<int>(next() % (cam.height - std::min(h, cam.height - 1)));
+    const BoxPx box{x0, y0, std::min(cam.width, x0 + w), std::min(cam.height, y0 + h)};
+    const int bw = box.x1 - box.x0, bh = box.y1 - box.y0;
+    std::vector<uint8_t> inside(static_cast<size_t>(bw) * bh);
+    const double cx = bw * (next() % 100) / 100.0, cy = bh * (next() % 100) / 100.0;
+    const double radius = std::max(bw, bh) * (0.2 + (next() % 100) / 100.0);
+    const uint32_t speckle = 3 + next() % 40;
+    for (int r = 0; r < bh; ++r)
+      for (int c = 0; c < bw; ++c)
+        inside[static_cast<size_t>(r) * bw + c] = std::hypot(c - cx, r - cy) < radius && next() % speckle != 0;
+    if (std::count(inside.begin(), inside.end(), uint8_t{1}) == 0) inside[0] = 1;
+    ObjectConfig objects;
+    objects.min_point_height_m = trial % 2 ? 0.0 : -INFINITY;
+    objects.mask_erosion_px = static_cast<int>(next() % 10);
+    objects.mask_cluster_m = (trial % 3 == 0) ? 0.05 : 0.1 + 0.1 * (next() % 4);
+    const DetectionInput d{"chair", 0.9f, box, 0, testing::encode_mask(inside)};
+    const Pose3 pose{0.3 * (next() % 10), 0.2 * (next() % 10), 0, 0.1 * (next() % 60)};
+    const auto got = detection_points(d, cam, pose, depth, objects);
+    const auto want = ReferenceMaskPoints::points(d, cam, pose, depth, objects);
+    ASSERT_EQ(got.size(), want.size()) << "trial " << trial;
+    for (size_t i = 0; i < got.size(); ++i) ASSERT_TRUE(got[i] == want[i]) << "trial " << trial << " point " << i;
+    nonempty += !got.empty();
+  }
+  EXPECT_GT(nonempty, 120);
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ std::vector<Sample> box_samples(const BoxPx& b, const CameraModel& camera, std::
 std::vector<Sample> mask_samples(const BoxPx& b, const std::vector<uint8_t>& inside, const CameraModel& camera,
                                  std::span<const uint16_t> depth_mm) {
   const int width = b.x1 - b.x0, height = b.y1 - b.y0;
-  const auto pixels = static_cast<double>(std::count(inside.begin(), inside.end(), uint8_t{1}));
+  const auto pixels = static_cast<double>(count_inside(inside));
   const int step = std::max(1, static_cast<int>(std::sqrt(pixels) / kSamplesPerSide));
   std::vector<Sample> samples;
   for (int row = 0; row < height; row += step)
@@ -64,9 +64,18 @@ std::vector<Eigen::Vector3d> largest_cluster(const std::vector<Eigen::Vector3d>&
     return i;
   };
   const double tolerance_sq = tolerance_m * tolerance_m;
-  for (size_t i = 0; i < points.size(); ++i)
-    for (size_t j = i + 1; j < points.size(); ++j)
-      if ((points[i] - points[j]).squaredNorm() <= tolerance_sq) parent[root(i)] = root(j);
+  for (size_t i = 0; i < points.size(); ++i) {
+    // i's root, followed through the merges below (each makes j's root i's), so that a pair
+    // within the tolerance costs one root lookup, not two; path halving moves no root, so the
+    // roots, and the cluster, are those of parent[root(i)] = root(j) for each such pair.
+    size_t root_of_i = root(i);
+    for (size_t j = i + 1; j < points.size(); ++j) {
+      if (!((points[i] - points[j]).squaredNorm() <= tolerance_sq)) continue;
+      const size_t root_of_j = root(j);
+      parent[root_of_i] = root_of_j;
+      root_of_i = root_of_j;
+    }
+  }
   std::vector<size_t> members(points.size(), 0);
   for (size_t i = 0; i < points.size(); ++i) ++members[root(i)];
   const size_t largest = static_cast<size_t>(std::max_element(members.begin(), members.end()) - members.begin());

@@ -1,6 +1,7 @@
 #include "fsnav/reactive_base/mask.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace fsnav::reactive_base {
 
@@ -37,37 +38,66 @@ std::vector<uint8_t> decode_mask(std::span<const uint32_t> runs, int width, int 
   return inside;
 }
 
+namespace {
+// out[k] = the AND of count byte rows first[k], first[k + step], first[k + 2·step], ... for k
+// below width. The flags are 0 or 1, so their AND is their minimum; it is taken eight bytes
+// at a time, so every row read must have 7 readable bytes past `width`.
+void and_of_rows(const uint8_t* first, size_t step, int count, int width, uint8_t* out) {
+  const auto and_of = [&](int k) {
+    uint64_t all = ~uint64_t{0};
+    for (int s = 0; s < count; ++s) {
+      uint64_t word = 0;
+      std::memcpy(&word, first + static_cast<size_t>(s) * step + k, sizeof word);
+      all &= word;
+    }
+    return all;
+  };
+  int k = 0;
+  for (; k + 8 <= width; k += 8) {
+    const uint64_t all = and_of(k);
+    std::memcpy(out + k, &all, sizeof all);
+  }
+  if (k < width) {
+    const uint64_t all = and_of(k);
+    std::memcpy(out + k, &all, static_cast<size_t>(width - k));
+  }
+}
+}  // namespace
+
 std::vector<uint8_t> erode_mask(const std::vector<uint8_t>& inside, int width, int height, int px) {
   if (px <= 0) return inside;
-  // Separable: along the rows, then down the columns. Each pass slides a window of 2 px + 1
-  // pixels (clipped to the box) and counts the outside pixels in it; a pixel stays when the
-  // count is 0. The column pass moves all columns' windows down a row at a time, so both
-  // passes read the mask row by row.
-  std::vector<uint8_t> rows(inside.size()), out(inside.size());
+  // Separable: along the rows, then down the columns. A pixel stays when every flag of its
+  // window of 2 px + 1 (clipped to the box) is 1: the AND of the window's flags. Along a row the
+  // windows are shifts of the row padded with px ones at both ends (the box's border does not
+  // erode); down the columns they are the rows around it, clipped to the box.
+  const size_t area = static_cast<size_t>(width) * height;
+  constexpr size_t kSlack = 8;  // and_of_rows reads 8 bytes at a time
+  std::vector<uint8_t> padded(static_cast<size_t>(width) + 2 * static_cast<size_t>(px) + kSlack, 1);
+  std::vector<uint8_t> rows(area + kSlack), out(area);
   for (int r = 0; r < height; ++r) {
-    const uint8_t* in = inside.data() + static_cast<size_t>(r) * width;
-    uint8_t* eroded = rows.data() + static_cast<size_t>(r) * width;
-    int outside = 0;
-    for (int k = 0; k < std::min(width, px + 1); ++k) outside += !in[k];
-    for (int k = 0; k < width; ++k) {
-      eroded[k] = outside == 0;
-      if (k + px + 1 < width) outside += !in[k + px + 1];
-      if (k - px >= 0) outside -= !in[k - px];
-    }
+    std::memcpy(padded.data() + px, inside.data() + static_cast<size_t>(r) * width, static_cast<size_t>(width));
+    and_of_rows(padded.data(), 1, 2 * px + 1, width, rows.data() + static_cast<size_t>(r) * width);
   }
-  std::vector<int> outside(static_cast<size_t>(width), 0);
-  const auto slide = [&](int r, int delta) {
-    const uint8_t* row = rows.data() + static_cast<size_t>(r) * width;
-    for (int c = 0; c < width; ++c) outside[static_cast<size_t>(c)] += delta * !row[c];
-  };
-  for (int r = 0; r < std::min(height, px + 1); ++r) slide(r, +1);
   for (int r = 0; r < height; ++r) {
-    uint8_t* eroded = out.data() + static_cast<size_t>(r) * width;
-    for (int c = 0; c < width; ++c) eroded[c] = outside[static_cast<size_t>(c)] == 0;
-    if (r + px + 1 < height) slide(r + px + 1, +1);
-    if (r - px >= 0) slide(r - px, -1);
+    const int top = std::max(0, r - px), bottom = std::min(height - 1, r + px);
+    and_of_rows(rows.data() + static_cast<size_t>(top) * width, static_cast<size_t>(width), bottom - top + 1, width,
+                out.data() + static_cast<size_t>(r) * width);
   }
   return out;
+}
+
+uint64_t count_inside(const std::vector<uint8_t>& flags) {
+  // Eight flags (bytes of 0 or 1) at a time: the multiplication sums a word's bytes into its top
+  // byte (at most 8, no carry out).
+  uint64_t inside = 0;
+  size_t i = 0;
+  for (; i + 8 <= flags.size(); i += 8) {
+    uint64_t word = 0;
+    std::memcpy(&word, flags.data() + i, sizeof word);
+    inside += (word * 0x0101010101010101ull) >> 56;
+  }
+  for (; i < flags.size(); ++i) inside += flags[i];
+  return inside;
 }
 
 }  // namespace fsnav::reactive_base

@@ -39,10 +39,14 @@ uint64_t mask_pixels(std::span<const uint32_t> runs);
 // A valid mask as one flag per pixel of its box, row-major.
 std::vector<uint8_t> decode_mask(std::span<const uint32_t> runs, int width, int height);
 
-// Erodes `inside` (row-major, `width` x `height`) by a (2 px + 1)-square: a pixel stays only
+// Erodes `inside` (row-major, `width` x `height`, flags of 0 or 1 as decode_mask makes them)
+// by a (2 px + 1)-square: a pixel stays only
 // when every pixel within `px` of it (Chebyshev) inside the box is inside. The box's border
 // does not erode (as OpenCV's erode with its default border), so an object cut by the image
 // edge keeps its edge pixels.
 std::vector<uint8_t> erode_mask(const std::vector<uint8_t>& inside, int width, int height, int px);
+
+// How many of `flags` (each 0 or 1, as decode_mask and erode_mask make them) are 1.
+uint64_t count_inside(const std::vector<uint8_t>& flags);
 
 }  // namespace fsnav::reactive_base
