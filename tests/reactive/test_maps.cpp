@@ -199,8 +199,9 @@ TEST(ViewScan, SameViewAsTheDirectComputation) {
   }
 }
 
-// An untilted camera's samples take their column's bin (scan_depth's shortcut): the same bins as
-// the direct computation at every stride (odd ones, and 1, whose columns lie on the bins' edges),
+// An untilted camera's samples take their column's bin, and a sample with its column's last
+// depth that sample's point, bin and range (scan_depth's shortcuts): the same view as the direct
+// computation at every stride (odd ones, and 1, whose columns lie on the bins' edges),
 // from the nearest depth a sample can have to the farthest, far from the origin and near it, and
 // with a camera whose centre is off the image's (columns at the field of view's edge). A tilted
 // camera takes no shortcut; it is checked too, and one view is scanned twice into one ViewScan.
@@ -224,6 +225,10 @@ TEST(ViewScan, ColumnBinsOfAnUntiltedCameraAreTheDirectComputations) {
       config.obstacle_min_height_m = -100;  // every sample an obstacle point: all of them compared
       std::vector<uint16_t> depth(static_cast<size_t>(camera.width) * camera.height);
       for (uint16_t& mm : depth) mm = static_cast<uint16_t>(next() % 3 ? 1 + next() % 5200 : 1 + next() % 20);
+      // Runs of one depth down a column, as a wall gives (scan_depth reuses a column's last sample).
+      const size_t row_step = static_cast<size_t>(stride) * camera.width;
+      for (size_t i = row_step; i < depth.size(); ++i)
+        if (next() % 4 != 0) depth[i] = depth[i - row_step];
       const double far = stride == 3 ? 2.5e5 : 30.0;
       const Pose3 pose{far * ((next() % 2001) / 1000.0 - 1), far * ((next() % 2001) / 1000.0 - 1), 0,
                        (next() % 6284) / 1000.0 - M_PI};

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <optional>
 
 namespace fsnav::reactive_base {
 
@@ -42,10 +43,16 @@ Eigen::Vector3d BackProjection::operator()(double u, double v, double depth_m) c
   const double cam_y = (v - camera_.cy) / camera_.fy * depth_m;
   const double cam_z = depth_m;
   const double forward = cam_z * cos_tilt_ + cam_y * sin_tilt_;
-  const double up = -cam_y * cos_tilt_ + cam_z * sin_tilt_;
   const double left = -cam_x;
   return {pose_.x + forward * cos_yaw_ - left * sin_yaw_, pose_.y + forward * sin_yaw_ + left * cos_yaw_,
-          camera_.height_m + up};
+          height(v, depth_m)};
+}
+
+double BackProjection::height(double v, double depth_m) const {
+  const double cam_y = (v - camera_.cy) / camera_.fy * depth_m;
+  const double cam_z = depth_m;
+  const double up = -cam_y * cos_tilt_ + cam_z * sin_tilt_;
+  return camera_.height_m + up;
 }
 
 std::optional<ImagePoint> project(const CameraModel& camera, const Pose3& pose, const Eigen::Vector3d& point) {
@@ -173,6 +180,18 @@ ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_m
   return scan;
 }
 
+namespace {
+// What a depth sample contributes in the plane: its world point's x and y, its direction in
+// the heading's frame (forward, left), its squared range and bearing bin, and its range once
+// it was needed; for the depth `mm`.
+struct PlanarSample {
+  uint16_t mm = 0;  // 0: none yet
+  double x = 0, y = 0, forward = 0, left = 0, squared = 0;
+  int bin = -1;
+  std::optional<float> range;
+};
+}  // namespace
+
 void scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, const Pose3& pose,
                 const MapConfig& config, ViewScan& scan) {
   const int stride = config.depth_stride;
@@ -195,6 +214,12 @@ void scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, c
   scan.obstacle_xy.clear();
   const BackProjection to_world(camera, pose);
   const std::vector<int> column_bins = untilted_column_bins(camera, scan, pose, bins);
+  // Untilted, a sample's row enters only its height (its forward is its depth, cos 0 = 1 and
+  // sin 0 = 0 exactly): a sample with the depth of its column's last one (a wall's, mostly)
+  // has that one's x, y, direction, bin and range, the same values from the same operations.
+  const bool untilted = camera.tilt_rad == 0;
+  std::vector<PlanarSample> last_of_column(untilted ? static_cast<size_t>((camera.width + stride - 1) / stride) : 0);
+  PlanarSample tilted;
 
   for (int v = stride / 2; v < camera.height; v += stride) {
     for (int u = stride / 2, column = 0; u < camera.width; u += stride, ++column) {
@@ -202,25 +227,37 @@ void scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, c
       if (mm == 0) continue;
       const double depth = mm * 0.001;
       if (depth < camera.min_depth_m || depth > camera.max_depth_m) continue;
-      const Eigen::Vector3d p = to_world(u, v, depth);
-      const double dx = p.x() - pose.x, dy = p.y() - pose.y;
-      const double forward = dx * cos_yaw + dy * sin_yaw;
-      const double left = -dx * sin_yaw + dy * cos_yaw;
-      int bin = column_bins.empty() ? ViewScan::kUndecided : column_bins[static_cast<size_t>(column)];
-      if (bin == ViewScan::kUndecided) bin = scan.clear_bin_of(forward, left);
-      if (bin == ViewScan::kUndecided) bin = scan.bin_of(std::atan2(left, forward));
+      PlanarSample& s = untilted ? last_of_column[static_cast<size_t>(column)] : tilted;
+      double z = 0;
+      if (s.mm == mm && untilted) {
+        z = to_world.height(v, depth);
+      } else {
+        const Eigen::Vector3d p = to_world(u, v, depth);
+        z = p.z();
+        const double dx = p.x() - pose.x, dy = p.y() - pose.y;
+        s.mm = mm;
+        s.x = p.x();
+        s.y = p.y();
+        s.forward = dx * cos_yaw + dy * sin_yaw;
+        s.left = -dx * sin_yaw + dy * cos_yaw;
+        s.bin = column_bins.empty() ? ViewScan::kUndecided : column_bins[static_cast<size_t>(column)];
+        if (s.bin == ViewScan::kUndecided) s.bin = scan.clear_bin_of(s.forward, s.left);
+        if (s.bin == ViewScan::kUndecided) s.bin = scan.bin_of(std::atan2(s.left, s.forward));
+        s.squared = s.forward * s.forward + s.left * s.left;
+        s.range.reset();
+      }
+      const int bin = s.bin;
       if (bin < 0) continue;
       // The range only when it may move the bin's farthest return or nearest obstacle.
-      const double squared = forward * forward + left * left;
-      const bool obstacle = p.z() >= config.obstacle_min_height_m && p.z() <= config.obstacle_max_height_m;
-      const bool farther = !surely_shorter(squared, farthest_return[bin]);
-      const bool nearer = obstacle && !surely_longer(squared, nearest_obstacle[bin]);
+      const bool obstacle = z >= config.obstacle_min_height_m && z <= config.obstacle_max_height_m;
+      const bool farther = !surely_shorter(s.squared, farthest_return[bin]);
+      const bool nearer = obstacle && !surely_longer(s.squared, nearest_obstacle[bin]);
       if (farther || nearer) {
-        const float range = float_length(squared, forward, left);
-        farthest_return[bin] = std::max(farthest_return[bin], range);
-        if (obstacle) nearest_obstacle[bin] = std::min(nearest_obstacle[bin], range);
+        if (!s.range) s.range = float_length(s.squared, s.forward, s.left);
+        farthest_return[bin] = std::max(farthest_return[bin], *s.range);
+        if (obstacle) nearest_obstacle[bin] = std::min(nearest_obstacle[bin], *s.range);
       }
-      if (obstacle) scan.obstacle_xy.emplace_back(p.x(), p.y());
+      if (obstacle) scan.obstacle_xy.emplace_back(s.x, s.y);
     }
   }
   for (int b = 0; b < bins; ++b) scan.reach_m[b] = std::min(farthest_return[b], nearest_obstacle[b]);

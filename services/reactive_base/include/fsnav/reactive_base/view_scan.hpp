@@ -27,6 +27,8 @@ class BackProjection {
  public:
   BackProjection(const CameraModel& camera, const Pose3& pose);
   Eigen::Vector3d operator()(double u, double v, double depth_m) const;
+  // Its point's z alone.
+  double height(double v, double depth_m) const;
 
  private:
   const CameraModel& camera_;
