@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <utility>
 
 #include "fsnav/reactive_base/memory_writer.hpp"
 #include "shipped_config.hpp"
@@ -76,6 +78,40 @@ TEST(MemoryWriter, OneFootprintCellPerSemanticBlockAndNoGoalObjects) {
   ASSERT_EQ(out.keyframes.size(), 1u);
   EXPECT_EQ(out.keyframes[0].visible_objects.size(), 2u) << "the keyframe lists everything in view";
   EXPECT_DOUBLE_EQ(s.grid_resolution_m, 0.05);
+}
+
+// The footprint is the visible cells' blocks in (row, column) order, once each, whatever the
+// order the cells come in: against a std::set of the blocks (what it was built with before),
+// on cells in row order, in random order, and in runs revisiting earlier blocks.
+TEST(MemoryWriter, TheFootprintIsTheSortedSetOfTheVisibleBlocks) {
+  Writes w;
+  uint32_t state = 3;
+  const auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<int>(state >> 8);
+  };
+  const int block = shipped_config().memory.semantic_block;
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<VisibleCell> visible;
+    const int n = next() % 3000;
+    for (int i = 0; i < n; ++i) {
+      const Cell c = trial % 3 == 0 ? Cell{i / 97, i % 97} : Cell{next() % 200, next() % 200};
+      visible.push_back(VisibleCell{c});
+      if (trial % 3 == 2 && i % 7 == 0) visible.push_back(visible[static_cast<size_t>(next() % (i + 1))]);
+    }
+    std::set<std::pair<int, int>> blocks;
+    for (const VisibleCell& v : visible) blocks.emplace(v.cell.row / block, v.cell.col / block);
+    const PerceptionOutput out = w.at(Pose3{0, 0, 0, 0}, visible);
+    ASSERT_EQ(out.semantics.size(), 1u);
+    const std::vector<CellRef>& footprint = out.semantics[0].footprint;
+    ASSERT_EQ(footprint.size(), blocks.size()) << "trial " << trial;
+    size_t i = 0;
+    for (const auto& [r, c] : blocks) {
+      ASSERT_EQ(footprint[i].row, r * block) << "trial " << trial << " block " << i;
+      ASSERT_EQ(footprint[i].col, c * block) << "trial " << trial << " block " << i;
+      ++i;
+    }
+  }
 }
 
 TEST(MemoryWriter, TheKeyframeCarriesItsDepthSubsampledWithMatchingIntrinsics) {

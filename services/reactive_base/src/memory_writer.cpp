@@ -2,10 +2,10 @@
 #include "fsnav/reactive_base/memory_writer.hpp"
 
 #include <cmath>
-#include <set>
 #include <tuple>
 #include <algorithm>
 #include <utility>
+#include <vector>
 
 #include "fsnav/common/geometry.hpp"
 #include "fsnav/common/image.hpp"
@@ -82,8 +82,16 @@ void MemoryWriter::write_semantics(const StepInput& input, int floor, const Grid
   s.room_probabilities = input.room_probabilities;
   // One occupancy cell per covered semantic block: the memory aggregates by ⌊cell/8⌋ anyway.
   const int block = config_.semantic_block;
-  std::set<std::pair<int, int>> blocks;
-  for (const VisibleCell& v : visible) blocks.emplace(v.cell.row / block, v.cell.col / block);
+  // The blocks in (row, column) order, once each: sorted and deduplicated, after dropping the
+  // repeats of a run of cells in one block (visible cells come row by row), not a std::set's
+  // node per cell.
+  std::vector<std::pair<int, int>> blocks;
+  for (const VisibleCell& v : visible) {
+    const std::pair<int, int> b{v.cell.row / block, v.cell.col / block};
+    if (blocks.empty() || blocks.back() != b) blocks.push_back(b);
+  }
+  std::sort(blocks.begin(), blocks.end());
+  blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
   for (const auto& [r, c] : blocks) s.footprint.push_back(CellRef{r * block, c * block});
   for (const ObjectSighting& o : context) {
     if (o.category != goal_category_) s.objects.push_back(o);
