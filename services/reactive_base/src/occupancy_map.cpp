@@ -73,7 +73,11 @@ void OccupancyMap::mark_free(const Cell& cell) {
 }
 
 void OccupancyMap::integrate(const ViewScan& scan, const std::vector<VisibleCell>& visible) {
-  for (const Eigen::Vector2d& p : scan.obstacle_xy) mark_obstacle(transform_.world_to_cell(p.x(), p.y()));
+  for (const Eigen::Vector2d& p : scan.obstacle_xy) {
+    // Most points fall on a cell already marked, where set_state would change nothing.
+    const Cell c = transform_.world_to_cell(p.x(), p.y());
+    if (state_.contains(c) && state_[c] != CellState::Obstacle) set_state(c, CellState::Obstacle);
+  }
   for (const VisibleCell& v : visible) {
     if (v.free && state_[v.cell] == CellState::Unknown) set_state(v.cell, CellState::Free);
   }
