@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <numeric>
+#include <vector>
 
 namespace fsnav::reactive_base {
 namespace {
@@ -22,11 +22,11 @@ std::vector<int> bfs(const Member& member, const CellBox& box, const Cell& sourc
   std::vector<int> distance(box.area(), -1);
   parent.assign(distance.size(), -1);
   auto local = [&](int r, int c) { return (r - box.row0) * box.cols + (c - box.col0); };
-  std::deque<Cell> queue{source};
+  // First in, first out: the cells in the order they were reached, `head` the next to expand.
+  std::vector<Cell> queue{source};
   distance[local(source.row, source.col)] = 0;
-  while (!queue.empty()) {
-    const Cell c = queue.front();
-    queue.pop_front();
+  for (size_t head = 0; head < queue.size(); ++head) {
+    const Cell c = queue[head];
     for (int dr = -1; dr <= 1; ++dr) {
       for (int dc = -1; dc <= 1; ++dc) {
         const int r = c.row + dr, col = c.col + dc;
