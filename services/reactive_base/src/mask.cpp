@@ -39,26 +39,30 @@ std::vector<uint8_t> decode_mask(std::span<const uint32_t> runs, int width, int 
 }
 
 namespace {
+// Sixteen flags, ANDed at once (a GNU vector: SSE2 on x86-64, NEON on aarch64).
+typedef uint8_t Flags16 __attribute__((vector_size(16)));
+constexpr size_t kSlack = sizeof(Flags16) - 1;  // and_of_rows reads this far past a row
+
 // out[k] = the AND of count byte rows first[k], first[k + step], first[k + 2·step], ... for k
-// below width. The flags are 0 or 1, so their AND is their minimum; it is taken eight bytes
-// at a time, so every row read must have 7 readable bytes past `width`.
+// below width. The flags are 0 or 1, so their AND is their minimum; it is taken sixteen bytes
+// at a time, so every row read must have kSlack readable bytes past `width`.
 void and_of_rows(const uint8_t* first, size_t step, int count, int width, uint8_t* out) {
   const auto and_of = [&](int k) {
-    uint64_t all = ~uint64_t{0};
+    Flags16 all = ~Flags16{};
     for (int s = 0; s < count; ++s) {
-      uint64_t word = 0;
-      std::memcpy(&word, first + static_cast<size_t>(s) * step + k, sizeof word);
-      all &= word;
+      Flags16 flags;
+      std::memcpy(&flags, first + static_cast<size_t>(s) * step + k, sizeof flags);
+      all &= flags;
     }
     return all;
   };
   int k = 0;
-  for (; k + 8 <= width; k += 8) {
-    const uint64_t all = and_of(k);
+  for (; k + static_cast<int>(sizeof(Flags16)) <= width; k += sizeof(Flags16)) {
+    const Flags16 all = and_of(k);
     std::memcpy(out + k, &all, sizeof all);
   }
   if (k < width) {
-    const uint64_t all = and_of(k);
+    const Flags16 all = and_of(k);
     std::memcpy(out + k, &all, static_cast<size_t>(width - k));
   }
 }
@@ -71,7 +75,6 @@ std::vector<uint8_t> erode_mask(const std::vector<uint8_t>& inside, int width, i
   // windows are shifts of the row padded with px ones at both ends (the box's border does not
   // erode); down the columns they are the rows around it, clipped to the box.
   const size_t area = static_cast<size_t>(width) * height;
-  constexpr size_t kSlack = 8;  // and_of_rows reads 8 bytes at a time
   std::vector<uint8_t> padded(static_cast<size_t>(width) + 2 * static_cast<size_t>(px) + kSlack, 1);
   std::vector<uint8_t> rows(area + kSlack), out(area);
   for (int r = 0; r < height; ++r) {
