@@ -37,24 +37,6 @@ BackProjection::BackProjection(const CameraModel& camera, const Pose3& pose)
       cos_yaw_(std::cos(pose.yaw)),
       sin_yaw_(std::sin(pose.yaw)) {}
 
-Eigen::Vector3d BackProjection::operator()(double u, double v, double depth_m) const {
-  // Camera frame: x right, y down, z forward; tilt rotates it about x (positive looks up).
-  const double cam_x = (u - camera_.cx) / camera_.fx * depth_m;
-  const double cam_y = (v - camera_.cy) / camera_.fy * depth_m;
-  const double cam_z = depth_m;
-  const double forward = cam_z * cos_tilt_ + cam_y * sin_tilt_;
-  const double left = -cam_x;
-  return {pose_.x + forward * cos_yaw_ - left * sin_yaw_, pose_.y + forward * sin_yaw_ + left * cos_yaw_,
-          height(v, depth_m)};
-}
-
-double BackProjection::height(double v, double depth_m) const {
-  const double cam_y = (v - camera_.cy) / camera_.fy * depth_m;
-  const double cam_z = depth_m;
-  const double up = -cam_y * cos_tilt_ + cam_z * sin_tilt_;
-  return camera_.height_m + up;
-}
-
 std::optional<ImagePoint> project(const CameraModel& camera, const Pose3& pose, const Eigen::Vector3d& point) {
   const double dx = point.x() - pose.x, dy = point.y() - pose.y;
   const double cy = std::cos(pose.yaw), sy = std::sin(pose.yaw);
@@ -218,10 +200,14 @@ void scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, c
   // sin 0 = 0 exactly): a sample with the depth of its column's last one (a wall's, mostly)
   // has that one's x, y, direction, bin and range, the same values from the same operations.
   const bool untilted = camera.tilt_rad == 0;
-  std::vector<PlanarSample> last_of_column(untilted ? static_cast<size_t>((camera.width + stride - 1) / stride) : 0);
+  const size_t columns = static_cast<size_t>((camera.width - stride / 2 + stride - 1) / stride);
+  std::vector<PlanarSample> last_of_column(untilted ? columns : 0);
   PlanarSample tilted;
+  std::vector<double> column_slopes;
+  for (int u = stride / 2; u < camera.width; u += stride) column_slopes.push_back(to_world.column_slope(u));
 
   for (int v = stride / 2; v < camera.height; v += stride) {
+    const double row_slope = to_world.row_slope(v);
     for (int u = stride / 2, column = 0; u < camera.width; u += stride, ++column) {
       const uint16_t mm = depth_mm[static_cast<size_t>(v) * camera.width + u];
       if (mm == 0) continue;
@@ -230,9 +216,9 @@ void scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, c
       PlanarSample& s = untilted ? last_of_column[static_cast<size_t>(column)] : tilted;
       double z = 0;
       if (s.mm == mm && untilted) {
-        z = to_world.height(v, depth);
+        z = to_world.height_at(row_slope, depth);
       } else {
-        const Eigen::Vector3d p = to_world(u, v, depth);
+        const Eigen::Vector3d p = to_world.at(column_slopes[static_cast<size_t>(column)], row_slope, depth);
         z = p.z();
         const double dx = p.x() - pose.x, dy = p.y() - pose.y;
         s.mm = mm;

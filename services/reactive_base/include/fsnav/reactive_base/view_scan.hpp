@@ -26,15 +26,41 @@ Eigen::Vector3d back_project(const CameraModel& camera, const Pose3& pose, doubl
 class BackProjection {
  public:
   BackProjection(const CameraModel& camera, const Pose3& pose);
-  Eigen::Vector3d operator()(double u, double v, double depth_m) const;
-  // Its point's z alone.
-  double height(double v, double depth_m) const;
+  Eigen::Vector3d operator()(double u, double v, double depth_m) const {
+    return at(column_slope(u), row_slope(v), depth_m);
+  }
+  // The same in two steps: a pixel's offsets from the optical axis per metre of depth,
+  // (u − cx)/fx and (v − cy)/fy (once per column and per row of a view), then its point at a
+  // depth, or that point's z alone.
+  double column_slope(double u) const { return (u - camera_.cx) / camera_.fx; }
+  double row_slope(double v) const { return (v - camera_.cy) / camera_.fy; }
+  Eigen::Vector3d at(double column_slope, double row_slope, double depth_m) const;
+  double height_at(double row_slope, double depth_m) const;
 
  private:
   const CameraModel& camera_;
   const Pose3& pose_;
   double cos_tilt_, sin_tilt_, cos_yaw_, sin_yaw_;
 };
+
+// Inline: scan_depth calls these for every depth sample.
+inline Eigen::Vector3d BackProjection::at(double column_slope, double row_slope, double depth_m) const {
+  // Camera frame: x right, y down, z forward; tilt rotates it about x (positive looks up).
+  const double cam_x = column_slope * depth_m;
+  const double cam_y = row_slope * depth_m;
+  const double cam_z = depth_m;
+  const double forward = cam_z * cos_tilt_ + cam_y * sin_tilt_;
+  const double left = -cam_x;
+  return {pose_.x + forward * cos_yaw_ - left * sin_yaw_, pose_.y + forward * sin_yaw_ + left * cos_yaw_,
+          height_at(row_slope, depth_m)};
+}
+
+inline double BackProjection::height_at(double row_slope, double depth_m) const {
+  const double cam_y = row_slope * depth_m;
+  const double cam_z = depth_m;
+  const double up = -cam_y * cos_tilt_ + cam_z * sin_tilt_;
+  return camera_.height_m + up;
+}
 
 // Where a world point (z above the floor) lands in the image: its pixel and its planar depth.
 struct ImagePoint {
