@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <queue>
+#include <utility>
+#include <vector>
 
 #include "fsnav/reactive_base/cell_offset.hpp"
 #include "fsnav/reactive_base/planner.hpp"
@@ -98,6 +102,111 @@ TEST(Planner, AReusedPlannerPlansAsANewOne) {
     ASSERT_EQ(want->cells.size(), got->cells.size()) << k;
     for (size_t i = 0; i < want->cells.size(); ++i) ASSERT_TRUE(want->cells[i] == got->cells[i]) << k << " " << i;
   }
+}
+
+// The search as it was written with a std::priority_queue<pair<double, int>, ..., std::greater<>>
+// and hypot's goal test: the reference for the planner's own open list and comparison.
+std::optional<std::vector<Cell>> reference_plan(const OccupancyMap& map, const Eigen::Vector2d& start,
+                                                const Eigen::Vector2d& goal, double goal_radius_m,
+                                                const PlannerConfig& config, float& cost_out) {
+  const GridTransform& t = map.transform();
+  const Cell s = t.world_to_cell(start.x(), start.y()), g = t.world_to_cell(goal.x(), goal.y());
+  if (!map.contains(s) || !map.contains(g)) return std::nullopt;
+  CellBounds window = map.explored_bounds();
+  window.include(s);
+  window.include(g);
+  window = window.grown(static_cast<int>(config.search_margin_m / t.resolution), map.rows(), map.cols());
+  const int cols = window.col_max - window.col_min + 1;
+  const size_t n = static_cast<size_t>(window.row_max - window.row_min + 1) * cols;
+  std::vector<float> cost(n, std::numeric_limits<float>::infinity());
+  std::vector<int> parent(n, -1);
+  std::vector<uint8_t> closed(n, 0);
+  const auto local = [&](const Cell& c) { return (c.row - window.row_min) * cols + (c.col - window.col_min); };
+  const auto cell_of = [&](int i) { return Cell{window.row_min + i / cols, window.col_min + i % cols}; };
+  const double goal_cells = goal_radius_m / t.resolution;
+  const auto heuristic = [&](const Cell& c) {
+    const int a = std::abs(c.row - g.row), b = std::abs(c.col - g.col);
+    return std::max(0.0, std::max(a, b) + (M_SQRT2 - 1) * std::min(a, b) - goal_cells);
+  };
+  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>> open;
+  cost[local(s)] = 0;
+  open.emplace(heuristic(s), local(s));
+  int reached = -1;
+  while (!open.empty()) {
+    const int i = open.top().second;
+    open.pop();
+    if (closed[i]) continue;
+    closed[i] = 1;
+    const Cell c = cell_of(i);
+    if (std::hypot(c.row - g.row, c.col - g.col) <= goal_cells) {
+      reached = i;
+      break;
+    }
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        const Cell nb{c.row + dr, c.col + dc};
+        if ((dr == 0 && dc == 0) || nb.row < window.row_min || nb.row > window.row_max ||
+            nb.col < window.col_min || nb.col > window.col_max)
+          continue;
+        const CellState state = map.state(nb);
+        if (state == CellState::Obstacle) continue;
+        double step = (dr != 0 && dc != 0) ? M_SQRT2 : 1.0;
+        double extra = 0;
+        if (map.inflated(nb)) extra += config.inflated_cost;
+        if (state == CellState::Unknown) extra += config.unknown_cost;
+        step *= 1.0 + extra;
+        const int j = local(nb);
+        const float candidate = static_cast<float>(cost[i] + step);
+        if (candidate < cost[j]) {
+          cost[j] = candidate;
+          parent[j] = i;
+          open.emplace(candidate + heuristic(nb), j);
+        }
+      }
+  }
+  if (reached < 0) return std::nullopt;
+  cost_out = cost[reached];
+  std::vector<Cell> cells;
+  for (int i = reached; i >= 0; i = parent[i]) cells.push_back(cell_of(i));
+  std::reverse(cells.begin(), cells.end());
+  return cells;
+}
+
+// The planner's paths are the reference's, cell for cell, on random maps (free, unknown and
+// obstacle cells, an inflation band; many paths of equal cost, so the heap's order among equal
+// f decides), one planner reused for all of them, goal radii from 0 to a few cells.
+TEST(Planner, PathsAreThePriorityQueueSearchs) {
+  uint32_t state = 21;
+  const auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<int>(state >> 8);
+  };
+  const PlannerConfig config;
+  Planner planner(config);
+  int found = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    OccupancyMap map(GridTransform{0, 0, 0.05}, 70, 70, trial % 2 ? 0.1 : 0.0);
+    const int obstacles = next() % 12;
+    for (int r = 5; r < 65; ++r)
+      for (int c = 5; c < 65; ++c) {
+        const int roll = next() % 100;
+        if (roll < obstacles) map.mark_obstacle(Cell{r, c});
+        else if (roll < 85) map.mark_free(Cell{r, c});
+      }
+    const Eigen::Vector2d from = centre(map, 5 + next() % 60, 5 + next() % 60);
+    const Eigen::Vector2d to = centre(map, 5 + next() % 60, 5 + next() % 60);
+    const double radius = 0.05 * (next() % 5) + (trial % 3 == 0 ? 0.0 : 0.013);
+    float want_cost = 0;
+    const auto want = reference_plan(map, from, to, radius, config, want_cost);
+    const auto got = planner.plan(map, from, to, radius);
+    ASSERT_EQ(want.has_value(), got.has_value()) << "trial " << trial;
+    if (!want) continue;
+    ++found;
+    EXPECT_EQ(got->cost, want_cost) << "trial " << trial;
+    ASSERT_EQ(got->cells.size(), want->size()) << "trial " << trial;
+    for (size_t i = 0; i < want->size(); ++i) ASSERT_TRUE(got->cells[i] == (*want)[i]) << "trial " << trial << " " << i;
+  }
+  EXPECT_GT(found, 40);
 }
 
 TEST(Follower, TurnsTowardThePathThenMovesForward) {

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
+#include <utility>
 
 #include "fsnav/reactive_base/cell_offset.hpp"
 
@@ -41,7 +41,13 @@ std::optional<Path> Planner::plan(const OccupancyMap& map, const Eigen::Vector2d
   };
   auto is_goal = [&](const Cell& c) { return offset_within(c.row - g.row, c.col - g.col, goal_radius_cells); };
 
-  const std::greater<> min_heap_order;  // the smallest (f, local index) on top
+  // std::greater on (f, local index), so that the smallest is on top, spelled out: C++20's
+  // pair comparison goes through <=> (a partial ordering of the doubles), which decides by f
+  // unless the two f are equal, and then by the index; unordered (a NaN) is not greater. The
+  // same answers without the three-way compare's branches.
+  const auto min_heap_order = [](const std::pair<double, int>& a, const std::pair<double, int>& b) {
+    return a.first != b.first ? a.first > b.first : a.second > b.second;
+  };
   const auto push = [&](double f, int j) {
     open_.emplace_back(f, j);
     std::push_heap(open_.begin(), open_.end(), min_heap_order);

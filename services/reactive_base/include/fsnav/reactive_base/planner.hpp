@@ -34,7 +34,7 @@ class Planner {
   std::vector<int> parent_;
   std::vector<uint8_t> closed_;
   // The open list, a binary heap of (f, local index) kept by std::push_heap and std::pop_heap
-  // with std::greater, as std::priority_queue would (the same order), but with its storage reused.
+  // with std::greater's order, as std::priority_queue would, but with its storage reused.
   std::vector<std::pair<double, int>> open_;
 };
 
