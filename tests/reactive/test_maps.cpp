@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <set>
 #include <utility>
 
 #include "fsnav/reactive_base/grid.hpp"
@@ -115,6 +116,27 @@ struct ReferenceView {
   std::vector<VisibleCell> visible;
 };
 
+// scan_depth's obstacle points against the reference's: the same distinct points in the same
+// order of first appearance (what the map's integration reads: a point marks its cell once),
+// and no point the reference does not have.
+::testing::AssertionResult same_obstacle_points(const std::vector<Eigen::Vector2d>& got,
+                                                const std::vector<Eigen::Vector2d>& want) {
+  const auto firsts = [](const std::vector<Eigen::Vector2d>& points) {
+    std::vector<Eigen::Vector2d> out;
+    std::set<std::pair<double, double>> seen;
+    for (const Eigen::Vector2d& p : points)
+      if (seen.emplace(p.x(), p.y()).second) out.push_back(p);
+    return out;
+  };
+  if (firsts(got) != firsts(want)) return ::testing::AssertionFailure() << "not the same points in the same order";
+  size_t j = 0;  // got is a subsequence of want
+  for (const Eigen::Vector2d& p : got) {
+    while (j < want.size() && want[j] != p) ++j;
+    if (j++ == want.size()) return ::testing::AssertionFailure() << "a point out of the reference's order";
+  }
+  return ::testing::AssertionSuccess() << got.size() << " of " << want.size() << " points";
+}
+
 ReferenceView reference_view(const CameraModel& camera, const std::vector<uint16_t>& depth_mm, const Pose3& pose,
                              const MapConfig& config, const ViewScan& scan, const GridTransform& t, int rows, int cols) {
   const int stride = config.depth_stride, bins = std::max(1, camera.width / stride);
@@ -173,7 +195,7 @@ TEST(ViewScan, SameViewAsTheDirectComputation) {
     const std::vector<VisibleCell> visible = visible_cells(scan, transform, 160, 160);
     const ReferenceView want = reference_view(camera, depth, pose, config, scan, transform, 160, 160);
     ASSERT_EQ(scan.reach_m, want.reach_m) << "pose " << k;
-    ASSERT_EQ(scan.obstacle_xy, want.obstacle_xy) << "pose " << k;
+    ASSERT_TRUE(same_obstacle_points(scan.obstacle_xy, want.obstacle_xy)) << "pose " << k;
     ASSERT_EQ(visible.size(), want.visible.size()) << "pose " << k;
     for (size_t i = 0; i < visible.size(); ++i) {
       const VisibleCell &a = visible[i], &b = want.visible[i];
@@ -235,11 +257,11 @@ TEST(ViewScan, ColumnBinsOfAnUntiltedCameraAreTheDirectComputations) {
       const ViewScan scan = scan_depth(camera, depth, pose, config);
       const ReferenceView want = reference_view(camera, depth, pose, config, scan, transform, 0, 0);
       ASSERT_EQ(scan.reach_m, want.reach_m) << "stride " << stride << " tilt " << tilt;
-      ASSERT_EQ(scan.obstacle_xy, want.obstacle_xy) << "stride " << stride << " tilt " << tilt;
+      ASSERT_TRUE(same_obstacle_points(scan.obstacle_xy, want.obstacle_xy)) << "stride " << stride << " tilt " << tilt;
       scan_depth(camera, depth, pose, config, reused);
       scan_depth(camera, depth, pose, config, reused);
       ASSERT_EQ(reused.reach_m, want.reach_m) << "stride " << stride << " tilt " << tilt;
-      ASSERT_EQ(reused.obstacle_xy, want.obstacle_xy) << "stride " << stride << " tilt " << tilt;
+      ASSERT_EQ(reused.obstacle_xy, scan.obstacle_xy) << "stride " << stride << " tilt " << tilt;
       ++frames;
     }
   }

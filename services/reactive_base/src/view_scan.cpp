@@ -165,12 +165,13 @@ ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_m
 namespace {
 // What a depth sample contributes in the plane: its world point's x and y, its direction in
 // the heading's frame (forward, left), its squared range and bearing bin, and its range once
-// it was needed; for the depth `mm`.
+// it was needed; for the depth `mm`. `listed`: the point is in the view's obstacle points.
 struct PlanarSample {
   uint16_t mm = 0;  // 0: none yet
   double x = 0, y = 0, forward = 0, left = 0, squared = 0;
   int bin = -1;
   std::optional<float> range;
+  bool listed = false;
 };
 }  // namespace
 
@@ -198,7 +199,8 @@ void scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, c
   const std::vector<int> column_bins = untilted_column_bins(camera, scan, pose, bins);
   // Untilted, a sample's row enters only its height (its forward is its depth, cos 0 = 1 and
   // sin 0 = 0 exactly): a sample with the depth of its column's last one (a wall's, mostly)
-  // has that one's x, y, direction, bin and range, the same values from the same operations.
+  // has that one's x, y, direction, bin and range, the same values from the same operations,
+  // and its obstacle point, if it has one, is that one's, listed once.
   const bool untilted = camera.tilt_rad == 0;
   const size_t columns = static_cast<size_t>((camera.width - stride / 2 + stride - 1) / stride);
   std::vector<PlanarSample> last_of_column(untilted ? columns : 0);
@@ -231,6 +233,7 @@ void scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, c
         if (s.bin == ViewScan::kUndecided) s.bin = scan.bin_of(std::atan2(s.left, s.forward));
         s.squared = s.forward * s.forward + s.left * s.left;
         s.range.reset();
+        s.listed = false;
       }
       const int bin = s.bin;
       if (bin < 0) continue;
@@ -243,7 +246,10 @@ void scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, c
         farthest_return[bin] = std::max(farthest_return[bin], *s.range);
         if (obstacle) nearest_obstacle[bin] = std::min(nearest_obstacle[bin], *s.range);
       }
-      if (obstacle) scan.obstacle_xy.emplace_back(s.x, s.y);
+      if (obstacle && !s.listed) {
+        scan.obstacle_xy.emplace_back(s.x, s.y);
+        s.listed = true;
+      }
     }
   }
   for (int b = 0; b < bins; ++b) scan.reach_m[b] = std::min(farthest_return[b], nearest_obstacle[b]);

@@ -91,7 +91,9 @@ struct ViewScan {
   double bin_cx = 0;
   double bin_fx = 0;
   std::vector<float> reach_m;                 // per bearing bin: free up to here, occluded beyond
-  std::vector<Eigen::Vector2d> obstacle_xy;   // points in the obstacle height band
+  // Points in the obstacle height band, in the order of the samples; a point that samples
+  // further down its column repeat exactly (a wall seen at one depth) is listed once.
+  std::vector<Eigen::Vector2d> obstacle_xy;
 
   int bins() const { return static_cast<int>(reach_m.size()); }
   // Bin of a bearing relative to the heading, or -1 outside the field of view.
