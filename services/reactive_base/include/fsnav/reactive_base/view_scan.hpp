@@ -26,13 +26,41 @@ Eigen::Vector3d back_project(const CameraModel& camera, const Pose3& pose, doubl
 class BackProjection {
  public:
   BackProjection(const CameraModel& camera, const Pose3& pose);
-  Eigen::Vector3d operator()(double u, double v, double depth_m) const;
+  Eigen::Vector3d operator()(double u, double v, double depth_m) const {
+    return at(column_slope(u), row_slope(v), depth_m);
+  }
+  // The same in two steps: a pixel's offsets from the optical axis per metre of depth,
+  // (u − cx)/fx and (v − cy)/fy (once per column and per row of a view), then its point at a
+  // depth, or that point's z alone.
+  double column_slope(double u) const { return (u - camera_.cx) / camera_.fx; }
+  double row_slope(double v) const { return (v - camera_.cy) / camera_.fy; }
+  Eigen::Vector3d at(double column_slope, double row_slope, double depth_m) const;
+  double height_at(double row_slope, double depth_m) const;
 
  private:
   const CameraModel& camera_;
   const Pose3& pose_;
   double cos_tilt_, sin_tilt_, cos_yaw_, sin_yaw_;
 };
+
+// Inline: scan_depth calls these for every depth sample.
+inline Eigen::Vector3d BackProjection::at(double column_slope, double row_slope, double depth_m) const {
+  // Camera frame: x right, y down, z forward; tilt rotates it about x (positive looks up).
+  const double cam_x = column_slope * depth_m;
+  const double cam_y = row_slope * depth_m;
+  const double cam_z = depth_m;
+  const double forward = cam_z * cos_tilt_ + cam_y * sin_tilt_;
+  const double left = -cam_x;
+  return {pose_.x + forward * cos_yaw_ - left * sin_yaw_, pose_.y + forward * sin_yaw_ + left * cos_yaw_,
+          height_at(row_slope, depth_m)};
+}
+
+inline double BackProjection::height_at(double row_slope, double depth_m) const {
+  const double cam_y = row_slope * depth_m;
+  const double cam_z = depth_m;
+  const double up = -cam_y * cos_tilt_ + cam_z * sin_tilt_;
+  return camera_.height_m + up;
+}
 
 // Where a world point (z above the floor) lands in the image: its pixel and its planar depth.
 struct ImagePoint {
@@ -63,7 +91,9 @@ struct ViewScan {
   double bin_cx = 0;
   double bin_fx = 0;
   std::vector<float> reach_m;                 // per bearing bin: free up to here, occluded beyond
-  std::vector<Eigen::Vector2d> obstacle_xy;   // points in the obstacle height band
+  // Points in the obstacle height band, in the order of the samples; a point that samples
+  // further down its column repeat exactly (a wall seen at one depth) is listed once.
+  std::vector<Eigen::Vector2d> obstacle_xy;
 
   int bins() const { return static_cast<int>(reach_m.size()); }
   // Bin of a bearing relative to the heading, or -1 outside the field of view.
@@ -73,6 +103,8 @@ struct ViewScan {
   // a bin's edge or of the field of view's (far wider than the rounding of atan2, tan and the
   // heading's subtraction) the answer is kUndecided, and the caller takes bin_of of its bearing.
   static constexpr int kUndecided = -2;
+  // Its margins: of a bin's edge, in bins, and of the field of view's, relative on the tangent.
+  static constexpr double kColumnMargin = 1e-6, kEdgeMargin = 1e-9;
   int clear_bin_of(double forward, double left) const;
 };
 
@@ -85,6 +117,9 @@ float float_length(double squared, double a, double b);
 // Depth in millimetres (0 = no return) seen from `pose`. The caller validated the view.
 ViewScan scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, const Pose3& pose,
                     const MapConfig& config);
+// The same into `scan`, whose buffers (a step's some 10 000 obstacle points) are reused.
+void scan_depth(const CameraModel& camera, std::span<const uint16_t> depth_mm, const Pose3& pose,
+                const MapConfig& config, ViewScan& scan);
 
 struct VisibleCell {
   Cell cell;
