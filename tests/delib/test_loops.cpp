@@ -191,6 +191,23 @@ TEST_F(Loops, RequestImagesRoundSendsTheRecalledKeyframes) {
   EXPECT_NE(text(second).find("B, each labelled"), std::string::npos) << text(second);
 }
 
+// A model that sees nothing favouring any candidate leaves the frontier to the base: declined,
+// no persistent target, at whichever round it says so.
+TEST_F(Loops, NoPreferenceLeavesTheFrontierToTheBase) {
+  model_.replies.push_back(json_reply(R"({"decision":"request_images","candidates":["A","B"]})"));
+  model_.replies.push_back(json_reply(R"({"decision":"no_preference","reason":"both views show plain walls"})"));
+  const Decision d = deliberator().handle(*trigger(fsnav_msg_TRIGGER_DISTANT_FRONTIER, 30));
+  EXPECT_EQ(d.kind, fsnav_msg_COMMAND_NONE);
+  EXPECT_EQ(d.fallback, fsnav_msg_FALLBACK_DECLINED);
+  EXPECT_NE(d.rationale.find("no preference: both views show plain walls"), std::string::npos) << d.rationale;
+  EXPECT_EQ(d.tally.calls, 2u);
+  EXPECT_EQ(d.tally.image_calls, 1u);
+
+  model_.replies.push_back(json_reply(R"({"decision":"no_preference"})"));
+  EXPECT_EQ(deliberator().handle(*trigger(fsnav_msg_TRIGGER_DISTANT_FRONTIER, 30)).fallback, fsnav_msg_FALLBACK_DECLINED)
+      << "in the text round too";
+}
+
 TEST_F(Loops, BudgetRefusalMidLoopFallsBackToTheBase) {
   model_.replies.push_back(json_reply(R"({"decision":"request_images","candidates":["A","B"]})"));
   model_.replies.push_back(refusal(vlm::REFUSAL_IMAGE_BUDGET));

@@ -53,6 +53,7 @@ TEST(ReplySchemas, AcceptTheDocumentedExamples) {
   auto ok = [](Task task, const char* text) { return !check_task_reply(task, nlohmann::json::parse(text)); };
   EXPECT_TRUE(ok(TASK_FRONTIER_CHOICE, R"({"decision":"commit","choice":"B","reason":"..."})"));
   EXPECT_TRUE(ok(TASK_FRONTIER_CHOICE, R"({"decision":"request_images","candidates":["B","C"]})"));
+  EXPECT_TRUE(ok(TASK_FRONTIER_CHOICE, R"({"decision":"no_preference"})"));
   EXPECT_TRUE(ok(TASK_VERIFY, R"({"is_target": true, "confidence": 0.8})"));
   EXPECT_TRUE(ok(TASK_ESCAPE_HEADING, R"({"heading_deg": 90, "reason": "..."})"));
   EXPECT_TRUE(ok(TASK_RESCAN, R"({"found": true, "view": 3, "reason": "..."})"));
@@ -68,7 +69,7 @@ TEST(ReplySchemas, RejectWrongShapesNamingTheField) {
   EXPECT_EQ(error(TASK_FRONTIER_CHOICE, R"({"decision":"request_images","candidates":["A","B","C"]})"),
             "$.candidates: more than 2 items");
   EXPECT_EQ(error(TASK_FRONTIER_CHOICE, R"({"decision":"maybe"})"),
-            "$.decision: \"maybe\" is not one of [\"commit\",\"request_images\"]");
+            "$.decision: \"maybe\" is not one of [\"commit\",\"request_images\",\"no_preference\"]");
   EXPECT_EQ(error(TASK_VERIFY, R"({"is_target": "yes", "confidence": 0.8})"), "$.is_target: expected boolean, got string");
   EXPECT_EQ(error(TASK_VERIFY, R"({"is_target": true, "confidence": 1.5})"), "$.confidence: 1.5 is above the maximum 1");
   EXPECT_EQ(error(TASK_ESCAPE_HEADING, R"({"heading_deg": 270})"), "$.heading_deg: 270 is above the maximum 180");

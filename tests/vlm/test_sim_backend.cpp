@@ -5,6 +5,7 @@
 
 #include "fsnav/vlm_proxy/sim_backend.hpp"
 #include "fsnav/vlm_reply/parser.hpp"
+#include "fsnav/vlm_reply/schemas.hpp"
 
 using namespace fsnav::vlm;
 using namespace fsnav::vlm_proxy;
@@ -130,10 +131,31 @@ TEST(SimBackend, ImageRoundIsAsGoodAsWhatTheViewCovers) {
   add_view(covering, "candidate A", 0.0, 0.0, 0.0);  // looks along +x: covers both points
   EXPECT_EQ(answer(sim, covering)["choice"], "B");
 
-  // A view that looks away covers nothing: the model has only the (uninformative) text.
+  // A view that looks away covers nothing: the model has only the (uninformative) text, and
+  // says it has no preference rather than guessing.
   auto away = frontier_request({{"A", 1.0, "a hallway"}, {"B", 2.0, "a corridor"}});
   add_view(away, "candidate A", 0.0, 0.0, 3.14159);
-  EXPECT_EQ(answer(sim, away)["choice"], "A");
+  EXPECT_EQ(answer(sim, away)["decision"], "no_preference");
+}
+
+// Views that show no way to the goal set no candidate apart, shown or not: a guess would send
+// the robot to a frontier nothing speaks for.
+TEST(SimBackend, ImageRoundWithNothingTowardTheGoalHasNoPreference) {
+  auto oracle = std::make_shared<FakeOracle>();
+  oracle->behind[{1.0, 0.0}] = within(false, false);
+  oracle->behind[{2.0, 0.0}] = within(false, false);
+  oracle->behind[{3.0, 0.0}] = within(false, false);
+  SimBackend sim(perfect(), oracle);
+  auto request = frontier_request({{"A", 1.0, "a hallway"}, {"B", 2.0, "a corridor"}, {"C", 3.0, "a hallway"}});
+  add_view(request, "candidate A", 0.0, 0.0, 0.0);
+  add_view(request, "candidate B", 0.0, 0.0, 0.0);
+  const auto reply = answer(sim, request);
+  EXPECT_EQ(reply["decision"], "no_preference");
+  EXPECT_FALSE(reply.contains("choice"));
+  EXPECT_FALSE(fsnav::vlm_reply::check_task_reply(TASK_FRONTIER_CHOICE, reply)) << "a reply the proxy accepts";
+
+  oracle->behind[{3.0, 0.0}] = within(false, true);  // C's region holds the goal, and the view shows it
+  EXPECT_EQ(answer(sim, request)["choice"], "C");
 }
 
 // The evidence is what the image shows: a candidate behind a wall gets no credit from a view

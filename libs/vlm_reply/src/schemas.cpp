@@ -31,6 +31,7 @@ std::optional<std::string> check_conditions(vlm::Task task, const nlohmann::json
         if (auto e = required_when(r, "choice", "decision is \"commit\"")) return e;
         return non_empty(r, "choice", "a non-empty candidate label");
       }
+      if (r["decision"] == "no_preference") return std::nullopt;
       return required_when(r, "candidates", "decision is \"request_images\"");
     case vlm::TASK_RESCAN:
       return r["found"].get<bool>() ? required_when(r, "view", "found is true") : std::nullopt;

@@ -48,12 +48,14 @@ Commit {"decision": "commit", "choice": "<letter>"} or ask to see at most {{max_
 Rooms where a {{goal}} is usually found: {{affinities}}.
 Candidates:
 {{candidates}}
-The images are remembered views towards candidates {{requested}}. Reply {"decision": "commit", "choice": "<letter>"}.
+The images are remembered views towards candidates {{requested}}. Reply {"decision": "commit", "choice": "<letter>"},
+or {"decision": "no_preference"} when no candidate looks more promising than the others.
 ## one_shot
 Rooms where a {{goal}} is usually found: {{affinities}}.
 Candidates:
 {{candidates}}
-The images are remembered views towards the candidates. Reply {"decision": "commit", "choice": "<letter>"}.
+The images are remembered views towards the candidates. Reply {"decision": "commit", "choice": "<letter>"},
+or {"decision": "no_preference"} when no candidate looks more promising than the others.
 )";
 
 constexpr const char* kRescan = R"(---

@@ -153,6 +153,13 @@ Decision read_commit(Decision decision, const LoopContext& loop, const std::vect
   return commit(decision, loop, *chosen, reply.value("reason", ""));
 }
 
+// The model saw nothing that favours a candidate: the base keeps the frontier it chose. A guess
+// among cue-less frontiers sent robots across the floor past the near ones the base would
+// finish first (docs/slow_layer.md, "No preference").
+Decision keep_base_choice(Decision decision, const nlohmann::json& reply) {
+  return fallback(decision, fsnav_msg_FALLBACK_DECLINED, "no preference: " + reply.value("reason", std::string()));
+}
+
 Decision one_shot(const LoopContext& loop, const std::vector<Candidate>& candidates, Decision decision) {
   vlm::CompleteRequest request = base_request(loop, candidates);
   std::vector<const Candidate*> all;
@@ -166,6 +173,7 @@ Decision one_shot(const LoopContext& loop, const std::vector<Candidate>& candida
   add_text(request, fill_prompt(loop.skill.prompt("one_shot"), values));
   const slow::CallOutcome outcome = loop.call(request, decision);
   if (!outcome.ok()) return fallback(decision, outcome.cause, outcome.detail);
+  if (outcome.reply["decision"] == "no_preference") return keep_base_choice(decision, outcome.reply);
   if (outcome.reply["decision"] != "commit") {
     return fallback(decision, fsnav_msg_FALLBACK_DECLINED, "one-shot reply did not commit");
   }
@@ -202,6 +210,7 @@ Decision run_distant_frontier(const LoopContext& loop) {
     const slow::CallOutcome outcome = loop.call(request, decision);
     if (!outcome.ok()) return fallback(decision, outcome.cause, outcome.detail);
     if (outcome.reply["decision"] == "commit") return read_commit(decision, loop, *candidates, outcome.reply);
+    if (outcome.reply["decision"] == "no_preference") return keep_base_choice(decision, outcome.reply);
 
     requested.clear();
     for (const auto& label : outcome.reply.value("candidates", nlohmann::json::array())) {

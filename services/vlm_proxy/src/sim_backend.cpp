@@ -224,8 +224,12 @@ SimBackend::Answer SimBackend::frontier_choice(const vlm::CompleteRequest& reque
     }
     if (score > best_score) best = i, best_score = score;
   }
-  return commit(cands[best].label(), best_score >= 1.0 ? "the view shows the way to the goal"
-                                                       : "nothing better is visible");
+  // Nothing read as leading to the goal: the views and descriptions do not set any candidate
+  // apart, and the model says so rather than guessing (the skill's no_preference).
+  if (best_score < 1.0) {
+    return {{{"decision", "no_preference"}, {"reason", "no view or description favours a candidate"}}, "", ""};
+  }
+  return commit(cands[best].label(), "the view shows the way to the goal");
 }
 
 SimBackend::Answer SimBackend::verify(const vlm::CompleteRequest& request, std::mt19937_64& rng,

@@ -5,6 +5,7 @@
 //
 //   frontier choice  {"decision":"commit","choice":"B","reason":"..."}
 //                    {"decision":"request_images","candidates":["B","C"]}   (1–2 labels)
+//                    {"decision":"no_preference"}    (no candidate stands out: the base keeps its own)
 //   verify           {"is_target": true, "confidence": 0.8}                 (confidence in [0, 1])
 //   escape heading   {"heading_deg": 90, "reason": "..."}   relative to the robot's heading,
 //                                                           counter-clockwise, (-180, 180]
