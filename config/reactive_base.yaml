@@ -5,7 +5,8 @@ map:
   depth_stride: 4             # mapping reads every 4th pixel (160×120 of 640×480)
   obstacle_min_height_m: 0.15 # points above the floor by more than this are obstacles ...
   obstacle_max_height_m: 1.6  # ... up to this height (the robot passes under higher geometry)
-  agent_radius_m: 0.18        # inflation radius of the planner
+  agent_radius_m: 0.18        # the body: the sim's navigable mask keeps its centre this far from walls and furniture
+  inflation_margin_m: 0.0     # the planner's costly band reaches agent_radius_m + this (docs/reactive_base.md)
   mark_collisions: true       # a blocked forward move marks a segment just ahead an obstacle (what depth missed) ...
   collision_mark_half_width_m: 0.09  # ... this far to each side of the heading (half the radius: less than a door's clearance)
 objects:

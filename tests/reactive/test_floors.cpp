@@ -105,6 +105,24 @@ TEST(ReactiveBase, AWrongFloorIndexChangesNoDecision) {
 // A floor with frontiers left and area still coming in stalls once a window of steps shows no
 // frontier with a cue of the goal; not before a full window on the floor, not while one
 // frontier scores at the no-cue level's threshold, and not once every known floor is visited.
+// The planner's costly band is the body's radius plus the margin for sideways drift, and a
+// floor's map is built with it.
+TEST(FloorState, ThePlannersBandIsTheBodyPlusTheInflationMargin) {
+  ReactiveConfig config;
+  config.map.agent_radius_m = 0.18;
+  const GridTransform transform{0, 0, 0.05};
+  const Cell wall{100, 100};
+  const Cell at_0_25_m{100, 105};
+  for (const double margin : {0.0, 0.1}) {
+    config.map.inflation_margin_m = margin;
+    EXPECT_DOUBLE_EQ(config.map.inflation_radius_m(), 0.18 + margin);
+    FloorState floor(0, transform, 200, config);
+    floor.occupancy.mark_obstacle(wall);
+    EXPECT_TRUE(floor.occupancy.inflated(Cell{100, 103})) << "0.15 m off, margin " << margin;
+    EXPECT_EQ(floor.occupancy.inflated(at_0_25_m), margin > 0) << "0.25 m off, margin " << margin;
+  }
+}
+
 TEST(FloorStall, AFloorStallsByGainOrByValueAfterAFullWindow) {
   TriggerConfig t = testing::shipped_config().triggers;
   t.floor_stall_value_below = 0.18;  // the rule's candidate value (off as shipped)

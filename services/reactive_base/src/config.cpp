@@ -5,7 +5,7 @@ namespace {
 
 MapConfig load_map(const Config& c) {
   c.expect_only({"resolution_m", "size_m", "depth_stride", "obstacle_min_height_m", "obstacle_max_height_m",
-                 "agent_radius_m", "mark_collisions", "collision_mark_half_width_m"});
+                 "agent_radius_m", "inflation_margin_m", "mark_collisions", "collision_mark_half_width_m"});
   MapConfig m;
   m.resolution_m = c.get_double("resolution_m", 0.01, 0.5);
   m.size_m = c.get_double("size_m", 5, 400);
@@ -13,6 +13,7 @@ MapConfig load_map(const Config& c) {
   m.obstacle_min_height_m = c.get_double("obstacle_min_height_m", 0.01, 1.0);
   m.obstacle_max_height_m = c.get_double("obstacle_max_height_m", m.obstacle_min_height_m + 0.01, 5.0);
   m.agent_radius_m = c.get_double("agent_radius_m", 0.0, 1.0);
+  m.inflation_margin_m = c.get_double("inflation_margin_m", 0.0, 0.5);
   m.mark_collisions = c.get_bool("mark_collisions");
   m.collision_mark_half_width_m = c.get_double("collision_mark_half_width_m", 0.0, 1.0);
   return m;

@@ -17,6 +17,10 @@ struct MapConfig {
   double obstacle_min_height_m = 0.15;
   double obstacle_max_height_m = 1.6;
   double agent_radius_m = 0.18;
+  // The planner's costly band reaches this much past the body: a forward move holds a heading
+  // up to the follower's threshold off the path, so the body drifts sideways while it moves.
+  double inflation_margin_m = 0.0;
+  double inflation_radius_m() const { return agent_radius_m + inflation_margin_m; }
   // A forward move that collides marks the cell just ahead an obstacle: the depth misses what
   // is nearer than its minimum range (a door jamb passed closely), thin or transparent.
   bool mark_collisions = true;

@@ -37,7 +37,7 @@ enum class FloorStallCause {
 struct FloorState {
   FloorState(int index, const GridTransform& transform, int cells, const ReactiveConfig& config)
       : index(index),
-        occupancy(transform, cells, cells, config.map.agent_radius_m),
+        occupancy(transform, cells, cells, config.map.inflation_radius_m()),
         values(transform, cells, cells),
         goals(config.objects),
         stairs_seen(config.objects),
