@@ -150,6 +150,33 @@ TEST(OcclusionCheck, AKeyframeBehindAWallIsNotRecalledForAPointBeyondIt) {
   EXPECT_EQ(in_front.rung, RecallRung::ExactFootprint);
 }
 
+// A wall whose edge runs along the camera's axis: the left half of the view (+y) meets it
+// 2 m ahead, the right half sees nothing. The camera stands in the middle of a voxel across y
+// (y 5.1, voxels 0.2 m from 0), so the voxel holding the wall's edge reaches 0.1 m past it.
+KeyframeRecord facing_a_wall_edge() {
+  KeyframeRecord k = keyframe(1, 0, 1.0, 5.1, 0.0, 1);
+  const fsnav::testing::WallDepth view;
+  std::vector<uint16_t> depth = view.at(2.0);
+  for (int v = 0; v < view.height; ++v)
+    for (int u = view.width / 2; u < view.width; ++u) depth[static_cast<size_t>(v) * view.width + u] = 0;
+  k.depth = KeyframeDepth{view.width, view.height, view.fx(), view.fx(), view.cx(), view.cy(), 0.88, 0.0, depth};
+  return k;
+}
+
+// A point on the edge of the wall's shadow (where a frontier lies) is in view: the ray to it
+// passes the wall's edge 7 cm off, inside the edge's voxel. A point in the shadow is not.
+TEST(OcclusionCheck, APointOnTheEdgeOfAWallsShadowIsInView) {
+  MemoryConfig config = fixtures::small_config();
+  ASSERT_DOUBLE_EQ(config.map3d.resolution_m, 0.2) << "the geometry below assumes 0.2 m voxels";
+  CoordinateMemory memory(config);
+  ASSERT_FALSE(memory.add_keyframe(facing_a_wall_edge()));
+  ASSERT_FALSE(memory.add_observation(observation(0, 1, square(test_grid(), 2.0, 4.0, 5.2, 6.4), {{"kitchen", 1}})));
+  const Retrieval edge = memory.retrieve(at(4.0, 5.0));
+  ASSERT_EQ(edge.keyframes.size(), 1u) << "the shadow's edge is seen past the wall's edge";
+  EXPECT_EQ(edge.rung, RecallRung::ExactFootprint);
+  EXPECT_TRUE(memory.retrieve(at(4.0, 5.9)).keyframes.empty()) << "0.8 m into the shadow: the wall hides it";
+}
+
 TEST(OcclusionCheck, TheSameKeyframeIsRecalledWithTheCheckOff) {
   CoordinateMemory memory = memory_with_wall(false);
   const Retrieval beyond = memory.retrieve(at(4.5, 5.1));

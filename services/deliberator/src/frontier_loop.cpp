@@ -20,6 +20,7 @@ struct Candidate {
   fsnav_msg_FrontierInfo frontier;
   std::string description;
   std::optional<fsnav_msg_KeyframeRef> best_view;  // the top-ranked keyframe of its retrieval
+  std::string retrieval_note;                      // the memory's word on that retrieval (its rung, or why none)
 };
 
 std::string bearing_text(const fsnav_msg_Trigger& t, double x, double y) {
@@ -77,6 +78,7 @@ std::optional<std::vector<Candidate>> gather_candidates(const LoopContext& loop)
       memory_answered = true;
       memory = memory_text(loop, **reply);
       if ((*reply)->keyframes._length > 0) c.best_view = (*reply)->keyframes._buffer[0];
+      c.retrieval_note = (*reply)->message;
     }
     c.description = fmt::format("{:.1f} m away, {}; {}", f.distance_m, bearing_text(loop.trigger, f.x, f.y), memory);
     out.push_back(std::move(c));
@@ -111,19 +113,35 @@ const Candidate* find_label(const std::vector<Candidate>& candidates, const std:
   return nullptr;
 }
 
-// Recalls the best view of each candidate into the request; returns the labels shown.
-std::vector<std::string> attach_views(const LoopContext& loop, vlm::CompleteRequest& request,
-                                      const std::vector<const Candidate*>& wanted) {
-  std::vector<std::string> shown;
+struct AttachedViews {
+  std::vector<std::string> shown;  // the labels whose view went into the request
+  std::string missing;             // per label not shown, why (for the fallback's detail)
+};
+
+// Recalls the best view of each candidate into the request.
+AttachedViews attach_views(const LoopContext& loop, vlm::CompleteRequest& request,
+                           const std::vector<const Candidate*>& wanted) {
+  AttachedViews out;
+  auto miss = [&](const Candidate& c, const std::string& why) {
+    out.missing += (out.missing.empty() ? "" : "; ") + c.label + ": " + why;
+  };
   for (const Candidate* c : wanted) {
-    if (!c->best_view) continue;
+    if (!c->best_view) {
+      miss(*c, "no keyframe retrieved (" + c->retrieval_note + ")");
+      continue;
+    }
     auto view = loop.query_memory(fsnav_msg_MEMORY_RECALL_VIEW, loop.trigger.floor, c->frontier.x, c->frontier.y,
                                   c->best_view->keyframe_id, 1);
-    if (!view || (*view)->status != fsnav_msg_STATUS_OK || (*view)->jpeg._length == 0) continue;
-    add_image(request, jpeg_of(**view), "candidate " + c->label, loop.trigger.floor, c->best_view->pose);
-    shown.push_back(c->label);
+    if (!view) {
+      miss(*c, "the memory did not answer the recall");
+    } else if ((*view)->status != fsnav_msg_STATUS_OK || (*view)->jpeg._length == 0) {
+      miss(*c, fmt::format("keyframe {} recalled without an image ({})", c->best_view->keyframe_id, (*view)->message));
+    } else {
+      add_image(request, jpeg_of(**view), "candidate " + c->label, loop.trigger.floor, c->best_view->pose);
+      out.shown.push_back(c->label);
+    }
   }
-  return shown;
+  return out;
 }
 
 std::string joined(const std::vector<std::string>& labels) {
@@ -166,8 +184,10 @@ Decision one_shot(const LoopContext& loop, const std::vector<Candidate>& candida
   for (const auto& c : candidates) {
     if (static_cast<int>(all.size()) < loop.settings.frontier.one_shot_max_images) all.push_back(&c);
   }
-  const auto shown = attach_views(loop, request, all);
-  if (shown.empty()) return fallback(decision, fsnav_msg_FALLBACK_EMPTY_MEMORY, "no candidate has a recalled view");
+  const AttachedViews views = attach_views(loop, request, all);
+  if (views.shown.empty()) {
+    return fallback(decision, fsnav_msg_FALLBACK_EMPTY_MEMORY, "no candidate has a recalled view: " + views.missing);
+  }
   auto values = loop.prompt_values();
   values["candidates"] = candidates_text(candidates);
   add_text(request, fill_prompt(loop.skill.prompt("one_shot"), values));
@@ -200,11 +220,12 @@ Decision run_distant_frontier(const LoopContext& loop) {
     if (!requested.empty()) {
       std::vector<const Candidate*> wanted;
       for (const auto& label : requested) wanted.push_back(find_label(*candidates, label));
-      const auto shown = attach_views(loop, request, wanted);
-      if (shown.empty()) {
-        return fallback(decision, fsnav_msg_FALLBACK_EMPTY_MEMORY, "no view recalled for " + joined(requested));
+      const AttachedViews views = attach_views(loop, request, wanted);
+      if (views.shown.empty()) {
+        return fallback(decision, fsnav_msg_FALLBACK_EMPTY_MEMORY,
+                        "no view recalled for " + joined(requested) + ": " + views.missing);
       }
-      values["requested"] = joined(shown);
+      values["requested"] = joined(views.shown);
     }
     add_text(request, fill_prompt(loop.skill.prompt(requested.empty() ? "text_round" : "image_round"), values));
     const slow::CallOutcome outcome = loop.call(request, decision);

@@ -93,8 +93,23 @@ bool CoordinateMemory::sees(const KeyframeRecord& k, double x, double y) const {
   const RetrievalSettings& r = config_.retrieval;
   // A keyframe without depth has no known camera height: its ray runs level at the target's.
   const double camera_height = k.depth.empty() ? r.target_height_m : k.depth.camera_height_m;
-  return map_.line_of_sight(voxel_map::Point3{k.pose.x, k.pose.y, k.z + camera_height},
-                            voxel_map::Point3{x, y, k.z + r.target_height_m}, r.occlusion_tolerance_m);
+  const voxel_map::Point3 camera{k.pose.x, k.pose.y, k.z + camera_height};
+  const double target_z = k.z + r.target_height_m;
+  if (map_.line_of_sight(camera, voxel_map::Point3{x, y, target_z}, r.occlusion_tolerance_m)) return true;
+  // A surface marks its whole voxel, which reaches up to one voxel edge past it. A ray that
+  // passes an occluder's edge closer than that meets the voxel, and every ray to a point on the
+  // edge of the occluder's shadow does: a frontier is such a point. So the view also counts when
+  // it sees the point one voxel edge to either side across the ray; a wall that hides the point
+  // hides those too.
+  const double across_x = -(y - camera.y), across_y = x - camera.x;
+  const double length = std::hypot(across_x, across_y);
+  if (length <= 0) return false;
+  const double edge = map_.resolution_m();
+  for (const double side : {1.0, -1.0}) {
+    const voxel_map::Point3 beside{x + side * edge * across_x / length, y + side * edge * across_y / length, target_z};
+    if (map_.line_of_sight(camera, beside, r.occlusion_tolerance_m)) return true;
+  }
+  return false;
 }
 
 // Each floor's band of the map runs from its plane to the plane above (the top floor's is open
