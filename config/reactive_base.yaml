@@ -34,6 +34,8 @@ frontiers:
   cue_min_value: 0            # off. 0.18 (two noise SDs over the no-cue score 0.12): a lower value counts as 0.18, so
                               # frontiers without a cue rank by distance alone. Measured in session 14: reactive_only
                               # gains across floors, full loses (docs/reactive_base.md "Below the cue level")
+  walk_distance: false        # a frontier's distance: the walk over the map (free cells, unknown ones at the planner's
+                              # cost), not the straight line through walls (docs/reactive_base.md "Frontiers are ranked by the walk")
   match_radius_m: 1.0         # frontiers this close across steps are the same frontier
   reached_radius_m: 0.5
 planner:

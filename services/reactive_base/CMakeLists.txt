@@ -28,6 +28,7 @@ add_library(fsnav_reactive_base STATIC
   src/stair_axis.cpp
   src/stair_controller.cpp
   src/step_pairing.cpp
+  src/travel_distance.cpp
   src/target_suppression.cpp
   src/trigger_audit.cpp
   src/trigger_manager.cpp

@@ -138,8 +138,8 @@ void FloorMaps::update_frontiers(uint32_t keyframe_id, const TargetSuppression& 
   f.tracker.track(f.frontiers, keyframe_id);
   for (Frontier& fr : f.frontiers) {
     fr.value = f.values.mean_around(fr.waypoint.x(), fr.waypoint.y(), config_.frontiers.value_radius_m);
-    fr.distance_m = (fr.waypoint - robot_.position()).norm();
   }
+  measure_frontier_distances(f);
   std::erase_if(f.frontiers,
                 [&](const Frontier& fr) { return suppression.suppressed(fr.waypoint, floor_index_, robot_.step); });
   f.explored_history.push_back(f.occupancy.explored_m2());
@@ -147,6 +147,20 @@ void FloorMaps::update_frontiers(uint32_t keyframe_id, const TargetSuppression& 
     f.explored_history.pop_front();
   }
   if (!f.frontiers.empty()) f.exhausted = false;
+}
+
+void FloorMaps::measure_frontier_distances(FloorState& f) {
+  for (Frontier& fr : f.frontiers) fr.distance_m = (fr.waypoint - robot_.position()).norm();
+  if (!config_.frontiers.walk_distance || f.frontiers.empty()) return;
+  const OccupancyMap& map = f.occupancy;
+  // The planner's window: the explored area and a margin, where its paths run.
+  const CellBounds window = map.explored_bounds().grown(
+      static_cast<int>(config_.planner.search_margin_m / map.transform().resolution), map.rows(), map.cols());
+  travel_.compute(map, map.transform().world_to_cell(robot_.pose.x, robot_.pose.y), window,
+                  1.0 + config_.planner.unknown_cost);
+  for (Frontier& fr : f.frontiers) {
+    if (const auto walk = travel_.metres_to(fr.waypoint_cell)) fr.distance_m = *walk;
+  }
 }
 
 std::vector<FloorSummary> FloorMaps::floor_summaries() const {

@@ -16,6 +16,7 @@
 #include "fsnav/reactive_base/floor_state.hpp"
 #include "fsnav/reactive_base/robot_state.hpp"
 #include "fsnav/reactive_base/target_suppression.hpp"
+#include "fsnav/reactive_base/travel_distance.hpp"
 #include "fsnav/reactive_base/types.hpp"
 #include "fsnav/reactive_base/view_scan.hpp"
 
@@ -66,6 +67,9 @@ class FloorMaps {
   void record_passages(int from_floor, int to_floor);
   // The obstacle segment across `attempted_yaw` ahead of the robot; true when a cell changed.
   bool mark_blocked_heading(double attempted_yaw);
+  // Each frontier's distance from the robot: the walk over the map (frontiers.walk_distance)
+  // or the straight line; a frontier the walk cannot reach keeps the straight line.
+  void measure_frontier_distances(FloorState& f);
 
   const ReactiveConfig& config_;
   const RobotState& robot_;
@@ -74,6 +78,7 @@ class FloorMaps {
   FloorPlanes planes_;
   Eigen::Vector2d last_level_position_ = Eigen::Vector2d::Zero();  // where the robot last stood level on its floor
   ViewScan view_;  // the step's view, kept so that its buffers serve the next step's
+  TravelDistances travel_;  // the step's walk distances, its buffers kept likewise
 
   std::optional<uint64_t> last_collisions_;
   uint64_t mapped_collisions_ = 0;

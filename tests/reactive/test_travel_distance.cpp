@@ -1,0 +1,70 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fsnav/reactive_base/grid.hpp"
+#include "fsnav/reactive_base/occupancy_map.hpp"
+#include "fsnav/reactive_base/travel_distance.hpp"
+
+namespace fsnav::reactive_base {
+namespace {
+
+// A 5 m x 5 m map at 5 cm, all free, with walls drawn in.
+struct Room {
+  OccupancyMap map{GridTransform{0, 0, 0.05}, 100, 100, 0.18};
+  Room() {
+    for (int r = 0; r < 100; ++r)
+      for (int c = 0; c < 100; ++c) map.mark_free(Cell{r, c});
+  }
+  void wall_at_column(int col, int row_from, int row_to) {
+    for (int r = row_from; r <= row_to; ++r) map.mark_obstacle(Cell{r, col});
+  }
+  CellBounds everything() const { return CellBounds{0, 99, 0, 99}; }
+};
+
+TEST(TravelDistances, OverOpenFloorTheyAreTheStraightLine) {
+  Room room;
+  TravelDistances d;
+  d.compute(room.map, Cell{50, 10}, room.everything(), 4.0);
+  EXPECT_NEAR(*d.metres_to(Cell{50, 10}), 0.0, 1e-9);
+  EXPECT_NEAR(*d.metres_to(Cell{50, 70}), 3.0, 1e-9) << "60 straight cells";
+  // A diagonal: 40 diagonal cells = 2.83 m; the chamfer's 7/5 gives 2.80 (1 % short).
+  EXPECT_NEAR(*d.metres_to(Cell{90, 50}), 40 * 0.05 * std::sqrt(2.0), 0.05);
+}
+
+TEST(TravelDistances, AWallIsWalkedRound) {
+  Room room;
+  room.wall_at_column(50, 0, 80);  // a wall from the top edge to row 80: the way round is below it
+  TravelDistances d;
+  d.compute(room.map, Cell{40, 40}, room.everything(), 4.0);
+  const double across = *d.metres_to(Cell{40, 60});
+  // Straight: 1 m through the wall. Round its end at row 81 in 8-connected moves: twice 10
+  // diagonal and 31 straight cells, 2 x (10 x 1.4 + 31) x 0.05 = 4.5 m.
+  EXPECT_NEAR(across, 4.5, 1e-9);
+}
+
+TEST(TravelDistances, ACellWalledInIsNotReachedAndTheWindowBounds) {
+  Room room;
+  room.wall_at_column(50, 0, 99);  // wall to wall
+  TravelDistances d;
+  d.compute(room.map, Cell{40, 40}, room.everything(), 4.0);
+  EXPECT_FALSE(d.metres_to(Cell{40, 60}).has_value());
+  EXPECT_FALSE(d.metres_to(Cell{40, 120}).has_value()) << "outside the window";
+  d.compute(room.map, Cell{40, 40}, CellBounds{30, 50, 30, 49}, 4.0);
+  EXPECT_FALSE(d.metres_to(Cell{60, 40}).has_value()) << "outside the window: not reached";
+  EXPECT_NEAR(*d.metres_to(Cell{40, 45}), 0.25, 1e-9);
+  d.compute(room.map, Cell{10, 10}, CellBounds{30, 50, 30, 49}, 4.0);
+  EXPECT_FALSE(d.metres_to(Cell{40, 45}).has_value()) << "a start outside the window reaches nothing";
+}
+
+TEST(TravelDistances, UnknownCellsCostTheFactor) {
+  OccupancyMap map{GridTransform{0, 0, 0.05}, 100, 100, 0.18};  // all unknown
+  for (int c = 0; c <= 20; ++c) map.mark_free(Cell{50, c});     // 1 m of free floor, then unknown
+  TravelDistances d;
+  d.compute(map, Cell{50, 0}, CellBounds{0, 99, 0, 99}, 4.0);
+  EXPECT_NEAR(*d.metres_to(Cell{50, 20}), 1.0, 1e-9);
+  EXPECT_NEAR(*d.metres_to(Cell{50, 40}), 1.0 + 4.0 * 1.0, 1e-9) << "the unknown metre costs four";
+}
+
+}  // namespace
+}  // namespace fsnav::reactive_base
