@@ -6,7 +6,8 @@ map:
   obstacle_min_height_m: 0.15 # points above the floor by more than this are obstacles ...
   obstacle_max_height_m: 1.6  # ... up to this height (the robot passes under higher geometry)
   agent_radius_m: 0.18        # the body: the sim's navigable mask keeps its centre this far from walls and furniture
-  inflation_margin_m: 0.0     # the planner's costly band reaches agent_radius_m + this (docs/reactive_base.md)
+  inflation_margin_m: 0.08    # the planner's costly band reaches agent_radius_m + this: one forward move's sideways
+                              # drift at the turn threshold, 0.25 m x sin 0.31 (docs/reactive_base.md)
   mark_collisions: true       # a blocked forward move marks a segment just ahead an obstacle (what depth missed) ...
   collision_mark_half_width_m: 0.09  # ... this far to each side of the heading (half the radius: less than a door's clearance)
 objects:
@@ -31,9 +32,9 @@ frontiers:
   switch_margin: 0.05         # hysteresis against flip-flopping between frontiers
   distance_weight_per_m: 0.01 # utility = value - 0.01 per metre: a value gap within the no-cue noise (1 SD, 0.03) is
                               # worth 3 m of travel, a real cue (0.1 over the no-cue level) 10 m (docs/reactive_base.md)
-  cue_min_value: 0            # off. 0.18 (two noise SDs over the no-cue score 0.12): a lower value counts as 0.18, so
-                              # frontiers without a cue rank by distance alone. Measured in session 14: reactive_only
-                              # gains across floors, full loses (docs/reactive_base.md "Below the cue level")
+  cue_min_value: 0.18         # two noise SDs over the no-cue score 0.12: a lower value counts as 0.18, so frontiers
+                              # without a cue rank by distance alone (0: off). On since session 19, with the distant-
+                              # frontier model's no_preference (docs/reactive_base.md "Below the cue level")
   walk_distance: false        # a frontier's distance: the walk over the map (free cells, unknown ones at the planner's
                               # cost), not the straight line through walls (docs/reactive_base.md "Frontiers are ranked by the walk")
   match_radius_m: 1.0         # frontiers this close across steps are the same frontier

@@ -130,7 +130,7 @@ TEST(Frontiers, ValuesBelowTheCueLevelRankByDistanceAlone) {
 }
 
 TEST(Frontiers, TheCueLevelIsValidatedAtStart) {
-  const std::string error = testing::refusal_with("cue_min_value: 0 ", "cue_min_value: 1.5 ");
+  const std::string error = testing::refusal_with("cue_min_value: 0.18 ", "cue_min_value: 1.5 ");
   EXPECT_NE(error.find("frontiers.cue_min_value"), std::string::npos) << "accepted a level of 1.5: " << error;
 }
 
