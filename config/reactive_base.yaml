@@ -37,6 +37,7 @@ frontiers:
                               # frontier model's no_preference (docs/reactive_base.md "Below the cue level")
   walk_distance: false        # a frontier's distance: the walk over the map (free cells, unknown ones at the planner's
                               # cost), not the straight line through walls (docs/reactive_base.md "Frontiers are ranked by the walk")
+  walk_block_m: 0.2           # ... measured on 20 cm blocks (4 x 4 cells): a sixteenth of the work of the map's cells
   match_radius_m: 1.0         # frontiers this close across steps are the same frontier
   reached_radius_m: 0.5
 planner:

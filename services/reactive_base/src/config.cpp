@@ -37,7 +37,7 @@ ObjectConfig load_objects(const Config& c) {
 
 FrontierConfig load_frontiers(const Config& c) {
   c.expect_only({"min_size_cells", "value_radius_m", "switch_margin", "distance_weight_per_m", "cue_min_value",
-                 "walk_distance", "match_radius_m", "reached_radius_m"});
+                 "walk_distance", "walk_block_m", "match_radius_m", "reached_radius_m"});
   FrontierConfig f;
   f.min_size_cells = c.get_int32("min_size_cells", 1, 10000);
   f.value_radius_m = c.get_double("value_radius_m", 0.0, 5.0);
@@ -45,6 +45,7 @@ FrontierConfig load_frontiers(const Config& c) {
   f.distance_weight_per_m = c.get_double("distance_weight_per_m", 0.0, 1.0);
   f.cue_min_value = c.get_double("cue_min_value", 0.0, 1.0);
   f.walk_distance = c.get_bool("walk_distance");
+  f.walk_block_m = c.get_double("walk_block_m", 0.01, 1.0);
   f.match_radius_m = c.get_double("match_radius_m", 0.05, 10.0);
   f.reached_radius_m = c.get_double("reached_radius_m", 0.05, 5.0);
   return f;

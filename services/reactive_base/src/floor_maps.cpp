@@ -156,8 +156,9 @@ void FloorMaps::measure_frontier_distances(FloorState& f) {
   // The planner's window: the explored area and a margin, where its paths run.
   const CellBounds window = map.explored_bounds().grown(
       static_cast<int>(config_.planner.search_margin_m / map.transform().resolution), map.rows(), map.cols());
+  const int block = std::max(1, static_cast<int>(std::lround(config_.frontiers.walk_block_m / map.transform().resolution)));
   travel_.compute(map, map.transform().world_to_cell(robot_.pose.x, robot_.pose.y), window,
-                  1.0 + config_.planner.unknown_cost);
+                  1.0 + config_.planner.unknown_cost, block);
   for (Frontier& fr : f.frontiers) {
     if (const auto walk = travel_.metres_to(fr.waypoint_cell)) fr.distance_m = *walk;
   }

@@ -46,6 +46,7 @@ struct FrontierConfig {
   double distance_weight_per_m = 0.0;  // utility = value - this x metres to the frontier
   double cue_min_value = 0.0;          // values below this count as this (no cue: rank by distance); 0: off
   bool walk_distance = false;          // distance = the walk over the map (TravelDistances), else the straight line
+  double walk_block_m = 0.2;           // the walk is measured on blocks this wide
   double match_radius_m = 1.0;     // frontiers this close across steps keep their id
   double reached_radius_m = 0.5;
 };

@@ -4,6 +4,11 @@
 // room, 2 m off through a wall and 10 m round by the door, ranked as near, and a robot sent
 // there passed nearer ones on its way and came back for them (docs/reactive_base.md,
 // "Frontiers are ranked by the walk").
+//
+// The walk is measured on blocks of `block` × `block` map cells (20 cm at 5 cm cells): at the
+// map's own cells it cost 4.4 ms a step on bench_reactive's floor, at blocks of 4 a sixteenth of
+// the cells. A block with an obstacle cell blocks, so a wall one cell thick still does; a block
+// with free cells and no obstacle is free; the rest is unknown.
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -14,22 +19,32 @@ namespace fsnav::reactive_base {
 
 class TravelDistances {
  public:
-  // Obstacles block; unknown cells cost `unknown_factor` times a free cell's length, as the
-  // planner weighs them (1 + planner.unknown_cost). Only cells within `window` are reached.
-  void compute(const OccupancyMap& map, const Cell& from, const CellBounds& window, double unknown_factor);
+  // Obstacles block; unknown blocks cost `unknown_factor` times a free block's length, as the
+  // planner weighs unknown cells (1 + planner.unknown_cost). Only blocks within `window` are
+  // reached. The robot's own block is the start whatever it holds.
+  void compute(const OccupancyMap& map, const Cell& from, const CellBounds& window, double unknown_factor, int block);
 
-  // Metres to `cell`, or nullopt when it is outside the window or cannot be reached.
+  // Metres to `cell`. A cell whose block blocks (a frontier beside a wall shares its block with
+  // the wall) is reached through its nearest reached neighbour block. Nullopt when neither its
+  // block nor a neighbour was reached, or it lies outside the window.
   std::optional<double> metres_to(const Cell& cell) const;
 
  private:
+  enum class BlockState : uint8_t { Unknown, Free, Blocked };
   // Chamfer steps: 5 per straight move and 7 per diagonal (7/5 = 1.4 for √2, 1 % off), so a
-  // bucket queue (Dial) orders the cells without a heap.
+  // bucket queue (Dial) orders the blocks without a heap.
   static constexpr uint32_t kStraight = 5, kDiagonal = 7;
   static constexpr uint32_t kUnreached = UINT32_MAX;
 
+  void classify_blocks(const OccupancyMap& map);
+  int index(int block_row, int block_col) const { return block_row * cols_ + block_col; }
+  uint32_t units_at(int block_row, int block_col) const;
+
   CellBounds window_;
+  int block_ = 1, rows_ = 0, cols_ = 0;  // the window in blocks
   double metres_per_unit_ = 0;
-  std::vector<uint32_t> units_;  // per window cell, row-major
+  std::vector<BlockState> state_;
+  std::vector<uint32_t> units_;
   std::vector<std::vector<int>> buckets_;
 };
 
