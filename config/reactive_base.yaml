@@ -35,8 +35,9 @@ frontiers:
   cue_min_value: 0.18         # two noise SDs over the no-cue score 0.12: a lower value counts as 0.18, so frontiers
                               # without a cue rank by distance alone (0: off). On since session 19, with the distant-
                               # frontier model's no_preference (docs/reactive_base.md "Below the cue level")
-  walk_distance: false        # a frontier's distance: the walk over the map (free cells, unknown ones at the planner's
-                              # cost), not the straight line through walls (docs/reactive_base.md "Frontiers are ranked by the walk")
+  walk_distance: true         # a frontier's distance: the walk over the map (free cells, unknown ones at the planner's
+                              # cost), not the straight line through walls; false: the straight line (docs/reactive_base.md
+                              # "Frontiers are ranked by the walk")
   walk_block_m: 0.2           # ... measured on 20 cm blocks (4 x 4 cells): a sixteenth of the work of the map's cells
   match_radius_m: 1.0         # frontiers this close across steps are the same frontier
   reached_radius_m: 0.5

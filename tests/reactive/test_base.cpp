@@ -72,7 +72,9 @@ TEST(ReactiveBase, ClosedLoopFindsTheGoalInTheOtherRoom) {
 // that show it; the real chair is in the other room. Returns the base's last decision.
 Decision run_with_look_alike(int period, Pose3& pose) {
   SyntheticWorld world = two_rooms();
-  const Box stool{2.4, 6.4, 2.8, 6.8, 0.5};
+  // Beside the way to the door, so that it stays in view while the robot leaves the room (in
+  // the room's far corner a robot that walks straight to the door saw it in too few frames).
+  const Box stool{3.2, 4.9, 3.6, 5.3, 0.5};
   world.add_box(stool);
   SyntheticWorld stool_only(8.0);  // what the detector boxes when it takes the stool for a chair
   stool_only.set_goal("chair", stool);

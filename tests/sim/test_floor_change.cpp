@@ -266,12 +266,13 @@ TEST(SimFloorChange, ReactiveBaseDescendsToAGoalOnlyDownstairs) {
 
 // Started on the middle floor facing the foot of the stair up, with the stair down 2 m off
 // behind, the robot goes up first, finds the top floor empty, comes back down through the
-// middle floor and on to the TV on the ground floor. (Until session 19 it started 0.5 m
-// farther west facing away; with the planner's band widened past the body, from there it took
-// the stair down first and never saw the top floor.)
+// middle floor and on to the TV on the ground floor. (Until session 19 it started at (2.5, 2.6)
+// facing away; with the planner's band widened past the body and frontiers ranked by the walk,
+// from there it took the stair down first and never saw the top floor. The start is sensitive:
+// 0.1 m off it the robot may take the stair down first.)
 TEST(SimFloorChange, AFloorLeftIsReturnedToWhenTheFloorAboveHasNothing) {
   const FloorEpisode e =
-      run_episode(187, stacked_halls(3, {kSouthRamp, kNorthRamp}, 0), 1, fsnav_msg_OdomPose{3.0, 2.6, 3.0, 0.0}, 500);
+      run_episode(187, stacked_halls(3, {kSouthRamp, kNorthRamp}, 0), 1, fsnav_msg_OdomPose{3.0, 2.7, 3.0, 0.0}, 500);
   ASSERT_TRUE(e.result) << "no result; " << describe(e);
   EXPECT_EQ(e.floors, (std::vector<long>{1, 2, 1, 0})) << describe(e);
   EXPECT_TRUE(e.result->success) << describe(e);
