@@ -7,16 +7,25 @@ namespace fsnav::reactive_base {
 
 void TravelDistances::classify_blocks(const OccupancyMap& map) {
   state_.assign(static_cast<size_t>(rows_) * cols_, BlockState::Unknown);
-  for (int r = window_.row_min; r <= window_.row_max; ++r) {
-    const int br = (r - window_.row_min) / block_;
-    for (int c = window_.col_min; c <= window_.col_max; ++c) {
-      BlockState& b = state_[static_cast<size_t>(index(br, (c - window_.col_min) / block_))];
-      const CellState s = map.state(Cell{r, c});
-      if (s == CellState::Obstacle) {
-        b = BlockState::Blocked;
-      } else if (s == CellState::Free && b == BlockState::Unknown) {
-        b = BlockState::Free;
+  const Grid<CellState>& cells = map.states();
+  // Block by block, its rows of cells in turn: no division per cell, and a block is done at its
+  // first obstacle.
+  for (int br = 0; br < rows_; ++br) {
+    const int r0 = window_.row_min + br * block_, r1 = std::min(r0 + block_, window_.row_max + 1);
+    for (int bc = 0; bc < cols_; ++bc) {
+      const int c0 = window_.col_min + bc * block_, c1 = std::min(c0 + block_, window_.col_max + 1);
+      BlockState b = BlockState::Unknown;
+      for (int r = r0; r < r1 && b != BlockState::Blocked; ++r) {
+        const CellState* row = &cells[Cell{r, 0}];
+        for (int c = c0; c < c1; ++c) {
+          if (row[c] == CellState::Obstacle) {
+            b = BlockState::Blocked;
+            break;
+          }
+          if (row[c] == CellState::Free) b = BlockState::Free;
+        }
       }
+      state_[static_cast<size_t>(index(br, bc))] = b;
     }
   }
 }
