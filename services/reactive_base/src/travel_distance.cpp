@@ -2,30 +2,39 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace fsnav::reactive_base {
+
+static_assert(sizeof(CellState) == 1 && static_cast<uint8_t>(CellState::Unknown) == 0 &&
+                  static_cast<uint8_t>(CellState::Free) == 1 && static_cast<uint8_t>(CellState::Obstacle) == 2,
+              "classify_blocks reads the states as the bytes 0, 1 and 2");
 
 void TravelDistances::classify_blocks(const OccupancyMap& map) {
   state_.assign(static_cast<size_t>(rows_) * cols_, BlockState::Unknown);
   const Grid<CellState>& cells = map.states();
   // Block by block, its rows of cells in turn: no division per cell, and a block is done at its
-  // first obstacle.
+  // first row with an obstacle.
   for (int br = 0; br < rows_; ++br) {
     const int r0 = window_.row_min + br * block_, r1 = std::min(r0 + block_, window_.row_max + 1);
     for (int bc = 0; bc < cols_; ++bc) {
       const int c0 = window_.col_min + bc * block_, c1 = std::min(c0 + block_, window_.col_max + 1);
-      BlockState b = BlockState::Unknown;
-      for (int r = r0; r < r1 && b != BlockState::Blocked; ++r) {
-        const CellState* row = &cells[Cell{r, 0}];
-        for (int c = c0; c < c1; ++c) {
-          if (row[c] == CellState::Obstacle) {
-            b = BlockState::Blocked;
-            break;
-          }
-          if (row[c] == CellState::Free) b = BlockState::Free;
+      // The states are the bytes 0 (unknown), 1 (free) and 2 (obstacle): OR-ing a block's bytes
+      // says whether it holds any free cell (bit 0) and any obstacle (bit 1), four cells a load.
+      uint32_t seen = 0;
+      for (int r = r0; r < r1 && !(seen & 0x02020202u); ++r) {
+        const auto* row = reinterpret_cast<const uint8_t*>(&cells[Cell{r, 0}]);
+        int c = c0;
+        for (; c + 4 <= c1; c += 4) {
+          uint32_t four;
+          std::memcpy(&four, row + c, sizeof four);
+          seen |= four;
         }
+        for (; c < c1; ++c) seen |= row[c];
       }
-      state_[static_cast<size_t>(index(br, bc))] = b;
+      state_[static_cast<size_t>(index(br, bc))] = (seen & 0x02020202u)   ? BlockState::Blocked
+                                                   : (seen & 0x01010101u) ? BlockState::Free
+                                                                          : BlockState::Unknown;
     }
   }
 }
@@ -45,16 +54,19 @@ void TravelDistances::compute(const OccupancyMap& map, const Cell& from, const C
   classify_blocks(map);
   const uint32_t unknown_straight = static_cast<uint32_t>(std::lround(kStraight * unknown_factor));
   const uint32_t unknown_diagonal = static_cast<uint32_t>(std::lround(kDiagonal * unknown_factor));
-  // Dial's algorithm: the costs are small integers, so a ring of max-cost + 1 buckets holds
-  // every open distance at once.
-  buckets_.resize(std::max(kDiagonal, unknown_diagonal) + 1);
+  // Dial's algorithm: the costs are small integers, so a ring of more than max-cost buckets
+  // holds every open distance at once; a power of two, so that the ring index is a mask.
+  size_t ring = 1;
+  while (ring <= std::max(kDiagonal, unknown_diagonal)) ring *= 2;
+  buckets_.resize(ring);
+  const size_t mask = ring - 1;
   for (auto& b : buckets_) b.clear();
   const int start = index((from.row - window.row_min) / block_, (from.col - window.col_min) / block_);
   units_[static_cast<size_t>(start)] = 0;
   buckets_[0].push_back(start);
   size_t open = 1;
   for (uint32_t d = 0; open > 0; ++d) {
-    std::vector<int>& bucket = buckets_[d % buckets_.size()];
+    std::vector<int>& bucket = buckets_[d & mask];
     // A block is expanded only from the bucket of its final distance; later copies are stale.
     while (!bucket.empty()) {
       const int i = bucket.back();
@@ -74,7 +86,7 @@ void TravelDistances::compute(const OccupancyMap& map, const Cell& from, const C
                                                          : (diagonal ? kDiagonal : kStraight);
           if (d + step < units_[static_cast<size_t>(j)]) {
             units_[static_cast<size_t>(j)] = d + step;
-            buckets_[(d + step) % buckets_.size()].push_back(j);
+            buckets_[(d + step) & mask].push_back(j);
             ++open;
           }
         }
