@@ -47,10 +47,7 @@ void TravelDistances::compute(const OccupancyMap& map, const Cell& from, const C
   cols_ = window.empty() ? 0 : (window.col_max - window.col_min) / block_ + 1;
   metres_per_unit_ = map.transform().resolution * block_ / kStraight;
   units_.assign(static_cast<size_t>(rows_) * cols_, kUnreached);
-  if (window.empty() || from.row < window.row_min || from.row > window.row_max || from.col < window.col_min ||
-      from.col > window.col_max) {
-    return;
-  }
+  if (!in_window(from)) return;
   classify_blocks(map);
   const uint32_t unknown_straight = static_cast<uint32_t>(std::lround(kStraight * unknown_factor));
   const uint32_t unknown_diagonal = static_cast<uint32_t>(std::lround(kDiagonal * unknown_factor));
@@ -101,10 +98,7 @@ uint32_t TravelDistances::units_at(int block_row, int block_col) const {
 }
 
 std::optional<double> TravelDistances::metres_to(const Cell& cell) const {
-  if (window_.empty() || cell.row < window_.row_min || cell.row > window_.row_max || cell.col < window_.col_min ||
-      cell.col > window_.col_max) {
-    return std::nullopt;
-  }
+  if (!in_window(cell)) return std::nullopt;
   const int br = (cell.row - window_.row_min) / block_, bc = (cell.col - window_.col_min) / block_;
   if (const uint32_t own = units_at(br, bc); own != kUnreached) return own * metres_per_unit_;
   uint32_t best = kUnreached;

@@ -38,6 +38,10 @@ class TravelDistances {
 
   void classify_blocks(const OccupancyMap& map);
   int index(int block_row, int block_col) const { return block_row * cols_ + block_col; }
+  bool in_window(const Cell& c) const {
+    return !window_.empty() && c.row >= window_.row_min && c.row <= window_.row_max && c.col >= window_.col_min &&
+           c.col <= window_.col_max;
+  }
   uint32_t units_at(int block_row, int block_col) const;
 
   CellBounds window_;
