@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "fsnav/reactive_base/grid.hpp"
 #include "fsnav/reactive_base/occupancy_map.hpp"
@@ -25,7 +26,7 @@ struct Room {
 TEST(TravelDistances, OverOpenFloorTheyAreTheStraightLine) {
   Room room;
   TravelDistances d;
-  d.compute(room.map, Cell{50, 10}, room.everything(), 4.0, 1);
+  d.compute(room.map, Cell{50, 10}, room.everything(), 4.0, 1, {Cell{50, 70}, Cell{90, 50}});
   EXPECT_NEAR(*d.metres_to(Cell{50, 10}), 0.0, 1e-9);
   EXPECT_NEAR(*d.metres_to(Cell{50, 70}), 3.0, 1e-9) << "60 straight cells";
   // A diagonal: 40 diagonal cells = 2.83 m; the chamfer's 7/5 gives 2.80 (1 % short).
@@ -36,7 +37,7 @@ TEST(TravelDistances, AWallIsWalkedRound) {
   Room room;
   room.wall_at_column(50, 0, 80);  // a wall from the top edge to row 80: the way round is below it
   TravelDistances d;
-  d.compute(room.map, Cell{40, 40}, room.everything(), 4.0, 1);
+  d.compute(room.map, Cell{40, 40}, room.everything(), 4.0, 1, {Cell{40, 60}});
   const double across = *d.metres_to(Cell{40, 60});
   // Straight: 1 m through the wall. Round its end at row 81 in 8-connected moves: twice 10
   // diagonal and 31 straight cells, 2 x (10 x 1.4 + 31) x 0.05 = 4.5 m.
@@ -47,13 +48,13 @@ TEST(TravelDistances, ACellWalledInIsNotReachedAndTheWindowBounds) {
   Room room;
   room.wall_at_column(50, 0, 99);  // wall to wall
   TravelDistances d;
-  d.compute(room.map, Cell{40, 40}, room.everything(), 4.0, 1);
+  d.compute(room.map, Cell{40, 40}, room.everything(), 4.0, 1, {Cell{40, 60}, Cell{40, 120}});
   EXPECT_FALSE(d.metres_to(Cell{40, 60}).has_value());
   EXPECT_FALSE(d.metres_to(Cell{40, 120}).has_value()) << "outside the window";
-  d.compute(room.map, Cell{40, 40}, CellBounds{30, 50, 30, 49}, 4.0, 1);
+  d.compute(room.map, Cell{40, 40}, CellBounds{30, 50, 30, 49}, 4.0, 1, {Cell{60, 40}, Cell{40, 45}});
   EXPECT_FALSE(d.metres_to(Cell{60, 40}).has_value()) << "outside the window: not reached";
   EXPECT_NEAR(*d.metres_to(Cell{40, 45}), 0.25, 1e-9);
-  d.compute(room.map, Cell{10, 10}, CellBounds{30, 50, 30, 49}, 4.0, 1);
+  d.compute(room.map, Cell{10, 10}, CellBounds{30, 50, 30, 49}, 4.0, 1, {Cell{40, 45}});
   EXPECT_FALSE(d.metres_to(Cell{40, 45}).has_value()) << "a start outside the window reaches nothing";
 }
 
@@ -61,7 +62,7 @@ TEST(TravelDistances, UnknownCellsCostTheFactor) {
   OccupancyMap map{GridTransform{0, 0, 0.05}, 100, 100, 0.18};  // all unknown
   for (int c = 0; c <= 20; ++c) map.mark_free(Cell{50, c});     // 1 m of free floor, then unknown
   TravelDistances d;
-  d.compute(map, Cell{50, 0}, CellBounds{0, 99, 0, 99}, 4.0, 1);
+  d.compute(map, Cell{50, 0}, CellBounds{0, 99, 0, 99}, 4.0, 1, {Cell{50, 20}, Cell{50, 40}});
   EXPECT_NEAR(*d.metres_to(Cell{50, 20}), 1.0, 1e-9);
   EXPECT_NEAR(*d.metres_to(Cell{50, 40}), 1.0 + 4.0 * 1.0, 1e-9) << "the unknown metre costs four";
 }
@@ -73,7 +74,7 @@ TEST(TravelDistances, OnBlocksAThinWallStillBlocksAndACellBesideItIsReached) {
   Room room;
   room.wall_at_column(50, 0, 80);
   TravelDistances d;
-  d.compute(room.map, Cell{40, 40}, room.everything(), 4.0, 4);
+  d.compute(room.map, Cell{40, 40}, room.everything(), 4.0, 4, {Cell{40, 44}, Cell{40, 60}, Cell{40, 49}});
   EXPECT_NEAR(*d.metres_to(Cell{40, 44}), 0.2, 1e-9) << "one block east";
   const double across = *d.metres_to(Cell{40, 60});
   EXPECT_GT(across, 4.0) << "round the wall's end, not through it";
@@ -81,8 +82,27 @@ TEST(TravelDistances, OnBlocksAThinWallStillBlocksAndACellBesideItIsReached) {
   const double beside_wall = *d.metres_to(Cell{40, 49});  // its block (columns 48-51) holds the wall
   EXPECT_NEAR(beside_wall, 0.4, 1e-9) << "reached from the block west of it, 0.2 m on";
   room.wall_at_column(50, 0, 99);
-  d.compute(room.map, Cell{40, 40}, room.everything(), 4.0, 4);
+  d.compute(room.map, Cell{40, 40}, room.everything(), 4.0, 4, {Cell{40, 60}});
   EXPECT_FALSE(d.metres_to(Cell{40, 60}).has_value()) << "wall to wall: the far side is not reached";
+}
+
+// The search ends at the farthest target: each target reads what the whole field says of it
+// (the field measured with every cell a target), and a cell beyond them reads as not walked.
+TEST(TravelDistances, TheSearchEndsAtTheFarthestTargetWithTheWholeFieldsDistances) {
+  Room room;
+  room.wall_at_column(50, 0, 80);
+  std::vector<Cell> every_cell;
+  for (int r = 0; r < 100; ++r)
+    for (int c = 0; c < 100; ++c) every_cell.push_back(Cell{r, c});
+  TravelDistances whole, bounded;
+  whole.compute(room.map, Cell{40, 40}, room.everything(), 4.0, 4, every_cell);
+  const std::vector<Cell> targets{Cell{40, 60}, Cell{40, 49}, Cell{20, 20}};
+  bounded.compute(room.map, Cell{40, 40}, room.everything(), 4.0, 4, targets);
+  for (const Cell& t : targets) EXPECT_EQ(*bounded.metres_to(t), *whole.metres_to(t)) << t.row << "," << t.col;
+  ASSERT_TRUE(whole.metres_to(Cell{0, 99}).has_value());
+  EXPECT_FALSE(bounded.metres_to(Cell{0, 99}).has_value()) << "beyond the farthest target: not walked";
+  bounded.compute(room.map, Cell{40, 40}, room.everything(), 4.0, 4, {});
+  EXPECT_FALSE(bounded.metres_to(Cell{40, 60}).has_value()) << "no target: nothing walked";
 }
 
 }  // namespace

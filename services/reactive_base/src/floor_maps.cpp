@@ -157,8 +157,10 @@ void FloorMaps::measure_frontier_distances(FloorState& f) {
   const CellBounds window = map.explored_bounds().grown(
       static_cast<int>(config_.planner.search_margin_m / map.transform().resolution), map.rows(), map.cols());
   const int block = std::max(1, static_cast<int>(std::lround(config_.frontiers.walk_block_m / map.transform().resolution)));
+  std::vector<Cell> waypoints;
+  for (const Frontier& fr : f.frontiers) waypoints.push_back(fr.waypoint_cell);
   travel_.compute(map, map.transform().world_to_cell(robot_.pose.x, robot_.pose.y), window,
-                  1.0 + config_.planner.unknown_cost, block);
+                  1.0 + config_.planner.unknown_cost, block, waypoints);
   for (Frontier& fr : f.frontiers) {
     if (const auto walk = travel_.metres_to(fr.waypoint_cell)) fr.distance_m = *walk;
   }

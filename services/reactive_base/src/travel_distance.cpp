@@ -39,16 +39,42 @@ void TravelDistances::classify_blocks(const OccupancyMap& map) {
   }
 }
 
+size_t TravelDistances::mark_targets(const std::vector<Cell>& targets) {
+  target_.assign(state_.size(), 0);
+  size_t marked = 0;
+  for (const Cell& t : targets) {
+    if (!in_window(t)) continue;
+    const int br = (t.row - window_.row_min) / block_, bc = (t.col - window_.col_min) / block_;
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        const int r = br + dr, c = bc + dc;
+        if (r < 0 || r >= rows_ || c < 0 || c >= cols_) continue;
+        const size_t i = static_cast<size_t>(index(r, c));
+        if (target_[i] || state_[i] == BlockState::Blocked) continue;
+        target_[i] = 1;
+        ++marked;
+      }
+    }
+  }
+  return marked;
+}
+
 void TravelDistances::compute(const OccupancyMap& map, const Cell& from, const CellBounds& window,
-                              double unknown_factor, int block) {
+                              double unknown_factor, int block, const std::vector<Cell>& targets) {
   window_ = window;
   block_ = std::max(1, block);
   rows_ = window.empty() ? 0 : (window.row_max - window.row_min) / block_ + 1;
   cols_ = window.empty() ? 0 : (window.col_max - window.col_min) / block_ + 1;
   metres_per_unit_ = map.transform().resolution * block_ / kStraight;
   units_.assign(static_cast<size_t>(rows_) * cols_, kUnreached);
+  horizon_ = kUnreached;
   if (!in_window(from)) return;
   classify_blocks(map);
+  size_t unsettled_targets = mark_targets(targets);
+  if (unsettled_targets == 0) {
+    horizon_ = 0;  // nothing to measure: not even the start is read
+    return;
+  }
   const uint32_t unknown_straight = static_cast<uint32_t>(std::lround(kStraight * unknown_factor));
   const uint32_t unknown_diagonal = static_cast<uint32_t>(std::lround(kDiagonal * unknown_factor));
   // Dial's algorithm: the costs are small integers, so a ring of more than max-cost buckets
@@ -70,6 +96,14 @@ void TravelDistances::compute(const OccupancyMap& map, const Cell& from, const C
       bucket.pop_back();
       --open;
       if (units_[static_cast<size_t>(i)] != d) continue;
+      // Settled: its distance is final. Once the last target block is, the rest cannot change them.
+      if (target_[static_cast<size_t>(i)]) {
+        target_[static_cast<size_t>(i)] = 0;
+        if (--unsettled_targets == 0) {
+          horizon_ = d;  // a block still open at d is final too: nothing left can lower it
+          return;
+        }
+      }
       const int r = i / cols_, c = i % cols_;
       for (int dr = -1; dr <= 1; ++dr) {
         for (int dc = -1; dc <= 1; ++dc) {
@@ -94,7 +128,8 @@ void TravelDistances::compute(const OccupancyMap& map, const Cell& from, const C
 
 uint32_t TravelDistances::units_at(int block_row, int block_col) const {
   if (block_row < 0 || block_row >= rows_ || block_col < 0 || block_col >= cols_) return kUnreached;
-  return units_[static_cast<size_t>(index(block_row, block_col))];
+  const uint32_t u = units_[static_cast<size_t>(index(block_row, block_col))];
+  return u <= horizon_ ? u : kUnreached;
 }
 
 std::optional<double> TravelDistances::metres_to(const Cell& cell) const {

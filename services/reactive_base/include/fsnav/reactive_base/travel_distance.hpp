@@ -21,12 +21,17 @@ class TravelDistances {
  public:
   // Obstacles block; unknown blocks cost `unknown_factor` times a free block's length, as the
   // planner weighs unknown cells (1 + planner.unknown_cost). Only blocks within `window` are
-  // reached. The robot's own block is the start whatever it holds.
-  void compute(const OccupancyMap& map, const Cell& from, const CellBounds& window, double unknown_factor, int block);
+  // reached. The robot's own block is the start whatever it holds. The search ends once every
+  // block that metres_to() reads for the `targets` is settled: what it says of them is what the
+  // whole field would say, and the blocks beyond the farthest target are not walked (docs/
+  // performance.md, "Session 20").
+  void compute(const OccupancyMap& map, const Cell& from, const CellBounds& window, double unknown_factor, int block,
+               const std::vector<Cell>& targets);
 
   // Metres to `cell`. A cell whose block blocks (a frontier beside a wall shares its block with
   // the wall) is reached through its nearest reached neighbour block. Nullopt when neither its
-  // block nor a neighbour was reached, or it lies outside the window.
+  // block nor a neighbour was reached, or it lies outside the window; and for a cell farther than
+  // the last target, which the search did not walk to.
   std::optional<double> metres_to(const Cell& cell) const;
 
  private:
@@ -37,11 +42,15 @@ class TravelDistances {
   static constexpr uint32_t kUnreached = UINT32_MAX;
 
   void classify_blocks(const OccupancyMap& map);
+  // Marks the blocks metres_to() reads for each target (its own, and its neighbours for when its
+  // own blocks); returns how many of them the search has to settle (the blocked ones it never does).
+  size_t mark_targets(const std::vector<Cell>& targets);
   int index(int block_row, int block_col) const { return block_row * cols_ + block_col; }
   bool in_window(const Cell& c) const {
     return !window_.empty() && c.row >= window_.row_min && c.row <= window_.row_max && c.col >= window_.col_min &&
            c.col <= window_.col_max;
   }
+  // A block's distance when it is final (settled before the search ended), else kUnreached.
   uint32_t units_at(int block_row, int block_col) const;
 
   CellBounds window_;
@@ -49,6 +58,8 @@ class TravelDistances {
   double metres_per_unit_ = 0;
   std::vector<BlockState> state_;
   std::vector<uint32_t> units_;
+  std::vector<uint8_t> target_;  // per block: 1 while a target block is not settled yet
+  uint32_t horizon_ = kUnreached;  // distances up to this are final: the bucket the search ended in
   std::vector<std::vector<int>> buckets_;
 };
 
