@@ -408,6 +408,7 @@ TEST(ReactiveBase, ContactStallGoesTierZeroThenEscalatesOnce) {
   EXPECT_EQ(e.base.counters().triggers, all_triggers);  // every published trigger is counted
 }
 
+// A target that is no frontier (the rescan's overlooked passage) is followed to its point.
 TEST(ReactiveBase, PersistentTargetIsFollowedUntilReached) {
   SyntheticWorld world(8.0);
   Episode e(world, Pose3{2, 4, 0, 0}, base_config(), chair_episode());
@@ -420,7 +421,7 @@ TEST(ReactiveBase, PersistentTargetIsFollowedUntilReached) {
   command.calls = 2;
   command.image_calls = 1;
   e.base.perceive(e.input());
-  e.base.apply_command(TriggerKind::DistantFrontier, command);
+  e.base.apply_command(TriggerKind::FrontierExhaustion, command);
   Decision d = e.base.decide();
   EXPECT_EQ(d.trace.mode, ControlMode::PersistentTarget);
   EXPECT_EQ(d.counters.calls, 2u);
@@ -444,6 +445,39 @@ SyntheticWorld three_rooms() {
   world.add_box(Box{0.0, 7.0, 6.0, 7.1, 2.5});
   world.add_box(Box{7.0, 7.0, 10.0, 7.1, 2.5});
   return world;
+}
+
+// The frontier the slow layer chose is pursued while it is a frontier: once the robot has seen
+// what lay behind it (no frontier is left there), the base chooses again, short of its point.
+TEST(ReactiveBase, AChosenFrontierIsPursuedUntilItIsExplored) {
+  SyntheticWorld world = three_rooms();
+  Episode e(world, Pose3{2, 2, 0, 0}, base_config(), chair_episode());
+  for (int i = 0; i < 12; ++i) e.apply(e.base.step(e.input()));  // the initial scan
+  e.base.perceive(e.input());
+  const auto& frontiers = e.base.current_floor().frontiers;
+  ASSERT_FALSE(frontiers.empty());
+  const Frontier chosen = *std::max_element(frontiers.begin(), frontiers.end(), [](const Frontier& a, const Frontier& b) {
+    return a.distance_m < b.distance_m;
+  });
+  DeliberatorCommand command;
+  command.kind = CommandKind::PersistentTarget;
+  command.target_x = chosen.waypoint.x();
+  command.target_y = chosen.waypoint.y();
+  command.validity_steps = 300;
+  e.base.apply_command(TriggerKind::DistantFrontier, command);
+  Decision d = e.base.decide();
+  ASSERT_EQ(d.trace.mode, ControlMode::PersistentTarget);
+  int steps = 0;
+  for (; steps < 300 && d.trace.mode == ControlMode::PersistentTarget; ++steps) {
+    e.apply(d);
+    d = e.base.step(e.input());
+  }
+  EXPECT_LT(steps, 300) << "still on the chosen frontier's point";
+  const double left_at = std::hypot(e.pose.x - chosen.waypoint.x(), e.pose.y - chosen.waypoint.y());
+  EXPECT_GT(left_at, base_config().frontiers.reached_radius_m) << "went all the way to its point";
+  for (const Frontier& f : e.base.current_floor().frontiers) {
+    EXPECT_GT((f.waypoint - chosen.waypoint).norm(), base_config().frontiers.match_radius_m) << "the frontier is still there";
+  }
 }
 
 TEST(ReactiveBase, EveryFrontierChoiceAsksTheDistanceGate) {

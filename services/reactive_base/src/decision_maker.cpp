@@ -177,12 +177,12 @@ std::optional<ActionKind> DecisionMaker::act_frontier(Eigen::Vector2d& target) {
   return std::nullopt;
 }
 
-void DecisionMaker::follow(const DeliberatorCommand& command) {
+void DecisionMaker::follow(const DeliberatorCommand& command, bool chosen_frontier) {
   switch (command.kind) {
     case CommandKind::PersistentTarget: {
       const Eigen::Vector2d target(command.target_x, command.target_y);
-      persistent_ =
-          PersistentTarget{target, command.target_floor, robot_.step + std::max<long>(1, command.validity_steps)};
+      persistent_ = PersistentTarget{target, command.target_floor,
+                                     robot_.step + std::max<long>(1, command.validity_steps), chosen_frontier};
       path_.reset();
       break;
     }
@@ -265,8 +265,19 @@ bool DecisionMaker::goal_known() const {
   return !goal_unreachable_ && maps_.here().goals.nearest_confirmed(robot_.pose.x, robot_.pose.y) != nullptr;
 }
 
+// A chosen frontier that is gone was explored (or suppressed): the choice is done. Pursued to
+// its point instead, it held the robot on its way for up to the command's validity, a quarter
+// of the steps spent on slow-layer targets (docs/reactive_base.md, "Deliberator targets").
 bool DecisionMaker::persistent_valid() const {
-  return persistent_ && persistent_->floor == maps_.index() && persistent_->until_step > robot_.step;
+  if (!persistent_ || persistent_->floor != maps_.index() || persistent_->until_step <= robot_.step) return false;
+  return !persistent_->chosen_frontier || frontier_at(persistent_->position);
+}
+
+bool DecisionMaker::frontier_at(const Eigen::Vector2d& position) const {
+  const auto& frontiers = maps_.here().frontiers;
+  return std::any_of(frontiers.begin(), frontiers.end(), [&](const Frontier& f) {
+    return (f.waypoint - position).norm() <= config_.frontiers.match_radius_m;
+  });
 }
 
 const Frontier* DecisionMaker::followed_frontier() const {

@@ -137,7 +137,7 @@ void ReactiveBase::apply_command(TriggerKind answered, const DeliberatorCommand&
     p_->suppression.lift_near(Eigen::Vector2d(command.target_x, command.target_y), p_->maps.index(),
                            p_->config.behaviour.suppress_radius_m);
   }
-  p_->decision.follow(command);
+  p_->decision.follow(command, answered == TriggerKind::DistantFrontier);
 }
 
 Decision ReactiveBase::decide() {

@@ -38,8 +38,10 @@ class DecisionMaker {
 
   // This step's action; remembered as the last action.
   Choice choose();
-  // The deliberator's command (not a fallback) becomes what the robot pursues.
-  void follow(const DeliberatorCommand& command);
+  // The deliberator's command (not a fallback) becomes what the robot pursues. A target that
+  // answers a frontier choice (`chosen_frontier`) is that frontier: it is pursued while the
+  // floor still has a frontier there.
+  void follow(const DeliberatorCommand& command, bool chosen_frontier = false);
   // Tier 0 of a stall: the pursued frontier is suppressed for a while and the path replanned.
   void give_up_target();
   // The base's own recovery: toward the most open heading not tried in this stall.
@@ -79,7 +81,10 @@ class DecisionMaker {
     Eigen::Vector2d position;
     int floor;
     long until_step;
+    bool chosen_frontier = false;  // done once no frontier of the floor is left there
   };
+  // A frontier of this floor within the frontiers' match radius of `position`: the same frontier.
+  bool frontier_at(const Eigen::Vector2d& position) const;
 
   const ReactiveConfig& config_;
   const RobotState& robot_;
