@@ -3,9 +3,11 @@
 #include <cmath>
 #include <vector>
 
+#include "fsnav/reactive_base/floor_maps.hpp"
 #include "fsnav/reactive_base/grid.hpp"
 #include "fsnav/reactive_base/occupancy_map.hpp"
 #include "fsnav/reactive_base/travel_distance.hpp"
+#include "shipped_config.hpp"
 
 namespace fsnav::reactive_base {
 namespace {
@@ -103,6 +105,39 @@ TEST(TravelDistances, TheSearchEndsAtTheFarthestTargetWithTheWholeFieldsDistance
   EXPECT_FALSE(bounded.metres_to(Cell{0, 99}).has_value()) << "beyond the farthest target: not walked";
   bounded.compute(room.map, Cell{40, 40}, room.everything(), 4.0, 4, {});
   EXPECT_FALSE(bounded.metres_to(Cell{40, 60}).has_value()) << "no target: nothing walked";
+}
+
+// The base's frontiers carry the walk (frontiers.walk_distance), not the straight line: a room
+// split by a wall with a gap at its far end, open to the unknown only beyond the wall. As
+// shipped the opening's frontier is the walk round the wall away; with the walk off, the
+// straight line through it.
+double distance_to_the_frontier_beyond_the_wall(bool walk) {
+  ReactiveConfig config = testing::shipped_config();
+  config.frontiers.walk_distance = walk;
+  RobotState robot;
+  robot.pose = Pose3{0.5, 0.5, 0, 0};
+  robot.have_pose = true;
+  FloorMaps maps(config, robot);
+  maps.update_floor(ActionKind::TurnLeft);
+  OccupancyMap& map = maps.here().occupancy;
+  const GridTransform& t = map.transform();
+  const auto cell = [&](double x, double y) { return t.world_to_cell(x, y); };
+  for (double x = 0.025; x < 2.0; x += 0.05)
+    for (double y = 0.025; y < 3.0; y += 0.05) map.mark_free(cell(x, y));
+  for (double y = -0.025; y < 3.05; y += 0.05) map.mark_obstacle(cell(-0.025, y));
+  for (double x = -0.025; x < 2.05; x += 0.05) map.mark_obstacle(cell(x, -0.025)), map.mark_obstacle(cell(x, 3.025));
+  for (double y = 1.2; y < 3.05; y += 0.05) map.mark_obstacle(cell(2.025, y));  // the east wall, open below y 1.2
+  for (double y = 0.0; y < 2.6; y += 0.05) map.mark_obstacle(cell(1.025, y));   // the splitting wall, a gap above
+  maps.update_frontiers(0, TargetSuppression{});
+  const auto& frontiers = maps.here().frontiers;
+  EXPECT_EQ(frontiers.size(), 1u);
+  return frontiers.empty() ? 0.0 : frontiers.front().distance_m;
+}
+
+TEST(TravelDistances, AreWhatTheBasesFrontiersAreRankedBy) {
+  const double straight = distance_to_the_frontier_beyond_the_wall(false);
+  EXPECT_NEAR(straight, 1.5, 0.3) << "the straight line through the wall";
+  EXPECT_GT(distance_to_the_frontier_beyond_the_wall(true), straight + 2.0) << "round by the gap";
 }
 
 }  // namespace
