@@ -44,7 +44,7 @@ size_t TravelDistances::mark_targets(const std::vector<Cell>& targets) {
   size_t marked = 0;
   for (const Cell& t : targets) {
     if (!in_window(t)) continue;
-    const int br = (t.row - window_.row_min) / block_, bc = (t.col - window_.col_min) / block_;
+    const auto [br, bc] = block_of(t);
     for (int dr = -1; dr <= 1; ++dr) {
       for (int dc = -1; dc <= 1; ++dc) {
         const int r = br + dr, c = bc + dc;
@@ -71,10 +71,7 @@ void TravelDistances::compute(const OccupancyMap& map, const Cell& from, const C
   if (!in_window(from)) return;
   classify_blocks(map);
   size_t unsettled_targets = mark_targets(targets);
-  if (unsettled_targets == 0) {
-    horizon_ = 0;  // nothing to measure: not even the start is read
-    return;
-  }
+  if (unsettled_targets == 0) return;  // nothing to measure: every block stays unreached
   const uint32_t unknown_straight = static_cast<uint32_t>(std::lround(kStraight * unknown_factor));
   const uint32_t unknown_diagonal = static_cast<uint32_t>(std::lround(kDiagonal * unknown_factor));
   // Dial's algorithm: the costs are small integers, so a ring of more than max-cost buckets
@@ -84,7 +81,8 @@ void TravelDistances::compute(const OccupancyMap& map, const Cell& from, const C
   buckets_.resize(ring);
   const size_t mask = ring - 1;
   for (auto& b : buckets_) b.clear();
-  const int start = index((from.row - window.row_min) / block_, (from.col - window.col_min) / block_);
+  const auto [start_row, start_col] = block_of(from);
+  const int start = index(start_row, start_col);
   units_[static_cast<size_t>(start)] = 0;
   buckets_[0].push_back(start);
   size_t open = 1;
@@ -134,7 +132,7 @@ uint32_t TravelDistances::units_at(int block_row, int block_col) const {
 
 std::optional<double> TravelDistances::metres_to(const Cell& cell) const {
   if (!in_window(cell)) return std::nullopt;
-  const int br = (cell.row - window_.row_min) / block_, bc = (cell.col - window_.col_min) / block_;
+  const auto [br, bc] = block_of(cell);
   if (const uint32_t own = units_at(br, bc); own != kUnreached) return own * metres_per_unit_;
   uint32_t best = kUnreached;
   for (int dr = -1; dr <= 1; ++dr) {

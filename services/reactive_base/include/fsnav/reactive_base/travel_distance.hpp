@@ -11,6 +11,7 @@
 // with free cells and no obstacle is free; the rest is unknown.
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "fsnav/reactive_base/occupancy_map.hpp"
@@ -46,6 +47,10 @@ class TravelDistances {
   // own blocks); returns how many of them the search has to settle (the blocked ones it never does).
   size_t mark_targets(const std::vector<Cell>& targets);
   int index(int block_row, int block_col) const { return block_row * cols_ + block_col; }
+  // The block (row, column) of a cell in the window.
+  std::pair<int, int> block_of(const Cell& c) const {
+    return {(c.row - window_.row_min) / block_, (c.col - window_.col_min) / block_};
+  }
   bool in_window(const Cell& c) const {
     return !window_.empty() && c.row >= window_.row_min && c.row <= window_.row_max && c.col >= window_.col_min &&
            c.col <= window_.col_max;
