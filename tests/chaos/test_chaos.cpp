@@ -39,16 +39,17 @@ class Chaos : public ChaosStack {
     return false;
   }
 
-  // Waits until the restarted `service` has seen the others again (the second "sees all"
-  // line of its log, which each start appends to): discovery is mutual, so they see it too.
+  // Waits until the restarted `service` has seen the others again: a "sees all" line after its
+  // last start line (each start appends to the log); discovery is mutual, so they see it too.
+  // Not "the second sees all": a service killed before it had seen everyone wrote only one.
   bool rediscovered(const std::string& service) {
     const fs::path log = dir_ / "logs" / (service + ".log");
     return fsnav::wait_until(
         [&] {
           launcher_->supervise();
           const std::string text = read_text(log);
-          const auto first = text.find("sees all ");
-          return first != std::string::npos && text.find("sees all ", first + 1) != std::string::npos;
+          const auto last_start = text.rfind(service + " started: pid ");
+          return last_start != std::string::npos && text.find("sees all ", last_start) != std::string::npos;
         },
         20000ms, 50ms);
   }
