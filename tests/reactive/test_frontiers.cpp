@@ -129,6 +129,30 @@ TEST(Frontiers, ValuesBelowTheCueLevelRankByDistanceAlone) {
   EXPECT_EQ(best_frontier(far_cue, ranking(0.01, 0.18))->id, 1u) << "a weak cue 10 m farther is not";
 }
 
+// In the stair search a frontier in the hall counts as nearer by the room classifier's word on
+// it: the robot follows the corridor, where stairs open, before the rooms off it.
+TEST(Frontiers, InTheStairSearchAHallFrontierCountsAsNearer) {
+  FrontierConfig search = ranking(0.01, 0.18);
+  search.stair_search_nearer_m = 10;
+  std::vector<Frontier> frontiers = {frontier_at(1, 0.12, 2.0), frontier_at(2, 0.12, 8.0)};
+  EXPECT_EQ(best_frontier(frontiers, search)->id, 1u) << "no word on rooms: the nearest";
+  frontiers[1].stair_room = 0.8;  // 8 m off, counts as 0 m
+  EXPECT_EQ(best_frontier(frontiers, search)->id, 2u) << "the hall 6 m farther comes first";
+  EXPECT_DOUBLE_EQ(frontier_utility(frontiers[1], search), 0.18 - 0.01 * (8.0 - 8.0));
+  frontiers[1].stair_room = 0.5;  // counts as 3 m: still farther than the room's 2 m
+  EXPECT_EQ(best_frontier(frontiers, search)->id, 1u) << "a doubtful hall does not win 6 m";
+  search.stair_search_nearer_m = 0;
+  frontiers[1].stair_room = 1.0;
+  EXPECT_EQ(best_frontier(frontiers, search)->id, 1u) << "off: distance alone";
+}
+
+TEST(Frontiers, TheStairSearchIsValidatedAtStart) {
+  std::string error = testing::refusal_with("stair_search_nearer_m: 10 ", "stair_search_nearer_m: -1 ");
+  EXPECT_NE(error.find("frontiers.stair_search_nearer_m"), std::string::npos) << "accepted -1 m: " << error;
+  error = testing::refusal_with("stair_search_room: hallway ", "stair_search_room: \"\" ");
+  EXPECT_NE(error.find("frontiers.stair_search_room"), std::string::npos) << "accepted no room: " << error;
+}
+
 TEST(Frontiers, TheCueLevelIsValidatedAtStart) {
   const std::string error = testing::refusal_with("cue_min_value: 0.18 ", "cue_min_value: 1.5 ");
   EXPECT_NE(error.find("frontiers.cue_min_value"), std::string::npos) << "accepted a level of 1.5: " << error;

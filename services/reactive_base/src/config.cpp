@@ -37,7 +37,8 @@ ObjectConfig load_objects(const Config& c) {
 
 FrontierConfig load_frontiers(const Config& c) {
   c.expect_only({"min_size_cells", "value_radius_m", "switch_margin", "distance_weight_per_m", "cue_min_value",
-                 "walk_distance", "walk_block_m", "match_radius_m", "reached_radius_m"});
+                 "walk_distance", "walk_block_m", "match_radius_m", "reached_radius_m", "stair_search_room",
+                 "stair_search_nearer_m"});
   FrontierConfig f;
   f.min_size_cells = c.get_int32("min_size_cells", 1, 10000);
   f.value_radius_m = c.get_double("value_radius_m", 0.0, 5.0);
@@ -48,6 +49,11 @@ FrontierConfig load_frontiers(const Config& c) {
   f.walk_block_m = c.get_double("walk_block_m", 0.01, 1.0);
   f.match_radius_m = c.get_double("match_radius_m", 0.05, 10.0);
   f.reached_radius_m = c.get_double("reached_radius_m", 0.05, 5.0);
+  f.stair_search_room = c.get_string("stair_search_room");
+  if (f.stair_search_room.empty()) {
+    throw ConfigError(c.source() + ": key '" + c.prefix() + ".stair_search_room' = \"\": a room type the room classifier names (hallway)");
+  }
+  f.stair_search_nearer_m = c.get_double("stair_search_nearer_m", 0.0, 100.0);
   return f;
 }
 

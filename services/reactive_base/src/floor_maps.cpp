@@ -78,6 +78,11 @@ std::vector<VisibleCell> FloorMaps::map_view(const StepInput& input) {
   if (std::isfinite(score)) {
     f.values.integrate(visible, input.camera.hfov_rad, std::clamp(score, 0.0f, 1.0f));
   }
+  // A frame the room classifier has no word on (no room in view, no classifier) says nothing.
+  for (const RoomProbability& room : input.room_probabilities) {
+    if (room.room_type != config_.frontiers.stair_search_room || !std::isfinite(room.probability)) continue;
+    f.stair_rooms.integrate(visible, input.camera.hfov_rad, std::clamp(room.probability, 0.0f, 1.0f));
+  }
   return visible;
 }
 
@@ -140,6 +145,10 @@ void FloorMaps::update_frontiers(uint32_t keyframe_id, const TargetSuppression& 
     fr.value = f.values.mean_around(fr.waypoint.x(), fr.waypoint.y(), config_.frontiers.value_radius_m);
   }
   measure_frontier_distances(f);
+  const bool stair_search = in_stair_search(f);
+  for (Frontier& fr : f.frontiers) {
+    fr.stair_room = stair_search ? f.stair_rooms.mean_around(fr.waypoint.x(), fr.waypoint.y(), config_.frontiers.value_radius_m) : 0.0;
+  }
   std::erase_if(f.frontiers,
                 [&](const Frontier& fr) { return suppression.suppressed(fr.waypoint, floor_index_, robot_.step); });
   f.explored_history.push_back(f.occupancy.explored_m2());
@@ -201,6 +210,21 @@ std::vector<FrontierSummary> FloorMaps::frontier_summaries() const {
                                   static_cast<float>(f.distance_m), f.discovery_keyframe_id});
   }
   return out;
+}
+
+// A floor without a cue of the goal, with no floor known beyond the ones walked: the goal may
+// well be elsewhere, and the way there is a stair no one has seen yet. Stairs open onto halls
+// and corridors, not into bedrooms: the frontiers those views showed come first.
+bool FloorMaps::in_stair_search(const FloorState& f) const {
+  const FrontierConfig& frontiers = config_.frontiers;
+  if (frontiers.stair_search_nearer_m <= 0 || frontiers.cue_min_value <= 0 || unvisited_floor_known()) return false;
+  return std::none_of(f.frontiers.begin(), f.frontiers.end(),
+                      [&](const Frontier& fr) { return fr.value >= frontiers.cue_min_value; });
+}
+
+bool FloorMaps::unvisited_floor_known() const {
+  const std::set<int> known = known_floors();
+  return std::any_of(known.begin(), known.end(), [&](int index) { return !floor(index); });
 }
 
 std::set<int> FloorMaps::known_floors() const {

@@ -183,7 +183,8 @@ void FrontierTracker::track(std::vector<Frontier>& frontiers, uint32_t keyframe_
 }
 
 double frontier_utility(const Frontier& frontier, const FrontierConfig& config) {
-  return std::max(frontier.value, config.cue_min_value) - config.distance_weight_per_m * frontier.distance_m;
+  const double distance_m = frontier.distance_m - config.stair_search_nearer_m * frontier.stair_room;
+  return std::max(frontier.value, config.cue_min_value) - config.distance_weight_per_m * distance_m;
 }
 
 std::vector<Frontier>::const_iterator best_frontier(const std::vector<Frontier>& frontiers, const FrontierConfig& config) {

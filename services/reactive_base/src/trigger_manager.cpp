@@ -88,11 +88,8 @@ void TriggerManager::detect_frontier_triggers(FloorState& f, PerceptionOutput& o
 }
 
 void TriggerManager::detect_floor_stall(FloorState& f, PerceptionOutput& out) {
-  const std::set<int> known = parts_.maps.known_floors();
-  const bool unvisited_known =
-      std::any_of(known.begin(), known.end(), [&](int index) { return !parts_.maps.floor(index); });
-  const FloorStallCause stall = floor_stall_cause(f, config_.triggers, unvisited_known);
-  if (stall == FloorStallCause::None || known.size() < 2 || !retrigger_.allowed(TriggerKind::FloorStall, robot_.step)) {
+  const FloorStallCause stall = floor_stall_cause(f, config_.triggers, parts_.maps.unvisited_floor_known());
+  if (stall == FloorStallCause::None || parts_.maps.known_floors().size() < 2 || !retrigger_.allowed(TriggerKind::FloorStall, robot_.step)) {
     return;
   }
   count_firing(TriggerKind::FloorStall);

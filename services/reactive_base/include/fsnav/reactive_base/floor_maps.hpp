@@ -60,6 +60,11 @@ class FloorMaps {
   std::vector<FrontierSummary> frontier_summaries() const;
   // The floors visited and the ones known only by a stair seen or taken.
   std::set<int> known_floors() const;
+  // Some known floor (the far end of a stair seen or taken) has not been stood on.
+  bool unvisited_floor_known() const;
+  // The stair search (docs/reactive_base.md, "Looking for stairs"): `f` shows no frontier at
+  // the cue level and no floor beyond the visited ones is known.
+  bool in_stair_search(const FloorState& f) const;
 
  private:
   // The stair just taken, as a passage on both floors: from the last level point on the floor

@@ -39,6 +39,7 @@ struct FloorState {
       : index(index),
         occupancy(transform, cells, cells, config.map.inflation_radius_m()),
         values(transform, cells, cells),
+        stair_rooms(transform, cells, cells),
         goals(config.objects),
         stairs_seen(config.objects),
         tracker(config.frontiers.match_radius_m),
@@ -48,6 +49,7 @@ struct FloorState {
   int index;
   OccupancyMap occupancy;
   ValueMap values;
+  ValueMap stair_rooms;   // per cell, the fused probability that views of it showed frontiers.stair_search_room
   ObjectMap goals;        // goal-category instances (gate-accepted or fail-open)
   ObjectMap stairs_seen;  // stair detections, clustered like objects
   std::vector<StairLandmark> passages;  // stairs the robot came by or left by, both ends known

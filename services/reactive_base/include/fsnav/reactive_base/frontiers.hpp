@@ -19,6 +19,9 @@ struct Frontier {
   int size_cells = 0;
   double value = 0;
   double distance_m = 0;  // straight-line from the robot
+  // While the floor is in the stair search, the probability that views of the frontier showed
+  // the room stairs open onto (frontiers.stair_search_room); else 0.
+  double stair_room = 0;
   uint32_t discovery_keyframe_id = 0;
 };
 
@@ -35,7 +38,8 @@ std::vector<Frontier> extract_frontiers(const OccupancyMap& map, int min_size_ce
 // What a frontier is worth to the reactive base: its value less `distance_weight_per_m` for
 // each metre to it. A value below `cue_min_value` counts as that level: below it a value is the
 // image-text score's noise about a view without a cue, and frontiers without a cue rank by
-// their distance alone. With weight 0 and no cue level it is VLFM's argmax of value.
+// their distance alone. With weight 0 and no cue level it is VLFM's argmax of value. In the
+// stair search a frontier counts as `stair_search_nearer_m` x its stair_room metres nearer.
 double frontier_utility(const Frontier& frontier, const FrontierConfig& config);
 
 // The reactive base's own choice: the highest utility; among equal utilities, the nearer
