@@ -1,5 +1,6 @@
-// The stair search (docs/reactive_base.md, "Looking for stairs"): on a floor with no cue and no
-// floor known beyond it, frontiers that views showed as the hall come before the rooms off it.
+// The stair search (docs/reactive_base.md, "Looking for stairs"): on a floor with no cue over a
+// floor-stall window and no floor known beyond it, frontiers that views showed as the hall come
+// before the rooms off it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -33,6 +34,13 @@ struct Corridor {
       map.mark_obstacle(t.world_to_cell(x, 0.475));
       map.mark_obstacle(t.world_to_cell(x, 2.525));
     }
+    been_on_the_floor_for(config.triggers.floor_stall_window);
+  }
+
+  // The floor's exploration record holds `steps` steps (what update_frontiers adds each step).
+  void been_on_the_floor_for(int steps) {
+    auto& history = maps->here().explored_history;
+    history.assign(static_cast<size_t>(steps), 10.0);
   }
 
   // Views of the cells within 1 m of (x, 1.5) gave `value` to `layer`.
@@ -63,6 +71,14 @@ TEST(StairSearch, AFrontierTheViewsShowedAsTheHallComesFirst) {
   EXPECT_NEAR(east.stair_room, 0.9, 1e-6);
   EXPECT_EQ(corridor.end(false).stair_room, 0.0) << "the west end was not seen as the hall";
   EXPECT_EQ(corridor.chosen(), corridor.end(true).id) << "the hall 2 m farther comes first";
+}
+
+TEST(StairSearch, BeginsAfterAFloorStallWindowOnTheFloor) {
+  Corridor corridor;
+  Corridor::seen_around(corridor.maps->here().stair_rooms, 5.5, 0.9f);
+  corridor.been_on_the_floor_for(corridor.config.triggers.floor_stall_window - 1);  // update_frontiers adds one
+  EXPECT_EQ(corridor.end(true).stair_room, 0.0) << "the rooms near the start first";
+  EXPECT_NEAR(corridor.end(true).stair_room, 0.9, 1e-6) << "a window without a cue: the search is on";
 }
 
 TEST(StairSearch, EndsWhenTheFloorShowsACue) {

@@ -212,12 +212,16 @@ std::vector<FrontierSummary> FloorMaps::frontier_summaries() const {
   return out;
 }
 
-// A floor without a cue of the goal, with no floor known beyond the ones walked: the goal may
-// well be elsewhere, and the way there is a stair no one has seen yet. Stairs open onto halls
-// and corridors, not into bedrooms: the frontiers those views showed come first.
+// A floor that showed no cue of the goal over a floor-stall window, with no floor known beyond
+// the ones walked: the goal may well be elsewhere, and the way there is a stair not seen yet.
+// Stairs open onto halls and corridors, not into bedrooms: the frontiers those views showed
+// come first. The window first: the goal is most often near, and the rooms nearest the start
+// are searched as before (starting at once cost same-floor episodes, docs/evaluation.md,
+// session 21).
 bool FloorMaps::in_stair_search(const FloorState& f) const {
   const FrontierConfig& frontiers = config_.frontiers;
   if (frontiers.stair_search_nearer_m <= 0 || frontiers.cue_min_value <= 0 || unvisited_floor_known()) return false;
+  if (static_cast<int>(f.explored_history.size()) < config_.triggers.floor_stall_window) return false;
   return std::none_of(f.frontiers.begin(), f.frontiers.end(),
                       [&](const Frontier& fr) { return fr.value >= frontiers.cue_min_value; });
 }
