@@ -41,10 +41,11 @@ frontiers:
   walk_block_m: 0.2           # ... measured on 20 cm blocks (4 x 4 cells): a sixteenth of the work of the map's cells
   match_radius_m: 1.0         # frontiers this close across steps are the same frontier
   reached_radius_m: 0.5
-  stair_search_room: hallway  # the stair search (docs/reactive_base.md "Looking for stairs"): on a floor with no frontier at
-  stair_search_nearer_m: 10   # the cue level and no floor known beyond the visited ones, a frontier views showed as a
-                              # hallway (the room classifier's probability p) counts as 10 p m nearer: entering a room off
-                              # the hall and coming back out is about twice its depth, 8-10 m for 4-5 m rooms. 0: off
+  stair_search_room: hallway  # the stair search (docs/reactive_base.md "Looking for stairs"): after a floor-stall window on
+  stair_search_nearer_m: 10   # a floor with no frontier at the cue level and no floor known beyond the visited ones, a
+                              # frontier views showed as a hallway (the room classifier's probability p) counts as 10 p m
+                              # nearer: entering a room off the hall and coming back out is about twice its depth, 8-10 m
+                              # for 4-5 m rooms. 0: off
 planner:
   inflated_cost: 8            # extra cost per cell inside the agent-radius band
   unknown_cost: 3             # extra cost per unknown cell
