@@ -220,10 +220,12 @@ std::vector<FrontierSummary> FloorMaps::frontier_summaries() const {
 // session 21).
 bool FloorMaps::in_stair_search(const FloorState& f) const {
   const FrontierConfig& frontiers = config_.frontiers;
-  if (frontiers.stair_search_nearer_m <= 0 || frontiers.cue_min_value <= 0 || unvisited_floor_known()) return false;
+  if (frontiers.stair_search_nearer_m <= 0 || frontiers.cue_min_value <= 0) return false;
   if (static_cast<int>(f.explored_history.size()) < config_.triggers.floor_stall_window) return false;
-  return std::none_of(f.frontiers.begin(), f.frontiers.end(),
-                      [&](const Frontier& fr) { return fr.value >= frontiers.cue_min_value; });
+  const bool cue = std::any_of(f.frontiers.begin(), f.frontiers.end(),
+                               [&](const Frontier& fr) { return fr.value >= frontiers.cue_min_value; });
+  // Last: the known floors come from every floor's stair landmarks (fitted axes included).
+  return !cue && !unvisited_floor_known();
 }
 
 bool FloorMaps::unvisited_floor_known() const {

@@ -49,9 +49,9 @@ struct FrontierConfig {
   double walk_block_m = 0.2;           // the walk is measured on blocks this wide
   double match_radius_m = 1.0;     // frontiers this close across steps keep their id
   double reached_radius_m = 0.5;
-  // The stair search (docs/reactive_base.md, "Looking for stairs"): on a floor with no cue and
-  // no floor known beyond it, a frontier counts as this many metres nearer per unit of the
-  // probability that views of it showed `stair_search_room`. 0: off.
+  // The stair search (docs/reactive_base.md, "Looking for stairs"): after a floor-stall window
+  // on a floor with no cue and no floor known beyond it, a frontier counts as this many metres
+  // nearer per unit of the probability that views of it showed `stair_search_room`. 0: off.
   std::string stair_search_room = "hallway";
   double stair_search_nearer_m = 0.0;
 };

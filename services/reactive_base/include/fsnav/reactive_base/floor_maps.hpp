@@ -62,8 +62,9 @@ class FloorMaps {
   std::set<int> known_floors() const;
   // Some known floor (the far end of a stair seen or taken) has not been stood on.
   bool unvisited_floor_known() const;
-  // The stair search (docs/reactive_base.md, "Looking for stairs"): `f` shows no frontier at
-  // the cue level and no floor beyond the visited ones is known.
+  // The stair search (docs/reactive_base.md, "Looking for stairs"): the robot has been on `f`
+  // for a floor-stall window, `f` shows no frontier at the cue level, and no floor beyond the
+  // visited ones is known.
   bool in_stair_search(const FloorState& f) const;
 
  private:
