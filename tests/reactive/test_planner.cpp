@@ -248,5 +248,25 @@ TEST(Follower, NeverAimsThroughAWall) {
       << "facing the goal through the wall, it turns toward the gap";
 }
 
+// The follower keeps a path for a few steps (replan_interval), so the robot is partway along
+// it. Looking ahead from the path's start made a robot that had gone round a wall's end aim
+// back at where it set off: two turns away, two back after the replan (hm3d-like b18: 12 of
+// one episode's 30 turn reversals).
+TEST(Follower, LooksAheadFromWhereTheRobotIsOnTheKeptPath) {
+  OccupancyMap map = free_map();
+  for (int r = 0; r <= 15; ++r) map.mark_obstacle(Cell{r, 20});
+  Planner planner(PlannerConfig{});
+  const auto path = planner.plan(map, centre(map, 10, 10), centre(map, 10, 30), 0.0);
+  ASSERT_TRUE(path);
+  size_t top = 0;  // round the wall's end: the path's northernmost point
+  for (size_t k = 0; k < path->cells.size(); ++k)
+    if (path->cells[k].row > path->cells[top].row) top = k;
+  ASSERT_LT(top + 8, path->points.size());
+  const Eigen::Vector2d here = path->points[top], ahead = path->points[top + 8] - here;
+  EXPECT_EQ(follow_path(*path, map, here.x(), here.y(), std::atan2(ahead.y(), ahead.x()), PlannerConfig{}),
+            ActionKind::MoveForward)
+      << "facing along the path ahead, it moves on";
+}
+
 }  // namespace
 }  // namespace fsnav::reactive_base

@@ -128,14 +128,25 @@ int inflated_on_line(const OccupancyMap& map, const Cell& from, const Cell& to) 
   return inflated;
 }
 
+// The path point the robot has got to: the first one the next point is farther from. The path
+// was planned where the robot stood up to replan_interval steps ago, and the points before this
+// one are behind it (the nearest point overall could be a later stretch of a path that doubles
+// back past a wall).
+size_t progress_along(const Path& path, const Eigen::Vector2d& here) {
+  size_t k = 0;
+  while (k + 1 < path.points.size() && (path.points[k + 1] - here).norm() <= (path.points[k] - here).norm()) ++k;
+  return k;
+}
+
 }  // namespace
 
 ActionKind follow_path(const Path& path, const OccupancyMap& map, double x, double y, double yaw,
                        const PlannerConfig& config) {
   const Eigen::Vector2d here(x, y);
-  // The first path point at least the lookahead away (or the last point) ...
+  const size_t from = progress_along(path, here);
+  // The first path point ahead at least the lookahead away (or the last point) ...
   size_t aim = path.points.size() - 1;
-  for (size_t k = 0; k < path.points.size(); ++k) {
+  for (size_t k = from; k < path.points.size(); ++k) {
     if ((path.points[k] - here).norm() >= config.lookahead_m) {
       aim = k;
       break;
@@ -145,9 +156,9 @@ ActionKind follow_path(const Path& path, const OccupancyMap& map, double x, doub
   // steps, and aiming half a metre along it made the heading swing past the turn threshold
   // and back: half the steps of a run were turns, one in sixteen undoing the one before.
   if (!path.cells.empty() && path.cells.size() == path.points.size()) {
-    const Cell start = path.cells.front();
+    const Cell start = path.cells[from];
     int inflated_on_path = map.inflated(start) ? 1 : 0;
-    for (size_t k = 1; k < path.points.size(); ++k) {
+    for (size_t k = from + 1; k < path.points.size(); ++k) {
       inflated_on_path += map.inflated(path.cells[k]) ? 1 : 0;
       if ((path.points[k] - here).norm() > config.lookahead_max_m) break;
       if (k <= aim) continue;

@@ -42,7 +42,8 @@ class Planner {
 // error exceeds the threshold, otherwise move forward. The lookahead point is the farthest
 // path point within `lookahead_max_m` that a straight line from the robot reaches through no
 // obstacle and no more inflated cells than the path itself crosses on the way (the path
-// pulled straight), and at least the first point `lookahead_m` away.
+// pulled straight), and at least the first point `lookahead_m` away; both counted from the
+// point the robot has got to along the path, which it keeps for up to replan_interval steps.
 ActionKind follow_path(const Path& path, const OccupancyMap& map, double x, double y, double yaw,
                        const PlannerConfig& config);
 // The turn (or forward) that faces `heading_rad` from `yaw`.
