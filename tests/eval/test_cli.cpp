@@ -166,6 +166,22 @@ TEST(EvalCli, ShardsMergeToTheUnshardedRun) {
                       w.dir.file("a/episodes.jsonl")},
                      w.dir.file("twice.txt")),
             1);
+  // compare: the whole run's folder against the merged shards: the same outcomes, nothing gained
+  // or lost; a draw on one side only is a usage error.
+  ASSERT_EQ(run_eval({"compare", "--before", w.dir.file("whole"), "--after", w.dir.file("merged.jsonl"), "--arm",
+                      "one_shot", "--json"},
+                     w.dir.file("compare.json")),
+            0)
+      << read_text(w.dir.file("compare.json.err"));
+  const auto compared = nlohmann::json::parse(read_text(w.dir.file("compare.json")));
+  EXPECT_EQ(compared.at("episodes"), 9);
+  EXPECT_EQ(compared.at("gained"), 0);
+  EXPECT_EQ(compared.at("lost"), 0);
+  EXPECT_EQ(run_eval({"compare", "--before", w.dir.file("whole") + "," + w.dir.file("a"), "--after",
+                      w.dir.file("merged.jsonl")},
+                     w.dir.file("uneven.txt")),
+            2);
+  EXPECT_NE(read_text(w.dir.file("uneven.txt.err")).find("one of each per draw"), std::string::npos);
 }
 
 TEST(EvalCli, KilledRunResumesAndRecordsNothingTwice) {

@@ -11,6 +11,7 @@ add_library(fsnav_eval STATIC
   src/record.cpp
   src/report.cpp
   src/results_file.cpp
+  src/run_comparison.cpp
   src/runner.cpp
   src/stack_client.cpp
   src/stats.cpp)

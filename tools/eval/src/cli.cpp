@@ -8,6 +8,7 @@
 #include "fsnav/common/command_line.hpp"
 #include "fsnav/common/log.hpp"
 #include "fsnav/common/shutdown.hpp"
+#include "fsnav/eval/arms.hpp"
 #include "fsnav/eval/commands.hpp"
 
 namespace fsnav::eval {
@@ -52,6 +53,16 @@ const Tool kEval{
           .flags = {kResults, {"--episode-logs", "DIR", "the episode logs (default: logs/episodes beside the results)"}},
           .required = {"--results"},
           .help = "per-loop triggers, calls, model vs argmax"},
+         {.name = "compare",
+          .flags = {{"--before", "RUN,...", "the runs before: results files or run folders, one per draw"},
+                    {"--after", "RUN,...", "the runs after, in the same order"},
+                    {"--arm", "NAME", "the arm compared in both (default full)"},
+                    {"--arm-before", "NAME", "instead of --arm: the arm of the runs before"},
+                    {"--arm-after", "NAME", "instead of --arm: the arm of the runs after"},
+                    {"--json", "", "print JSON"},
+                    kConfigDir},
+          .required = {"--before", "--after"},
+          .help = "paired SR/SPL difference of two runs, pooled over draws"},
          {.name = "help", .help = "print this and exit"}},
     .default_command = "run",
     .notes = "exit status: 0 done, 1 the command failed, 2 a usage error",
@@ -76,6 +87,18 @@ RunArgs run_args(const CommandLine& line) {
   return args;
 }
 
+CompareArgs compare_args(const CommandLine& line) {
+  CompareArgs args;
+  args.config_dir = line.value_or("--config-dir", args.config_dir);
+  args.before = split_list(*line.value("--before"));
+  args.after = split_list(*line.value("--after"));
+  const std::string arm = line.value_or("--arm", "full");
+  args.arm_before = line.value_or("--arm-before", arm);
+  args.arm_after = line.value_or("--arm-after", arm);
+  args.json = line.has("--json");
+  return args;
+}
+
 // Reads the values (a bad one is a usage error before anything runs), then runs the command.
 int run_command(const CommandLine& line) {
   const std::string& command = line.command();
@@ -93,6 +116,7 @@ int run_command(const CommandLine& line) {
     if (command == "merge") return command_merge(*line.value("--out"), line.operands());
     if (command == "stats") return command_stats(config_dir, results, line.has("--json"));
     if (command == "report") return command_report(config_dir, results, *line.value("--out"));
+    if (command == "compare") return command_compare(compare_args(line));
     return command_audit(results, line.value_or("--episode-logs", ""));
   } catch (const std::invalid_argument& e) {
     // The command's own checks of its arguments (--set with --episodes, a bad --shard).

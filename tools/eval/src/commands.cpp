@@ -22,6 +22,7 @@
 #include "fsnav/eval/eval_config.hpp"
 #include "fsnav/eval/report.hpp"
 #include "fsnav/eval/results_file.hpp"
+#include "fsnav/eval/run_comparison.hpp"
 #include "fsnav/eval/runner.hpp"
 #include "fsnav/eval/stack_client.hpp"
 #include "fsnav/launch/launcher.hpp"
@@ -291,6 +292,21 @@ int command_audit(const std::string& results, const std::string& episodes_dir) {
   for (const std::string& p : problems) spdlog::warn("audit: {}", p);
   if (logs.empty()) throw std::runtime_error(dir + ": no readable episode logs");
   std::cout << format_audit(audit_slow_layer(records, logs));
+  return 0;
+}
+
+int command_compare(const CompareArgs& args) {
+  if (args.before.size() != args.after.size())
+    throw std::invalid_argument(fmt::format("--before names {} runs and --after {}: one of each per draw",
+                                            args.before.size(), args.after.size()));
+  const Settings settings = load_settings(args.config_dir);
+  std::vector<DrawPair> draws;
+  for (size_t k = 0; k < args.before.size(); ++k) draws.push_back({load_run(args.before[k]), load_run(args.after[k])});
+  const RunComparison comparison = compare_runs(draws, args.arm_before, args.arm_after, settings.eval.bootstrap);
+  if (args.json)
+    std::cout << to_json(comparison).dump(2) << "\n";
+  else
+    std::cout << format_comparison(comparison);
   return 0;
 }
 

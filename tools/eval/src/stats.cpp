@@ -74,17 +74,21 @@ Interval paired_bootstrap_ci(const std::vector<bool>& reference_success, const s
                              const BootstrapOptions& options) {
   if (reference_success.size() != arm_success.size())
     throw std::invalid_argument("paired bootstrap needs the same episodes under both arms");
-  const size_t n = reference_success.size();
-  if (n == 0 || options.resamples <= 0) return {};
-  // Per-episode difference in {-1, 0, 1}; a resample's SR difference is the mean of n draws.
-  std::vector<int> difference(n);
-  for (size_t i = 0; i < n; ++i) difference[i] = int(reference_success[i]) - int(arm_success[i]);
+  std::vector<int> difference(reference_success.size());
+  for (size_t i = 0; i < difference.size(); ++i) difference[i] = int(reference_success[i]) - int(arm_success[i]);
+  return pooled_bootstrap_ci(difference, 1, options);
+}
+
+Interval pooled_bootstrap_ci(const std::vector<int>& summed_difference, long draws, const BootstrapOptions& options) {
+  const size_t n = summed_difference.size();
+  if (n == 0 || draws <= 0 || options.resamples <= 0) return {};
+  // A resample's difference is the mean over the n episodes drawn, each with all its draws.
   std::mt19937_64 rng(options.seed);
   std::vector<double> means(static_cast<size_t>(options.resamples));
   for (double& mean : means) {
     long sum = 0;
-    for (size_t k = 0; k < n; ++k) sum += difference[random_index(rng, n)];
-    mean = percent(static_cast<double>(sum), static_cast<double>(n));
+    for (size_t k = 0; k < n; ++k) sum += summed_difference[random_index(rng, n)];
+    mean = percent(static_cast<double>(sum), static_cast<double>(n) * static_cast<double>(draws));
   }
   std::sort(means.begin(), means.end());
   return {quantile_sorted(means, 0.025), quantile_sorted(means, 0.975)};

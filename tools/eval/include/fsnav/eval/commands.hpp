@@ -32,4 +32,16 @@ int command_report(const std::string& config_dir, const std::string& results, co
 // under `episodes_dir` (empty: logs/episodes next to the results file, where `run` puts them).
 int command_audit(const std::string& results, const std::string& episodes_dir);
 
+// Run against run, paired by episode (fsnav/eval/run_comparison.hpp): draw k compares
+// before[k] with after[k]; each a results file or a run's folder.
+struct CompareArgs {
+  std::string config_dir = "config";  // eval.yaml's bootstrap settings
+  std::vector<std::string> before;
+  std::vector<std::string> after;
+  std::string arm_before = "full";
+  std::string arm_after = "full";
+  bool json = false;
+};
+int command_compare(const CompareArgs& args);
+
 }  // namespace fsnav::eval

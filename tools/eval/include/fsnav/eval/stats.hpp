@@ -97,6 +97,10 @@ McNemarResult mcnemar(long reference_only, long arm_only);
 // `resamples` resamples of the episodes with replacement; deterministic for a seed.
 Interval paired_bootstrap_ci(const std::vector<bool>& reference_success, const std::vector<bool>& arm_success,
                              const BootstrapOptions& options);
+// The same over draws pooled (fsnav/eval/run_comparison.hpp): per episode the sum of its
+// differences (each in {-1, 0, 1}) over `draws` draws; a resample of the episodes gives the
+// mean difference per episode-draw, in points. paired_bootstrap_ci is the case of one draw.
+Interval pooled_bootstrap_ci(const std::vector<int>& summed_difference, long draws, const BootstrapOptions& options);
 // Quantile of sorted values by linear interpolation between order statistics (R type 7).
 double quantile_sorted(const std::vector<double>& sorted, double q);
 
