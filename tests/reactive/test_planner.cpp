@@ -150,6 +150,9 @@ std::optional<std::vector<Cell>> reference_plan(const OccupancyMap& map, const E
           continue;
         const CellState state = map.state(nb);
         if (state == CellState::Obstacle) continue;
+        const bool corner_cut = dr != 0 && dc != 0 && map.state(Cell{c.row + dr, c.col}) == CellState::Obstacle &&
+                                map.state(Cell{c.row, c.col + dc}) == CellState::Obstacle;
+        if (corner_cut) continue;
         double step = (dr != 0 && dc != 0) ? M_SQRT2 : 1.0;
         double extra = 0;
         if (map.inflated(nb)) extra += config.inflated_cost;
@@ -207,6 +210,18 @@ TEST(Planner, PathsAreThePriorityQueueSearchs) {
     for (size_t i = 0; i < want->size(); ++i) ASSERT_TRUE(got->cells[i] == (*want)[i]) << "trial " << trial << " " << i;
   }
   EXPECT_GT(found, 40);
+}
+
+// A slanted line of obstacle cells joined only by their corners is a wall: no diagonal move
+// slips between two cells that touch at a corner.
+TEST(Planner, NeverSlipsThroughADiagonalLineOfObstacles) {
+  OccupancyMap map = free_map();
+  for (int k = 0; k < 60; ++k) map.mark_obstacle(Cell{k, 59 - k});  // the anti-diagonal, corner to corner
+  Planner planner(PlannerConfig{});
+  EXPECT_FALSE(planner.plan(map, centre(map, 10, 10), centre(map, 50, 50), 0.0))
+      << "the two halves are apart";
+  map.mark_free(Cell{30, 29});  // a gap of one cell
+  EXPECT_TRUE(planner.plan(map, centre(map, 10, 10), centre(map, 50, 50), 0.0));
 }
 
 TEST(Follower, TurnsTowardThePathThenMovesForward) {

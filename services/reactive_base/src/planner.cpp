@@ -15,6 +15,16 @@ double octile(int dr, int dc) {
   return std::max(a, b) + (M_SQRT2 - 1) * std::min(a, b);
 }
 
+// A diagonal move between two obstacle cells that touch at a corner: a line of obstacle cells
+// at a slant (a collision mark across a heading, a wall seen obliquely) joins its cells by
+// corners, and the path slipped through it: the robot drove into a pane of glass it had marked,
+// nine times at one spot (ReactiveBase.CollisionsMapWhatTheDepthMissedAndTheDoorIsPassed).
+bool cuts_a_corner(const OccupancyMap& map, const Cell& from, int dr, int dc) {
+  if (dr == 0 || dc == 0) return false;
+  return map.state(Cell{from.row + dr, from.col}) == CellState::Obstacle &&
+         map.state(Cell{from.row, from.col + dc}) == CellState::Obstacle;
+}
+
 }  // namespace
 
 std::optional<Path> Planner::plan(const OccupancyMap& map, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
@@ -75,7 +85,7 @@ std::optional<Path> Planner::plan(const OccupancyMap& map, const Eigen::Vector2d
           continue;
         }
         const CellState state = map.state(nb);
-        if (state == CellState::Obstacle) continue;
+        if (state == CellState::Obstacle || cuts_a_corner(map, c, dr, dc)) continue;
         double step = (dr != 0 && dc != 0) ? M_SQRT2 : 1.0;
         double extra = 0;
         if (map.inflated(nb)) extra += config_.inflated_cost;
