@@ -46,6 +46,11 @@ frontiers:
                               # frontier views showed as a hallway (the room classifier's probability p) counts as 10 p m
                               # nearer: entering a room off the hall and coming back out is about twice its depth, 8-10 m
                               # for 4-5 m rooms. 0: off
+  searched_views: 3           # searched rooms (docs/reactive_base.md "Searched rooms"): a cell seen free within the
+                              # detector's reliable range (objects.evidence_range_m, 3 m) in 3 frames with no goal
+                              # candidate is searched (recall there 0.55-0.9 a view: missed thrice, 0.1-9 %),
+                              # and a frontier's value is scaled by the unsearched share of the seen cells around it.
+                              # 0: off
 planner:
   inflated_cost: 8            # extra cost per cell inside the agent-radius band
   unknown_cost: 3             # extra cost per unknown cell

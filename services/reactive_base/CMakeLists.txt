@@ -24,6 +24,7 @@ add_library(fsnav_reactive_base STATIC
   src/planner.cpp
   src/reactive_base.cpp
   src/rgb_input.cpp
+  src/searched_map.cpp
   src/slow_layer_waits.cpp
   src/stair_axis.cpp
   src/stair_controller.cpp

@@ -4,6 +4,7 @@ fsnav_test(reactive frontier_identity LIBS fsnav_reactive_base OpenCV::core Open
 fsnav_test(reactive planner LIBS fsnav_reactive_base)
 fsnav_test(reactive travel_distance LIBS fsnav_reactive_base)
 fsnav_test(reactive stair_search LIBS fsnav_reactive_base)
+fsnav_test(reactive searched_rooms LIBS fsnav_reactive_base)
 fsnav_test(reactive triggers LIBS fsnav_reactive_base)
 fsnav_test(reactive objects LIBS fsnav_reactive_base)
 fsnav_test(reactive base LIBS fsnav_reactive_base)

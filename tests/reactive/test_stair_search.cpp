@@ -114,17 +114,17 @@ TEST(StairSearch, TheHallLayerIsWhatTheRoomClassifierSaidOfEachView) {
   const std::vector<uint16_t> depth = world.render_depth(input.camera, robot.pose);
   input.depth_mm = depth;
   input.room_probabilities = {{"bedroom", 0.7f}, {"hallway", 0.2f}};
-  const std::vector<VisibleCell> seen = maps.map_view(input);
+  const std::vector<VisibleCell> seen = maps.map_view(input, false);
   ASSERT_FALSE(seen.empty());
   const Cell ahead = maps.here().stair_rooms.transform().world_to_cell(2.0, 2.0);
   EXPECT_NEAR(maps.here().stair_rooms.at(ahead).value, 0.2, 1e-6);
   input.room_probabilities = {{"hallway", 0.8f}, {"bedroom", 0.1f}};
-  maps.map_view(input);
+  maps.map_view(input, false);
   EXPECT_NEAR(maps.here().stair_rooms.at(ahead).value, 0.5, 1e-6) << "two equal views: the mean";
   const Cell behind = maps.here().stair_rooms.transform().world_to_cell(0.3, 2.0);
   EXPECT_EQ(maps.here().stair_rooms.at(behind).confidence, 0.0f) << "not in view: no word";
   input.room_probabilities.clear();
-  maps.map_view(input);
+  maps.map_view(input, false);
   EXPECT_NEAR(maps.here().stair_rooms.at(ahead).value, 0.5, 1e-6) << "no room in view: nothing said";
 }
 

@@ -69,7 +69,7 @@ bool FloorMaps::on_floor_plane() const {
   return std::abs(planes_.height_above_plane(robot_.pose.z)) <= config_.map.obstacle_min_height_m;
 }
 
-std::vector<VisibleCell> FloorMaps::map_view(const StepInput& input) {
+std::vector<VisibleCell> FloorMaps::map_view(const StepInput& input, bool shows_goal_candidate) {
   FloorState& f = here();
   scan_depth(input.camera, input.depth_mm, robot_.pose, config_.map, view_);
   std::vector<VisibleCell> visible = visible_cells(view_, f.occupancy.transform(), f.occupancy.rows(), f.occupancy.cols());
@@ -82,6 +82,9 @@ std::vector<VisibleCell> FloorMaps::map_view(const StepInput& input) {
   for (const RoomProbability& room : input.room_probabilities) {
     if (room.room_type != config_.frontiers.stair_search_room || !std::isfinite(room.probability)) continue;
     f.stair_rooms.integrate(visible, input.camera.hfov_rad, std::clamp(room.probability, 0.0f, 1.0f));
+  }
+  if (config_.frontiers.searched_views > 0 && !shows_goal_candidate) {
+    f.searched.integrate(visible, config_.objects.evidence_range_m);
   }
   return visible;
 }
@@ -142,7 +145,9 @@ void FloorMaps::update_frontiers(uint32_t keyframe_id, const TargetSuppression& 
     f.frontiers = extract_frontiers(f.occupancy, config_.frontiers.min_size_cells, FrontierCells::IncludingInflation);
   f.tracker.track(f.frontiers, keyframe_id);
   for (Frontier& fr : f.frontiers) {
-    fr.value = f.values.mean_around(fr.waypoint.x(), fr.waypoint.y(), config_.frontiers.value_radius_m);
+    const double x = fr.waypoint.x(), y = fr.waypoint.y(), radius = config_.frontiers.value_radius_m;
+    fr.value = f.values.mean_around(x, y, radius) *
+               (1.0 - searched_fraction(f.searched, f.values, x, y, radius, config_.frontiers.searched_views));
   }
   measure_frontier_distances(f);
   const bool stair_search = in_stair_search(f);
@@ -228,8 +233,7 @@ bool FloorMaps::in_stair_search(const FloorState& f) const {
   return !cue && !unvisited_floor_known();
 }
 
-bool FloorMaps::unvisited_floor_known() const {
-  const std::set<int> known = known_floors();
+bool FloorMaps::unvisited_among(const std::set<int>& known) const {
   return std::any_of(known.begin(), known.end(), [&](int index) { return !floor(index); });
 }
 

@@ -19,6 +19,13 @@ bool finite_pose(const Pose3& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.yaw);
 }
 
+// A frame with a goal candidate has not searched what it shows, whatever the gate makes of
+// the candidate (docs/reactive_base.md, "Searched rooms").
+bool shows_goal_candidate(const StepInput& input, const std::string& goal, double min_score) {
+  return std::any_of(input.detections.begin(), input.detections.end(),
+                     [&](const DetectionInput& d) { return d.category == goal && d.score >= min_score; });
+}
+
 }  // namespace
 
 ReactiveBase::Parts::Parts(const ReactiveConfig& config_in, EpisodeContext episode_in)
@@ -60,7 +67,7 @@ PerceptionOutput ReactiveBase::perceive(const StepInput& input) {
   } else if (finite_pose(input.pose) && on_plane) {
     p_->robot.view_hfov_rad = input.camera.hfov_rad;
     p_->robot.view_max_depth_m = input.camera.max_depth_m;
-    visible = p_->maps.map_view(input);
+    visible = p_->maps.map_view(input, shows_goal_candidate(input, p_->episode.goal_category, p_->config.objects.min_score));
     handle_detections(input, rgb, out, context);
   }
   if (p_->maps.index() == previous_floor &&

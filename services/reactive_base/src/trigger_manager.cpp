@@ -88,8 +88,10 @@ void TriggerManager::detect_frontier_triggers(FloorState& f, PerceptionOutput& o
 }
 
 void TriggerManager::detect_floor_stall(FloorState& f, PerceptionOutput& out) {
-  const FloorStallCause stall = floor_stall_cause(f, config_.triggers, parts_.maps.unvisited_floor_known());
-  if (stall == FloorStallCause::None || parts_.maps.known_floors().size() < 2 || !retrigger_.allowed(TriggerKind::FloorStall, robot_.step)) {
+  // Known floors walk every floor's stair landmarks (an axis fit per seen stair): once a step.
+  const std::set<int> known = parts_.maps.known_floors();
+  const FloorStallCause stall = floor_stall_cause(f, config_.triggers, parts_.maps.unvisited_among(known));
+  if (stall == FloorStallCause::None || known.size() < 2 || !retrigger_.allowed(TriggerKind::FloorStall, robot_.step)) {
     return;
   }
   count_firing(TriggerKind::FloorStall);

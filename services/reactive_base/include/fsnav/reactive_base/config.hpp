@@ -54,6 +54,10 @@ struct FrontierConfig {
   // nearer per unit of the probability that views of it showed `stair_search_room`. 0: off.
   std::string stair_search_room = "hallway";
   double stair_search_nearer_m = 0.0;
+  // Searched rooms (docs/reactive_base.md): a cell seen free within objects.evidence_range_m in
+  // this many frames without a goal candidate is searched, and a frontier's value is scaled by
+  // the unsearched share of the seen cells around it. 0: off.
+  int searched_views = 0;
 };
 
 struct PlannerConfig {

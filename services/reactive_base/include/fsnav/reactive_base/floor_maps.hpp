@@ -33,8 +33,9 @@ class FloorMaps {
   // The robot stands on its floor's plane: off it, on a stair, the view would map the floor
   // itself as obstacle (or the floor it is heading for), so the view is not mapped.
   bool on_floor_plane() const;
-  // Maps the depth into occupancy and the image-text score into the value map; the cells seen.
-  std::vector<VisibleCell> map_view(const StepInput& input);
+  // Maps the depth into occupancy, the image-text score into the value map and, for a frame
+  // without a goal candidate, the close cells into the searched map; the cells seen.
+  std::vector<VisibleCell> map_view(const StepInput& input, bool shows_goal_candidate);
   // Maps what blocked the last forward move (the depth misses what is nearer than its
   // minimum): true when cells became obstacle, so a path through them is stale.
   bool map_collision(const StepInput& input, double attempted_yaw, const Eigen::Vector2d& from,
@@ -61,7 +62,10 @@ class FloorMaps {
   // The floors visited and the ones known only by a stair seen or taken.
   std::set<int> known_floors() const;
   // Some known floor (the far end of a stair seen or taken) has not been stood on.
-  bool unvisited_floor_known() const;
+  bool unvisited_floor_known() const { return unvisited_among(known_floors()); }
+  // Some floor of `known` (known_floors(), computed once by a caller that needs both) has not
+  // been stood on.
+  bool unvisited_among(const std::set<int>& known) const;
   // The stair search (docs/reactive_base.md, "Looking for stairs"): the robot has been on `f`
   // for a floor-stall window, `f` shows no frontier at the cue level, and no floor beyond the
   // visited ones is known.

@@ -9,6 +9,7 @@
 #include "fsnav/reactive_base/frontiers.hpp"
 #include "fsnav/reactive_base/object_map.hpp"
 #include "fsnav/reactive_base/occupancy_map.hpp"
+#include "fsnav/reactive_base/searched_map.hpp"
 #include "fsnav/reactive_base/value_map.hpp"
 
 namespace fsnav::reactive_base {
@@ -40,6 +41,7 @@ struct FloorState {
         occupancy(transform, cells, cells, config.map.inflation_radius_m()),
         values(transform, cells, cells),
         stair_rooms(transform, cells, cells),
+        searched(transform, cells, cells),
         goals(config.objects),
         stairs_seen(config.objects),
         tracker(config.frontiers.match_radius_m),
@@ -50,6 +52,7 @@ struct FloorState {
   OccupancyMap occupancy;
   ValueMap values;
   ValueMap stair_rooms;   // per cell, the fused probability that views of it showed frontiers.stair_search_room
+  SearchedMap searched;   // per cell, the close views of it without a goal candidate
   ObjectMap goals;        // goal-category instances (gate-accepted or fail-open)
   ObjectMap stairs_seen;  // stair detections, clustered like objects
   std::vector<StairLandmark> passages;  // stairs the robot came by or left by, both ends known
