@@ -5,11 +5,8 @@
 #include <algorithm>
 #include <vector>
 
-#include "fsnav/reactive_base/floor_maps.hpp"
-#include "fsnav/reactive_base/frontiers.hpp"
+#include "drawn_floor.hpp"
 #include "fsnav/reactive_base/searched_map.hpp"
-#include "shipped_config.hpp"
-#include "synthetic_world.hpp"
 
 namespace fsnav::reactive_base {
 namespace {
@@ -44,53 +41,21 @@ TEST(SearchedRooms, TheFractionIsOverTheSeenCellsAround) {
   EXPECT_EQ(searched_fraction(searched, seen, 1.0, 1.0, 0.2, 0), 0.0) << "off";
 }
 
-// A corridor from x 0 to 6 m open at both ends, the robot at x 2: the west end is nearer and
-// reads higher, the east end reads as a cue too.
-struct Corridor {
-  ReactiveConfig config = testing::shipped_config();
-  RobotState robot;
-  std::unique_ptr<FloorMaps> maps;
-
-  explicit Corridor(int searched_views = testing::shipped_config().frontiers.searched_views) {
-    config.frontiers.searched_views = searched_views;
-    robot.pose = Pose3{2.0, 1.5, 0, 0};
-    robot.have_pose = true;
-    maps = std::make_unique<FloorMaps>(config, robot);
-    maps->update_floor(ActionKind::TurnLeft);
-    OccupancyMap& map = maps->here().occupancy;
-    const GridTransform& t = map.transform();
-    for (double x = 0.025; x < 6.0; x += 0.05)
-      for (double y = 0.525; y < 2.5; y += 0.05) map.mark_free(t.world_to_cell(x, y));
-    for (double x = -0.025; x < 6.05; x += 0.05) {
-      map.mark_obstacle(t.world_to_cell(x, 0.475));
-      map.mark_obstacle(t.world_to_cell(x, 2.525));
-    }
-    seen_around(0.5, 0.35f);
-    seen_around(5.5, 0.3f);
+// The drawn corridor: the west end nearer and reading higher, the east end a cue too.
+struct Corridor : testing::DrawnCorridor {
+  explicit Corridor(int searched_views = testing::shipped_config().frontiers.searched_views)
+      : DrawnCorridor(with_searched_views(searched_views)) {
+    seen_around(maps->here().values, 0.5, 0.35f);
+    seen_around(maps->here().values, 5.5, 0.3f);
   }
-
-  // The corridor's cells within 1 m of x, each once, seen at `range_m`.
-  std::vector<VisibleCell> around(double x, float range_m) const {
-    std::vector<VisibleCell> cells;
-    const GridTransform& t = maps->here().values.transform();
-    const Cell low = t.world_to_cell(x - 1.0, 0.525), high = t.world_to_cell(x + 1.0, 2.475);
-    for (int row = low.row; row <= high.row; ++row)
-      for (int col = low.col; col <= high.col; ++col) cells.push_back(VisibleCell{Cell{row, col}, range_m, 0.0f, true});
-    return cells;
+  static ReactiveConfig with_searched_views(int views) {
+    ReactiveConfig c = testing::shipped_config();
+    c.frontiers.searched_views = views;
+    return c;
   }
-  void seen_around(double x, float value) { maps->here().values.integrate(around(x, 5.0f), 1.5, value); }
   void searched_around(double x, int frames) {
-    for (int k = 0; k < frames; ++k) maps->here().searched.integrate(around(x, 1.0f), config.objects.evidence_range_m);
+    for (int k = 0; k < frames; ++k) maps->here().searched.integrate(cells_around(x), config.objects.evidence_range_m);
   }
-
-  const Frontier& end(bool east) {
-    maps->update_frontiers(0, TargetSuppression{});
-    const auto& frontiers = maps->here().frontiers;
-    EXPECT_EQ(frontiers.size(), 2u);
-    return *std::find_if(frontiers.begin(), frontiers.end(),
-                         [&](const Frontier& f) { return (f.waypoint.x() > 3.0) == east; });
-  }
-  uint32_t chosen() { return best_frontier(maps->here().frontiers, config.frontiers)->id; }
 };
 
 TEST(SearchedRooms, ASearchedCueGivesWayToOneNotSearched) {
@@ -117,23 +82,12 @@ TEST(SearchedRooms, OffTheValueIsTheValueMapsAlone) {
 // Through map_view: a frame that shows a goal candidate searches nothing, one that does not
 // searches what it shows near and free.
 TEST(SearchedRooms, AFrameWithAGoalCandidateSearchesNothing) {
-  ReactiveConfig config = testing::shipped_config();
-  RobotState robot;
-  robot.pose = Pose3{1.0, 2.0, 0, 0};
-  robot.have_pose = true;
-  FloorMaps maps(config, robot);
-  maps.update_floor(ActionKind::TurnLeft);
-  testing::SyntheticWorld world(6.0);
-  StepInput input;
-  input.pose = robot.pose;
-  input.camera = testing::test_camera();
-  const std::vector<uint16_t> depth = world.render_depth(input.camera, robot.pose);
-  input.depth_mm = depth;
-  const GridTransform& t = maps.here().searched.transform();
-  const Cell near = t.world_to_cell(2.0, 2.0), far = t.world_to_cell(4.5, 2.0);  // 1 m and 3.5 m ahead
-  maps.map_view(input, true);
+  testing::OneView view(6.0);
+  FloorMaps& maps = *view.maps;
+  const Cell near = view.cell(2.0, 2.0), far = view.cell(4.5, 2.0);  // 1 m and 3.5 m ahead
+  maps.map_view(view.input, true);
   EXPECT_EQ(maps.here().searched.views(near), 0) << "a goal candidate in view";
-  maps.map_view(input, false);
+  maps.map_view(view.input, false);
   EXPECT_EQ(maps.here().searched.views(near), 1);
   EXPECT_EQ(maps.here().searched.views(far), 0) << "seen, beyond the detector's reliable range";
   EXPECT_GT(maps.here().values.at(far).confidence, 0.0f) << "(in view)";
