@@ -48,6 +48,7 @@ const std::string kReader = FSNAV_FASTDDS_READER;
 
 // The topics the reader must have matched before the first episode: later samples are not lost.
 const std::vector<std::string> kReaderTopics{"fsnav/sim/clock", "fsnav/trace/step", "fsnav/episode/result"};
+constexpr const char* kWarmUpEpisode = "warm-up:0";  // the first episode again, under its own id
 
 std::vector<json> json_lines(const fs::path& file) {
   std::vector<json> lines;
@@ -119,13 +120,15 @@ class FastddsReader : public ::testing::Test {
     const auto building = fsnav::sim_bridge::testing::small_generated_building("interop", 4);
     const auto written = fsnav::building::write_building(building, (dir_ / "buildings").string());
     ASSERT_TRUE(written) << written.error();
-    std::ofstream out(dir_ / "episodes.jsonl");
+    std::ofstream out(dir_ / "episodes.jsonl"), warm_up(dir_ / "warm-up.jsonl");
     size_t count = 0;
-    for (const auto& e : fsnav::sim_bridge::sample_episodes(building, fsnav::building::hm3d_categories(), 40, 3)) {
+    for (auto e : fsnav::sim_bridge::sample_episodes(building, fsnav::building::hm3d_categories(), 40, 3)) {
       if (count == kEpisodes) break;
       if (e.geodesic_m < 3.0 || e.geodesic_m > 8.0) continue;
       out << fsnav::episodes::to_json_line(e) << "\n";
-      ++count;
+      if (count++ > 0) continue;
+      e.episode_id = kWarmUpEpisode;
+      warm_up << fsnav::episodes::to_json_line(e) << "\n";
     }
     ASSERT_EQ(count, kEpisodes) << "the sampler drew too few short episodes";
   }
@@ -161,12 +164,40 @@ class FastddsReader : public ::testing::Test {
                          << "\nlauncher: " << read_text(dir_ / "launch.log");
   }
 
-  void start_eval() {
-    eval_ = start(kBin + "/fsnav-eval",
-                  {"run", "--attach", std::to_string(kDomain), "--buildings", (dir_ / "buildings").string(),
-                   "--episodes", (dir_ / "episodes.jsonl").string(), "--arms", kArms, "--seed", "5", "--out",
-                   (dir_ / "eval").string(), "--config-dir", config_.string(), "--timeout-s", "120"},
-                  "eval.log", "eval.log");
+  std::unique_ptr<fsnav::Process> start_eval(const std::string& episodes, const std::string& arms,
+                                             const std::string& out) const {
+    return start(kBin + "/fsnav-eval",
+                 {"run", "--attach", std::to_string(kDomain), "--buildings", (dir_ / "buildings").string(),
+                  "--episodes", (dir_ / episodes).string(), "--arms", arms, "--seed", "5", "--out",
+                  (dir_ / out).string(), "--config-dir", config_.string(), "--timeout-s", "120"},
+                 out + ".log", out + ".log");
+  }
+
+  // The reader has matched the stack's writers, but a writer matches the reader only once the
+  // foreign reader's announcement has reached its own participant, and the clock is volatile:
+  // on a fast machine a whole run of four episodes (half a second) passed before the sim's clock
+  // writer had matched, and not one clock sample reached the reader. Warm-up episodes, each
+  // waited for, until the reader has decoded a clock sample; the run's samples are the lines
+  // after them.
+  void warm_up_until_a_clock_is_decoded() {
+    for (int attempt = 0; attempt < 20; ++attempt) {
+      auto warm_up = start_eval("warm-up.jsonl", "reactive_only", "warm-up-" + std::to_string(attempt));
+      ASSERT_EQ(warm_up->wait(120s).value_or(-1), 0) << read_text(dir_ / ("warm-up-" + std::to_string(attempt) + ".log"));
+      const auto lines = json_lines(dir_ / "reader.jsonl");
+      if (!of_topic(lines, "fsnav/sim/clock").empty()) {
+        first_run_line_ = lines.size();
+        return;
+      }
+    }
+    FAIL() << "the reader decoded no clock sample in 20 warm-up episodes\n" << read_text(dir_ / "reader.jsonl");
+  }
+
+  // What the reader decoded since the warm-up, without the warm-up's results and traces.
+  std::vector<json> run_lines() const {
+    std::vector<json> lines = json_lines(dir_ / "reader.jsonl");
+    lines.erase(lines.begin(), lines.begin() + static_cast<std::ptrdiff_t>(std::min(first_run_line_, lines.size())));
+    std::erase_if(lines, [](const json& l) { return l.value("episode_id", "").find(kWarmUpEpisode) != std::string::npos; });
+    return lines;
   }
 
   // `fsnav-spy list --json` on the domain, parsed.
@@ -187,6 +218,7 @@ class FastddsReader : public ::testing::Test {
   fs::path dir_ = fs::temp_directory_path() / ("fsnav-interop-" + std::to_string(::getpid()));
   fs::path config_ = dir_ / "config";
   std::unique_ptr<fsnav::Process> launcher_, reader_, eval_;
+  size_t first_run_line_ = 0;
 };
 
 void expect_rising_clock(const std::vector<json>& clocks, size_t episodes) {
@@ -258,7 +290,8 @@ void expect_result_equals_record(const json& result, const fsnav::eval::EpisodeR
 TEST_F(FastddsReader, DecodesTheLiveStackAsFsnavEvalRecordsItAndTheSpyNamesIt) {
   start_stack();
   ASSERT_NO_FATAL_FAILURE(start_reader_and_wait_for_matches());
-  start_eval();
+  ASSERT_NO_FATAL_FAILURE(warm_up_until_a_clock_is_decoded());
+  eval_ = start_eval("episodes.jsonl", kArms, "eval");
 
   // While the episodes run: the spy names the foreign participant.
   const json listed = spy_list();
@@ -283,10 +316,10 @@ TEST_F(FastddsReader, DecodesTheLiveStackAsFsnavEvalRecordsItAndTheSpyNamesIt) {
   for (const auto& r : records) ASSERT_TRUE(r.ok()) << r.key() << ": " << r.error;
 
   // The last result reaches the reader a moment after fsnav-eval has it.
-  const auto results_decoded = [&] { return of_topic(json_lines(dir_ / "reader.jsonl"), "fsnav/episode/result"); };
+  const auto results_decoded = [&] { return of_topic(run_lines(), "fsnav/episode/result"); };
   EXPECT_TRUE(fsnav::wait_until([&] { return results_decoded().size() >= records.size(); }, 30s, 50ms));
   EXPECT_EQ(reader_->stop(), 0) << read_text(dir_ / "reader.err");
-  const auto lines = json_lines(dir_ / "reader.jsonl");
+  const auto lines = run_lines();
 
   expect_rising_clock(of_topic(lines, "fsnav/sim/clock"), records.size());
   expect_traces_of_the_run(of_topic(lines, "fsnav/trace/step"), records);

@@ -1,5 +1,5 @@
 #pragma once
-// fsnav-eval's command line (run, merge, stats, report, audit), declared for the shared parser
+// fsnav-eval's command line (run, merge, stats, report, audit, compare), declared for the shared parser
 // (fsnav/common/command_line.hpp); main.cpp only calls it.
 
 namespace fsnav::eval {
