@@ -47,8 +47,12 @@ struct DrawnCorridor {
   // Views of the cells within 1 m of x gave `value` to `layer`.
   void seen_around(ValueMap& layer, double x, float value) const { layer.integrate(cells_around(x), 1.5, value); }
 
-  // The floor's exploration record holds `steps` steps (what update_frontiers adds each step).
-  void been_on_the_floor_for(int steps) { maps->here().explored_history.assign(static_cast<size_t>(steps), 10.0); }
+  // The robot has been on the floor `steps` steps, and its exploration record holds them
+  // (what update_frontiers adds each step).
+  void been_on_the_floor_for(int steps) {
+    maps->here().steps_here = steps;
+    maps->here().explored_history.assign(static_cast<size_t>(steps), 10.0);
+  }
 
   const Frontier& end(bool east) {
     maps->update_frontiers(0, TargetSuppression{});

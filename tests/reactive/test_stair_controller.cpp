@@ -59,9 +59,13 @@ TEST(StairController, AFloorWithACueLeftIsNotLeftForAFloorLeftWithout) {
   dull.value = no_cue - 0.05;
   upstairs.frontiers = {dull, cue};
   upstairs.last_stall = FloorStallCause::NoGain;
+  upstairs.stalls_here = 2;
   EXPECT_EQ(f.stairs.base_floor_choice(), std::nullopt) << "a cue is left here: stay";
   upstairs.frontiers = {dull};
   EXPECT_EQ(f.stairs.base_floor_choice(), 0) << "no cue here either: back to the floor with area left";
+  upstairs.stalls_here = 1;
+  EXPECT_EQ(f.stairs.base_floor_choice(), std::nullopt) << "its first stall: a window of the stair search first";
+  upstairs.stalls_here = 2;
   upstairs.frontiers.clear();
   upstairs.last_stall = FloorStallCause::NoFrontier;
   EXPECT_EQ(f.stairs.base_floor_choice(), 0) << "nothing left here";
@@ -90,9 +94,13 @@ TEST(StairController, OpenFloorsAreTheFloorsItsRuleWouldTake) {
   dull.value = no_cue - 0.05;
   upstairs.frontiers = {dull, cue};
   upstairs.last_stall = FloorStallCause::NoGain;
+  upstairs.stalls_here = 2;
   EXPECT_TRUE(f.stairs.open_floors().empty()) << "a cue is left here: the floor below is no choice";
   upstairs.frontiers = {dull};
   EXPECT_EQ(f.stairs.open_floors(), std::set<int>{0});
+  upstairs.stalls_here = 1;
+  EXPECT_TRUE(f.stairs.open_floors().empty()) << "its first stall: the stair search's window first";
+  upstairs.stalls_here = 2;
   upstairs.frontiers.clear();
   upstairs.last_stall = FloorStallCause::NoFrontier;
   EXPECT_EQ(f.stairs.open_floors(), std::set<int>{0});

@@ -35,6 +35,15 @@ TEST(StairSearch, BeginsAfterAFloorStallWindowOnTheFloor) {
   EXPECT_NEAR(corridor.end(true).stair_room, 0.9, 1e-6) << "a window without a cue: the search is on";
 }
 
+// A stall starts the stall test's window afresh, not the robot's time on the floor: the search
+// goes on for a robot that stays.
+TEST(StairSearch, GoesOnPastAFloorStall) {
+  Corridor corridor;
+  corridor.seen_around(corridor.maps->here().stair_rooms, 5.5, 0.9f);
+  corridor.maps->here().explored_history.clear();  // what a stall does
+  EXPECT_NEAR(corridor.end(true).stair_room, 0.9, 1e-6);
+}
+
 TEST(StairSearch, EndsWhenTheFloorShowsACue) {
   Corridor corridor;
   corridor.seen_around(corridor.maps->here().stair_rooms, 5.5, 0.9f);

@@ -42,6 +42,8 @@ bool FloorMaps::update_floor(ActionKind last_action) {
     spdlog::info("floor {}: new maps at ({:.2f}, {:.2f}, z {:.2f})", floor_index_, pose.x, pose.y, pose.z);
   } else {
     here().scan_remaining = config_.behaviour.scan_turns;
+    here().steps_here = 0;
+    here().stalls_here = 0;
     spdlog::info("floor {}: back on a known floor", floor_index_);
   }
   if (!first) record_passages(left, floor_index_);
@@ -156,6 +158,7 @@ void FloorMaps::update_frontiers(uint32_t keyframe_id, const TargetSuppression& 
   }
   std::erase_if(f.frontiers,
                 [&](const Frontier& fr) { return suppression.suppressed(fr.waypoint, floor_index_, robot_.step); });
+  ++f.steps_here;
   f.explored_history.push_back(f.occupancy.explored_m2());
   if (static_cast<int>(f.explored_history.size()) > config_.triggers.floor_stall_window) {
     f.explored_history.pop_front();
@@ -226,7 +229,9 @@ std::vector<FrontierSummary> FloorMaps::frontier_summaries() const {
 bool FloorMaps::in_stair_search(const FloorState& f) const {
   const FrontierConfig& frontiers = config_.frontiers;
   if (frontiers.stair_search_nearer_m <= 0 || frontiers.cue_min_value <= 0) return false;
-  if (static_cast<int>(f.explored_history.size()) < config_.triggers.floor_stall_window) return false;
+  // Time on the floor, not the stall test's window, which a stall starts afresh: the search
+  // goes on past a stall the robot stays for.
+  if (f.steps_here < config_.triggers.floor_stall_window) return false;
   const bool cue = std::any_of(f.frontiers.begin(), f.frontiers.end(),
                                [&](const Frontier& fr) { return fr.value >= frontiers.cue_min_value; });
   // Last: the known floors come from every floor's stair landmarks (fitted axes included).

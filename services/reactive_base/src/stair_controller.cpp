@@ -155,9 +155,13 @@ bool StairController::may_return() const {
   // cue while this one also lacks one would only trade places. A floor that stalls by its gain
   // while a frontier still shows a cue is kept: the floors it would return to were left for
   // showing none, and a robot that had climbed to the goal's floor went back down from it
-  // (docs/reactive_base.md, "When each floor rule fires").
+  // (docs/reactive_base.md, "When each floor rule fires"). Nor on its first such stall: the
+  // floor gets a window of the stair search first, for a floor not yet seen. With its cues
+  // searched (frontiers.searched_views), a floor upstairs stalled before its stair up was seen,
+  // and the robot went back to the floor it came from (hm3d-like hm3d-b18: 48 of 87 robots
+  // ended on the start floor, the goal on the two above).
   return f.last_stall == FloorStallCause::NoFrontier ||
-         (f.last_stall == FloorStallCause::NoGain && !shows_cue(f, config_.triggers));
+         (f.last_stall == FloorStallCause::NoGain && !shows_cue(f, config_.triggers) && f.stalls_here >= 2);
 }
 
 std::optional<int> StairController::base_floor_choice() const {

@@ -96,6 +96,7 @@ void TriggerManager::detect_floor_stall(FloorState& f, PerceptionOutput& out) {
   }
   count_firing(TriggerKind::FloorStall);
   f.last_stall = stall;
+  ++f.stalls_here;
   f.explored_history.clear();  // a floor the robot stays on is judged again over a fresh window
   spdlog::info("step {}: floor {} stalls ({})", robot_.step, parts_.maps.index(), to_string(stall));
   emit(TriggerKind::FloorStall, out);

@@ -59,6 +59,8 @@ struct FloorState {
   FrontierTracker tracker;
   std::vector<Frontier> frontiers;
   std::deque<double> explored_history;  // explored m² per step, for the floor-stall test
+  int steps_here = 0;     // steps since the robot last arrived on the floor (the stair search's window)
+  int stalls_here = 0;    // floor stalls since then
   int scan_remaining;
   int rescans = 0;
   bool exhausted = false;  // no frontier left and nothing recovered it
