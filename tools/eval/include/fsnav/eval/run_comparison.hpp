@@ -30,8 +30,9 @@ struct RunComparison {
   double delta_sr = 0;                   // after minus before, points
   Interval ci95;                         // of delta_sr, episodes resampled
   // Over the episode-draw pairs: gained = failed before and succeeded after, lost = the
-  // reverse; McNemar's test on them (exact for one draw; with more, draws of an episode are
-  // counted as separate pairs, and the bootstrap interval is the one to trust).
+  // reverse; McNemar's test on them, as `stats` computes it (continuity-corrected chi-square).
+  // With more than one draw an episode's draws count as separate pairs, which they are not
+  // quite: the bootstrap interval is the one to trust.
   long gained = 0;
   long lost = 0;
   McNemarResult mcnemar;
@@ -48,7 +49,8 @@ RunComparison compare_runs(const std::vector<DrawPair>& draws, const std::string
 // folder holds no results file.
 std::vector<EpisodeRecord> load_run(const std::string& path);
 
-// "n=400 x 2 draws  full -> full  SR 35.4 -> 37.0  SPL ...  dSR +1.6 [-1.6, +4.9] ..."
+// "400 episodes x 2 draws, full -> full" and a line each for SR (with the difference and its
+// interval), SPL, gained/lost with McNemar, and the episode-draws with a floor call.
 std::string format_comparison(const RunComparison& comparison);
 nlohmann::json to_json(const RunComparison& comparison);
 
