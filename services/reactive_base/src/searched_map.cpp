@@ -1,10 +1,7 @@
 #include "fsnav/reactive_base/searched_map.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
-
-#include "fsnav/reactive_base/cell_offset.hpp"
 
 namespace fsnav::reactive_base {
 
@@ -22,19 +19,12 @@ void SearchedMap::integrate(const std::vector<VisibleCell>& visible, double rang
 double searched_fraction(const SearchedMap& searched, const ValueMap& seen, double x, double y, double radius_m,
                          int views_to_search) {
   if (views_to_search <= 0) return 0.0;
-  const GridTransform& t = searched.transform();
-  const Cell centre = t.world_to_cell(x, y);
-  const int reach = static_cast<int>(std::ceil(radius_m / t.resolution));
   double sum = 0;
   int count = 0;
-  for (int dr = -reach; dr <= reach; ++dr) {
-    for (int dc = -reach; dc <= reach; ++dc) {
-      const Cell c{centre.row + dr, centre.col + dc};
-      if (!seen.cells().contains(c) || seen.at(c).confidence <= 0 || !offset_within(dr, dc, reach)) continue;
-      sum += std::min(1.0, static_cast<double>(searched.views(c)) / views_to_search);
-      ++count;
-    }
-  }
+  seen.for_each_seen_within(x, y, radius_m, [&](const Cell& c, const FusedValue&) {
+    sum += std::min(1.0, static_cast<double>(searched.views(c)) / views_to_search);
+    ++count;
+  });
   return count ? sum / count : 0.0;
 }
 

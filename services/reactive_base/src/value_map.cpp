@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "fsnav/reactive_base/cell_offset.hpp"
-
 namespace fsnav::reactive_base {
 
 double cone_confidence(double bearing_rad, double hfov_rad) {
@@ -29,18 +27,12 @@ void ValueMap::integrate(const std::vector<VisibleCell>& visible, double hfov_ra
 }
 
 double ValueMap::mean_around(double x, double y, double radius_m) const {
-  const Cell centre = transform_.world_to_cell(x, y);
-  const int reach = static_cast<int>(std::ceil(radius_m / transform_.resolution));
   double sum = 0;
   int count = 0;
-  for (int dr = -reach; dr <= reach; ++dr) {
-    for (int dc = -reach; dc <= reach; ++dc) {
-      const Cell c{centre.row + dr, centre.col + dc};
-      if (!cells_.contains(c) || cells_[c].confidence <= 0 || !offset_within(dr, dc, reach)) continue;
-      sum += cells_[c].value;
-      ++count;
-    }
-  }
+  for_each_seen_within(x, y, radius_m, [&](const Cell&, const FusedValue& v) {
+    sum += v.value;
+    ++count;
+  });
   return count ? sum / count : 0.0;
 }
 

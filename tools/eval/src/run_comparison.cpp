@@ -42,8 +42,6 @@ std::vector<std::string> common_episodes(const std::vector<DrawRecords>& draws) 
   return common;
 }
 
-double percent_of(double part, double whole) { return whole > 0 ? 100.0 * part / whole : 0.0; }
-
 }  // namespace
 
 RunComparison compare_runs(const std::vector<DrawPair>& draws, const std::string& arm_before,
@@ -76,10 +74,10 @@ RunComparison compare_runs(const std::vector<DrawPair>& draws, const std::string
     }
   }
   const double pairs = static_cast<double>(c.episodes) * static_cast<double>(c.draws);
-  c.sr_before = percent_of(successes_before, pairs);
-  c.sr_after = percent_of(successes_after, pairs);
-  c.spl_before = percent_of(spl_before, pairs);
-  c.spl_after = percent_of(spl_after, pairs);
+  c.sr_before = percent(successes_before, pairs);
+  c.sr_after = percent(successes_after, pairs);
+  c.spl_before = percent(spl_before, pairs);
+  c.spl_after = percent(spl_after, pairs);
   c.delta_sr = c.sr_after - c.sr_before;
   c.ci95 = pooled_bootstrap_ci(summed_difference, c.draws, options);
   c.mcnemar = mcnemar(c.lost, c.gained);

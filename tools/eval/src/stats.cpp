@@ -14,9 +14,9 @@
 
 namespace fsnav::eval {
 
-namespace {
-
 double percent(double part, double whole) { return whole > 0 ? 100.0 * part / whole : 0.0; }
+
+namespace {
 
 bool is_goal_stop(FailureClass failure) {
   return failure == FailureClass::None || failure == FailureClass::NearMiss || failure == FailureClass::FalsePositive;

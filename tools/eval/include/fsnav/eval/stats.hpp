@@ -88,6 +88,8 @@ struct Statistics {
   std::vector<Comparison> comparisons;  // one per arm other than the reference, when it ran
 };
 
+// 100 part / whole; 0 for an empty whole.
+double percent(double part, double whole);
 // Survival function of the chi-square distribution with one degree of freedom.
 double chi2_survival_1dof(double x);
 // McNemar's chi-square with continuity correction, (|b - c| - 1)^2 / (b + c), as R's
