@@ -20,6 +20,8 @@ frontier:
   one_shot_max_images: 4    # one_shot ablation: all candidates' views in one call
   retrieve_items: 8
   objects_per_candidate: 5
+  text_commit_needs_view: true  # a commitment from the text round alone is looked at (its view and the next
+                                # candidate's) before it is followed; false: the paper's loop follows it
 
 rescan:
   per_floor: 2              # paper appendix: rescan <= 2 per floor

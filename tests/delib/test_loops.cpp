@@ -99,7 +99,7 @@ class Loops : public ::testing::Test {
     e.episode_id = "ep-1";
     e.run_key = "run/full/ep-1";
     e.goal = "bed";
-    deliberator_.emplace(DeliberatorSettings{}, registry_, graph_, model_, memory_);
+    deliberator_.emplace(settings_, registry_, graph_, model_, memory_);
     deliberator_->start_episode(e);
     return *deliberator_;
   }
@@ -137,6 +137,7 @@ class Loops : public ::testing::Test {
     return out;
   }
 
+  DeliberatorSettings settings_;
   SkillRegistry registry_;
   KnowledgeGraph graph_;
   ScriptedModel model_;
@@ -146,7 +147,9 @@ class Loops : public ::testing::Test {
 
 // ------------------------------------------------------------------ distant frontier
 
+// The paper's loop: a commitment from the text round is followed as it is.
 TEST_F(Loops, TextOnlyCommitBecomesAPersistentTarget) {
+  settings_.frontier.text_commit_needs_view = false;
   model_.replies.push_back(json_reply(R"({"decision":"commit","choice":"A","reason":"a bedroom"})"));
   const Decision d = deliberator().handle(*trigger(fsnav_msg_TRIGGER_DISTANT_FRONTIER, 30));
   EXPECT_EQ(d.kind, fsnav_msg_COMMAND_PERSISTENT_TARGET);
@@ -172,6 +175,48 @@ TEST_F(Loops, TextOnlyCommitBecomesAPersistentTarget) {
   EXPECT_NE(r.context().candidates(1).description().find("oven"), std::string::npos);
   EXPECT_NE(text(r).find("bedroom 0.95"), std::string::npos) << text(r);  // the goal's room affinities
   EXPECT_EQ(text(r).find("{{"), std::string::npos) << text(r);
+}
+
+// By default a text commitment is looked at first: the chosen candidate's view and the next
+// candidate's go into an image round, and only a commitment there sends the robot.
+TEST_F(Loops, ATextCommitmentIsLookedAtBeforeItIsFollowed) {
+  model_.replies.push_back(json_reply(R"({"decision":"commit","choice":"B","reason":"a kitchen"})"));
+  model_.replies.push_back(json_reply(R"({"decision":"commit","choice":"B","reason":"the oven is in view"})", 3.1));
+  const Decision d = deliberator().handle(*trigger(fsnav_msg_TRIGGER_DISTANT_FRONTIER, 30));
+  EXPECT_EQ(d.kind, fsnav_msg_COMMAND_PERSISTENT_TARGET);
+  EXPECT_DOUBLE_EQ(d.target_x, 8);
+  EXPECT_EQ(d.tally.calls, 2u);
+  EXPECT_EQ(d.tally.image_calls, 1u);
+  ASSERT_EQ(model_.requests.size(), 2u);
+  const auto& look = model_.requests[1];
+  ASSERT_EQ(images(look), 2);
+  EXPECT_EQ(look.parts(0).image().label(), "candidate B");  // the chosen one first
+  EXPECT_EQ(look.parts(1).image().label(), "candidate A");
+  EXPECT_NE(text(look).find("B, A, each labelled"), std::string::npos) << text(look);
+
+  // The views do not bear the text out: the base keeps its frontier.
+  model_.requests.clear();
+  model_.replies.push_back(json_reply(R"({"decision":"commit","choice":"B"})"));
+  model_.replies.push_back(json_reply(R"({"decision":"no_preference","reason":"a wall"})"));
+  const Decision declined = deliberator().handle(*trigger(fsnav_msg_TRIGGER_DISTANT_FRONTIER, 30));
+  EXPECT_EQ(declined.kind, fsnav_msg_COMMAND_NONE);
+  EXPECT_EQ(declined.fallback, fsnav_msg_FALLBACK_DECLINED);
+  EXPECT_EQ(declined.tally.image_calls, 1u);
+}
+
+// Nothing to look at (no keyframe retrieved for the chosen candidate): the text decides.
+TEST_F(Loops, ATextCommitmentWithoutAViewIsFollowed) {
+  memory_.answer = [](const fsnav_msg_MemoryQuery& q) -> std::optional<MemoryReply> {
+    MemoryReply r = house_memory(q);
+    if (q.kind == fsnav_msg_MEMORY_RETRIEVE) dds::resize_sequence(r->keyframes, 0);
+    return r;
+  };
+  model_.replies.push_back(json_reply(R"({"decision":"commit","choice":"A","reason":"a bedroom"})"));
+  const Decision d = deliberator().handle(*trigger(fsnav_msg_TRIGGER_DISTANT_FRONTIER, 30));
+  EXPECT_EQ(d.kind, fsnav_msg_COMMAND_PERSISTENT_TARGET);
+  EXPECT_DOUBLE_EQ(d.target_y, 7);
+  EXPECT_EQ(d.tally.calls, 1u);
+  EXPECT_EQ(model_.requests.size(), 1u);
 }
 
 TEST_F(Loops, RequestImagesRoundSendsTheRecalledKeyframes) {
@@ -250,9 +295,10 @@ TEST_F(Loops, OutagesAndTimeoutsHaveTheirCauses) {
 TEST_F(Loops, ReTriggerWithinFifteenStepsCostsNoCall) {
   model_.replies.push_back(json_reply(R"({"decision":"commit","choice":"A"})"));
   deliberator().handle(*trigger(fsnav_msg_TRIGGER_DISTANT_FRONTIER, 30));
+  const size_t asked = model_.requests.size();
   const Decision d = deliberator_->handle(*trigger(fsnav_msg_TRIGGER_DISTANT_FRONTIER, 44));
   EXPECT_EQ(d.fallback, fsnav_msg_FALLBACK_BUDGET);
-  EXPECT_EQ(model_.requests.size(), 1u);
+  EXPECT_EQ(model_.requests.size(), asked);
 }
 
 TEST_F(Loops, MemoryAbsentFallsBackWithEmptyMemory) {

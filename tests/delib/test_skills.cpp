@@ -155,6 +155,7 @@ TEST(DeliberatorConfig, ShippedFilesLoad) {
   const auto settings = load_deliberator_settings(Config::load(dir + "/deliberator.yaml"), dir);
   EXPECT_EQ(settings.retrigger_min_steps, 15);
   EXPECT_EQ(settings.rescan.montage_tiles, 8);
+  EXPECT_TRUE(settings.frontier.text_commit_needs_view);
   const auto graph = KnowledgeGraph::load(Config::load(settings.knowledge_graph));
   EXPECT_GT(graph.affinity("bed", "bedroom"), 0.9);
   EXPECT_EQ(graph.affinity("bed", "garage"), 0.0);
@@ -176,6 +177,15 @@ TEST(DeliberatorConfig, WrongValuesStopWithKeyAndValue) {
                                               "deliberator.yaml"),
                                 dir),
       ConfigError);
+  try {
+    load_deliberator_settings(
+        Config::parse(replaced(text, "text_commit_needs_view: true", "text_commit_needs_view: maybe"), "deliberator.yaml"),
+        dir);
+    FAIL() << "text_commit_needs_view: maybe accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("frontier.text_commit_needs_view"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("maybe"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(KnowledgeGraph::load(Config::parse("source: x\naffinity: {bed: {bedroom: 1.5}}", "kg.yaml")),
                ConfigError);
 }

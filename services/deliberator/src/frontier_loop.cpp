@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "loop_context.hpp"
 
@@ -200,6 +201,25 @@ Decision one_shot(const LoopContext& loop, const std::vector<Candidate>& candida
   return read_commit(decision, loop, candidates, outcome.reply);
 }
 
+// A commitment from the text round alone is looked at before it is followed: the views of the
+// chosen candidate and of the nearest others, up to the per-call cap. The descriptions carry the
+// memory's room estimates and objects, the cues the base's value map already ranks frontiers
+// by; a far commitment on them alone sent robots across floors without the goal as often as
+// toward it (docs/slow_layer.md, "A text commitment is looked at"). Empty: follow it as it is
+// (the setting is off, no round is left, or the chosen candidate has no view to look at).
+std::vector<std::string> views_to_check(const LoopContext& loop, const std::vector<Candidate>& candidates,
+                                        const nlohmann::json& reply, int round) {
+  if (!loop.settings.frontier.text_commit_needs_view || round >= loop.skill.budget.rounds) return {};
+  const Candidate* chosen = find_label(candidates, reply.value("choice", ""));
+  if (!chosen || !chosen->best_view) return {};
+  std::vector<std::string> labels{chosen->label};
+  for (const auto& c : candidates) {
+    if (static_cast<int>(labels.size()) >= loop.skill.budget.images_per_call) break;
+    if (c.best_view && c.label != chosen->label) labels.push_back(c.label);
+  }
+  return labels;
+}
+
 }  // namespace
 
 Decision run_distant_frontier(const LoopContext& loop) {
@@ -215,6 +235,7 @@ Decision run_distant_frontier(const LoopContext& loop) {
   values["candidates"] = candidates_text(*candidates);
   values["max_images"] = std::to_string(loop.skill.budget.images_per_call);
   std::vector<std::string> requested;  // empty: the text round
+  std::optional<nlohmann::json> text_commit;  // a text-round commitment whose views are being looked at
   for (int round = 1; round <= loop.skill.budget.rounds; ++round) {
     vlm::CompleteRequest request = base_request(loop, *candidates);
     if (!requested.empty()) {
@@ -222,6 +243,7 @@ Decision run_distant_frontier(const LoopContext& loop) {
       for (const auto& label : requested) wanted.push_back(find_label(*candidates, label));
       const AttachedViews views = attach_views(loop, request, wanted);
       if (views.shown.empty()) {
+        if (text_commit) return read_commit(decision, loop, *candidates, *text_commit);  // nothing to look at
         return fallback(decision, fsnav_msg_FALLBACK_EMPTY_MEMORY,
                         "no view recalled for " + joined(requested) + ": " + views.missing);
       }
@@ -230,7 +252,16 @@ Decision run_distant_frontier(const LoopContext& loop) {
     add_text(request, fill_prompt(loop.skill.prompt(requested.empty() ? "text_round" : "image_round"), values));
     const slow::CallOutcome outcome = loop.call(request, decision);
     if (!outcome.ok()) return fallback(decision, outcome.cause, outcome.detail);
-    if (outcome.reply["decision"] == "commit") return read_commit(decision, loop, *candidates, outcome.reply);
+    if (outcome.reply["decision"] == "commit") {
+      if (requested.empty()) {
+        requested = views_to_check(loop, *candidates, outcome.reply, round);
+        if (!requested.empty()) {
+          text_commit = outcome.reply;
+          continue;
+        }
+      }
+      return read_commit(decision, loop, *candidates, outcome.reply);
+    }
     if (outcome.reply["decision"] == "no_preference") return keep_base_choice(decision, outcome.reply);
 
     requested.clear();

@@ -34,12 +34,14 @@ DeliberatorSettings load_deliberator_settings(const Config& config, const std::s
   s.recovery.disable_radius_m = r.get_double("disable_radius_m", 0.1, 10);
 
   const Config f = config.section("frontier");
-  f.expect_only({"max_candidates", "validity_steps", "one_shot_max_images", "retrieve_items", "objects_per_candidate"});
+  f.expect_only({"max_candidates", "validity_steps", "one_shot_max_images", "retrieve_items", "objects_per_candidate",
+                 "text_commit_needs_view"});
   s.frontier.max_candidates = static_cast<int>(f.get_int("max_candidates", 2, 26));
   s.frontier.validity_steps = static_cast<int>(f.get_int("validity_steps", 1, 500));
   s.frontier.one_shot_max_images = static_cast<int>(f.get_int("one_shot_max_images", 1, 8));
   s.frontier.retrieve_items = static_cast<int>(f.get_int("retrieve_items", 1, 32));
   s.frontier.objects_per_candidate = static_cast<int>(f.get_int("objects_per_candidate", 0, 16));
+  s.frontier.text_commit_needs_view = f.get_bool("text_commit_needs_view");
 
   const Config m = config.section("rescan");
   m.expect_only({"per_floor", "montage_tiles", "validity_steps"});

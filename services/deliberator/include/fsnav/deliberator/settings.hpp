@@ -20,6 +20,7 @@ struct FrontierSettings {
   int one_shot_max_images = 4;   // the one_shot ablation: every candidate's view in one call
   int retrieve_items = 8;        // instances and keyframes per RETRIEVE
   int objects_per_candidate = 5; // categories named in a description
+  bool text_commit_needs_view = true;  // a text-round commitment is looked at before it is followed
 };
 
 struct RescanSettings {
