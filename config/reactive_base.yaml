@@ -46,6 +46,9 @@ frontiers:
                               # frontier views showed as a hallway (the room classifier's probability p) counts as 10 p m
                               # nearer: entering a room off the hall and coming back out is about twice its depth, 8-10 m
                               # for 4-5 m rooms. 0: off
+  stair_search_past_cues_windows: 2  # after 2 floor-stall windows (160 steps) on a floor, a frontier at the cue level
+                              # no longer holds the stair search off: decoy cues on a large floor kept it off until
+                              # the step limit (docs/reactive_base.md "Looking for stairs"). 0: a cue always does
   searched_views: 3           # searched rooms (docs/reactive_base.md "Searched rooms"): a cell seen free within the
                               # detector's reliable range (objects.evidence_range_m, 3 m) in 3 frames with no goal
                               # candidate is searched (recall there 0.55-0.9 a view: missed thrice, 0.1-9 %),

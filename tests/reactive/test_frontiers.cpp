@@ -149,6 +149,8 @@ TEST(Frontiers, InTheStairSearchAHallFrontierCountsAsNearer) {
 TEST(Frontiers, TheStairSearchIsValidatedAtStart) {
   std::string error = testing::refusal_with("stair_search_nearer_m: 10 ", "stair_search_nearer_m: -1 ");
   EXPECT_NE(error.find("frontiers.stair_search_nearer_m"), std::string::npos) << "accepted -1 m: " << error;
+  error = testing::refusal_with("stair_search_past_cues_windows: 2 ", "stair_search_past_cues_windows: -1 ");
+  EXPECT_NE(error.find("frontiers.stair_search_past_cues_windows"), std::string::npos) << "accepted -1: " << error;
   error = testing::refusal_with("stair_search_room: hallway ", "stair_search_room: \"\" ");
   EXPECT_NE(error.find("frontiers.stair_search_room"), std::string::npos) << "accepted no room: " << error;
 }

@@ -52,6 +52,27 @@ TEST(StairSearch, EndsWhenTheFloorShowsACue) {
   EXPECT_EQ(corridor.chosen(), corridor.end(false).id) << "the cue, not the hall";
 }
 
+// Cues that had `stair_search_past_cues_windows` windows to pay no longer end it: decoy rooms on
+// a large floor without the goal kept the robot from the stair until the step limit.
+TEST(StairSearch, ACueEndsItOnlyUntilTheFloorHadItsWindowsForCues) {
+  ReactiveConfig config = testing::shipped_config();
+  ASSERT_EQ(config.frontiers.stair_search_past_cues_windows, 2);
+  for (const int windows : {2, 0}) {
+    config.frontiers.stair_search_past_cues_windows = windows;
+    testing::DrawnCorridor corridor(config);
+    corridor.seen_around(corridor.maps->here().stair_rooms, 5.5, 0.9f);
+    corridor.seen_around(corridor.maps->here().values, 0.5, 0.3f);  // a cue at the west end
+    corridor.been_on_the_floor_for(2 * config.triggers.floor_stall_window - 2);  // update_frontiers adds one
+    EXPECT_EQ(corridor.end(true).stair_room, 0.0) << "the cue holds it off for " << windows << " windows";
+    corridor.been_on_the_floor_for(2 * config.triggers.floor_stall_window);
+    if (windows == 0) {
+      EXPECT_EQ(corridor.end(true).stair_room, 0.0) << "0: a cue always ends it";
+    } else {
+      EXPECT_NEAR(corridor.end(true).stair_room, 0.9, 1e-6) << "two windows on the floor: the cue no longer does";
+    }
+  }
+}
+
 TEST(StairSearch, EndsOnceAFloorBeyondTheVisitedOnesIsKnown) {
   Corridor corridor;
   corridor.seen_around(corridor.maps->here().stair_rooms, 5.5, 0.9f);

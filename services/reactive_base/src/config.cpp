@@ -38,7 +38,7 @@ ObjectConfig load_objects(const Config& c) {
 FrontierConfig load_frontiers(const Config& c) {
   c.expect_only({"min_size_cells", "value_radius_m", "switch_margin", "distance_weight_per_m", "cue_min_value",
                  "walk_distance", "walk_block_m", "match_radius_m", "reached_radius_m", "stair_search_room",
-                 "stair_search_nearer_m", "searched_views"});
+                 "stair_search_nearer_m", "stair_search_past_cues_windows", "searched_views"});
   FrontierConfig f;
   f.min_size_cells = c.get_int32("min_size_cells", 1, 10000);
   f.value_radius_m = c.get_double("value_radius_m", 0.0, 5.0);
@@ -54,6 +54,7 @@ FrontierConfig load_frontiers(const Config& c) {
     throw ConfigError(c.source() + ": key '" + c.prefix() + ".stair_search_room' = \"\": a room type the room classifier names (hallway)");
   }
   f.stair_search_nearer_m = c.get_double("stair_search_nearer_m", 0.0, 100.0);
+  f.stair_search_past_cues_windows = c.get_int32("stair_search_past_cues_windows", 0, 100);
   f.searched_views = c.get_int32("searched_views", 0, 255);  // the count saturates at 255
   return f;
 }

@@ -54,6 +54,9 @@ struct FrontierConfig {
   // nearer per unit of the probability that views of it showed `stair_search_room`. 0: off.
   std::string stair_search_room = "hallway";
   double stair_search_nearer_m = 0.0;
+  // After this many floor-stall windows on a floor, a cue no longer holds the stair search off
+  // (the floor's cues had that long to pay). 0: a cue always does.
+  int stair_search_past_cues_windows = 0;
   // Searched rooms (docs/reactive_base.md): a cell seen free within objects.evidence_range_m in
   // this many frames without a goal candidate is searched, and a frontier's value is scaled by
   // the unsearched share of the seen cells around it. 0: off.
