@@ -190,7 +190,7 @@ affinity:
                    "recovery: {same_stall_steps: 60, same_stall_radius_m: 1.0, forward_steps: 4, turn_deg: 30, "
                    "disable_radius_m: 1.0}\n"
                    "frontier: {max_candidates: 4, validity_steps: 80, one_shot_max_images: 4, retrieve_items: 8, "
-                   "objects_per_candidate: 5}\n"
+                   "objects_per_candidate: 5, text_commit_needs_view: true}\n"
                    "rescan: {per_floor: 2, montage_tiles: 8, validity_steps: 100}\n");
     write_text(dir_.file("verification_gate.yaml"),
                "proxy_address: " + proxy_address_ +
