@@ -217,6 +217,18 @@ TEST_F(Loops, ATextCommitmentWithoutAViewIsFollowed) {
   EXPECT_DOUBLE_EQ(d.target_y, 7);
   EXPECT_EQ(d.tally.calls, 1u);
   EXPECT_EQ(model_.requests.size(), 1u);
+
+  // A view retrieved but not recalled: nothing could be looked at either.
+  memory_.answer = [](const fsnav_msg_MemoryQuery& q) -> std::optional<MemoryReply> {
+    if (q.kind == fsnav_msg_MEMORY_RECALL_VIEW) return memory_reply(fsnav_msg_STATUS_INVALID);
+    return house_memory(q);
+  };
+  model_.requests.clear();
+  model_.replies.push_back(json_reply(R"({"decision":"commit","choice":"A","reason":"a bedroom"})"));
+  const Decision unrecalled = deliberator().handle(*trigger(fsnav_msg_TRIGGER_DISTANT_FRONTIER, 30));
+  EXPECT_EQ(unrecalled.kind, fsnav_msg_COMMAND_PERSISTENT_TARGET) << unrecalled.rationale;
+  EXPECT_DOUBLE_EQ(unrecalled.target_y, 7);
+  EXPECT_EQ(model_.requests.size(), 1u);
 }
 
 TEST_F(Loops, RequestImagesRoundSendsTheRecalledKeyframes) {

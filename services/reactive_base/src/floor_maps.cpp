@@ -232,14 +232,15 @@ bool FloorMaps::in_stair_search(const FloorState& f) const {
   // Time on the floor, not the stall test's window, which a stall starts afresh: the search
   // goes on past a stall the robot stays for.
   if (f.steps_here < config_.triggers.floor_stall_window) return false;
-  const bool cue = std::any_of(f.frontiers.begin(), f.frontiers.end(),
-                               [&](const Frontier& fr) { return fr.value >= frontiers.cue_min_value; });
   // Cues that had that many windows to pay no longer hold the search off: on a large floor
   // without the goal, decoy rooms kept showing cues, and the stair was never seen.
   const int past_cues = frontiers.stair_search_past_cues_windows;
   const bool cues_outlived = past_cues > 0 && f.steps_here >= past_cues * config_.triggers.floor_stall_window;
+  const bool held_off_by_a_cue =
+      !cues_outlived && std::any_of(f.frontiers.begin(), f.frontiers.end(),
+                                    [&](const Frontier& fr) { return fr.value >= frontiers.cue_min_value; });
   // Last: the known floors come from every floor's stair landmarks (fitted axes included).
-  return (!cue || cues_outlived) && !unvisited_floor_known();
+  return !held_off_by_a_cue && !unvisited_floor_known();
 }
 
 bool FloorMaps::unvisited_among(const std::set<int>& known) const {
