@@ -122,6 +122,14 @@ gate:
   reask_closer_m: 1.0         # new evidence: the robot is 1 m closer than when it last asked ...
   reask_bearing_rad: 0.785    # ... or sees the instance from 45° (or more) away from that view ...
   reask_extent_ratio: 2.0     # ... or the box covers 2x more (or less) of it, in m² at its distance (it came out from behind something)
+  # A second look (docs/reactive_base.md): an accepted instance is re-asked as the robot walks up
+  # to it, a vetoed one never was. A veto the model was unsure of is looked at once more, from closer.
+  second_look_below: 0.8      # a veto with the model's confidence below this is unsure; 0: no second looks
+  second_look_min_score: 0.6  # ... when the detector was confident of it (the two disagree); a spurious box scores lower
+  second_look_within_m: 5.0   # pursued while the robot is this near the instance (the camera's depth range)
+  second_look_closer_m: 0.5   # asked from this much nearer than the veto ...
+  second_look_view_m: 1.0     # ... but not nearer than this: the crop shows the object whole
+  second_look_max_steps: 30   # a look that takes longer (a detour, the detector missing it) is given up
 memory:
   keyframe_translation_m: 0.75
   keyframe_rotation_rad: 0.785

@@ -51,6 +51,7 @@ void serve(ServiceNode& node) {
       reply->candidate_id = request.data->candidate_id;
       reply->verdict = decision.verdict;
       dds::assign(reply->reason, decision.reason);
+      reply->confidence = static_cast<float>(decision.confidence);
       replier.reply(*request.data, *reply);
     }
   });

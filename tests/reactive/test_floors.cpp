@@ -164,7 +164,8 @@ TEST(FloorStall, IsRaisedWhileTheSlowLayersChosenFrontierIsPursued) {
   FloorMaps maps(config, robot);
   PathFollower path(config.planner, robot);
   StairController stairs(config, robot, maps, path);
-  DecisionMaker decision(config, robot, maps, stairs, path, suppression);
+  GateLedger ledger(config.gate);
+  DecisionMaker decision(config, robot, maps, stairs, path, suppression, ledger);
   MemoryWriter memory(config.memory, episode.goal_category, robot);
   TriggerManager triggers(config, episode, robot, counters, TriggerManager::Parts{maps, stairs, decision, memory});
   maps.update_floor(ActionKind::TurnLeft);

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "fsnav/reactive_base/gate_ledger.hpp"
-#include "synthetic_world.hpp"
+#include "gate_sighting.hpp"
 
 namespace fsnav::reactive_base {
 namespace {
@@ -19,17 +19,8 @@ GateConfig ledger_config() {
   return c;
 }
 
-// A small object at (x, y) seen from `robot` with a box of `box_px` × `box_px` pixels.
-struct Sighting {
-  std::vector<Eigen::Vector3d> points;
-  GateEvidence evidence;
-};
-Sighting sighting(double x, double y, Eigen::Vector2d robot, int box_px = 40) {
-  Sighting s;
-  for (int i = 0; i < 8; ++i) s.points.emplace_back(x + 0.03 * (i % 4), y + 0.03 * (i / 4), 0.4);
-  s.evidence = gate_evidence(s.points, BoxPx{0, 0, box_px, box_px}, testing::test_camera(), robot);
-  return s;
-}
+using testing::Sighting;
+using testing::sighting;
 
 // Asks about `s` as the base would, and settles the request with `verdict`.
 void ask_and_settle(GateLedger& ledger, const Sighting& s, uint32_t id, GateOutcome verdict, int floor = 0) {

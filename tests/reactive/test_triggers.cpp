@@ -90,13 +90,15 @@ TEST(RetriggerGate, FifteenStepsBetweenEventsOfOneLoop) {
 }
 
 TEST(Arbiter, PriorityOrder) {
-  ArbiterInputs all{true, true, true, true, true, true};
+  ArbiterInputs all{true, true, true, true, true, true, true};
   EXPECT_EQ(arbitrate(all), Authority::RecoveryMacro);
   all.macro_pending = false;
   EXPECT_EQ(arbitrate(all), Authority::StairFsm);
   all.stairs_active = false;
   EXPECT_EQ(arbitrate(all), Authority::Goal);
   all.confirmed_goal = false;
+  EXPECT_EQ(arbitrate(all), Authority::SecondLook);  // a possible goal near, after a confirmed one
+  all.second_look = false;
   EXPECT_EQ(arbitrate(all), Authority::PersistentTarget);  // a persistent target outranks frontiers
   all.persistent_target = false;
   EXPECT_EQ(arbitrate(all), Authority::Scan);
@@ -104,7 +106,10 @@ TEST(Arbiter, PriorityOrder) {
   EXPECT_EQ(arbitrate(all), Authority::Frontier);
   all.frontier_available = false;
   EXPECT_EQ(arbitrate(all), Authority::None);
-  EXPECT_EQ(arbitrate(ArbiterInputs{false, false, false, true, false, true}), Authority::PersistentTarget);
+  ArbiterInputs target_and_frontier;
+  target_and_frontier.persistent_target = true;
+  target_and_frontier.frontier_available = true;
+  EXPECT_EQ(arbitrate(target_and_frontier), Authority::PersistentTarget);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@ Authority arbitrate(const ArbiterInputs& in) {
   if (in.macro_pending) return Authority::RecoveryMacro;
   if (in.stairs_active) return Authority::StairFsm;
   if (in.confirmed_goal) return Authority::Goal;
+  if (in.second_look) return Authority::SecondLook;
   if (in.persistent_target) return Authority::PersistentTarget;
   if (in.scan_pending) return Authority::Scan;
   if (in.frontier_available) return Authority::Frontier;
@@ -17,6 +18,7 @@ const char* to_string(Authority authority) {
     case Authority::RecoveryMacro: return "recovery_macro";
     case Authority::StairFsm: return "stair_fsm";
     case Authority::Goal: return "goal";
+    case Authority::SecondLook: return "second_look";
     case Authority::PersistentTarget: return "persistent_target";
     case Authority::Frontier: return "frontier";
     case Authority::Scan: return "scan";

@@ -193,7 +193,7 @@ void BaseNode::ask_gate(ReactiveBase& base, long step, const std::vector<GateCan
                     c.candidate_id);
       continue;  // decide() fuses it (fail-open)
     }
-    base.resolve_gate(c.candidate_id, to_outcome((*reply)->verdict));
+    base.resolve_gate(c.candidate_id, to_answer(**reply));
   }
 }
 

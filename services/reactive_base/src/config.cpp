@@ -141,7 +141,8 @@ StairConfig load_stairs(const Config& c) {
 
 GateConfig load_gate(const Config& c) {
   c.expect_only({"max_requests_per_step", "crop_margin_px", "same_instance_radius_m", "reask_closer_m",
-                 "reask_bearing_rad", "reask_extent_ratio"});
+                 "reask_bearing_rad", "reask_extent_ratio", "second_look_below", "second_look_min_score", "second_look_within_m",
+                 "second_look_closer_m", "second_look_view_m", "second_look_max_steps"});
   GateConfig g;
   g.max_requests_per_step = c.get_int32("max_requests_per_step", 0, 64);
   g.crop_margin_px = c.get_int32("crop_margin_px", 0, 200);
@@ -149,6 +150,12 @@ GateConfig load_gate(const Config& c) {
   g.reask_closer_m = c.get_double("reask_closer_m", 0.1, 20.0);
   g.reask_bearing_rad = c.get_double("reask_bearing_rad", 0.05, 3.1416);
   g.reask_extent_ratio = c.get_double("reask_extent_ratio", 1.1, 100.0);
+  g.second_look_below = c.get_double("second_look_below", 0.0, 1.0);
+  g.second_look_min_score = c.get_double("second_look_min_score", 0.0, 1.0);
+  g.second_look_within_m = c.get_double("second_look_within_m", 0.5, 50.0);
+  g.second_look_closer_m = c.get_double("second_look_closer_m", 0.05, 20.0);
+  g.second_look_view_m = c.get_double("second_look_view_m", 0.2, 10.0);
+  g.second_look_max_steps = c.get_int32("second_look_max_steps", 1, 10000);
   return g;
 }
 

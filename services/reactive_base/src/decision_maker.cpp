@@ -17,6 +17,11 @@ namespace {
 constexpr int kMaxArbitrationRounds = 6;
 constexpr int kRecoveryHeadings = 12;
 constexpr double kRecoveryProbeM = 2.0;
+// Frames facing its instance near enough in which a second look waits for the detector to fire.
+constexpr int kSecondLookFacingFrames = 2;
+// How much nearer than `vetoed_from - second_look_closer_m` the robot walks: the path ends
+// within its radius, and the ledger needs the full margin.
+constexpr double kSecondLookSlackM = 0.25;
 
 }  // namespace
 
@@ -30,8 +35,9 @@ DecisionMaker::Choice DecisionMaker::choose() {
   }
   for (int round = 0; round < kMaxArbitrationRounds; ++round) {
     const FloorState& f = maps_.here();
-    const ArbiterInputs in{!macro_.empty(), stairs_.active(),     goal_known(),
-                           persistent_valid(), f.scan_remaining > 0, !f.frontiers.empty()};
+    const ArbiterInputs in{!macro_.empty(),    stairs_.active(),        goal_known(),
+                           second_look_near(), persistent_valid(),      f.scan_remaining > 0,
+                           !f.frontiers.empty()};
     act(arbitrate(in), choice);
     // act() signals a source that could not act this step with mode Deliberating: re-arbitrate.
     if (choice.mode != ControlMode::Deliberating) break;
@@ -71,6 +77,7 @@ void DecisionMaker::act(Authority authority, Choice& choice) {
       }
       goal_unreachable_ = true;  // retried once the map has changed (see act_frontier)
       return;
+    case Authority::SecondLook: choice.take(act_second_look(choice.target), ControlMode::Goal); return;
     case Authority::PersistentTarget: choice.take(act_persistent(choice.target), ControlMode::PersistentTarget); return;
     case Authority::Scan:
       choice.mode = ControlMode::Scan;
@@ -135,6 +142,48 @@ std::optional<ActionKind> DecisionMaker::act_goal(Eigen::Vector2d& target, StopR
   }
   // The nearest point shifts a little every step; only a real move of it forces a replan.
   return go_to(nearest, std::max(0.1, config_.behaviour.stop_distance_m - 0.15), 0.5);
+}
+
+bool DecisionMaker::second_look_near() {
+  if (second_look_ && ledger_.second_look_due(second_look_->look.entry)) return true;
+  second_look_.reset();
+  if (auto look = ledger_.second_look_near(maps_.index(), robot_.position())) {
+    second_look_ = PursuedLook{*look, robot_.step};
+    spdlog::debug("step {}: second look at an unsure veto at ({:.2f}, {:.2f})", robot_.step, look->position.x(),
+                  look->position.y());
+  }
+  return second_look_.has_value();
+}
+
+// Walks up to the instance and faces it; the ledger asks the gate again at its next detection
+// from near enough, and that verdict ends the look (second_look_near() finds it taken).
+std::optional<ActionKind> DecisionMaker::act_second_look(Eigen::Vector2d& target) {
+  PursuedLook& pursued = *second_look_;
+  const GateConfig& gate = config_.gate;
+  target = pursued.look.position;
+  if (robot_.step - pursued.started_step > gate.second_look_max_steps) return give_up_second_look("took too long");
+  const Eigen::Vector2d to = pursued.look.position - robot_.position();
+  const double near_enough =
+      std::max(gate.second_look_view_m, pursued.look.vetoed_from_m - gate.second_look_closer_m - kSecondLookSlackM);
+  if (to.norm() > near_enough) {
+    const auto action = go_to(pursued.look.position, near_enough, 0.3);
+    return action ? action : give_up_second_look("unreachable");
+  }
+  const ActionKind turn = face(robot_.pose.yaw, std::atan2(to.y(), to.x()), config_.planner.turn_threshold_rad);
+  if (turn != ActionKind::MoveForward) return turn;
+  // In view (this step's frame showed it) and not detected: a step nearer, while that keeps the
+  // whole object in the crop, for another frame.
+  if (++pursued.facing_steps >= kSecondLookFacingFrames || to.norm() <= gate.second_look_view_m + kSecondLookSlackM) {
+    return give_up_second_look("not detected");
+  }
+  return ActionKind::MoveForward;
+}
+
+std::nullopt_t DecisionMaker::give_up_second_look(const char* why) {
+  spdlog::debug("step {}: second look given up: {}", robot_.step, why);
+  ledger_.give_up_second_look(second_look_->look.entry);
+  second_look_.reset();
+  return std::nullopt;
 }
 
 std::optional<ActionKind> DecisionMaker::act_persistent(Eigen::Vector2d& target) {
@@ -257,6 +306,7 @@ void DecisionMaker::queue_escape(const DeliberatorCommand& command) {
 
 void DecisionMaker::on_floor_changed() {
   frontier_target_.reset();
+  second_look_.reset();
   path_.reset();
   macro_.clear();
 }

@@ -44,6 +44,9 @@ int GateLedger::match(int floor, const Eigen::Vector2d& position) const {
 
 std::string GateLedger::new_evidence(const Entry& entry, const GateEvidence& e) const {
   const GateEvidence& then = entry.evidence;
+  if (entry.second_look == SecondLookState::Due && e.distance_m <= then.distance_m - config_.second_look_closer_m) {
+    return "second look";
+  }
   if (e.distance_m <= then.distance_m - config_.reask_closer_m) return "closer";
   if (std::abs(wrap_angle(e.bearing_rad - then.bearing_rad)) >= config_.reask_bearing_rad) return "another side";
   const double larger = std::max(e.extent_m2, then.extent_m2), smaller = std::min(e.extent_m2, then.extent_m2);
@@ -76,14 +79,49 @@ void GateLedger::asked(const LedgerDecision& decision, uint32_t candidate_id, in
   if (entry.footprint.empty()) entry.footprint.push_back(evidence.position);
 }
 
-bool GateLedger::settle(uint32_t candidate_id, GateOutcome outcome) {
+bool GateLedger::settle(uint32_t candidate_id, const GateAnswer& answer) {
   for (Entry& entry : entries_) {
     if (entry.pending != candidate_id) continue;
     entry.pending.reset();
-    entry.verdict = outcome;
+    entry.verdict = answer.outcome;
+    // Any verdict after an unsure veto was its second look; only the first unsure veto owes one.
+    if (entry.second_look == SecondLookState::Due) {
+      entry.second_look = SecondLookState::Taken;
+    } else if (entry.second_look == SecondLookState::None && answer.outcome == GateOutcome::Rejected &&
+               unsure(answer.confidence) && entry.evidence.detector_score >= config_.second_look_min_score) {
+      entry.second_look = SecondLookState::Due;
+    }
     return true;
   }
   return false;
+}
+
+// A confidence that is no probability (NaN, negative: a malformed reply) is no doubt: the veto stands.
+bool GateLedger::unsure(double confidence) const {
+  return confidence >= 0.0 && confidence < config_.second_look_below;
+}
+
+std::optional<SecondLook> GateLedger::second_look_near(int floor, const Eigen::Vector2d& robot) const {
+  std::optional<SecondLook> nearest;
+  double nearest_m = config_.second_look_within_m;
+  for (size_t i = 0; i < entries_.size(); ++i) {
+    const Entry& entry = entries_[i];
+    if (entry.floor != floor || entry.second_look != SecondLookState::Due || entry.pending) continue;
+    const double d = (entry.evidence.position - robot).norm();
+    if (d > nearest_m) continue;
+    nearest_m = d;
+    nearest = SecondLook{static_cast<int>(i), entry.evidence.position, entry.evidence.distance_m};
+  }
+  return nearest;
+}
+
+bool GateLedger::second_look_due(int entry) const {
+  return entry >= 0 && static_cast<size_t>(entry) < entries_.size() &&
+         entries_[static_cast<size_t>(entry)].second_look == SecondLookState::Due;
+}
+
+void GateLedger::give_up_second_look(int entry) {
+  if (second_look_due(entry)) entries_[static_cast<size_t>(entry)].second_look = SecondLookState::Taken;
 }
 
 }  // namespace fsnav::reactive_base

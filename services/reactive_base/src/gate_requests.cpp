@@ -23,7 +23,8 @@ void GateRequests::goal_detection(const StepInput& input, StepRgb& rgb, const De
     ++ungated_fusions_;
     return;
   }
-  const GateEvidence evidence = gate_evidence(points, d.box, input.camera, robot_.position());
+  GateEvidence evidence = gate_evidence(points, d.box, input.camera, robot_.position());
+  evidence.detector_score = d.score;
   const LedgerDecision decision = ledger_.rule(maps_.index(), evidence);
   switch (decision.ruling) {
     case GateRuling::Fuse:
@@ -71,14 +72,14 @@ GateCandidate GateRequests::make_candidate(StepRgb& rgb, const DetectionInput& d
   return candidate;
 }
 
-void GateRequests::resolve(uint32_t candidate_id, GateOutcome outcome) {
+void GateRequests::resolve(uint32_t candidate_id, const GateAnswer& answer) {
   auto it = pending_.find(candidate_id);
   if (it == pending_.end()) return;  // a late or duplicate verdict
-  ledger_.settle(candidate_id, outcome);
-  if (outcome == GateOutcome::Rejected) {
+  ledger_.settle(candidate_id, answer);
+  if (answer.outcome == GateOutcome::Rejected) {
     ++counters_.gate_vetoes;
   } else {
-    if (outcome == GateOutcome::FailOpen) ++counters_.gate_fail_open;
+    if (answer.outcome == GateOutcome::FailOpen) ++counters_.gate_fail_open;
     // The floor it was seen on, though the robot may have left it since.
     if (FloorState* f = maps_.floor(it->second.floor)) f->goals.add_detection(it->second.points, it->second.score);
   }
@@ -86,7 +87,7 @@ void GateRequests::resolve(uint32_t candidate_id, GateOutcome outcome) {
 }
 
 void GateRequests::fail_open_pending() {
-  while (!pending_.empty()) resolve(pending_.begin()->first, GateOutcome::FailOpen);
+  while (!pending_.empty()) resolve(pending_.begin()->first, GateAnswer(GateOutcome::FailOpen, 0.0));
 }
 
 }  // namespace fsnav::reactive_base

@@ -101,6 +101,7 @@ DeliberatorCommand to_command(const fsnav_msg_Command& command) {
   return c;
 }
 
+namespace {
 GateOutcome to_outcome(fsnav_msg_GateVerdict verdict) {
   switch (verdict) {
     case fsnav_msg_GATE_ACCEPT: return GateOutcome::Accepted;
@@ -108,6 +109,11 @@ GateOutcome to_outcome(fsnav_msg_GateVerdict verdict) {
     case fsnav_msg_GATE_ACCEPT_FAIL_OPEN: return GateOutcome::FailOpen;
   }
   return GateOutcome::FailOpen;
+}
+}  // namespace
+
+GateAnswer to_answer(const fsnav_msg_GateReply& reply) {
+  return GateAnswer(to_outcome(reply.verdict), reply.confidence);  // the ledger judges the confidence
 }
 
 void fill_action(fsnav_msg_Action& out, const std::string& episode_id, long step, const Decision& d) {

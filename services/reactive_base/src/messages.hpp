@@ -10,7 +10,8 @@ EpisodeContext to_context(const fsnav_msg_EpisodeSpec& spec);
 StepInput to_input(const fsnav_msg_Observation& obs, const fsnav_msg_PerceptionFrame& frame);
 RgbEncoding to_rgb_encoding(fsnav_msg_ImageEncoding encoding);
 DeliberatorCommand to_command(const fsnav_msg_Command& command);
-GateOutcome to_outcome(fsnav_msg_GateVerdict verdict);
+// A reply's verdict and the model's confidence in it.
+GateAnswer to_answer(const fsnav_msg_GateReply& reply);
 
 void fill_action(fsnav_msg_Action& out, const std::string& episode_id, long step, const Decision& d);
 void fill_trace(fsnav_msg_StepTrace& out, const std::string& episode_id, const StepTraceOut& t);

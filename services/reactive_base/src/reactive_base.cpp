@@ -34,9 +34,9 @@ ReactiveBase::Parts::Parts(const ReactiveConfig& config_in, EpisodeContext episo
       maps(config, robot),
       path(config.planner, robot),
       stairs(config, robot, maps, path),
-      decision(config, robot, maps, stairs, path, suppression),
-      memory(config.memory, episode.goal_category, robot),
       gate(config.gate, robot, maps, counters),
+      decision(config, robot, maps, stairs, path, suppression, gate.ledger()),
+      memory(config.memory, episode.goal_category, robot),
       triggers(config, episode, robot, counters, TriggerManager::Parts{maps, stairs, decision, memory}) {}
 
 ReactiveBase::ReactiveBase(const ReactiveConfig& config, EpisodeContext episode)

@@ -126,11 +126,12 @@ GateDecision VerificationGate::ask_model(const fsnav_msg_GateRequest& request) {
   const double confidence = outcome.reply["confidence"].get<double>();
   if (!is_target && confidence >= settings_.reject_min_confidence) {
     ++counters_.rejects;
-    return {fsnav_msg_GATE_REJECT, fmt::format("not a {} (confidence {:.2f})", spoken, confidence)};
+    return {fsnav_msg_GATE_REJECT, fmt::format("not a {} (confidence {:.2f})", spoken, confidence), confidence};
   }
   ++counters_.accepts;
   return {fsnav_msg_GATE_ACCEPT, is_target ? fmt::format("a {} (confidence {:.2f})", spoken, confidence)
-                                           : fmt::format("doubtful rejection (confidence {:.2f}) does not veto", confidence)};
+                                           : fmt::format("doubtful rejection (confidence {:.2f}) does not veto", confidence),
+          confidence};
 }
 
 }  // namespace fsnav::verification_gate

@@ -111,6 +111,7 @@ template <class F> void visit(fsnav_msg_GateRequest& a, fsnav_msg_GateRequest& b
 }
 template <class F> void visit(fsnav_msg_GateReply& a, fsnav_msg_GateReply& b, F& f) {
   FIELD(request_id); FIELD(requester); FIELD(episode_id); FIELD(step); FIELD(candidate_id); FIELD(verdict); FIELD(reason);
+  FIELD(confidence);
 }
 template <class F> void visit(fsnav_msg_FrontierInfo& a, fsnav_msg_FrontierInfo& b, F& f) {
   FIELD(frontier_id); FIELD(x); FIELD(y); FIELD(value); FIELD(distance_m); FIELD(discovery_keyframe_id);

@@ -127,6 +127,17 @@ struct GateConfig {
   double reask_closer_m = 1.0;          // new evidence: the robot is this much closer than when last asked ...
   double reask_bearing_rad = 0.785;     // ... or sees it from a direction this far from the last one ...
   double reask_extent_ratio = 2.0;      // ... or its box covers this many times more (or less) of it
+  // A second look: a veto the model was less sure of than `second_look_below` is looked at once
+  // more, from closer, when the detector scored it at least `second_look_min_score` (the two
+  // disagree), while the robot is within `second_look_within_m` of the instance. The
+  // look is asked from `second_look_closer_m` nearer than the veto, not nearer than
+  // `second_look_view_m`, and given up after `second_look_max_steps`. 0 below: no second looks.
+  double second_look_below = 0.8;
+  double second_look_min_score = 0.6;
+  double second_look_within_m = 5.0;
+  double second_look_closer_m = 0.5;
+  double second_look_view_m = 1.0;
+  int second_look_max_steps = 30;
 };
 
 struct MemoryWriterConfig {

@@ -1,7 +1,8 @@
 #pragma once
-// The decision of a step: the arbiter's priority (recovery macro > stairs > goal / persistent
-// target > scan > frontier) and the motion of the source in authority, toward the goal, the
-// deliberator's target or the best frontier. It keeps what the robot pursues between steps (the
+// The decision of a step: the arbiter's priority (recovery macro > stairs > goal > second look
+// > persistent target > scan > frontier) and the motion of the source in authority, toward the
+// goal, an instance due a second look (the gate ledger's), the deliberator's target or the best
+// frontier. It keeps what the robot pursues between steps (the
 // followed frontier, the persistent target, the recovery macro and the headings it tried), and
 // turns a deliberator's command into that.
 #include <Eigen/Core>
@@ -13,6 +14,7 @@
 #include "fsnav/reactive_base/arbiter.hpp"
 #include "fsnav/reactive_base/config.hpp"
 #include "fsnav/reactive_base/floor_maps.hpp"
+#include "fsnav/reactive_base/gate_ledger.hpp"
 #include "fsnav/reactive_base/path_follower.hpp"
 #include "fsnav/reactive_base/robot_state.hpp"
 #include "fsnav/reactive_base/stair_controller.hpp"
@@ -33,8 +35,14 @@ class DecisionMaker {
   };
 
   DecisionMaker(const ReactiveConfig& config, const RobotState& robot, FloorMaps& maps, StairController& stairs,
-                PathFollower& path, TargetSuppression& suppression)
-      : config_(config), robot_(robot), maps_(maps), stairs_(stairs), path_(path), suppression_(suppression) {}
+                PathFollower& path, TargetSuppression& suppression, GateLedger& ledger)
+      : config_(config),
+        robot_(robot),
+        maps_(maps),
+        stairs_(stairs),
+        path_(path),
+        suppression_(suppression),
+        ledger_(ledger) {}
 
   // This step's action; remembered as the last action.
   Choice choose();
@@ -72,6 +80,10 @@ class DecisionMaker {
   void act_on_nothing(Choice& choice);
   std::optional<ActionKind> act_goal(Eigen::Vector2d& target, StopReason& reason);
   std::optional<ActionKind> act_persistent(Eigen::Vector2d& target);
+  // The second look pursued, kept while its instance is due one; else the nearest one due.
+  bool second_look_near();
+  std::optional<ActionKind> act_second_look(Eigen::Vector2d& target);
+  std::nullopt_t give_up_second_look(const char* why);
   std::optional<ActionKind> act_frontier(Eigen::Vector2d& target);
   std::optional<ActionKind> go_to(const Eigen::Vector2d& goal, double radius_m, double goal_tolerance_m = 0.1);
   void queue_escape(const DeliberatorCommand& command);
@@ -86,16 +98,24 @@ class DecisionMaker {
   // A frontier of this floor within the frontiers' match radius of `position`: the same frontier.
   bool frontier_at(const Eigen::Vector2d& position) const;
 
+  struct PursuedLook {
+    SecondLook look;
+    long started_step;
+    int facing_steps = 0;  // steps it was in view, near enough, and not detected
+  };
+
   const ReactiveConfig& config_;
   const RobotState& robot_;
   FloorMaps& maps_;
   StairController& stairs_;
   PathFollower& path_;
   TargetSuppression& suppression_;
+  GateLedger& ledger_;
 
   std::deque<ActionKind> macro_;
   std::optional<Frontier> frontier_target_;
   std::optional<PersistentTarget> persistent_;
+  std::optional<PursuedLook> second_look_;
   ActionKind last_action_ = ActionKind::TurnLeft;
   std::vector<float> tried_headings_;
   bool goal_unreachable_ = false;

@@ -4,6 +4,13 @@
 // the robot came closer by a margin, sees the instance from another side, or the box shows a
 // clearly different part of it. Otherwise an accepted instance's detections are fused and a
 // rejected one's dropped without a call, so one object cannot spend the gate's cap.
+//
+// A veto the model was unsure of (confidence below `gate.second_look_below`) makes the
+// instance due a second look when the detector was confident of it (`second_look_min_score`):
+// the robot walks up to an accepted
+// instance and the gate is asked again on the way, but a vetoed one is never approached, so
+// its first verdict was final. A second look is asked from `second_look_closer_m` nearer; its
+// verdict stands.
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -22,6 +29,7 @@ struct GateEvidence {
   double distance_m = 0;   // robot to that centroid
   double bearing_rad = 0;  // direction from the centroid to the robot: the side it is seen from
   double extent_m2 = 0;    // the box's area at that distance (px² × d² / (fx·fy)): how much is visible
+  double detector_score = 1;  // the detection's score
 };
 
 // The evidence of a detection seen from `robot` with `camera`.
@@ -33,6 +41,13 @@ enum class GateRuling {
   Fuse,  // accepted (or failed open) on the same evidence
   Drop,  // rejected on the same evidence
   Wait,  // a verdict on this instance is still outstanding
+};
+
+// An instance due a second look, as the robot would walk up to it.
+struct SecondLook {
+  int entry = -1;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // the vetoed detection's centroid
+  double vetoed_from_m = 0;                            // the robot's distance to it then
 };
 
 struct LedgerDecision {
@@ -51,19 +66,31 @@ class GateLedger {
   void asked(const LedgerDecision& decision, uint32_t candidate_id, int floor,
              const std::vector<Eigen::Vector3d>& points, const GateEvidence& evidence);
   // Records the verdict on `candidate_id`; false when no instance waits for it (late or duplicate).
-  bool settle(uint32_t candidate_id, GateOutcome outcome);
+  bool settle(uint32_t candidate_id, const GateAnswer& answer);
   size_t instances() const { return entries_.size(); }
 
+  // The nearest instance on `floor` within `gate.second_look_within_m` of `robot` that is due a
+  // second look, if any.
+  std::optional<SecondLook> second_look_near(int floor, const Eigen::Vector2d& robot) const;
+  // Whether `entry` is still due its second look (its verdict is not in yet).
+  bool second_look_due(int entry) const;
+  // The robot could not take the look (unreachable, not detected, too long): the veto stands.
+  void give_up_second_look(int entry);
+
  private:
+  // None: no second look is owed; Due: an unsure veto; Taken: asked again since (or given up).
+  enum class SecondLookState { None, Due, Taken };
   struct Entry {
     int floor = 0;
     std::vector<Eigen::Vector2d> footprint;  // subsampled points of the detections asked about
     GateEvidence evidence;                   // what the latest request showed
     std::optional<GateOutcome> verdict;
     std::optional<uint32_t> pending;         // the outstanding request
+    SecondLookState second_look = SecondLookState::None;
   };
   int match(int floor, const Eigen::Vector2d& position) const;
   std::string new_evidence(const Entry& entry, const GateEvidence& evidence) const;
+  bool unsure(double confidence) const;
 
   GateConfig config_;
   std::vector<Entry> entries_;

@@ -34,13 +34,14 @@ class GateRequests {
   void goal_detection(const StepInput& input, StepRgb& rgb, const DetectionInput& d,
                       const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& centroid, PerceptionOutput& out);
   // The gate's verdict on a request: fused unless rejected. A late or duplicate one is ignored.
-  void resolve(uint32_t candidate_id, GateOutcome outcome);
+  void resolve(uint32_t candidate_id, const GateAnswer& answer);
   // Every request still without a verdict is fused as VLFM would (fail-open).
   void fail_open_pending();
 
   uint64_t ungated_fusions() const { return ungated_fusions_; }
   uint64_t verdicts_reused() const { return verdicts_reused_; }
   const GateLedger& ledger() const { return ledger_; }
+  GateLedger& ledger() { return ledger_; }  // the decision maker takes (or gives up) second looks
 
  private:
   struct PendingCandidate {

@@ -13,7 +13,7 @@
 //   MemoryWriter     keyframes and semantic observations for the coordinate memory
 //   TriggerManager   detectors, tier 0, escalation, the answers to the triggers (TriggerAudit)
 //   StairController  the stair and floor choice and the stair FSM
-//   DecisionMaker    arbiter and motion (PathFollower, TargetSuppression)
+//   DecisionMaker    arbiter and motion (PathFollower, TargetSuppression, the ledger's second looks)
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -40,7 +40,7 @@ class ReactiveBase {
   // With a gate, goal candidates wait for a verdict; without one they are fused at once.
   void set_gate_present(bool present) { p_->gate.set_gate_present(present); }
   PerceptionOutput perceive(const StepInput& input);
-  void resolve_gate(uint32_t candidate_id, GateOutcome outcome) { p_->gate.resolve(candidate_id, outcome); }
+  void resolve_gate(uint32_t candidate_id, const GateAnswer& answer) { p_->gate.resolve(candidate_id, answer); }
   // The deliberator's answer to a trigger of this step.
   void apply_command(TriggerKind answered, const DeliberatorCommand& command);
   // The slow layer did not decide a trigger of this step (no deliberator, it was lost, it did
@@ -92,9 +92,9 @@ class ReactiveBase {
     FloorMaps maps;
     PathFollower path;
     StairController stairs;
+    GateRequests gate;  // before the decision maker, which takes second looks from its ledger
     DecisionMaker decision;
     MemoryWriter memory;
-    GateRequests gate;
     ImageBuffers images;  // the steps' decoded images and the JPEG handles
     TriggerManager triggers;
   };

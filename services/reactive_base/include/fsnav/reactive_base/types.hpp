@@ -19,6 +19,13 @@ enum class ControlMode { Scan, Frontier, Goal, PersistentTarget, Recovery, Stair
 enum class CommandKind { None, PersistentTarget, EscapeMacro, DisableRegion, ChangeFloor };
 enum class FrontierChoice { DeliberateFar, Argmax, DeliberateAll };
 enum class GateOutcome { Accepted, Rejected, FailOpen };
+// A gate verdict as the base keeps it: the outcome and the model's confidence in its answer.
+// A verdict given without a confidence (tests, a replay) is a sure one.
+struct GateAnswer {
+  GateAnswer(GateOutcome outcome_in, double confidence_in = 1.0) : outcome(outcome_in), confidence(confidence_in) {}
+  GateOutcome outcome;
+  double confidence;
+};
 // Why a slow-layer decision ended in the base, in the order of the IDL's FallbackCause.
 enum class FallbackCause { None, Declined, EmptyMemory, Outage, Unparsable, Budget, Watchdog, Breaker, NoSkill,
                            DeliberatorLost, Timeout, NoDeliberator };

@@ -40,6 +40,7 @@ struct GateCounters {
 struct GateDecision {
   fsnav_msg_GateVerdict verdict = fsnav_msg_GATE_ACCEPT_FAIL_OPEN;
   std::string reason;
+  double confidence = 0;  // the model's, in its answer; 0 when failed open
 };
 
 class VerificationGate {
