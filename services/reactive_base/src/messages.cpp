@@ -37,6 +37,15 @@ void fill_sightings(Seq& seq, const std::vector<ObjectSighting>& sightings) {
   for (size_t i = 0; i < n; ++i) fill_sighting(seq._buffer[i], sightings[i]);
 }
 
+GateOutcome to_outcome(fsnav_msg_GateVerdict verdict) {
+  switch (verdict) {
+    case fsnav_msg_GATE_ACCEPT: return GateOutcome::Accepted;
+    case fsnav_msg_GATE_REJECT: return GateOutcome::Rejected;
+    case fsnav_msg_GATE_ACCEPT_FAIL_OPEN: return GateOutcome::FailOpen;
+  }
+  return GateOutcome::FailOpen;
+}
+
 }  // namespace
 
 EpisodeContext to_context(const fsnav_msg_EpisodeSpec& spec) {
@@ -100,17 +109,6 @@ DeliberatorCommand to_command(const fsnav_msg_Command& command) {
   c.think_s = command.think_s;
   return c;
 }
-
-namespace {
-GateOutcome to_outcome(fsnav_msg_GateVerdict verdict) {
-  switch (verdict) {
-    case fsnav_msg_GATE_ACCEPT: return GateOutcome::Accepted;
-    case fsnav_msg_GATE_REJECT: return GateOutcome::Rejected;
-    case fsnav_msg_GATE_ACCEPT_FAIL_OPEN: return GateOutcome::FailOpen;
-  }
-  return GateOutcome::FailOpen;
-}
-}  // namespace
 
 GateAnswer to_answer(const fsnav_msg_GateReply& reply) {
   return GateAnswer(to_outcome(reply.verdict), reply.confidence);  // the ledger judges the confidence
