@@ -5,12 +5,11 @@
 // clearly different part of it. Otherwise an accepted instance's detections are fused and a
 // rejected one's dropped without a call, so one object cannot spend the gate's cap.
 //
-// A veto the model was unsure of (confidence below `gate.second_look_below`) makes the
-// instance due a second look when the detector was confident of it (`second_look_min_score`):
-// the robot walks up to an accepted
-// instance and the gate is asked again on the way, but a vetoed one is never approached, so
-// its first verdict was final. A second look is asked from `second_look_closer_m` nearer; its
-// verdict stands.
+// A veto the model was unsure of (confidence below `gate.second_look_below`) of a detection the
+// detector was confident of (`second_look_min_score`) makes the instance due a second look. The
+// robot walks up to an accepted instance and the gate is asked again on the way, but a vetoed
+// one is never approached, so its first verdict was final. A second look is asked from
+// `second_look_closer_m` nearer; its verdict stands.
 #include <Eigen/Core>
 
 #include <cstdint>
